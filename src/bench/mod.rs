@@ -1,0 +1,247 @@
+//! The Table 1 benchmark: seeded trials of every strategy on every bundled map.
+//!
+//! Each row is one (scenario, map, strategy); trial `k` of a map and scenario uses the same
+//! true placement for every strategy. Touch counts, success and path lengths are
+//! deterministic for a seed; only the decision times vary from run to run.
+
+pub mod model;
+mod report;
+
+pub use model::{Noise, TouchModel};
+pub use report::{print_table, Row, RowStats};
+
+use crate::map::Map;
+use crate::registration::{Outcome, Request, Search, SearchParams, Setup, StrategyKind};
+use crate::rng::Rng;
+use nalgebra::{Point3, Rotation3};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// A family of rows: which maps, which strategies, under which conditions.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub name: &'static str,
+    pub about: &'static str,
+    pub maps: &'static [&'static str],
+    pub strategies: &'static [StrategyKind],
+    pub known_height: bool,
+    pub noise: Noise,
+    /// Multiplies the spiral's δr (2 = "set 2× too coarse").
+    pub delta_r_factor: f64,
+}
+
+use StrategyKind::*;
+
+/// The scenarios of the paper's Table 1 (and ours beside them).
+pub fn scenarios() -> Vec<Scenario> {
+    let all_maps: &'static [&'static str] = &["audio_socket", "taskboard_probe", "taskboard_connector"];
+    vec![
+        Scenario {
+            name: "known",
+            about: "known base height, exact touches",
+            maps: all_maps,
+            strategies: &[Random, Paper, Probabilistic, Informed],
+            known_height: true,
+            noise: Noise::NONE,
+            delta_r_factor: 1.0,
+        },
+        Scenario {
+            name: "unknown",
+            about: "unknown base height (Alg. 2 first)",
+            maps: &["audio_socket", "taskboard_probe"],
+            strategies: &[Paper, Probabilistic, Informed],
+            known_height: false,
+            noise: Noise::NONE,
+            delta_r_factor: 1.0,
+        },
+        Scenario {
+            name: "noisy",
+            about: "robot moves 1.2x the commanded displacement, registration assumes 1.0x",
+            maps: &["audio_socket"],
+            strategies: &[Paper, Probabilistic, Informed],
+            known_height: true,
+            noise: Noise { displacement_scale: 1.2, ..Noise::NONE },
+            delta_r_factor: 1.0,
+        },
+        Scenario {
+            name: "sliding",
+            about: "spiral vs combined, sliding in contact",
+            maps: &["taskboard_connector"],
+            strategies: &[Spiral, Combined],
+            known_height: true,
+            noise: Noise::NONE,
+            delta_r_factor: 1.0,
+        },
+        Scenario {
+            name: "sliding_coarse",
+            about: "spiral's δr set 2x too coarse",
+            maps: &["taskboard_connector"],
+            strategies: &[Spiral, Combined],
+            known_height: true,
+            noise: Noise::NONE,
+            delta_r_factor: 2.0,
+        },
+    ]
+}
+
+/// The paper's published figure for a row: (success %, mean, std, time s), if it has one.
+pub fn paper_figure(scenario: &str, map: &str, strategy: StrategyKind) -> Option<(f64, Option<f64>, Option<f64>, f64)> {
+    Some(match (scenario, map, strategy) {
+        ("known", "audio_socket", Random) => (100.0, Some(37.37), Some(36.55), 71.0),
+        ("known", "audio_socket", Paper) => (100.0, Some(5.83), Some(2.04), 11.1),
+        ("unknown", "audio_socket", Paper) => (100.0, Some(6.37), Some(2.53), 12.8),
+        ("noisy", "audio_socket", Paper) => (85.0, Some(6.78), Some(3.0), 12.1),
+        ("noisy", "audio_socket", Probabilistic) => (100.0, Some(6.76), Some(2.32), 12.8),
+        ("known", "taskboard_probe", Paper) => (100.0, Some(4.07), Some(1.18), 8.7),
+        ("sliding", "taskboard_connector", Combined) => (100.0, None, None, 7.8),
+        _ => return None,
+    })
+}
+
+/// Durations of the motions, to turn touches and paths into a search time.
+#[derive(Debug, Clone, Copy)]
+pub struct MotionModel {
+    pub travel_speed_mps: f64,
+    pub approach_speed_mps: f64,
+    pub slide_speed_mps: f64,
+    /// Lift above the surface before travelling (m).
+    pub lift_m: f64,
+}
+
+impl Default for MotionModel {
+    fn default() -> Self {
+        MotionModel { travel_speed_mps: 0.05, approach_speed_mps: 0.01, slide_speed_mps: 0.01, lift_m: 0.005 }
+    }
+}
+
+/// One trial's figures.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Trial {
+    pub succeeded: bool,
+    pub outcome: Outcome,
+    pub touches: u32,
+    pub path_m: f64,
+    pub model_time_s: f64,
+    /// Wall-clock spent deciding (poll + observe), per decision.
+    #[serde(skip)]
+    pub decision_s: Vec<f64>,
+}
+
+/// Runs one trial.
+pub fn run_trial(
+    map: &Arc<Map>,
+    scenario: &Scenario,
+    params: &SearchParams,
+    seed: u64,
+    trial: u64,
+    motion: &MotionModel,
+) -> Trial {
+    let base_from_map = map.base_from_map.unwrap_or_else(Rotation3::identity);
+    let mut rng = Rng::stream(seed, trial);
+    let base_height = rng.range(-0.02, 0.02);
+    let guess = Point3::new(0.45, 0.05, 0.0) + base_from_map * nalgebra::Vector3::new(0.0, 0.0, base_height + 0.03);
+    let mut model = TouchModel::draw(
+        map.clone(),
+        base_from_map,
+        guess,
+        base_height,
+        scenario.noise,
+        Rng::stream(seed ^ 0x5eed, trial),
+    );
+    let setup =
+        Setup { base_from_map, initial_guess: guess, base_height_m: scenario.known_height.then_some(base_height) };
+    let mut params = params.clone();
+    params.spiral.delta_r_m *= scenario.delta_r_factor;
+    let mut search = match Search::new(map.clone(), params, setup, rng.next_u64()) {
+        Ok(s) => s,
+        Err(e) => panic!("bench parameters invalid: {e}"),
+    };
+    let mut decision_s = Vec::new();
+    loop {
+        let t = Instant::now();
+        let req = search.poll();
+        decision_s.push(t.elapsed().as_secs_f64());
+        let obs = match &req {
+            Request::Touch { target, .. } => model.touch(target),
+            Request::Slide { to } => model.slide(to),
+            Request::Finished(f) => {
+                let succeeded = f.outcome == Outcome::Succeeded && model.last_region() == Some(map.goal);
+                let touches = f.touches;
+                let time = touches as f64 * (2.0 * motion.lift_m / motion.approach_speed_mps)
+                    + model.travel_m / motion.travel_speed_mps
+                    + model.slide_m / motion.slide_speed_mps;
+                return Trial {
+                    succeeded,
+                    outcome: f.outcome,
+                    touches,
+                    path_m: model.travel_m + model.slide_m,
+                    model_time_s: time,
+                    decision_s,
+                };
+            }
+        };
+        let t = Instant::now();
+        if let Err(e) = search.observe(obs) {
+            panic!("bench driver misuse: {e}");
+        }
+        if let Some(last) = decision_s.last_mut() {
+            *last += t.elapsed().as_secs_f64();
+        }
+    }
+}
+
+/// What to run.
+#[derive(Debug, Clone)]
+pub struct BenchPlan {
+    pub trials: u64,
+    pub seed: u64,
+    pub maps: Option<Vec<String>>,
+    pub strategies: Option<Vec<StrategyKind>>,
+    pub scenarios: Option<Vec<String>>,
+    pub params: SearchParams,
+}
+
+/// The rows the plan selects, in table order: (scenario, map name, strategy).
+pub fn plan_rows(plan: &BenchPlan) -> Vec<(Scenario, &'static str, StrategyKind)> {
+    let mut rows = Vec::new();
+    for sc in scenarios() {
+        if plan.scenarios.as_ref().is_some_and(|s| !s.iter().any(|n| n == sc.name)) {
+            continue;
+        }
+        for &m in sc.maps {
+            if plan.maps.as_ref().is_some_and(|ms| !ms.iter().any(|n| n == m)) {
+                continue;
+            }
+            for &st in sc.strategies {
+                if plan.strategies.as_ref().is_some_and(|ss| !ss.contains(&st)) {
+                    continue;
+                }
+                rows.push((sc.clone(), m, st));
+            }
+        }
+    }
+    rows
+}
+
+/// Runs one row.
+pub fn run_row(
+    map: &Arc<Map>,
+    scenario: &Scenario,
+    strategy: StrategyKind,
+    plan: &BenchPlan,
+    mut tick: impl FnMut(),
+) -> Row {
+    let mut params = plan.params.clone();
+    params.strategy = strategy;
+    if strategy == Random {
+        params.max_touches = params.max_touches.max(100_000);
+    }
+    let trials: Vec<Trial> = (0..plan.trials)
+        .map(|k| {
+            let t = run_trial(map, scenario, &params, plan.seed, k, &MotionModel::default());
+            tick();
+            t
+        })
+        .collect();
+    Row::new(scenario, &map.name, strategy, &trials)
+}

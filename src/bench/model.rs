@@ -1,0 +1,158 @@
+//! A seeded touch model of the object, for benchmarks and tests (pure, no clock).
+//!
+//! The true placement is drawn so that the first touch, at the initial guess, lands
+//! uniformly anywhere in the map's extent. Touches are exact by default; the noise options
+//! are lateral position noise σ, the paper's commanded-displacement error (the robot moves
+//! `scale ×` the commanded displacement while registration assumes ×1), and height noise.
+
+use crate::map::{Map, RegionId};
+use crate::registration::Observation;
+use crate::rng::Rng;
+use nalgebra::{Point3, Rotation3, Vector2, Vector3};
+use std::sync::Arc;
+
+/// Disturbances of the touch model.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Noise {
+    /// Lateral position noise of every touch, 1σ (m).
+    pub position_sigma_m: f64,
+    /// The robot moves `displacement_scale ×` the commanded displacement.
+    pub displacement_scale: f64,
+    /// Noise of the measured contact height, 1σ (m).
+    pub height_sigma_m: f64,
+}
+
+impl Noise {
+    pub const NONE: Noise = Noise { position_sigma_m: 0.0, displacement_scale: 1.0, height_sigma_m: 0.0 };
+}
+
+/// The object where it really is.
+pub struct TouchModel {
+    map: Arc<Map>,
+    base_from_map: Rotation3<f64>,
+    /// Robot-frame position of the map origin (its normal component is z₀).
+    map_origin: Point3<f64>,
+    initial_guess: Point3<f64>,
+    noise: Noise,
+    rng: Rng,
+    /// Actual position of the probe (robot frame), after the last request.
+    at: Point3<f64>,
+    last_region: Option<RegionId>,
+    /// Lateral distance moved, touches and slides (m).
+    pub travel_m: f64,
+    pub slide_m: f64,
+}
+
+impl TouchModel {
+    /// Places the object so that the first touch at `initial_guess` lands at a uniform point
+    /// of the map, with its base plane at `base_height_m`.
+    pub fn draw(
+        map: Arc<Map>,
+        base_from_map: Rotation3<f64>,
+        initial_guess: Point3<f64>,
+        base_height_m: f64,
+        noise: Noise,
+        mut rng: Rng,
+    ) -> Self {
+        // A uniform point, kept 5 % of a cell away from cell edges so that whole-cell offsets
+        // never cross an edge through rounding.
+        let cell = |n: usize, rng: &mut Rng| (rng.below(n) as f64 + rng.range(0.05, 0.95)) * map.resolution_m;
+        let p0 = Vector2::new(cell(map.width, &mut rng), cell(map.height, &mut rng));
+        let n = base_from_map * Vector3::z();
+        let above = n.dot(&initial_guess.coords) - base_height_m;
+        let map_origin = initial_guess - base_from_map * Vector3::new(p0.x, p0.y, above);
+        TouchModel {
+            map,
+            base_from_map,
+            map_origin,
+            initial_guess,
+            noise,
+            rng,
+            at: initial_guess,
+            last_region: None,
+            travel_m: 0.0,
+            slide_m: 0.0,
+        }
+    }
+
+    fn normal(&self) -> Vector3<f64> {
+        self.base_from_map * Vector3::z()
+    }
+
+    /// True map point under a robot-frame point.
+    pub fn map_point(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.base_from_map.inverse() * (p - self.map_origin)
+    }
+
+    /// Where the robot really goes when commanded to `target`.
+    fn actual(&mut self, target: &Point3<f64>) -> Point3<f64> {
+        let mut p = self.initial_guess + (target - self.initial_guess) * self.noise.displacement_scale;
+        if self.noise.position_sigma_m > 0.0 {
+            let e = Vector3::new(self.rng.normal(), self.rng.normal(), 0.0) * self.noise.position_sigma_m;
+            p += self.base_from_map * e;
+        }
+        p
+    }
+
+    /// The surface point under `p`, and its region.
+    fn surface_below(&self, p: &Point3<f64>) -> (Point3<f64>, RegionId) {
+        let m = self.map_point(p);
+        let region = self.map.region_at(self.map.cell_of(m.xy()));
+        let h = self.map.regions[region].height_m;
+        (p + self.normal() * (h - m.z), region)
+    }
+
+    fn measured(&mut self, contact: Point3<f64>) -> Point3<f64> {
+        if self.noise.height_sigma_m > 0.0 {
+            contact + self.normal() * (self.rng.normal() * self.noise.height_sigma_m)
+        } else {
+            contact
+        }
+    }
+
+    /// A guarded touch descending along −n through `target`.
+    pub fn touch(&mut self, target: &Point3<f64>) -> Observation {
+        let p = self.actual(target);
+        self.travel_m += lateral(&self.normal(), &(p - self.at));
+        let (contact, region) = self.surface_below(&p);
+        self.at = contact;
+        self.last_region = Some(region);
+        Observation::Contact(self.measured(contact))
+    }
+
+    /// A slide in contact to above `target`; stops where the probe drops into the goal.
+    pub fn slide(&mut self, target: &Point3<f64>) -> Observation {
+        let end = self.actual(target);
+        let n = self.normal();
+        let step = end - self.at;
+        let len = lateral(&n, &step);
+        let steps = ((len / (self.map.resolution_m * 0.5)).ceil() as usize).max(1);
+        let start = self.at;
+        for i in 1..=steps {
+            let p = start + step * (i as f64 / steps as f64);
+            let (contact, region) = self.surface_below(&p);
+            if region == self.map.goal || i == steps {
+                self.slide_m += len * i as f64 / steps as f64;
+                self.at = contact;
+                self.last_region = Some(region);
+                return Observation::Contact(self.measured(contact));
+            }
+        }
+        unreachable!("the loop returns at its last step")
+    }
+
+    /// The true region of the last contact.
+    pub fn last_region(&self) -> Option<RegionId> {
+        self.last_region
+    }
+
+    /// The true goal point (robot frame, on the goal face).
+    pub fn true_goal(&self) -> Point3<f64> {
+        let c = self.map.cell_center(self.map.goal_cell);
+        self.map_origin + self.base_from_map * Vector3::new(c.x, c.y, self.map.goal_region().height_m)
+    }
+}
+
+fn lateral(n: &Vector3<f64>, v: &Vector3<f64>) -> f64 {
+    (v - n * n.dot(v)).norm()
+}

@@ -1,0 +1,136 @@
+//! The `touch_locator` command line: parses arguments and hands over to the library.
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::sync::Arc;
+use touch_locator::bench::{self, BenchPlan};
+use touch_locator::map::Map;
+use touch_locator::registration::{SearchParams, StrategyKind};
+
+#[derive(Parser)]
+#[command(name = "touch_locator", version, about = "Find a hole by touch: map registration from contact heights")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Seeded trials of every strategy on every bundled map, as the paper's Table 1.
+    Bench(BenchArgs),
+}
+
+#[derive(clap::Args)]
+struct BenchArgs {
+    /// Trials per row.
+    #[arg(long, default_value_t = 100)]
+    trials: u64,
+    /// Seed of the true placements (same seed, same numbers).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Only these maps (bundled names), comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    map: Option<Vec<String>>,
+    /// Only these strategies, comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    strategy: Option<Vec<StrategyKind>>,
+    /// Only these scenarios (known, unknown, noisy, sliding, sliding_coarse), comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    scenario: Option<Vec<String>>,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Print JSON rows instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// σ_d of the probabilistic strategy (fraction of ‖d‖).
+    #[arg(long, default_value_t = 0.2)]
+    sigma_d: f64,
+    /// N_d of the probabilistic strategy.
+    #[arg(long, default_value_t = 20)]
+    n_d: u32,
+    /// α of the informed strategy's cost-to-go.
+    #[arg(long)]
+    alpha: Option<f64>,
+    /// Candidates of the informed strategy.
+    #[arg(long)]
+    candidates: Option<usize>,
+    /// Exploration candidates of the informed strategy.
+    #[arg(long)]
+    explore: Option<usize>,
+    /// Informed: look two touches ahead below this many candidate cells (0: never).
+    #[arg(long)]
+    lookahead_below: Option<usize>,
+}
+
+fn main() -> Result<()> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Bench(args) => run_bench(args),
+    }
+}
+
+fn run_bench(args: BenchArgs) -> Result<()> {
+    let names: Vec<String> = bench::scenarios().iter().map(|s| s.name.to_string()).collect();
+    if let Some(sc) = &args.scenario {
+        if let Some(bad) = sc.iter().find(|s| !names.contains(s)) {
+            bail!("unknown scenario `{bad}`; one of: {}", names.join(", "));
+        }
+    }
+    let mut params = SearchParams { sigma_d: args.sigma_d, n_d: args.n_d, ..SearchParams::default() };
+    if let Some(a) = args.alpha {
+        params.informed.alpha = a;
+    }
+    if let Some(l) = args.lookahead_below {
+        params.informed.lookahead_below_cells = l;
+    }
+    if let Some(e) = args.explore {
+        params.informed.explore = e;
+    }
+    if let Some(c) = args.candidates {
+        params.informed.candidates = c;
+    }
+    params.validate()?;
+    let plan = BenchPlan {
+        trials: args.trials,
+        seed: args.seed,
+        maps: args.map,
+        strategies: args.strategy,
+        scenarios: args.scenario,
+        params,
+    };
+    let rows = bench::plan_rows(&plan);
+    if rows.is_empty() {
+        bail!("the filters select no row (see --help for the maps, strategies and scenarios)");
+    }
+    let mut maps = std::collections::HashMap::new();
+    for (_, m, _) in &rows {
+        if !maps.contains_key(m) {
+            let path = args.maps_dir.join(format!("{m}.yaml"));
+            let map = Map::load(&path).with_context(|| format!("loading bundled map {}", path.display()))?;
+            maps.insert(*m, Arc::new(map));
+        }
+    }
+    let bar = indicatif::ProgressBar::new(rows.len() as u64 * plan.trials);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} trials  {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let mut out = Vec::new();
+    for (sc, m, st) in &rows {
+        bar.set_message(format!("{} / {m} / {st}", sc.name));
+        out.push(bench::run_row(&maps[m], sc, *st, &plan, || bar.inc(1)));
+    }
+    bar.finish_and_clear();
+    let mut stdout = std::io::stdout().lock();
+    if args.json {
+        serde_json::to_writer_pretty(&mut stdout, &out)?;
+        println!();
+    } else {
+        println!("touch_locator bench: {} trials per row, seed {}", plan.trials, plan.seed);
+        bench::print_table(&out, &mut stdout)?;
+        println!("touches: descents, first included; path: lateral travel and sliding; time: motion model (travel 50 mm/s, approach and slide 10 mm/s, 5 mm lift); decide: wall clock per decision");
+    }
+    Ok(())
+}

@@ -1,0 +1,363 @@
+//! The map file format (`maps/*.yaml`, SPEC.md) and its validation.
+
+use super::{CellSet, Map, Region, RegionId, Shape};
+use nalgebra::{Matrix3, Rotation3};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// Why a map did not load. Every variant names the file; field errors name the field.
+#[derive(Debug, thiserror::Error)]
+pub enum MapError {
+    #[error("{file}: cannot read map file: {reason}")]
+    Read { file: PathBuf, reason: String },
+    /// YAML syntax, an unknown key, a missing key or a wrong type (serde names the field).
+    #[error("{file}: {reason}")]
+    Syntax { file: PathBuf, reason: String },
+    #[error("{file}: field `{field}`: {reason}")]
+    Field { file: PathBuf, field: String, reason: String },
+}
+
+impl MapError {
+    /// The field the error is about, when it is about one.
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            MapError::Field { field, .. } => Some(field),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MapFile {
+    name: String,
+    resolution: f64,
+    size: [f64; 2],
+    goal: String,
+    base_name: String,
+    #[serde(default)]
+    height_tolerance: Option<f64>,
+    #[serde(default)]
+    regions: Vec<RegionSpec>,
+    #[serde(default)]
+    height_image: Option<String>,
+    #[serde(default)]
+    height_scale: Option<f64>,
+    /// Extension: the object's usual orientation in the robot frame (R₀, rows of the matrix).
+    #[serde(default)]
+    rotation: Option<[[f64; 3]; 3]>,
+    /// Extension: free text (where dimensions come from, what was assumed).
+    #[serde(default)]
+    #[allow(dead_code)]
+    description: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RegionSpec {
+    name: String,
+    height: f64,
+    #[serde(default)]
+    shape: Option<Shape>,
+}
+
+const DEFAULT_TOLERANCE_M: f64 = 0.001;
+const MAX_CELLS_PER_SIDE: usize = 4096;
+
+pub(super) fn load(path: &Path) -> Result<Map, MapError> {
+    let text =
+        std::fs::read_to_string(path).map_err(|e| MapError::Read { file: path.into(), reason: e.to_string() })?;
+    parse(&text, path)
+}
+
+pub(super) fn parse(text: &str, file: &Path) -> Result<Map, MapError> {
+    let spec: MapFile =
+        serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: e.to_string() })?;
+    let err = |field: &str, reason: String| MapError::Field { file: file.into(), field: field.into(), reason };
+
+    if !(spec.resolution.is_finite() && spec.resolution > 0.0) {
+        return Err(err(
+            "resolution",
+            format!("must be a positive number of metres per cell, got {}", spec.resolution),
+        ));
+    }
+    let mut cells = [0usize; 2];
+    for (i, &s) in spec.size.iter().enumerate() {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(err(&format!("size[{i}]"), format!("must be a positive length in metres, got {s}")));
+        }
+        let n = (s / spec.resolution).round();
+        if n < 1.0 || n > MAX_CELLS_PER_SIDE as f64 {
+            return Err(err(
+                &format!("size[{i}]"),
+                format!("{s} m at {} m/cell gives {n} cells; allowed 1..={MAX_CELLS_PER_SIDE}", spec.resolution),
+            ));
+        }
+        cells[i] = n as usize;
+    }
+    let tolerance = spec.height_tolerance.unwrap_or(DEFAULT_TOLERANCE_M);
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(err("height_tolerance", format!("must be a positive height in metres, got {tolerance}")));
+    }
+    let base_from_map = match spec.rotation {
+        None => None,
+        Some(rows) => Some(rotation_from_rows(rows).map_err(|reason| err("rotation", reason))?),
+    };
+
+    let (w, h) = (cells[0], cells[1]);
+    let painted = match &spec.height_image {
+        None => paint_shapes(&spec, w, h, tolerance, &err)?,
+        Some(image) => levels_from_image(&spec, image, file, w, h, tolerance, &err)?,
+    };
+    assemble(spec, painted, w, h, tolerance, base_from_map, file, &err)
+}
+
+/// Faces before grouping into the map: (name, height, cells), and each cell's face index.
+struct Painted {
+    faces: Vec<(String, f64)>,
+    labels: Vec<usize>,
+}
+
+fn paint_shapes(
+    spec: &MapFile,
+    w: usize,
+    h: usize,
+    tolerance: f64,
+    err: &dyn Fn(&str, String) -> MapError,
+) -> Result<Painted, MapError> {
+    if spec.height_scale.is_some() {
+        return Err(err("height_scale", "only meaningful together with height_image".into()));
+    }
+    // Face 0 is the base plane. Each name is one face; names must have distinct heights.
+    let mut faces: Vec<(String, f64)> = vec![(spec.base_name.clone(), 0.0)];
+    let mut face_of_region = Vec::with_capacity(spec.regions.len());
+    for (i, r) in spec.regions.iter().enumerate() {
+        let field = |f: &str| format!("regions[{i}].{f}");
+        if !r.height.is_finite() {
+            return Err(err(&field("height"), format!("must be a finite height in metres, got {}", r.height)));
+        }
+        let shape = r
+            .shape
+            .as_ref()
+            .ok_or_else(|| err(&field("shape"), "missing: every region needs a shape (or use height_image)".into()))?;
+        shape.check().map_err(|(sub, reason)| err(&field(&format!("shape.{sub}")), reason))?;
+        face_of_region.push(
+            face_index(&mut faces, &r.name, r.height, tolerance).map_err(|reason| err(&field("height"), reason))?,
+        );
+    }
+    let mut labels = vec![0usize; w * h];
+    for (r, &face) in spec.regions.iter().zip(&face_of_region) {
+        let Some(shape) = &r.shape else { continue };
+        for y in 0..h {
+            let cy = (y as f64 + 0.5) * spec.resolution;
+            for x in 0..w {
+                if shape.contains((x as f64 + 0.5) * spec.resolution, cy) {
+                    labels[y * w + x] = face;
+                }
+            }
+        }
+    }
+    Ok(Painted { faces, labels })
+}
+
+/// The face for `name` at `height`: an existing one of that name (same height), or a new one
+/// whose height does not clash with another name's.
+fn face_index(faces: &mut Vec<(String, f64)>, name: &str, height: f64, tolerance: f64) -> Result<usize, String> {
+    if let Some(i) = faces.iter().position(|(n, _)| n == name) {
+        let h0 = faces[i].1;
+        if (h0 - height).abs() > 1e-12 {
+            return Err(format!(
+                "`{name}` is already defined at height {h0} m; one name is one face height, got {height} m"
+            ));
+        }
+        return Ok(i);
+    }
+    if let Some((other, h0)) = faces.iter().find(|(_, h0)| (h0 - height).abs() <= tolerance) {
+        return Err(format!(
+            "`{name}` at {height} m clashes with `{other}` at {h0} m: faces closer than height_tolerance ({tolerance} m) cannot be told apart by touch; give them one name or separate their heights"
+        ));
+    }
+    faces.push((name.to_string(), height));
+    Ok(faces.len() - 1)
+}
+
+fn levels_from_image(
+    spec: &MapFile,
+    image: &str,
+    file: &Path,
+    w: usize,
+    h: usize,
+    tolerance: f64,
+    err: &dyn Fn(&str, String) -> MapError,
+) -> Result<Painted, MapError> {
+    let scale = spec.height_scale.ok_or_else(|| {
+        err("height_scale", "missing: height_image needs height_scale (metres per grey level)".into())
+    })?;
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(err("height_scale", format!("must be positive metres per grey level, got {scale}")));
+    }
+    let path = file.parent().unwrap_or(Path::new(".")).join(image);
+    let grey =
+        read_grey_png(&path, w, h).map_err(|reason| err("height_image", format!("{}: {reason}", path.display())))?;
+
+    // Distinct grey levels, grouped while within tolerance of the group's lowest level.
+    let mut levels: Vec<u32> = grey.clone();
+    levels.sort_unstable();
+    levels.dedup();
+    let mut groups: Vec<(u32, u32)> = Vec::new(); // inclusive grey ranges
+    for &g in &levels {
+        match groups.last_mut() {
+            Some((lo, hi)) if (g - *lo) as f64 * scale <= tolerance => *hi = g,
+            _ => groups.push((g, g)),
+        }
+    }
+    // Group heights: cell-weighted mean; labels from the spec's `regions` (name + height).
+    let mut sums = vec![(0.0f64, 0usize); groups.len()];
+    let group_of = |g: u32| groups.partition_point(|&(_, hi)| hi < g);
+    let mut labels: Vec<usize> = grey.iter().map(|&g| group_of(g)).collect();
+    for (&g, &k) in grey.iter().zip(&labels) {
+        sums[k].0 += g as f64 * scale;
+        sums[k].1 += 1;
+    }
+    let mut faces: Vec<(String, f64)> = sums.iter().map(|&(s, n)| (String::new(), s / n as f64)).collect();
+    for (i, r) in spec.regions.iter().enumerate() {
+        if r.shape.is_some() {
+            return Err(err(
+                &format!("regions[{i}].shape"),
+                "shapes cannot be combined with height_image; a region entry only names a height level".into(),
+            ));
+        }
+        let k = faces.iter().position(|(_, fh)| (fh - r.height).abs() <= tolerance).ok_or_else(|| {
+            err(
+                &format!("regions[{i}].height"),
+                format!("no height level of the image lies within {tolerance} m of {} m", r.height),
+            )
+        })?;
+        if !faces[k].0.is_empty() {
+            return Err(err(
+                &format!("regions[{i}].name"),
+                format!("`{}` names the same height level as `{}`", r.name, faces[k].0),
+            ));
+        }
+        faces[k].0 = r.name.clone();
+    }
+    // The base plane (height 0) is a face even where no pixel is at 0.
+    match faces.iter().position(|(_, fh)| fh.abs() <= tolerance) {
+        Some(k) if faces[k].0.is_empty() || faces[k].0 == spec.base_name => faces[k].0 = spec.base_name.clone(),
+        Some(k) => return Err(err("base_name", format!("the level at 0 m is named `{}`", faces[k].0))),
+        None => {
+            faces.push((spec.base_name.clone(), 0.0));
+        }
+    }
+    for (name, fh) in faces.iter_mut() {
+        if name.is_empty() {
+            *name = format!("level_{:.2}mm", *fh * 1000.0);
+        }
+    }
+    // Put the base face first, as paint_shapes does.
+    let base = faces.iter().position(|(n, _)| n == &spec.base_name).unwrap_or(0);
+    faces.swap(0, base);
+    for l in labels.iter_mut() {
+        if *l == base {
+            *l = 0;
+        } else if *l == 0 {
+            *l = base;
+        }
+    }
+    Ok(Painted { faces, labels })
+}
+
+fn read_grey_png(path: &Path, w: usize, h: usize) -> Result<Vec<u32>, String> {
+    let f = std::fs::File::open(path).map_err(|e| format!("cannot open image: {e}"))?;
+    let mut decoder = png::Decoder::new(std::io::BufReader::new(f));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let mut reader = decoder.read_info().map_err(|e| format!("not a readable PNG: {e}"))?;
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).map_err(|e| format!("not a readable PNG: {e}"))?;
+    if info.color_type != png::ColorType::Grayscale {
+        return Err(format!("must be greyscale, is {:?}", info.color_type));
+    }
+    if (info.width as usize, info.height as usize) != (w, h) {
+        return Err(format!("image is {}x{} pixels but size/resolution give {w}x{h} cells", info.width, info.height));
+    }
+    let data = &buf[..info.buffer_size()];
+    match info.bit_depth {
+        png::BitDepth::Sixteen => Ok(data.chunks_exact(2).map(|b| u16::from_be_bytes([b[0], b[1]]) as u32).collect()),
+        png::BitDepth::Eight => Ok(data.iter().map(|&b| b as u32).collect()),
+        d => Err(format!("bit depth {d:?} not supported; use 16-bit (or 8-bit) greyscale")),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn assemble(
+    spec: MapFile,
+    painted: Painted,
+    w: usize,
+    h: usize,
+    tolerance: f64,
+    base_from_map: Option<Rotation3<f64>>,
+    file: &Path,
+    err: &dyn Fn(&str, String) -> MapError,
+) -> Result<Map, MapError> {
+    // Regions sorted by height; face 0 (base) keeps its name.
+    let mut order: Vec<usize> = (0..painted.faces.len()).collect();
+    order.sort_by(|&a, &b| painted.faces[a].1.total_cmp(&painted.faces[b].1));
+    let mut id_of_face = vec![0; painted.faces.len()];
+    for (id, &f) in order.iter().enumerate() {
+        id_of_face[f] = id;
+    }
+    let labels: Vec<RegionId> = painted.labels.iter().map(|&f| id_of_face[f]).collect();
+    let base = id_of_face[0];
+    let regions: Vec<Region> = order
+        .iter()
+        .map(|&f| {
+            let id = id_of_face[f];
+            Region {
+                name: painted.faces[f].0.clone(),
+                height_m: painted.faces[f].1,
+                cells: CellSet::from_fn(w, h, id == base, |x, y| labels[y * w + x] == id),
+            }
+        })
+        .collect();
+    let goal = regions
+        .iter()
+        .position(|r| r.name == spec.goal)
+        .ok_or_else(|| err("goal", format!("no region is named `{}`; regions: {}", spec.goal, names(&regions))))?;
+    let goal_cells = &regions[goal].cells;
+    let centroid = goal_cells.centroid().ok_or_else(|| {
+        err("goal", format!("region `{}` covers no cell of the map (painted over, or outside the extent)", spec.goal))
+    })?;
+    let c = (centroid.0.round() as i32, centroid.1.round() as i32);
+    let goal_cell = if goal_cells.contains(c) { c } else { goal_cells.closest_to(centroid).unwrap_or(c) };
+    Ok(Map {
+        name: spec.name,
+        source: file.into(),
+        resolution_m: spec.resolution,
+        width: w,
+        height: h,
+        regions,
+        labels,
+        goal,
+        base,
+        goal_cell,
+        height_tolerance_m: tolerance,
+        base_from_map,
+    })
+}
+
+fn names(regions: &[Region]) -> String {
+    regions.iter().map(|r| format!("`{}`", r.name)).collect::<Vec<_>>().join(", ")
+}
+
+/// A rotation from its matrix rows, checked to be orthonormal with determinant +1.
+pub fn rotation_from_rows(rows: [[f64; 3]; 3]) -> Result<Rotation3<f64>, String> {
+    let m = Matrix3::from_fn(|r, c| rows[r][c]);
+    if !m.iter().all(|v| v.is_finite()) {
+        return Err("entries must be finite".into());
+    }
+    let off = (m.transpose() * m - Matrix3::identity()).abs().max();
+    if off > 1e-6 || (m.determinant() - 1.0).abs() > 1e-6 {
+        return Err(format!("not a rotation matrix (RᵀR − I off by {off:.2e}, det {:.4})", m.determinant()));
+    }
+    Ok(Rotation3::from_matrix_unchecked(m))
+}

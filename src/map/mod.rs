@@ -1,0 +1,142 @@
+//! The prior map of the object: faces at distinct heights over an `x, y` grid.
+//!
+//! A map is loaded from the YAML format of `SPEC.md` ([`Map::load`]): shapes painted in order
+//! or a 16-bit height image. Cells are grouped into [`Region`]s, one per height (faces closer
+//! than `height_tolerance` are one region); the region named by `goal` is the target and its
+//! centroid (or the goal cell closest to it) is the goal point p_g. Everything outside the
+//! map's extent is the base plane.
+
+mod cellset;
+mod file;
+mod shape;
+
+pub use cellset::{Cell, CellSet};
+pub use file::MapError;
+pub use shape::Shape;
+
+use nalgebra::{Rotation3, Vector2};
+use std::path::{Path, PathBuf};
+
+/// Index of a region in [`Map::regions`].
+pub type RegionId = usize;
+
+/// One face height of the object: all cells at that height (possibly disjoint patches).
+#[derive(Debug, Clone)]
+pub struct Region {
+    pub name: String,
+    /// Height above the base plane, along the map normal (metres).
+    pub height_m: f64,
+    /// The region's cells; off-grid cells read as members only for the base region.
+    pub cells: CellSet,
+}
+
+impl Region {
+    pub fn area_cells(&self) -> usize {
+        self.cells.count()
+    }
+}
+
+/// A validated map, ready for registration.
+#[derive(Debug, Clone)]
+pub struct Map {
+    pub name: String,
+    /// The file it was loaded from (or a label for maps built in code).
+    pub source: PathBuf,
+    /// Metres per cell.
+    pub resolution_m: f64,
+    /// Grid size in cells.
+    pub width: usize,
+    pub height: usize,
+    /// Regions, sorted by height; ids index this vector.
+    pub regions: Vec<Region>,
+    /// Region id of every cell, row-major (`y * width + x`).
+    pub labels: Vec<RegionId>,
+    pub goal: RegionId,
+    pub base: RegionId,
+    /// p_g as a cell of the goal region.
+    pub goal_cell: Cell,
+    /// Two faces closer than this are one region; a touch is classified within it.
+    pub height_tolerance_m: f64,
+    /// The object's usual orientation in the robot frame (R₀), if the map file gives one.
+    pub base_from_map: Option<Rotation3<f64>>,
+}
+
+impl Map {
+    /// Loads and validates a map file; errors name the file and the field.
+    pub fn load(path: impl AsRef<Path>) -> Result<Map, MapError> {
+        file::load(path.as_ref())
+    }
+
+    /// Parses a map from YAML text; `origin` names it in errors and anchors relative image paths.
+    pub fn from_yaml(text: &str, origin: &Path) -> Result<Map, MapError> {
+        file::parse(text, origin)
+    }
+
+    /// Resolves a goal's `map` field: a bundled map name (file stem in `maps_dir`) or a path.
+    pub fn resolve(name_or_path: &str, maps_dir: &Path) -> PathBuf {
+        let p = Path::new(name_or_path);
+        if name_or_path.ends_with(".yaml") || name_or_path.ends_with(".yml") || p.components().count() > 1 {
+            p.to_path_buf()
+        } else {
+            maps_dir.join(format!("{name_or_path}.yaml"))
+        }
+    }
+
+    /// Region at a cell; off-grid cells are the base plane.
+    pub fn region_at(&self, cell: Cell) -> RegionId {
+        let (x, y) = cell;
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            self.base
+        } else {
+            self.labels[y as usize * self.width + x as usize]
+        }
+    }
+
+    /// The cell holding a map-frame point (metres).
+    pub fn cell_of(&self, p: Vector2<f64>) -> Cell {
+        ((p.x / self.resolution_m).floor() as i32, (p.y / self.resolution_m).floor() as i32)
+    }
+
+    /// Centre of a cell, map frame (metres).
+    pub fn cell_center(&self, c: Cell) -> Vector2<f64> {
+        Vector2::new((c.0 as f64 + 0.5) * self.resolution_m, (c.1 as f64 + 0.5) * self.resolution_m)
+    }
+
+    /// Map extent in metres.
+    pub fn size_m(&self) -> Vector2<f64> {
+        Vector2::new(self.width as f64, self.height as f64) * self.resolution_m
+    }
+
+    /// Area of one cell (m²).
+    pub fn cell_area_m2(&self) -> f64 {
+        self.resolution_m * self.resolution_m
+    }
+
+    /// The region a measured height (above the base plane) belongs to: the nearest face
+    /// within `height_tolerance`, or `None` when no face is that close.
+    pub fn classify_height(&self, height_m: f64) -> Option<RegionId> {
+        if !height_m.is_finite() {
+            return None;
+        }
+        let (id, r) = self
+            .regions
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1.height_m - height_m).abs().total_cmp(&(b.1.height_m - height_m).abs()))?;
+        ((r.height_m - height_m).abs() <= self.height_tolerance_m).then_some(id)
+    }
+
+    /// Height of the highest face (m above the base plane).
+    pub fn top_height_m(&self) -> f64 {
+        self.regions.iter().map(|r| r.height_m).fold(0.0, f64::max)
+    }
+
+    /// Height of the lowest face (m above the base plane; ≤ 0).
+    pub fn bottom_height_m(&self) -> f64 {
+        self.regions.iter().map(|r| r.height_m).fold(0.0, f64::min)
+    }
+
+    pub fn goal_region(&self) -> &Region {
+        &self.regions[self.goal]
+    }
+}

@@ -1,0 +1,248 @@
+//! `informed`: our probe choice, one step of expected-cost lookahead over the hypotheses.
+//!
+//! The paper moves as if one hypothesis (the point nearest the centroid of S_s) were true.
+//! That guarantees progress (that hypothesis is eliminated unless the touch succeeds) but
+//! ignores what the touch will *tell* about all the others. Here every candidate move is
+//! scored by what it is expected to cost from then on:
+//!
+//! 1. Candidates are moves "as if h were true" (`Δ = p_g − h`) for a sample of K hypothesis
+//!    cells h (and the paper's own choice). Each of them can succeed, so each one eliminates
+//!    at least h when it does not, and the paper's convergence argument still holds.
+//! 2. For a candidate, the cells of every hypothesis are split by the face they would land
+//!    on (`|S_i ∩ (R_r − Δ)|`, a shifted bitset AND and popcount per face). Landings that the
+//!    height sensor cannot tell apart (the same height relative to the first touch, as under
+//!    different base-height hypotheses) form one outcome o with n_o cells.
+//! 3. The expected cost is `Σ_o P(o) · T(o)` with `P(o) = n_o / N`, `T(o) = 0` when every
+//!    cell of o lands in the goal (the search ends), otherwise the estimated touches still
+//!    needed, `T(n) = 1 + α · log₂(max(n, g) / g)`, with g the goal area in cells: a touch is
+//!    worth about 1/α bits until the candidates fit in the goal.
+//!
+//! The lowest expected cost wins (ties: the higher chance of success now). The choice is a
+//! trade between landing in the goal now and splitting the candidates evenly, which the
+//! paper's rule does not make: when S_s is a wide ring (the first touch on the housing of
+//! the audio socket) the centroid rule probes one edge, while the lookahead probes where the
+//! housing edge halves the ring. The same scoring works over Alg. 2's per-region hypotheses,
+//! so with an unknown base height no separate height phase is needed: moves that tell the
+//! base height apart score well because they split the hypotheses.
+
+use super::hypotheses::Hypotheses;
+use crate::map::{Cell, Map};
+use crate::rng::Rng;
+
+/// Tuning of the lookahead.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InformedParams {
+    /// Hypothesis cells sampled as candidate moves.
+    pub candidates: usize,
+    /// Touches per bit of remaining uncertainty in the cost-to-go estimate.
+    pub alpha: f64,
+    /// Extra candidates that send a hypothesis to a random goal cell rather than p_g.
+    pub explore: usize,
+    /// Look two touches ahead once fewer cells than this are left (0: never).
+    pub lookahead_below_cells: usize,
+    /// How many of the best one-step moves get the second step.
+    pub lookahead_top: usize,
+    /// Candidate replies per outcome in the second step.
+    pub lookahead_candidates: usize,
+}
+
+impl Default for InformedParams {
+    fn default() -> Self {
+        InformedParams {
+            candidates: 96,
+            alpha: 0.45,
+            explore: 0,
+            lookahead_below_cells: 0,
+            lookahead_top: 8,
+            lookahead_candidates: 32,
+        }
+    }
+}
+
+/// A scored move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scored {
+    pub delta: Cell,
+    pub expected_cost: f64,
+    pub p_goal: f64,
+}
+
+/// Chooses the next offset from the first touch (map cells); None if no hypothesis is left.
+pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedParams) -> Option<Scored> {
+    let total = hyps.count();
+    if total == 0 {
+        return None;
+    }
+    let sample = sample_cells(hyps, total, params.candidates, rng);
+    let mut deltas: Vec<Cell> = sample.iter().map(|h| (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1)).collect();
+    // A hypothesis sent to a random cell of the goal instead of p_g: the goal disc then
+    // covers a different part of an elongated candidate set.
+    let goal_region = &map.goal_region().cells;
+    let n_goal = goal_region.count();
+    for h in sample.iter().take(params.explore) {
+        if let Some(c) = goal_region.nth(rng.below(n_goal.max(1))) {
+            deltas.push((c.0 - h.0, c.1 - h.1));
+        }
+    }
+    if let Some(p) = super::paper_point(&hyps.list[largest(hyps)].cells) {
+        deltas.push((map.goal_cell.0 - p.0, map.goal_cell.1 - p.1));
+    }
+    deltas.sort_unstable();
+    deltas.dedup();
+    let goal_cells = map.goal_region().area_cells().max(1) as f64;
+    let mut scored: Vec<Scored> =
+        deltas.into_iter().map(|d| score(map, hyps, total, d, goal_cells, params.alpha)).collect();
+    scored.sort_by(|a, b| a.expected_cost.total_cmp(&b.expected_cost).then(b.p_goal.total_cmp(&a.p_goal)));
+    if params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1 {
+        // Second step for the best few: the expected cost with the best reply to each outcome.
+        let mut best: Option<Scored> = None;
+        for s in scored.iter().take(params.lookahead_top) {
+            let c = two_step(map, hyps, total, s.delta, goal_cells, params, rng);
+            let cand = Scored { expected_cost: c, ..*s };
+            if best.is_none_or(|b| c < b.expected_cost - 1e-9) {
+                best = Some(cand);
+            }
+        }
+        return best;
+    }
+    scored.into_iter().next()
+}
+
+/// Expected touches after moving to `delta` and replying to each outcome with the best
+/// one-step move.
+fn two_step(
+    map: &Map,
+    hyps: &Hypotheses,
+    total: usize,
+    delta: Cell,
+    goal_cells: f64,
+    params: &InformedParams,
+    rng: &mut Rng,
+) -> f64 {
+    let mut cost = 0.0;
+    for (key, members) in outcome_groups(map, hyps, delta) {
+        let _ = key;
+        let mut sub = Hypotheses { list: Vec::new() };
+        let mut all_goal = true;
+        for (i, r) in members {
+            let mut h = hyps.list[i].clone();
+            h.cells.retain_shifted(&map.regions[r].cells, delta);
+            all_goal &= r == map.goal;
+            if !h.cells.is_empty() {
+                sub.list.push(h);
+            }
+        }
+        let n = sub.count();
+        if n == 0 || all_goal {
+            continue;
+        }
+        // Merge hypotheses of one base height (they are one after this outcome).
+        let sample = sample_cells(&sub, n, params.lookahead_candidates, rng);
+        let reply = sample
+            .iter()
+            .map(|h| {
+                score(map, &sub, n, (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1), goal_cells, params.alpha)
+                    .expected_cost
+            })
+            .fold(f64::INFINITY, f64::min);
+        cost += n as f64 / total as f64
+            * (1.0 + reply.min(1.0 + params.alpha * ((n as f64).max(goal_cells) / goal_cells).log2()));
+    }
+    cost
+}
+
+/// The outcomes of a move: per indistinguishable height, the (hypothesis, region) pairs.
+fn outcome_groups(map: &Map, hyps: &Hypotheses, delta: Cell) -> Vec<(f64, Vec<(usize, usize)>)> {
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, h) in hyps.list.iter().enumerate() {
+        let h0 = map.regions[h.region0].height_m;
+        for (r, region) in map.regions.iter().enumerate() {
+            if h.cells.count_shifted(&region.cells, delta) > 0 {
+                pairs.push((region.height_m - h0, i, r));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut groups: Vec<(f64, Vec<(usize, usize)>)> = Vec::new();
+    for (k, i, r) in pairs {
+        match groups.last_mut() {
+            Some((k0, m)) if k - *k0 <= map.height_tolerance_m * 0.5 => m.push((i, r)),
+            _ => groups.push((k, vec![(i, r)])),
+        }
+    }
+    groups
+}
+
+fn largest(hyps: &Hypotheses) -> usize {
+    (0..hyps.list.len()).max_by_key(|&i| hyps.list[i].cells.count()).unwrap_or(0)
+}
+
+/// K cells drawn uniformly from all hypotheses' cells (all of them when there are few).
+fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<Cell> {
+    let all = hyps.list.iter().flat_map(|h| h.cells.iter());
+    if total <= k {
+        return all.collect();
+    }
+    let mut picks: Vec<usize> = (0..k).map(|_| rng.below(total)).collect();
+    picks.sort_unstable();
+    let mut out = Vec::with_capacity(k);
+    let mut it = picks.iter().peekable();
+    for (i, c) in all.enumerate() {
+        while it.peek().is_some_and(|&&p| p == i) {
+            out.push(c);
+            it.next();
+        }
+        if it.peek().is_none() {
+            break;
+        }
+    }
+    out
+}
+
+/// Expected cost of moving to offset `delta`.
+pub fn score(map: &Map, hyps: &Hypotheses, total: usize, delta: Cell, goal_cells: f64, alpha: f64) -> Scored {
+    // (height relative to the first touch, cells, every cell lands in the goal)
+    let mut outcomes: Vec<(f64, usize, bool)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
+    let mut goal_hits = 0usize;
+    for h in &hyps.list {
+        let n_h = h.cells.count();
+        let h0 = map.regions[h.region0].height_m;
+        let mut rest = n_h;
+        for (r, region) in map.regions.iter().enumerate() {
+            if r == map.base {
+                continue;
+            }
+            let n = h.cells.count_shifted(&region.cells, delta);
+            rest -= n;
+            if n > 0 {
+                outcomes.push((region.height_m - h0, n, r == map.goal));
+                if r == map.goal {
+                    goal_hits += n;
+                }
+            }
+        }
+        if rest > 0 {
+            let base = map.base;
+            outcomes.push((map.regions[base].height_m - h0, rest, base == map.goal));
+        }
+    }
+    outcomes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let merge_within = map.height_tolerance_m * 0.5;
+    let mut cost = 0.0;
+    let mut i = 0;
+    while i < outcomes.len() {
+        let (key, mut n, mut all_goal) = outcomes[i];
+        let mut j = i + 1;
+        while j < outcomes.len() && outcomes[j].0 - key <= merge_within {
+            n += outcomes[j].1;
+            all_goal &= outcomes[j].2;
+            j += 1;
+        }
+        if !all_goal {
+            let t = 1.0 + alpha * ((n as f64).max(goal_cells) / goal_cells).log2();
+            cost += n as f64 / total as f64 * t;
+        }
+        i = j;
+    }
+    Scored { delta, expected_cost: cost, p_goal: goal_hits as f64 / total as f64 }
+}

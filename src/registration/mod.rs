@@ -1,0 +1,633 @@
+//! Registration: which point to touch next, and what each touch tells (sans-IO).
+//!
+//! A [`Search`] is driven by its caller: [`Search::poll`] says what to do next (touch at a
+//! robot-frame point, slide to one, or finish), [`Search::observe`] feeds back the contact
+//! point measured. No clock and no I/O inside; the same search runs against the bench's
+//! touch model, the simulated arm and a real FR3.
+//!
+//! Internally positions are whole map cells relative to the first touch (`Δ`): a touch at
+//! `Δ` is commanded at `initial_guess + R₀ [Δ·res, 0]`, and a contact's face is read from its
+//! height along the map normal `n = R₀ e_z` (Eq. 4). Whole cells keep the elimination exact.
+
+mod belief;
+mod hypotheses;
+pub mod informed;
+mod params;
+mod sweep;
+
+pub use belief::Belief;
+pub use hypotheses::{Hypotheses, Hypothesis};
+pub use informed::InformedParams;
+pub use params::{HeightProbes, PaperPoint, ParamError, SearchParams, SpiralParams, StrategyKind};
+
+use crate::map::{Cell, CellSet, Map, RegionId};
+use crate::rng::Rng;
+use nalgebra::{Point3, Rotation3, Vector3};
+use std::sync::Arc;
+
+/// Where the object is believed to be, per goal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setup {
+    /// R₀: map frame orientation in the robot frame.
+    pub base_from_map: Rotation3<f64>,
+    /// Robot frame: the believed goal point, raised along the normal to a safe height.
+    pub initial_guess: Point3<f64>,
+    /// z₀ along the normal, when known.
+    pub base_height_m: Option<f64>,
+}
+
+/// What the search is doing, as shown in action feedback.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    HeightEstimation,
+    Registration,
+    Spiral,
+    Moving,
+}
+
+impl Phase {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Phase::HeightEstimation => "height_estimation",
+            Phase::Registration => "registration",
+            Phase::Spiral => "spiral",
+            Phase::Moving => "moving",
+        }
+    }
+}
+
+/// The next thing to do.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    /// Go to `target` (robot frame, safe height), descend along −n until contact, report it.
+    Touch { target: Point3<f64>, phase: Phase },
+    /// Stay in contact and slide to above `to`; report the contact where the slide ended
+    /// (early, where the probe dropped into a face it cannot leave).
+    Slide { to: Point3<f64> },
+    /// The search is over.
+    Finished(Finish),
+}
+
+/// What a touch found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Observation {
+    /// The contact point, robot frame.
+    Contact(Point3<f64>),
+    /// Descended past the lowest face without contact.
+    NoContact,
+}
+
+/// How a search ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "SCREAMING_SNAKE_CASE")]
+pub enum Outcome {
+    Succeeded,
+    /// Touch budget spent.
+    NotFound,
+    /// Every hypothesis eliminated.
+    Inconsistent,
+}
+
+/// The result of a search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finish {
+    pub outcome: Outcome,
+    /// The contact inside the goal region (robot frame), on success.
+    pub hole_position: Option<Point3<f64>>,
+    pub touches: u32,
+    /// z₀ used (estimated when it was unknown).
+    pub base_height_m: Option<f64>,
+    pub message: String,
+}
+
+/// A snapshot for feedback and plots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Progress {
+    pub touches: u32,
+    pub phase: Phase,
+    pub last_contact: Option<Point3<f64>>,
+    pub last_region: Option<RegionId>,
+    pub candidate_area_m2: f64,
+    /// The believed goal point, robot frame, at the goal face's height.
+    pub estimate: Option<Point3<f64>>,
+}
+
+/// Misuse of the sans-IO interface (a bug in the driver, never a panic).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SearchError {
+    #[error("observation fed while no touch was requested")]
+    NotWaiting,
+    #[error("contact point has a non-finite coordinate: {0:?}")]
+    NonFinite([f64; 3]),
+}
+
+enum Mode {
+    /// paper, informed: exact elimination.
+    Discrete {
+        hyps: Option<Hypotheses>,
+    },
+    /// Alg. 2 (when needed), then the belief.
+    Probabilistic {
+        hyps: Option<Hypotheses>,
+        belief: Option<Belief>,
+    },
+    /// Shuffled grid offsets; `hyps` only to tell the base height, when unknown.
+    Random {
+        order: Vec<Cell>,
+        next: usize,
+        hyps: Option<Hypotheses>,
+    },
+    Sweep {
+        sweep: sweep::Sweep,
+        hyps: Option<Hypotheses>,
+    },
+}
+
+/// One search for the goal region.
+pub struct Search {
+    map: Arc<Map>,
+    params: SearchParams,
+    setup: Setup,
+    normal: Vector3<f64>,
+    rng: Rng,
+    mode: Mode,
+    touches: u32,
+    /// Normal height of the first contact.
+    z_first: Option<f64>,
+    /// Offset of the request in flight.
+    pending: Option<(Cell, Request)>,
+    /// Offset of the last observed position.
+    at: Cell,
+    last_contact: Option<Point3<f64>>,
+    last_region: Option<RegionId>,
+    finished: Option<Finish>,
+}
+
+impl Search {
+    /// A new search. Parameters are validated here.
+    pub fn new(map: Arc<Map>, params: SearchParams, setup: Setup, seed: u64) -> Result<Self, ParamError> {
+        params.validate()?;
+        let normal = setup.base_from_map * Vector3::z();
+        let mode = match params.strategy {
+            StrategyKind::Paper | StrategyKind::Informed => Mode::Discrete { hyps: None },
+            StrategyKind::Probabilistic => Mode::Probabilistic { hyps: None, belief: None },
+            StrategyKind::Random => Mode::Random { order: Vec::new(), next: 0, hyps: None },
+            StrategyKind::Spiral | StrategyKind::Combined => Mode::Sweep {
+                sweep: sweep::Sweep::new(params.spiral, map.resolution_m, params.strategy == StrategyKind::Combined),
+                hyps: None,
+            },
+        };
+        Ok(Search {
+            map,
+            params,
+            setup,
+            normal,
+            rng: Rng::new(seed),
+            mode,
+            touches: 0,
+            z_first: None,
+            pending: None,
+            at: (0, 0),
+            last_contact: None,
+            last_region: None,
+            finished: None,
+        })
+    }
+
+    pub fn map(&self) -> &Map {
+        &self.map
+    }
+    pub fn params(&self) -> &SearchParams {
+        &self.params
+    }
+    pub fn setup(&self) -> &Setup {
+        &self.setup
+    }
+    pub fn touches(&self) -> u32 {
+        self.touches
+    }
+
+    /// Robot-frame point above offset `delta`.
+    pub fn target_of(&self, delta: Cell) -> Point3<f64> {
+        let r = self.map.resolution_m;
+        self.setup.initial_guess + self.setup.base_from_map * Vector3::new(delta.0 as f64 * r, delta.1 as f64 * r, 0.0)
+    }
+
+    /// The next request. Repeats the request in flight until it is answered.
+    pub fn poll(&mut self) -> Request {
+        if let Some(f) = &self.finished {
+            return Request::Finished(f.clone());
+        }
+        if let Some((_, req)) = &self.pending {
+            return req.clone();
+        }
+        if self.touches == 0 {
+            let phase = if self.setup.base_height_m.is_some() { Phase::Registration } else { Phase::HeightEstimation };
+            return self.request_touch((0, 0), phase);
+        }
+        if self.touches >= self.params.max_touches && !self.sliding() {
+            return self.finish(Outcome::NotFound, None, format!("touch budget of {} spent", self.params.max_touches));
+        }
+        match self.next_move() {
+            Ok(req) => req,
+            Err(f) => Request::Finished(f),
+        }
+    }
+
+    fn sliding(&self) -> bool {
+        matches!(&self.mode, Mode::Sweep { sweep, .. } if sweep.in_contact())
+    }
+
+    fn request_touch(&mut self, delta: Cell, phase: Phase) -> Request {
+        let req = Request::Touch { target: self.target_of(delta), phase };
+        self.pending = Some((delta, req.clone()));
+        req
+    }
+
+    fn finish(&mut self, outcome: Outcome, hole: Option<Point3<f64>>, message: String) -> Request {
+        let f =
+            Finish { outcome, hole_position: hole, touches: self.touches, base_height_m: self.base_height(), message };
+        self.finished = Some(f.clone());
+        self.pending = None;
+        Request::Finished(f)
+    }
+
+    /// The base height: known, resolved, or the best so far.
+    pub fn base_height(&self) -> Option<f64> {
+        if let Some(z0) = self.setup.base_height_m {
+            return Some(z0);
+        }
+        self.hyps().and_then(|h| h.best_base_height())
+    }
+
+    fn hyps(&self) -> Option<&Hypotheses> {
+        match &self.mode {
+            Mode::Discrete { hyps }
+            | Mode::Probabilistic { hyps, .. }
+            | Mode::Random { hyps, .. }
+            | Mode::Sweep { hyps, .. } => hyps.as_ref(),
+        }
+    }
+
+    fn next_move(&mut self) -> Result<Request, Finish> {
+        let map = self.map.clone();
+        match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at) {
+            Next::Touch(delta, phase) => Ok(self.request_touch(delta, phase)),
+            Next::Slide(delta) => {
+                let req = Request::Slide { to: self.target_of(delta) };
+                self.pending = Some((delta, req.clone()));
+                Ok(req)
+            }
+            Next::Stop(outcome, why) => Err(self.finish_struct(outcome, why)),
+        }
+    }
+
+    fn finish_struct(&mut self, outcome: Outcome, message: &str) -> Finish {
+        let f = Finish {
+            outcome,
+            hole_position: None,
+            touches: self.touches,
+            base_height_m: self.base_height(),
+            message: message.into(),
+        };
+        self.finished = Some(f.clone());
+        self.pending = None;
+        f
+    }
+
+    /// Feeds back the result of the request in flight.
+    pub fn observe(&mut self, obs: Observation) -> Result<(), SearchError> {
+        let (delta, req) = self.pending.take().ok_or(SearchError::NotWaiting)?;
+        let contact = match obs {
+            Observation::Contact(p) => {
+                if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+                    self.pending = Some((delta, req));
+                    return Err(SearchError::NonFinite([p.x, p.y, p.z]));
+                }
+                Some(p)
+            }
+            Observation::NoContact => None,
+        };
+        if matches!(req, Request::Touch { .. }) {
+            self.touches += 1;
+        }
+        let prev_at = self.at;
+        self.at = delta;
+        self.last_contact = contact;
+        let Some(contact) = contact else {
+            self.last_region = None;
+            self.finish(
+                Outcome::Inconsistent,
+                None,
+                "descended past the lowest face without contact: the object is not where the map says".into(),
+            );
+            return Ok(());
+        };
+        let z = self.normal.dot(&contact.coords);
+        if self.z_first.is_none() {
+            self.z_first = Some(z);
+            self.start(z);
+        } else {
+            self.update(prev_at, delta, z, matches!(req, Request::Slide { .. }));
+        }
+        if self.finished.is_some() {
+            return Ok(());
+        }
+        self.last_region = self.base_height().and_then(|z0| self.map.classify_height(z - z0));
+        if self.reads_goal(z) {
+            let msg =
+                format!("touched the goal region `{}` after {} touches", self.map.goal_region().name, self.touches);
+            self.finish(Outcome::Succeeded, Some(contact), msg);
+        } else if self.is_inconsistent() {
+            self.finish(
+                Outcome::Inconsistent,
+                None,
+                "every hypothesis was eliminated: the touches do not fit the map".into(),
+            );
+        }
+        Ok(())
+    }
+
+    /// After the first contact at normal height `z`.
+    fn start(&mut self, z: f64) {
+        let map = self.map.clone();
+        let hyps = Hypotheses::after_first_touch(&map, z, self.setup.base_height_m);
+        if hyps.is_none() {
+            let z0 = self.setup.base_height_m.unwrap_or(f64::NAN);
+            self.finish(
+                Outcome::Inconsistent,
+                None,
+                format!(
+                    "first contact {:.4} m above the given base height {z0:.4} m matches no face of the map",
+                    z - z0
+                ),
+            );
+            return;
+        }
+        match &mut self.mode {
+            Mode::Discrete { hyps: h } | Mode::Random { hyps: h, .. } => *h = hyps,
+            Mode::Sweep { hyps: h, sweep } => {
+                *h = hyps;
+                sweep.observed((0, 0), false);
+                sweep.updated_at((0, 0));
+            }
+            Mode::Probabilistic { hyps: h, belief } => {
+                *h = hyps;
+                promote_belief(h, belief, (0, 0));
+            }
+        }
+    }
+
+    fn update(&mut self, prev_at: Cell, delta: Cell, z: f64, slid: bool) {
+        let map = self.map.clone();
+        let params = &self.params;
+        match &mut self.mode {
+            Mode::Discrete { hyps: Some(h) } => {
+                h.observe(&map, delta, z);
+            }
+            Mode::Probabilistic { hyps, belief } => match belief {
+                Some(b) => {
+                    let Some(z0) =
+                        self.setup.base_height_m.or_else(|| hyps.as_ref().and_then(|h| h.best_base_height()))
+                    else {
+                        return;
+                    };
+                    let Some(region) = map.classify_height(z - z0) else { return };
+                    let step = ((delta.0 - prev_at.0) as f64, (delta.1 - prev_at.1) as f64);
+                    if b.move_and_observe(&map, step, params.sigma_d, params.n_d, region) <= 0.0 {
+                        *belief = None;
+                        *hyps = None;
+                    }
+                }
+                None => {
+                    if let Some(h) = hyps {
+                        h.observe(&map, delta, z);
+                    }
+                    promote_belief(hyps, belief, delta);
+                }
+            },
+            Mode::Random { hyps: Some(h), .. } => {
+                if !h.is_resolved() {
+                    h.observe(&map, delta, z);
+                }
+            }
+            Mode::Sweep { sweep, hyps: Some(h) } => {
+                if sweep.should_update(delta, slid) || !h.is_resolved() {
+                    h.observe(&map, delta, z);
+                    sweep.updated_at(delta);
+                }
+                sweep.observed(delta, slid);
+            }
+            _ => {}
+        }
+    }
+
+    fn reads_goal(&self, z: f64) -> bool {
+        match (&self.mode, self.setup.base_height_m) {
+            (_, Some(z0)) => self.map.classify_height(z - z0) == Some(self.map.goal),
+            (Mode::Probabilistic { belief: Some(_), hyps }, None) => hyps
+                .as_ref()
+                .and_then(|h| h.best_base_height())
+                .is_some_and(|z0| self.map.classify_height(z - z0) == Some(self.map.goal)),
+            _ => self.hyps().is_some_and(|h| h.all_read_goal(&self.map, z)),
+        }
+    }
+
+    fn is_inconsistent(&self) -> bool {
+        match &self.mode {
+            Mode::Discrete { hyps } => hyps.as_ref().is_none_or(|h| h.is_empty()),
+            Mode::Probabilistic { hyps, belief } => belief.is_none() && hyps.as_ref().is_none_or(|h| h.is_empty()),
+            Mode::Sweep { sweep, hyps } => sweep.registers() && hyps.as_ref().is_none_or(|h| h.is_empty()),
+            Mode::Random { .. } => false,
+        }
+    }
+
+    /// Feedback snapshot.
+    pub fn progress(&self) -> Progress {
+        let phase = match (&self.pending, &self.mode) {
+            (Some((_, Request::Touch { phase, .. })), _) => *phase,
+            (_, Mode::Sweep { .. }) => Phase::Spiral,
+            _ if self.base_height().is_none() || self.hyps().is_some_and(|h| !h.is_resolved()) => {
+                Phase::HeightEstimation
+            }
+            _ => Phase::Registration,
+        };
+        let area = self.candidate_cells() as f64 * self.map.cell_area_m2();
+        Progress {
+            touches: self.touches,
+            phase,
+            last_contact: self.last_contact,
+            last_region: self.last_region,
+            candidate_area_m2: area,
+            estimate: self.estimate(),
+        }
+    }
+
+    /// Cells in S_s now.
+    pub fn candidate_cells(&self) -> usize {
+        match &self.mode {
+            Mode::Probabilistic { belief: Some(b), .. } => b.support_cells(),
+            _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
+        }
+    }
+
+    /// The current candidate set (first-touch cells), for deterministic modes.
+    pub fn candidates(&self) -> Option<&Hypotheses> {
+        self.hyps()
+    }
+
+    /// The belief, in probabilistic mode.
+    pub fn belief(&self) -> Option<&Belief> {
+        match &self.mode {
+            Mode::Probabilistic { belief, .. } => belief.as_ref(),
+            _ => None,
+        }
+    }
+
+    /// Believed goal point in the robot frame.
+    pub fn estimate(&self) -> Option<Point3<f64>> {
+        let goal = self.map.goal_cell;
+        let delta = match &self.mode {
+            Mode::Probabilistic { belief: Some(b), .. } => {
+                let pe = b.estimate()?;
+                (self.at.0 + goal.0 - pe.0, self.at.1 + goal.1 - pe.1)
+            }
+            _ => {
+                let h = self.hyps()?;
+                let best = h.list.iter().max_by_key(|x| x.cells.count())?;
+                let p = paper_point(&best.cells)?;
+                (goal.0 - p.0, goal.1 - p.1)
+            }
+        };
+        let t = self.target_of(delta);
+        let z_goal = self.base_height()? + self.map.goal_region().height_m;
+        Some(t + self.normal * (z_goal - self.normal.dot(&t.coords)))
+    }
+}
+
+enum Next {
+    Touch(Cell, Phase),
+    Slide(Cell),
+    Stop(Outcome, &'static str),
+}
+
+const NO_HYPOTHESIS: &str = "no hypothesis left to choose a probe from";
+
+/// The strategy's choice of the next move.
+fn choose(mode: &mut Mode, rng: &mut Rng, map: &Map, params: &SearchParams, at: Cell) -> Next {
+    let goal = map.goal_cell;
+    let aim = |p: Cell| (goal.0 - p.0, goal.1 - p.1);
+    let inconsistent = Next::Stop(Outcome::Inconsistent, NO_HYPOTHESIS);
+    match mode {
+        Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
+        Mode::Discrete { hyps: Some(hyps) } => {
+            let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
+            if params.strategy == StrategyKind::Informed {
+                match informed::choose(map, hyps, rng, &params.informed) {
+                    Some(s) => Next::Touch(s.delta, phase),
+                    None => inconsistent,
+                }
+            } else if !hyps.is_resolved() {
+                Next::Touch(height_probe(map, hyps, rng, params.height_probes, &params.informed), phase)
+            } else {
+                match get_point(&hyps.list[0].cells, params.paper_point, rng) {
+                    Some(p) => Next::Touch(aim(p), phase),
+                    None => inconsistent,
+                }
+            }
+        }
+        Mode::Probabilistic { belief: Some(b), .. } => match b.estimate() {
+            // p_e is the current cell; the goal is `goal − p_e` away from here.
+            Some(pe) => Next::Touch((at.0 + goal.0 - pe.0, at.1 + goal.1 - pe.1), Phase::Registration),
+            None => inconsistent,
+        },
+        Mode::Probabilistic { hyps: Some(hyps), belief: None } => {
+            Next::Touch(height_probe(map, hyps, rng, params.height_probes, &params.informed), Phase::HeightEstimation)
+        }
+        Mode::Random { order, next, .. } => {
+            if order.is_empty() {
+                *order = random_order(map, params.random_grid_m, rng);
+            }
+            while let Some(&d) = order.get(*next) {
+                *next += 1;
+                if d != (0, 0) {
+                    return Next::Touch(d, Phase::Registration);
+                }
+            }
+            Next::Stop(Outcome::NotFound, "every grid point of the search area was touched")
+        }
+        Mode::Sweep { sweep, hyps } => {
+            let jump = sweep.wants_jump(hyps.as_ref(), map);
+            match sweep.next(jump, hyps.as_ref(), map, rng) {
+                sweep::Step::Slide(d) => Next::Slide(d),
+                sweep::Step::Touch(d) => Next::Touch(d, Phase::Moving),
+                sweep::Step::GiveUp(why) => Next::Stop(Outcome::NotFound, why),
+            }
+        }
+    }
+}
+
+/// After Alg. 2 (or at once with a known base height) the belief takes over.
+fn promote_belief(hyps: &mut Option<Hypotheses>, belief: &mut Option<Belief>, at: Cell) {
+    if let Some(h) = hyps {
+        if h.is_resolved() {
+            *belief = Belief::uniform(&h.list[0].cells, at);
+        }
+    }
+}
+
+/// GetPoint of Algorithm 1: the centroid when it is in the set, else the closest cell.
+pub fn paper_point(cells: &CellSet) -> Option<Cell> {
+    let c = cells.centroid()?;
+    let rc = (c.0.round() as i32, c.1.round() as i32);
+    if cells.contains(rc) {
+        Some(rc)
+    } else {
+        cells.closest_to(c)
+    }
+}
+
+fn get_point(cells: &CellSet, mode: PaperPoint, rng: &mut Rng) -> Option<Cell> {
+    match mode {
+        PaperPoint::Closest => paper_point(cells),
+        PaperPoint::Random => {
+            let c = cells.centroid()?;
+            let rc = (c.0.round() as i32, c.1.round() as i32);
+            if cells.contains(rc) {
+                Some(rc)
+            } else {
+                cells.nth(rng.below(cells.count()))
+            }
+        }
+    }
+}
+
+/// A probe while the base height is unknown.
+fn height_probe(map: &Map, hyps: &Hypotheses, rng: &mut Rng, mode: HeightProbes, informed: &InformedParams) -> Cell {
+    match mode {
+        HeightProbes::Informed => informed::choose(map, hyps, rng, informed).map_or((0, 0), |s| s.delta),
+        HeightProbes::Random => {
+            let (hw, hh) = (map.width as f64 / 2.0, map.height as f64 / 2.0);
+            (rng.range(-hw, hw).round() as i32, rng.range(-hh, hh).round() as i32)
+        }
+    }
+}
+
+/// The random baseline's grid over the search area, shuffled: every offset `p_g − c` for a
+/// grid cell c of the map, which is where the goal can be from a first touch anywhere.
+fn random_order(map: &Map, grid_m: f64, rng: &mut Rng) -> Vec<Cell> {
+    let step = (grid_m / map.resolution_m).round().max(1.0) as usize;
+    let g = map.goal_cell;
+    let mut order: Vec<Cell> = (0..map.height)
+        .step_by(step)
+        .flat_map(|y| (0..map.width).step_by(step).map(move |x| (g.0 - x as i32, g.1 - y as i32)))
+        .collect();
+    for i in (1..order.len()).rev() {
+        order.swap(i, rng.below(i + 1));
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,183 @@
+//! Strategy names and the tuning every strategy takes, validated once.
+
+use super::informed::InformedParams;
+use std::fmt;
+use std::str::FromStr;
+
+/// The probe-choice strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StrategyKind {
+    /// Algorithm 1 as listed (Alg. 2 first when the base height is unknown).
+    Paper,
+    /// Our one-step expected-cost lookahead (the default).
+    Informed,
+    /// Eqs. 9–10 with σ_d and N_d.
+    Probabilistic,
+    /// The paper's baseline: random points of a 0.2 mm grid, none twice.
+    Random,
+    /// Eq. 11, sliding in contact.
+    Spiral,
+    /// The spiral with registration updates (Eq. 12) and a jump by Eq. 2 (Sec. 4.3).
+    Combined,
+}
+
+impl StrategyKind {
+    pub const ALL: [StrategyKind; 6] = [
+        StrategyKind::Random,
+        StrategyKind::Paper,
+        StrategyKind::Probabilistic,
+        StrategyKind::Informed,
+        StrategyKind::Spiral,
+        StrategyKind::Combined,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StrategyKind::Paper => "paper",
+            StrategyKind::Informed => "informed",
+            StrategyKind::Probabilistic => "probabilistic",
+            StrategyKind::Random => "random",
+            StrategyKind::Spiral => "spiral",
+            StrategyKind::Combined => "combined",
+        }
+    }
+
+    /// Whether the strategy slides in contact (spiral, combined) rather than touching.
+    pub fn slides(self) -> bool {
+        matches!(self, StrategyKind::Spiral | StrategyKind::Combined)
+    }
+}
+
+impl fmt::Display for StrategyKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for StrategyKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        StrategyKind::ALL.into_iter().find(|k| k.as_str() == s).ok_or_else(|| {
+            let names: Vec<_> = StrategyKind::ALL.iter().map(|k| k.as_str()).collect();
+            format!("unknown strategy `{s}`; one of: {}", names.join(", "))
+        })
+    }
+}
+
+/// GetPoint when the centroid of S_s is not in S_s.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PaperPoint {
+    /// The point of S_s closest to the centroid (Algorithm 1's listing).
+    Closest,
+    /// A random point of S_s (the text of Sec. 3.1).
+    Random,
+}
+
+/// Probe choice while the base height is still unknown (Alg. 2), for `paper`, `probabilistic`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HeightProbes {
+    /// `d = rand(2, 1)`: uniform offsets within half the map extent of the first touch.
+    Random,
+    /// The `informed` lookahead over the per-region hypotheses.
+    Informed,
+}
+
+/// The spiral of Eq. 11 and the update spacing of Eq. 12.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpiralParams {
+    /// Radial increment per step δr (m).
+    pub delta_r_m: f64,
+    /// Turns per step γ.
+    pub gamma: f64,
+    /// Registration update spacing δ_min (m).
+    pub delta_min_m: f64,
+    /// Give up beyond this radius (m).
+    pub max_radius_m: f64,
+}
+
+impl Default for SpiralParams {
+    fn default() -> Self {
+        // Pitch δr/γ = 3 mm, under the 4 mm goal diameter of the connector map.
+        SpiralParams { delta_r_m: 0.00003, gamma: 0.01, delta_min_m: 0.0005, max_radius_m: 0.03 }
+    }
+}
+
+/// Everything a search is tuned by.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchParams {
+    pub strategy: StrategyKind,
+    /// Touches (descents) before NOT_FOUND.
+    pub max_touches: u32,
+    /// Relative spread of the displacement length (fraction of ‖d‖).
+    pub sigma_d: f64,
+    /// Displacement lengths sampled.
+    pub n_d: u32,
+    pub paper_point: PaperPoint,
+    pub height_probes: HeightProbes,
+    pub informed: InformedParams,
+    pub spiral: SpiralParams,
+    /// Grid of the random baseline (m).
+    pub random_grid_m: f64,
+}
+
+impl Default for SearchParams {
+    fn default() -> Self {
+        SearchParams {
+            strategy: StrategyKind::Informed,
+            max_touches: 60,
+            sigma_d: 0.2,
+            n_d: 20,
+            paper_point: PaperPoint::Closest,
+            height_probes: HeightProbes::Random,
+            informed: InformedParams::default(),
+            spiral: SpiralParams::default(),
+            random_grid_m: 0.0002,
+        }
+    }
+}
+
+/// A parameter out of range: its name and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("parameter `{name}`: {reason}")]
+pub struct ParamError {
+    pub name: &'static str,
+    pub reason: String,
+}
+
+impl SearchParams {
+    /// Checks every range; the first violation is returned.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let bad = |name, reason: String| Err(ParamError { name, reason });
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        if self.max_touches == 0 || self.max_touches > 100_000 {
+            return bad("max_touches", format!("must be 1..=100000, got {}", self.max_touches));
+        }
+        if !(self.sigma_d.is_finite() && (0.0..=1.0).contains(&self.sigma_d)) {
+            return bad("sigma_d", format!("must be in [0, 1] (fraction of ‖d‖), got {}", self.sigma_d));
+        }
+        if !(1..=200).contains(&self.n_d) {
+            return bad("n_d", format!("must be 1..=200, got {}", self.n_d));
+        }
+        if self.informed.candidates == 0 || !(self.informed.alpha.is_finite() && self.informed.alpha >= 0.0) {
+            return bad("informed", format!("need candidates ≥ 1 and alpha ≥ 0, got {:?}", self.informed));
+        }
+        let s = &self.spiral;
+        if !pos(s.delta_r_m) {
+            return bad("delta_r", format!("must be a positive length (m), got {}", s.delta_r_m));
+        }
+        if !(s.gamma.is_finite() && s.gamma > 0.0 && s.gamma < 0.5) {
+            return bad("gamma", format!("must be in (0, 0.5) turns per step, got {}", s.gamma));
+        }
+        if !pos(s.delta_min_m) {
+            return bad("delta_min", format!("must be a positive length (m), got {}", s.delta_min_m));
+        }
+        if !pos(s.max_radius_m) {
+            return bad("max_radius", format!("must be a positive length (m), got {}", s.max_radius_m));
+        }
+        if !pos(self.random_grid_m) {
+            return bad("random_grid", format!("must be a positive length (m), got {}", self.random_grid_m));
+        }
+        Ok(())
+    }
+}
