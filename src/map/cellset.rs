@@ -146,24 +146,19 @@ impl CellSet {
     pub fn retain_shifted(&mut self, region: &CellSet, shift: Cell) -> usize {
         debug_assert_eq!((self.width, self.height), (region.width, region.height));
         let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let mut window = ShiftWindow::new(region, shift.0);
         let mut remaining = 0;
-        for y in 0..self.height {
-            let row = &mut self.words[y * self.words_per_row..(y + 1) * self.words_per_row];
+        for (y, row) in self.words.chunks_mut(wpr).enumerate() {
             if row.iter().all(|&w| w == 0) {
                 continue;
             }
-            let ry = y as i64 + shift.1 as i64;
-            let last = row.len() - 1;
-            for (w, word) in row.iter_mut().enumerate() {
-                if *word == 0 {
-                    continue;
-                }
-                *word &= region.bits_at(w as i64 * 64 + shift.0 as i64, ry);
-                if w == last {
-                    *word &= tail_mask;
-                }
-                remaining += word.count_ones() as usize;
+            let shifted = window.row(y as i64 + shift.1 as i64);
+            for (word, bits) in row.iter_mut().zip(shifted) {
+                *word &= bits;
             }
+            row[wpr - 1] &= tail_mask;
+            remaining += row.iter().map(|w| w.count_ones() as usize).sum::<usize>();
         }
         remaining
     }
@@ -172,21 +167,24 @@ impl CellSet {
     /// [`retain_shifted`](Self::retain_shifted) without changing the set).
     pub fn count_shifted(&self, region: &CellSet, shift: Cell) -> usize {
         let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let mut window = ShiftWindow::new(region, shift.0);
         let mut n = 0;
-        for y in 0..self.height {
-            let row = &self.words[y * self.words_per_row..(y + 1) * self.words_per_row];
-            let ry = y as i64 + shift.1 as i64;
-            let last = row.len() - 1;
-            for (w, &word) in row.iter().enumerate() {
-                let mut word = if w == last { word & tail_mask } else { word };
-                if word == 0 {
-                    continue;
-                }
-                word &= region.bits_at(w as i64 * 64 + shift.0 as i64, ry);
-                n += word.count_ones() as usize;
+        for (y, row) in self.words.chunks(wpr).enumerate() {
+            if row.iter().all(|&w| w == 0) {
+                continue;
             }
+            let shifted = window.row(y as i64 + shift.1 as i64);
+            let (last, body) = row.split_last().unwrap_or((&0, &[]));
+            n += body.iter().zip(shifted).map(|(a, b)| (a & b).count_ones() as usize).sum::<usize>();
+            n += (last & tail_mask & shifted[wpr - 1]).count_ones() as usize;
         }
         n
+    }
+
+    /// 64 cells starting at `(x0, y)` as bits (bit i = cell `x0 + i`), off-grid cells as the fill.
+    pub fn bits_from(&self, x0: i32, y: i32) -> u64 {
+        self.bits_at(x0 as i64, y as i64)
     }
 
     /// The rows `ymin..=ymax` that hold any cell, or `None` for the empty set.
@@ -280,6 +278,53 @@ impl CellSet {
         self.fill = fill;
         self.set_tail_bits();
         self
+    }
+}
+
+/// Rows of a region shifted by `dx` cells, word-aligned with the rows of another set.
+///
+/// Each region row is copied once into a buffer padded with fill words on both sides, so
+/// the funnel shift of every word indexes the buffer without bounds checks per word.
+struct ShiftWindow<'a> {
+    region: &'a CellSet,
+    q: i64,
+    r: u32,
+    padded: Vec<u64>,
+    out: Vec<u64>,
+}
+
+impl<'a> ShiftWindow<'a> {
+    fn new(region: &'a CellSet, dx: i32) -> Self {
+        let wpr = region.words_per_row;
+        ShiftWindow {
+            region,
+            q: (dx as i64).div_euclid(64),
+            r: (dx as i64).rem_euclid(64) as u32,
+            padded: vec![0; 3 * wpr + 2],
+            out: vec![0; wpr],
+        }
+    }
+
+    /// The shifted bits aligned with row words `0..wpr`, for region row `ry`.
+    fn row(&mut self, ry: i64) -> &[u64] {
+        let reg = self.region;
+        let wpr = reg.words_per_row;
+        let fill = if reg.fill { !0u64 } else { 0 };
+        let pad = wpr as i64 + 1;
+        if ry < 0 || ry >= reg.height as i64 || self.q + 1 < -pad || self.q > pad + wpr as i64 {
+            self.out.fill(fill);
+            return &self.out;
+        }
+        self.padded.fill(fill);
+        let src = &reg.words[ry as usize * wpr..(ry as usize + 1) * wpr];
+        self.padded[pad as usize..pad as usize + wpr].copy_from_slice(src);
+        let (q, r) = (self.q, self.r);
+        for (w, o) in self.out.iter_mut().enumerate() {
+            let i = w as i64 + q + pad;
+            let at = |k: i64| if (0..self.padded.len() as i64).contains(&k) { self.padded[k as usize] } else { fill };
+            *o = if r == 0 { at(i) } else { (at(i) >> r) | (at(i + 1) << (64 - r)) };
+        }
+        &self.out
     }
 }
 

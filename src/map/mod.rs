@@ -140,3 +140,6 @@ impl Map {
         &self.regions[self.goal]
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -99,12 +99,12 @@ impl Belief {
         }
         // Condition on the touched face.
         let region = &map.regions[touched].cells;
-        for y in 0..nh {
+        for (y, row) in next.chunks_mut(nw).enumerate() {
             let cy = ny0 + y as i32;
-            let row = &mut next[y * nw..(y + 1) * nw];
-            for (x, v) in row.iter_mut().enumerate() {
-                if *v != 0.0 && !region.contains((nx0 + x as i32, cy)) {
-                    *v = 0.0;
+            for (k, chunk) in row.chunks_mut(64).enumerate() {
+                let bits = region.bits_from(nx0 + 64 * k as i32, cy);
+                for (j, v) in chunk.iter_mut().enumerate() {
+                    *v *= ((bits >> j) & 1) as f32;
                 }
             }
         }
@@ -163,6 +163,11 @@ impl Belief {
             n += 1;
         }
         let c = (sx / n as f64, sy / n as f64);
+        // As Algorithm 1's GetPoint: the centroid itself when it is one of the tied cells.
+        let rc = (c.0.round() as i32, c.1.round() as i32);
+        if self.prob(rc) >= tie {
+            return Some(rc);
+        }
         tied().min_by(|a, b| {
             let da = (a.0 as f64 - c.0).powi(2) + (a.1 as f64 - c.1).powi(2);
             let db = (b.0 as f64 - c.0).powi(2) + (b.1 as f64 - c.1).powi(2);

@@ -55,16 +55,16 @@ impl Hypotheses {
 
     /// Applies a touch at offset `delta` with normal height `z_m`; returns the cells left.
     pub fn observe(&mut self, map: &Map, delta: Cell, z_m: f64) -> usize {
+        let mut left = Vec::with_capacity(self.list.len());
         for h in &mut self.list {
-            match map.classify_height(z_m - h.base_height_m) {
-                Some(r) => {
-                    h.cells.retain_shifted(&map.regions[r].cells, delta);
-                }
-                None => h.cells = CellSet::empty(map.width, map.height, false),
-            }
+            left.push(match map.classify_height(z_m - h.base_height_m) {
+                Some(r) => h.cells.retain_shifted(&map.regions[r].cells, delta),
+                None => 0,
+            });
         }
-        self.list.retain(|h| !h.cells.is_empty());
-        self.count()
+        let mut counts = left.iter();
+        self.list.retain(|_| counts.next().is_some_and(|&n| n > 0));
+        left.iter().sum()
     }
 
     /// A touch that found no surface at all: consistent with no cell (the base plane is

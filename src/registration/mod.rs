@@ -407,10 +407,8 @@ impl Search {
                     promote_belief(hyps, belief, delta);
                 }
             },
-            Mode::Random { hyps: Some(h), .. } => {
-                if !h.is_resolved() {
-                    h.observe(&map, delta, z);
-                }
+            Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {
+                h.observe(&map, delta, z);
             }
             Mode::Sweep { sweep, hyps: Some(h) } => {
                 if sweep.should_update(delta, slid) || !h.is_resolved() {

@@ -1,1 +1,332 @@
+//! Strategy behaviour against the seeded touch model: the paper's invariants step by step,
+//! success on every bundled map, base-height estimation, and the sans-IO contract.
 
+use super::*;
+use crate::bench::{Noise, TouchModel};
+use crate::map::Map;
+use nalgebra::{Point3, Rotation3, Vector3};
+use std::path::Path;
+
+fn bundled(name: &str) -> Arc<Map> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps").join(format!("{name}.yaml"));
+    Arc::new(Map::load(&path).unwrap())
+}
+
+const MAPS: [&str; 3] = ["audio_socket", "taskboard_probe", "taskboard_connector"];
+
+struct World {
+    search: Search,
+    model: TouchModel,
+    true_p0: Cell,
+    base_height: f64,
+}
+
+fn world(map: &Arc<Map>, strategy: StrategyKind, known: bool, noise: Noise, seed: u64) -> World {
+    world_with(map, SearchParams { strategy, ..SearchParams::default() }, known, noise, seed)
+}
+
+fn world_with(map: &Arc<Map>, params: SearchParams, known: bool, noise: Noise, seed: u64) -> World {
+    let r0 = map.base_from_map.unwrap_or_else(Rotation3::identity);
+    let base_height = 0.013 * ((seed % 7) as f64 - 3.0) / 3.0;
+    let guess = Point3::new(0.5, -0.1, 0.0) + r0 * Vector3::new(0.0, 0.0, base_height + 0.03);
+    let model = TouchModel::draw(map.clone(), r0, guess, base_height, noise, crate::rng::Rng::stream(77, seed));
+    let true_p0 = map.cell_of(model.map_point(&guess).xy());
+    let setup = Setup { base_from_map: r0, initial_guess: guess, base_height_m: known.then_some(base_height) };
+    World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
+}
+
+/// Runs to the end; `each` sees the search after every observation.
+fn run(w: &mut World, mut each: impl FnMut(&Search, &TouchModel)) -> Finish {
+    loop {
+        let obs = match w.search.poll() {
+            Request::Touch { target, .. } => w.model.touch(&target),
+            Request::Slide { to } => w.model.slide(&to),
+            Request::Finished(f) => return f,
+        };
+        w.search.observe(obs).unwrap();
+        each(&w.search, &w.model);
+    }
+}
+
+fn candidate_union(s: &Search) -> Option<CellSet> {
+    s.candidates().map(|h| h.union(s.map()))
+}
+
+#[test]
+fn paper_invariants_hold_step_by_step() {
+    // Appendix, Theorem 1: S_s(k+1) ⊊ S_s(k), and the true first-touch point stays in S_s.
+    for name in MAPS {
+        let map = bundled(name);
+        for seed in 0..25 {
+            let mut w = world(&map, StrategyKind::Paper, true, Noise::NONE, seed);
+            let p0 = w.true_p0;
+            let mut prev: Option<CellSet> = None;
+            let f = run(&mut w, |s, _| {
+                let Some(cur) = candidate_union(s) else { return };
+                if s.progress().last_region != Some(s.map().goal) {
+                    assert!(cur.contains(p0), "{name} seed {seed}: the true point was eliminated");
+                    if let Some(p) = &prev {
+                        assert!(
+                            cur.is_subset_of(p) && cur.count() < p.count(),
+                            "{name} seed {seed}: S_s did not shrink strictly"
+                        );
+                    }
+                }
+                prev = Some(cur);
+            });
+            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
+            assert_eq!(w.model.last_region(), Some(map.goal), "{name} seed {seed}: reported success off the goal");
+        }
+    }
+}
+
+#[test]
+fn informed_keeps_the_true_point_and_never_grows_the_set() {
+    for name in MAPS {
+        let map = bundled(name);
+        for seed in 0..25 {
+            let mut w = world(&map, StrategyKind::Informed, true, Noise::NONE, seed);
+            let p0 = w.true_p0;
+            let mut prev: Option<CellSet> = None;
+            let f = run(&mut w, |s, _| {
+                let Some(cur) = candidate_union(s) else { return };
+                assert!(cur.contains(p0), "{name} seed {seed}: true point eliminated");
+                if let Some(p) = &prev {
+                    assert!(cur.is_subset_of(p), "{name} seed {seed}: set grew");
+                }
+                prev = Some(cur);
+            });
+            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
+            assert_eq!(w.model.last_region(), Some(map.goal));
+            let hole = f.hole_position.unwrap();
+            assert_eq!(map.region_at(map.cell_of(w.model.map_point(&hole).xy())), map.goal);
+        }
+    }
+}
+
+#[test]
+fn every_touching_strategy_finds_the_hole_on_every_map_without_noise() {
+    for name in MAPS {
+        let map = bundled(name);
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+            for seed in 100..115 {
+                let mut w = world(&map, strategy, true, Noise::NONE, seed);
+                let f = run(&mut w, |_, _| {});
+                assert_eq!(f.outcome, Outcome::Succeeded, "{name} {strategy} seed {seed}: {}", f.message);
+                assert_eq!(w.model.last_region(), Some(map.goal), "{name} {strategy} seed {seed}");
+            }
+        }
+    }
+}
+
+#[test]
+fn unknown_base_height_is_estimated_and_the_hole_found() {
+    for name in ["audio_socket", "taskboard_probe"] {
+        let map = bundled(name);
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+            for seed in 0..12 {
+                let mut w = world(&map, strategy, false, Noise::NONE, seed);
+                let mut phases = Vec::new();
+                let f = run(&mut w, |s, _| phases.push(s.progress().phase));
+                assert_eq!(f.outcome, Outcome::Succeeded, "{name} {strategy} seed {seed}: {}", f.message);
+                assert_eq!(w.model.last_region(), Some(map.goal));
+                let z0 = f.base_height_m.unwrap();
+                assert!(
+                    (z0 - w.base_height).abs() < 1e-9,
+                    "{name} {strategy} seed {seed}: z0 {z0} vs {}",
+                    w.base_height
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn probabilistic_with_no_spread_is_the_deterministic_algorithm() {
+    let map = bundled("audio_socket");
+    for seed in 0..10 {
+        let mut det = world(&map, StrategyKind::Paper, true, Noise::NONE, seed);
+        let mut prob = world(&map, StrategyKind::Probabilistic, true, Noise::NONE, seed);
+        prob.search.params.sigma_d = 0.0;
+        prob.search.params.n_d = 1;
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        loop {
+            let (ra, rb) = (det.search.poll(), prob.search.poll());
+            match (&ra, &rb) {
+                (Request::Touch { target: ta, .. }, Request::Touch { target: tb, .. }) => {
+                    a.push(*ta);
+                    b.push(*tb);
+                    let (oa, ob) = (det.model.touch(ta), prob.model.touch(tb));
+                    det.search.observe(oa).unwrap();
+                    prob.search.observe(ob).unwrap();
+                }
+                (Request::Finished(fa), Request::Finished(fb)) => {
+                    assert_eq!(fa.touches, fb.touches);
+                    break;
+                }
+                _ => panic!("seed {seed}: diverged: {ra:?} vs {rb:?}"),
+            }
+        }
+        assert_eq!(a, b, "seed {seed}");
+    }
+}
+
+#[test]
+fn probabilistic_survives_the_displacement_error_that_breaks_deterministic() {
+    let map = bundled("audio_socket");
+    let noise = Noise { displacement_scale: 1.2, ..Noise::NONE };
+    let trials = 30;
+    let mut ok = [0; 2];
+    for seed in 0..trials {
+        for (i, st) in [StrategyKind::Paper, StrategyKind::Probabilistic].into_iter().enumerate() {
+            let mut w = world(&map, st, true, noise, seed);
+            let f = run(&mut w, |_, _| {});
+            if f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal) {
+                ok[i] += 1;
+            }
+        }
+    }
+    assert!(ok[1] >= trials - 1, "probabilistic succeeded {} of {trials}", ok[1]);
+    assert!(ok[1] > ok[0], "deterministic {} vs probabilistic {}", ok[0], ok[1]);
+}
+
+#[test]
+fn combined_succeeds_where_a_coarse_spiral_misses() {
+    let map = bundled("taskboard_connector");
+    let (mut spiral_ok, mut combined_ok) = (0, 0);
+    let (mut spiral_path, mut combined_path) = (0.0, 0.0);
+    for seed in 0..20 {
+        for st in [StrategyKind::Spiral, StrategyKind::Combined] {
+            let mut params = SearchParams { strategy: st, ..SearchParams::default() };
+            params.spiral.delta_r_m *= 2.0;
+            let mut w = world_with(&map, params, true, Noise::NONE, seed);
+            let f = run(&mut w, |_, _| {});
+            let ok = f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal);
+            let path = w.model.travel_m + w.model.slide_m;
+            if st == StrategyKind::Spiral {
+                spiral_ok += ok as u32;
+                spiral_path += path;
+            } else {
+                combined_ok += ok as u32;
+                combined_path += path;
+            }
+        }
+    }
+    assert_eq!(combined_ok, 20);
+    assert!(spiral_ok < 20, "a 2x coarse spiral should miss the 4 mm goal sometimes");
+    assert!(combined_path < spiral_path);
+}
+
+#[test]
+fn random_baseline_never_touches_a_point_twice() {
+    let map = bundled("audio_socket");
+    let params = SearchParams { strategy: StrategyKind::Random, max_touches: 100_000, ..SearchParams::default() };
+    let mut w = world_with(&map, params, true, Noise::NONE, 3);
+    let mut seen = std::collections::HashSet::new();
+    loop {
+        match w.search.poll() {
+            Request::Touch { target, .. } => {
+                let key = ((target.x * 1e5).round() as i64, (target.y * 1e5).round() as i64);
+                assert!(seen.insert(key), "touched {target:?} twice");
+                let o = w.model.touch(&target);
+                w.search.observe(o).unwrap();
+            }
+            Request::Finished(f) => {
+                assert_eq!(f.outcome, Outcome::Succeeded);
+                break;
+            }
+            r => panic!("unexpected {r:?}"),
+        }
+    }
+}
+
+#[test]
+fn r0_is_honoured_touch_targets_lie_in_the_map_plane() {
+    // taskboard_probe approaches along robot x: every target keeps the initial guess's x.
+    let map = bundled("taskboard_probe");
+    let mut w = world(&map, StrategyKind::Informed, true, Noise::NONE, 5);
+    let x0 = w.search.setup().initial_guess.x;
+    loop {
+        match w.search.poll() {
+            Request::Touch { target, .. } => {
+                assert!((target.x - x0).abs() < 1e-12, "target {target:?} left the plane x = {x0}");
+                let o = w.model.touch(&target);
+                w.search.observe(o).unwrap();
+            }
+            Request::Finished(f) => {
+                assert_eq!(f.outcome, Outcome::Succeeded);
+                let est = f.hole_position.unwrap();
+                assert!((est - w.model.true_goal()).norm() < 0.0025, "hole {est:?} vs {:?}", w.model.true_goal());
+                break;
+            }
+            r => panic!("unexpected {r:?}"),
+        }
+    }
+}
+
+#[test]
+fn misuse_and_bad_observations_are_typed() {
+    let map = bundled("audio_socket");
+    let mut w = world(&map, StrategyKind::Paper, true, Noise::NONE, 1);
+    assert_eq!(w.search.observe(Observation::NoContact), Err(SearchError::NotWaiting));
+    let Request::Touch { target, .. } = w.search.poll() else { panic!() };
+    // The same request until it is answered.
+    assert_eq!(w.search.poll(), Request::Touch { target, phase: Phase::Registration });
+    assert!(matches!(
+        w.search.observe(Observation::Contact(Point3::new(f64::NAN, 0.0, 0.0))),
+        Err(SearchError::NonFinite(_))
+    ));
+    // Still waiting after a refused observation; no contact at all is INCONSISTENT.
+    w.search.observe(Observation::NoContact).unwrap();
+    let Request::Finished(f) = w.search.poll() else { panic!() };
+    assert_eq!(f.outcome, Outcome::Inconsistent);
+    assert!(f.message.contains("without contact"));
+
+    // A first contact 3 mm above the given base height matches no face.
+    let mut w = world(&map, StrategyKind::Paper, true, Noise::NONE, 1);
+    let z0 = w.search.setup().base_height_m.unwrap();
+    w.search.poll();
+    w.search.observe(Observation::Contact(Point3::new(0.5, 0.0, z0 + 0.003))).unwrap();
+    let Request::Finished(f) = w.search.poll() else { panic!() };
+    assert_eq!(f.outcome, Outcome::Inconsistent);
+
+    // Budget.
+    let mut w = world(&map, StrategyKind::Random, true, Noise::NONE, 1);
+    w.search.params.max_touches = 3;
+    let f = run(&mut w, |_, _| {});
+    assert!(f.outcome == Outcome::NotFound || f.touches <= 3);
+    if f.outcome == Outcome::NotFound {
+        assert_eq!(f.touches, 3);
+    }
+    // Out-of-range parameters are refused at construction.
+    let bad = SearchParams { n_d: 0, ..SearchParams::default() };
+    let setup = w.search.setup().clone();
+    assert_eq!(Search::new(map.clone(), bad, setup, 0).err().map(|e| e.name), Some("n_d"));
+}
+
+#[test]
+fn same_seed_same_numbers() {
+    use crate::bench::{plan_rows, run_row, BenchPlan};
+    let plan = BenchPlan {
+        trials: 4,
+        seed: 9,
+        maps: Some(vec!["audio_socket".into(), "taskboard_connector".into()]),
+        strategies: None,
+        scenarios: Some(vec!["known".into(), "noisy".into(), "sliding".into()]),
+        params: SearchParams::default(),
+    };
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+    let figures = || {
+        plan_rows(&plan)
+            .into_iter()
+            .map(|(sc, m, st)| {
+                let map = Arc::new(Map::load(dir.join(format!("{m}.yaml"))).unwrap());
+                let r = run_row(&map, &sc, st, &plan, || {});
+                (r.scenario, r.map, r.strategy, r.success_rate, r.touches, r.path_mm)
+            })
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (figures(), figures());
+    assert!(!a.is_empty());
+    assert_eq!(a, b);
+}

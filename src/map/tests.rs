@@ -1,0 +1,201 @@
+//! Loading the bundled maps, the height-image path, and one test per error class.
+
+use super::*;
+use std::path::Path;
+
+fn bundled(name: &str) -> Map {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps").join(format!("{name}.yaml"));
+    match Map::load(&path) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn parse(yaml: &str) -> Result<Map, MapError> {
+    Map::from_yaml(yaml, Path::new("/tmp/test_map.yaml"))
+}
+
+const GOOD: &str = "
+name: t
+resolution: 0.001
+size: [0.02, 0.01]
+goal: hole
+base_name: table
+regions:
+  - name: top
+    height: 0.004
+    shape: {rect: {min: [0.0, 0.0], max: [0.01, 0.01]}}
+  - name: hole
+    height: 0.002
+    shape: {circle: {center: [0.005, 0.005], radius: 0.002}}
+";
+
+#[test]
+fn audio_socket_has_the_spec_dimensions() {
+    let m = bundled("audio_socket");
+    assert_eq!((m.width, m.height, m.resolution_m), (400, 400, 0.0001));
+    let by_name = |n: &str| m.regions.iter().find(|r| r.name == n).unwrap();
+    assert_eq!(by_name("housing").height_m, 0.010);
+    assert_eq!(by_name("hole").height_m, 0.005);
+    assert_eq!(by_name("table").height_m, 0.0);
+    let hole_mm2 = by_name("hole").area_cells() as f64 * 0.01;
+    assert!((hole_mm2 - std::f64::consts::PI * 1.75 * 1.75).abs() < 0.3, "hole area {hole_mm2} mm²");
+    let housing_mm2 = (by_name("housing").area_cells() + by_name("hole").area_cells()) as f64 * 0.01;
+    assert!((housing_mm2 - std::f64::consts::PI * 100.0).abs() < 1.5, "housing {housing_mm2}");
+    assert_eq!(m.goal_cell, (200, 200));
+    assert_eq!(m.regions[m.goal].name, "hole");
+    assert!(m.base_from_map.is_none());
+    // Off the map is the table.
+    assert_eq!(m.region_at((-5, 10)), m.base);
+    assert_eq!(m.region_at((200, 200)), m.goal);
+}
+
+#[test]
+fn taskboard_maps_load_with_their_rotation_and_goal() {
+    let p = bundled("taskboard_probe");
+    let r = p.base_from_map.expect("taskboard_probe gives R0");
+    // Map z (the approach normal) is robot x; map x is robot y.
+    assert!((r * nalgebra::Vector3::z() - nalgebra::Vector3::x()).norm() < 1e-12);
+    assert!((r * nalgebra::Vector3::x() - nalgebra::Vector3::y()).norm() < 1e-12);
+    let hole_mm2 = p.goal_region().area_cells() as f64 * 0.01;
+    assert!((hole_mm2 - std::f64::consts::PI * 4.0).abs() < 0.3, "Ø4 mm hole, got {hole_mm2} mm²");
+    assert_eq!(p.regions.len(), 7);
+    let c = bundled("taskboard_connector");
+    assert_eq!(c.regions[c.goal].name, "socket");
+    assert!(c.goal_region().height_m < 0.0);
+}
+
+#[test]
+fn regions_are_sorted_by_height_and_classified_within_tolerance() {
+    let m = parse(GOOD).unwrap();
+    let heights: Vec<f64> = m.regions.iter().map(|r| r.height_m).collect();
+    assert_eq!(heights, vec![0.0, 0.002, 0.004]);
+    assert_eq!(m.classify_height(0.0021), Some(m.goal));
+    assert_eq!(m.classify_height(0.0052), None, "1.2 mm above the top face, beyond tolerance");
+    assert_eq!(m.classify_height(f64::NAN), None);
+    assert_eq!(m.cell_of(nalgebra::Vector2::new(0.0055, 0.0049)), (5, 4));
+}
+
+fn field_of(e: &MapError) -> String {
+    match e {
+        MapError::Field { field, file, .. } => {
+            assert_eq!(file, Path::new("/tmp/test_map.yaml"));
+            field.clone()
+        }
+        other => panic!("expected a field error, got {other}"),
+    }
+}
+
+#[test]
+fn unknown_key_is_an_error_naming_it() {
+    let e = parse(&GOOD.replace("goal: hole", "goal: hole\ncolour: red")).unwrap_err();
+    let text = e.to_string();
+    assert!(text.contains("/tmp/test_map.yaml") && text.contains("colour"), "{text}");
+    let e = parse(&GOOD.replace("radius: 0.002", "radius: 0.002, radiu: 1")).unwrap_err();
+    assert!(e.to_string().contains("radiu"), "{e}");
+}
+
+#[test]
+fn missing_goal_region_is_an_error_naming_goal() {
+    let e = parse(&GOOD.replace("goal: hole", "goal: socket")).unwrap_err();
+    assert_eq!(field_of(&e), "goal");
+    assert!(e.to_string().contains("socket"));
+    // A goal painted over entirely covers no cell.
+    let over = format!(
+        "{GOOD}  - name: top\n    height: 0.004\n    shape: {{rect: {{min: [0.0, 0.0], max: [0.02, 0.01]}}}}\n"
+    );
+    assert_eq!(field_of(&parse(&over).unwrap_err()), "goal");
+    let missing = GOOD.replace("goal: hole\n", "");
+    assert!(parse(&missing).unwrap_err().to_string().contains("goal"));
+}
+
+#[test]
+fn clashing_heights_are_an_error_naming_the_region() {
+    let e = parse(&GOOD.replace("height: 0.002", "height: 0.0035")).unwrap_err();
+    assert_eq!(field_of(&e), "regions[1].height");
+    assert!(e.to_string().contains("clashes with `top`"), "{e}");
+    // Within tolerance of the base plane.
+    let e = parse(&GOOD.replace("height: 0.002", "height: 0.0004")).unwrap_err();
+    assert!(e.to_string().contains("`table`"), "{e}");
+    // One name, two heights.
+    let e = parse(&GOOD.replace("name: hole", "name: top")).unwrap_err();
+    assert_eq!(field_of(&e), "regions[1].height");
+}
+
+#[test]
+fn negative_size_and_bad_numbers_are_errors_naming_the_field() {
+    assert_eq!(field_of(&parse(&GOOD.replace("size: [0.02, 0.01]", "size: [0.02, -0.01]")).unwrap_err()), "size[1]");
+    assert_eq!(field_of(&parse(&GOOD.replace("resolution: 0.001", "resolution: 0")).unwrap_err()), "resolution");
+    assert_eq!(
+        field_of(&parse(&GOOD.replace("radius: 0.002", "radius: -1")).unwrap_err()),
+        "regions[1].shape.circle.radius"
+    );
+    assert_eq!(field_of(&parse(&GOOD.replace("size: [0.02, 0.01]", "size: [100.0, 0.01]")).unwrap_err()), "size[0]");
+    let rot = GOOD.replace("goal: hole", "goal: hole\nrotation: [[1, 0, 0], [0, 1, 0], [0, 0, 2]]");
+    assert_eq!(field_of(&parse(&rot).unwrap_err()), "rotation");
+}
+
+#[test]
+fn unreadable_files_and_images_are_errors_naming_them() {
+    let e = Map::load("/nonexistent/map.yaml").unwrap_err();
+    assert!(matches!(e, MapError::Read { .. }) && e.to_string().contains("/nonexistent/map.yaml"));
+    let dir = tempfile::tempdir().unwrap();
+    let yaml = "name: img\nresolution: 0.001\nsize: [0.004, 0.003]\ngoal: hole\nbase_name: table\nheight_image: h.png\nheight_scale: 0.0001\nregions:\n  - {name: hole, height: 0.002}\n";
+    let path = dir.path().join("img.yaml");
+    std::fs::write(&path, yaml).unwrap();
+    // Missing image.
+    let e = Map::load(&path).unwrap_err();
+    assert_eq!(e.field(), Some("height_image"));
+    assert!(e.to_string().contains("h.png"), "{e}");
+    // Not a PNG.
+    std::fs::write(dir.path().join("h.png"), b"not an image").unwrap();
+    assert!(Map::load(&path).unwrap_err().to_string().contains("not a readable PNG"));
+    // Wrong size.
+    write_png16(&dir.path().join("h.png"), 5, 3, &[0; 15]);
+    assert!(Map::load(&path).unwrap_err().to_string().contains("5x3"));
+}
+
+fn write_png16(path: &Path, w: u32, h: u32, grey: &[u16]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(f), w, h);
+    enc.set_color(png::ColorType::Grayscale);
+    enc.set_depth(png::BitDepth::Sixteen);
+    let mut wr = enc.write_header().unwrap();
+    let bytes: Vec<u8> = grey.iter().flat_map(|g| g.to_be_bytes()).collect();
+    wr.write_image_data(&bytes).unwrap();
+}
+
+#[test]
+fn a_16_bit_height_image_becomes_regions_by_height() {
+    let dir = tempfile::tempdir().unwrap();
+    // 4x3 cells: table (0), a face at 100 levels (10 mm) with scanner jitter of ±3 levels, a hole at 20 (2 mm).
+    #[rustfmt::skip]
+    let grey: [u16; 12] = [
+        0, 100, 103, 0,
+        0,  98,  20, 0,
+        0, 101, 100, 0,
+    ];
+    write_png16(&dir.path().join("h.png"), 4, 3, &grey);
+    let yaml = "name: img\nresolution: 0.001\nsize: [0.004, 0.003]\ngoal: hole\nbase_name: table\nheight_image: h.png\nheight_scale: 0.0001\nregions:\n  - {name: hole, height: 0.002}\n";
+    let path = dir.path().join("img.yaml");
+    std::fs::write(&path, yaml).unwrap();
+    let m = Map::load(&path).unwrap();
+    assert_eq!(m.regions.len(), 3);
+    assert_eq!(m.regions[m.base].name, "table");
+    assert_eq!(m.regions[m.goal].name, "hole");
+    assert_eq!(m.goal_cell, (2, 1));
+    let face = m.region_at((1, 0));
+    assert_eq!(m.regions[face].name, "level_10.04mm");
+    assert_eq!(m.region_at((2, 2)), face);
+    assert_eq!(m.regions[face].area_cells(), 5);
+    // A named level that the image lacks.
+    std::fs::write(&path, yaml.replace("height: 0.002", "height: 0.005")).unwrap();
+    assert_eq!(Map::load(&path).unwrap_err().field(), Some("regions[0].height"));
+    // Shapes cannot be mixed in.
+    std::fs::write(
+        &path,
+        yaml.replace("height: 0.002}", "height: 0.002, shape: {circle: {center: [0, 0], radius: 1}}}"),
+    )
+    .unwrap();
+    assert_eq!(Map::load(&path).unwrap_err().field(), Some("regions[0].shape"));
+}

@@ -1,0 +1,54 @@
+//! Criterion benchmarks of the registration core on the 400×400 audio_socket map: one
+//! deterministic elimination step, one probabilistic update (N_d = 20), one `informed`
+//! decision. Each starts from the largest candidate set (a first touch on the table).
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use std::path::Path;
+use touch_locator::map::Map;
+use touch_locator::registration::{informed, Belief, Hypotheses, InformedParams};
+use touch_locator::rng::Rng;
+
+fn audio_socket() -> Map {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml");
+    Map::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn benches(c: &mut Criterion) {
+    let map = audio_socket();
+    // First touch on the table (z = 0 with the base plane at 0): S_s = every table cell.
+    let first = Hypotheses::after_first_touch(&map, 0.0, Some(0.0)).expect("table touch");
+    let housing = map.regions.iter().find(|r| r.name == "housing").expect("housing").height_m;
+
+    c.bench_function("deterministic update (400x400, S_s = table)", |b| {
+        b.iter_batched(|| first.clone(), |mut h| h.observe(&map, (-60, 35), housing), BatchSize::SmallInput)
+    });
+
+    let belief = Belief::uniform(&first.list[0].cells, (0, 0)).expect("non-empty");
+    let housing_id = map.classify_height(housing).expect("housing face");
+    c.bench_function("probabilistic update N_d=20 (400x400, S_s = table)", |b| {
+        b.iter_batched(
+            || belief.clone(),
+            |mut p| p.move_and_observe(&map, (-60.0, 35.0), 0.2, 20, housing_id),
+            BatchSize::SmallInput,
+        )
+    });
+
+    let params = InformedParams::default();
+    let mut unknown = Hypotheses::after_first_touch(&map, 0.0, None).expect("hypotheses");
+    c.bench_function("informed decision (400x400, S_s = table)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&map, &first, &mut rng, &params))
+    });
+    unknown.list.retain(|h| h.cells.count() > 0);
+    c.bench_function("informed decision, unknown base height (3 hypotheses)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&map, &unknown, &mut rng, &params))
+    });
+}
+
+criterion_group! {
+    name = registration;
+    config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3)).warm_up_time(std::time::Duration::from_secs(1));
+    targets = benches
+}
+criterion_main!(registration);

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The one test command: builds everything, then runs every test inside a private network
+# namespace (loopback only) so that no DDS traffic can leave this machine.
+#   tests/run.sh            # from anywhere; needs root for the namespace (unshare -n)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "build (fetches crates; nothing is fetched inside the namespace)"
+cargo build --release --locked --all-targets
+cargo test --release --locked --no-run
+
+step "tests, inside a private network namespace with loopback only"
+if [ "$(id -u)" != 0 ]; then
+  echo "tests/run.sh: needs root for the private network namespace (unshare -n)" >&2
+  exit 2
+fi
+unshare -n bash -euo pipefail -c '
+  ip link set lo up
+  ip link set lo multicast on
+  ip route add 224.0.0.0/4 dev lo
+  cargo test --release --locked --offline
+'
