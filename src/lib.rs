@@ -7,6 +7,7 @@
 //! no clock inside the core; drivers feed it.
 
 pub mod bench;
+pub mod kinematics;
 pub mod map;
 pub mod registration;
 pub mod rng;
