@@ -1,5 +1,5 @@
 //! FR3 kinematics from the URDF: forward kinematics base → TCP (→ probe), joint positions from
-//! a `JointState`.
+//! a `JointState`, and a damped-least-squares inverse for the simulated arm.
 //!
 //! Pure: no ROS, no clock. The model is read from `config/fr3.urdf` (written from Franka's
 //! modified-DH table) with `urdf-rs`; the chain runs from the URDF's root link (the robot base
@@ -7,6 +7,9 @@
 //! expressed in the TCP frame, can be added on top ([`Fr3Model::with_probe_offset`]).
 
 mod chain;
+mod ik;
+
+pub use ik::Jacobian;
 
 use chain::{Chain, Revolute};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -19,7 +22,7 @@ pub const JOINT_NAMES: [&str; 7] =
 /// The link the chain ends at: the Franka Hand TCP.
 pub const TCP_LINK: &str = "fr3_hand_tcp";
 
-/// Why a model did not load or a joint state was refused.
+/// Why a model did not load, a joint state was refused or an inverse failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum KinematicsError {
     #[error("{file}: cannot read URDF: {reason}")]
@@ -52,6 +55,10 @@ pub enum KinematicsError {
     StateJointRepeated { joint: String },
     #[error("joint `{joint}` has a non-finite position {value}")]
     NonFinite { joint: String, value: f64 },
+    #[error("inverse kinematics: target pose is not finite")]
+    NonFiniteTarget,
+    #[error("inverse kinematics did not converge in {iterations} iterations: position error {position_error_m:.3e} m, orientation error {orientation_error_rad:.3e} rad")]
+    NoConvergence { iterations: usize, position_error_m: f64, orientation_error_rad: f64 },
 }
 
 /// The FR3 chain base → TCP, plus an optional probe offset in the TCP frame.
@@ -85,7 +92,7 @@ impl Fr3Model {
     }
 
     /// The same model with the probe point at `tcp_from_probe` (metres, TCP frame); then
-    /// [`forward`](Self::forward) is about the probe point.
+    /// [`forward`](Self::forward) and [`inverse`](Self::inverse) are about the probe point.
     pub fn with_probe_offset(mut self, tcp_from_probe: Vector3<f64>) -> Fr3Model {
         self.tcp_from_probe = tcp_from_probe;
         self
