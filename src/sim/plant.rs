@@ -402,3 +402,6 @@ impl Plant {
         &self.map
     }
 }
+
+#[cfg(test)]
+mod tests;
