@@ -11,3 +11,4 @@ pub mod kinematics;
 pub mod map;
 pub mod registration;
 pub mod rng;
+pub mod sim;
