@@ -1,0 +1,431 @@
+//! The touch state machine: phases, transitions and guards.
+
+use super::motion::{self, at_height, height, Compliance, Pose, Segment};
+use super::params::{ParamError, TouchParams};
+use super::{Contact, Event, Output, PhaseKind, PoseSample, Signal, TouchError, TouchRequest, TouchResult, Trip};
+use super::{Setpoint, WrenchSample};
+use nalgebra::Vector3;
+use tracing::debug;
+
+/// Where the touch is; the data each phase needs travels with it.
+#[derive(Debug, Clone, PartialEq)]
+enum Phase {
+    Idle,
+    Rise {
+        seg: Segment,
+    },
+    Travel {
+        seg: Segment,
+    },
+    /// Settle for `settle_s`, then average the raw force over `tare_s`.
+    Tare {
+        hold: Pose,
+        t0_s: f64,
+        sum: Vector3<f64>,
+        count: u32,
+    },
+    /// `seg` ends at the equilibrium's lowest point, below the bottom (see [`TouchMachine::start`]).
+    Descend {
+        seg: Segment,
+    },
+    Release {
+        hold: Pose,
+        t0_s: f64,
+        contact: Contact,
+    },
+    Retract {
+        seg: Segment,
+        then: TouchResult,
+    },
+    Done {
+        result: TouchResult,
+        hold: Pose,
+    },
+    Tripped {
+        trip: Trip,
+        hold: Pose,
+    },
+}
+
+impl Phase {
+    fn kind(&self) -> PhaseKind {
+        match self {
+            Phase::Idle => PhaseKind::Idle,
+            Phase::Rise { .. } => PhaseKind::Rise,
+            Phase::Travel { .. } => PhaseKind::Travel,
+            Phase::Tare { .. } => PhaseKind::Tare,
+            Phase::Descend { .. } => PhaseKind::Descend,
+            Phase::Release { .. } => PhaseKind::Release,
+            Phase::Retract { .. } => PhaseKind::Retract,
+            Phase::Done { .. } => PhaseKind::Done,
+            Phase::Tripped { .. } => PhaseKind::Tripped,
+        }
+    }
+
+    fn busy(&self) -> bool {
+        !matches!(self, Phase::Idle | Phase::Done { .. } | Phase::Tripped { .. })
+    }
+
+    /// The equilibrium to command at `now_s`, and how stiff.
+    fn equilibrium(&self, now_s: f64) -> Option<(Pose, Compliance)> {
+        match self {
+            Phase::Idle => None,
+            Phase::Rise { seg } | Phase::Travel { seg } | Phase::Retract { seg, .. } => {
+                Some((seg.at(now_s), Compliance::Stiff))
+            }
+            Phase::Tare { hold, .. } | Phase::Done { hold, .. } => Some((*hold, Compliance::Stiff)),
+            Phase::Descend { seg } => Some((seg.at(now_s), Compliance::Compliant)),
+            Phase::Release { hold, .. } | Phase::Tripped { hold, .. } => Some((*hold, Compliance::Compliant)),
+        }
+    }
+}
+
+/// The touch being made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Active {
+    req: TouchRequest,
+    started_s: f64,
+    /// Raw force averaged during the tare (zero before it).
+    bias: Vector3<f64>,
+    /// The last equilibrium returned, after clamping.
+    commanded: Pose,
+}
+
+/// One guarded touch at a time; see the [module docs](super).
+#[derive(Debug, Clone)]
+pub struct TouchMachine {
+    params: TouchParams,
+    phase: Phase,
+    active: Option<Active>,
+    wrench: Option<WrenchSample>,
+    pose: Option<PoseSample>,
+    /// Tared force along n of the newest wrench sample.
+    normal_force_n: f64,
+}
+
+impl TouchMachine {
+    /// A machine with validated parameters.
+    pub fn new(params: TouchParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(TouchMachine { params, phase: Phase::Idle, active: None, wrench: None, pose: None, normal_force_n: 0.0 })
+    }
+
+    pub fn params(&self) -> &TouchParams {
+        &self.params
+    }
+
+    pub fn phase(&self) -> PhaseKind {
+        self.phase.kind()
+    }
+
+    /// Whether a touch is running (neither idle, done nor tripped).
+    pub fn is_busy(&self) -> bool {
+        self.phase.busy()
+    }
+
+    /// The tare of the current (or last) touch: the raw force averaged above the target.
+    pub fn bias(&self) -> Option<Vector3<f64>> {
+        self.active.map(|a| a.bias)
+    }
+
+    /// Starts a touch from the measured TCP pose; returns the first setpoint.
+    ///
+    /// The descent moves the equilibrium down to `lowest_face − margin − threshold / k_n`: a
+    /// TCP resting on anything above the bottom then presses with at least the threshold, and a
+    /// free TCP passes the bottom (no contact).
+    pub fn start(&mut self, req: TouchRequest, now_s: f64) -> Result<Output, TouchError> {
+        match &self.phase {
+            Phase::Tripped { trip, .. } => return Err(TouchError::Tripped(*trip)),
+            p if p.busy() => return Err(TouchError::Busy(p.kind())),
+            _ => {}
+        }
+        if !now_s.is_finite() {
+            return Err(TouchError::InvalidTime(now_s));
+        }
+        check_request(&req)?;
+        let pose = self.pose.ok_or(TouchError::NoPose)?;
+        let age_s = now_s - pose.stamp_s;
+        if age_s > self.params.wrench_timeout_s {
+            return Err(TouchError::StalePose { age_s });
+        }
+        let above = at_height(&req.target, &req.normal, req.safe_height_m);
+        if !self.params.workspace.contains(&above) {
+            return Err(TouchError::OutsideWorkspace([above.x, above.y, above.z]));
+        }
+        let from = Pose { position: pose.position, orientation: pose.orientation };
+        let to = Pose { position: at_height(&from.position, &req.normal, req.safe_height_m), ..from };
+        self.active = Some(Active { req, started_s: now_s, bias: Vector3::zeros(), commanded: from });
+        self.normal_force_n = 0.0;
+        let seg = self.segment(from, to, now_s, self.params.travel_speed_mps);
+        let mut out = Output::default();
+        self.enter(Phase::Rise { seg }, &mut out);
+        self.emit(now_s, &mut out);
+        Ok(out)
+    }
+
+    /// Leaves the current motion and retracts to the safe height, then `Done(Canceled)`.
+    pub fn cancel(&mut self, now_s: f64) -> Result<Output, TouchError> {
+        if !self.phase.busy() {
+            return Err(TouchError::NotBusy);
+        }
+        if !now_s.is_finite() {
+            return Err(TouchError::InvalidTime(now_s));
+        }
+        let mut out = Output::default();
+        let next = self.retract(TouchResult::Canceled, now_s);
+        self.enter(next, &mut out);
+        self.emit(now_s, &mut out);
+        Ok(out)
+    }
+
+    /// Back to idle after a touch ended or tripped (acknowledges the trip).
+    pub fn reset(&mut self) -> Result<(), TouchError> {
+        if self.phase.busy() {
+            return Err(TouchError::Busy(self.phase.kind()));
+        }
+        debug!(from = ?self.phase.kind(), "touch reset");
+        self.phase = Phase::Idle;
+        self.active = None;
+        Ok(())
+    }
+
+    /// A wrench sample. Returns the stop setpoint at once when it crosses the threshold, and the
+    /// hold or back-off setpoint when it trips a guard.
+    pub fn on_wrench(&mut self, sample: WrenchSample, now_s: f64) -> Output {
+        let mut out = Output::default();
+        let finite = sample.stamp_s.is_finite() && all_finite(&sample.force) && all_finite(&sample.torque);
+        if !finite {
+            self.reject(Signal::Wrench, now_s, &mut out);
+            return out;
+        }
+        self.wrench = Some(sample);
+        let Some(a) = self.active.filter(|_| self.phase.busy()) else { return out };
+        let force = (sample.force - a.bias) * self.params.force_sign;
+        self.normal_force_n = force.dot(&a.req.normal);
+        if let Phase::Tare { t0_s, sum, count, .. } = &mut self.phase {
+            if now_s >= *t0_s + self.params.settle_s {
+                *sum += sample.force;
+                *count += 1;
+            }
+        }
+        let magnitude_n = force.norm();
+        if magnitude_n > self.params.max_force_n {
+            self.trip(Trip::Force { measured_n: magnitude_n, limit_n: self.params.max_force_n }, now_s, &mut out);
+        } else if matches!(self.phase, Phase::Descend { .. }) && self.normal_force_n >= self.params.force_threshold_n {
+            self.contact(sample, now_s, &mut out);
+        }
+        out
+    }
+
+    /// A TCP pose sample. Returns a hold setpoint when it is invalid during a touch.
+    pub fn on_pose(&mut self, sample: PoseSample, now_s: f64) -> Output {
+        let mut out = Output::default();
+        let q = sample.orientation.coords;
+        if !(sample.stamp_s.is_finite() && all_finite(&sample.position.coords) && all_finite(&q)) {
+            self.reject(Signal::Pose, now_s, &mut out);
+            return out;
+        }
+        self.pose = Some(sample);
+        out
+    }
+
+    /// Advances the profiles, checks the timeouts, and returns the equilibrium for `now_s`.
+    pub fn tick(&mut self, now_s: f64) -> Output {
+        let mut out = Output::default();
+        if self.phase.busy() {
+            if !now_s.is_finite() {
+                self.trip(Trip::Invalid { what: Signal::Clock }, now_s, &mut out);
+                return out;
+            }
+            if let Some(trip) = self.stale(now_s) {
+                self.trip(trip, now_s, &mut out);
+                return out;
+            }
+            // Zero-length segments end at once; a few steps cover any chain of them.
+            for _ in 0..8 {
+                if !self.step(now_s, &mut out) {
+                    break;
+                }
+            }
+        }
+        self.emit(now_s, &mut out);
+        out
+    }
+
+    /// One transition, if one is due; whether it happened.
+    fn step(&mut self, now_s: f64, out: &mut Output) -> bool {
+        let Some(a) = self.active else { return false };
+        let p = &self.params;
+        let n = a.req.normal;
+        let bottom_m = a.req.lowest_face_m - p.no_contact_margin_m;
+        let next = match &self.phase {
+            Phase::Rise { seg } if seg.finished(now_s) => {
+                let above = Pose {
+                    position: at_height(&a.req.target, &n, a.req.safe_height_m),
+                    orientation: a.req.orientation,
+                };
+                Phase::Travel { seg: self.segment(seg.to, above, now_s, p.travel_speed_mps) }
+            }
+            Phase::Travel { seg } if seg.finished(now_s) => {
+                Phase::Tare { hold: seg.to, t0_s: now_s, sum: Vector3::zeros(), count: 0 }
+            }
+            Phase::Tare { hold, t0_s, sum, count }
+                if now_s >= t0_s + p.settle_s + p.tare_s && *count >= p.tare_min_samples =>
+            {
+                let bias = sum / f64::from(*count);
+                let lowest_m = bottom_m - p.force_threshold_n / p.normal_stiffness_n_per_m;
+                let to = Pose { position: at_height(&hold.position, &n, lowest_m), ..*hold };
+                let seg = self.segment(*hold, to, now_s, p.approach_speed_mps);
+                self.active = Some(Active { bias, ..a });
+                debug!(bias = ?bias, "touch tared");
+                Phase::Descend { seg }
+            }
+            Phase::Descend { seg } => {
+                let tcp_m = height(&self.measured().position, &n);
+                if tcp_m <= bottom_m {
+                    self.retract(TouchResult::NoContact, now_s)
+                } else if now_s >= seg.end_s() + p.descent_grace_s {
+                    let trip = Trip::Blocked { height_m: tcp_m, normal_force_n: self.normal_force_n };
+                    Phase::Tripped { trip, hold: self.backoff() }
+                } else {
+                    return false;
+                }
+            }
+            Phase::Release { t0_s, contact, .. }
+                if self.normal_force_n <= 0.5 * p.force_threshold_n || now_s >= t0_s + p.release_s =>
+            {
+                self.retract(TouchResult::Contact(*contact), now_s)
+            }
+            Phase::Retract { seg, then } if seg.finished(now_s) => Phase::Done { result: *then, hold: seg.to },
+            _ => return false,
+        };
+        self.enter(next, out);
+        true
+    }
+
+    /// The crossing: stop at the measured contact point (the release), in this very call.
+    fn contact(&mut self, sample: WrenchSample, now_s: f64, out: &mut Output) {
+        let Some(a) = self.active else { return };
+        let tcp = self.measured();
+        let contact = Contact {
+            position: tcp.position,
+            equilibrium: a.commanded.position,
+            height_m: height(&tcp.position, &a.req.normal),
+            sample,
+            normal_force_n: self.normal_force_n,
+            detected_s: now_s,
+            stop_emitted_s: now_s,
+        };
+        debug!(height_m = contact.height_m, force_n = contact.normal_force_n, "touch contact");
+        out.events.push(Event::Contact(contact));
+        let hold = Pose { position: tcp.position, orientation: a.req.orientation };
+        self.enter(Phase::Release { hold, t0_s: now_s, contact }, out);
+        self.emit(now_s, out);
+    }
+
+    /// Ends the touch with `trip`: back off along +n after a force, hold at the measured pose
+    /// after a sensor fault.
+    fn trip(&mut self, trip: Trip, now_s: f64, out: &mut Output) {
+        let hold = match trip {
+            Trip::Force { .. } | Trip::Blocked { .. } => self.backoff(),
+            Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
+        };
+        self.enter(Phase::Tripped { trip, hold }, out);
+        self.emit(now_s, out);
+    }
+
+    /// A non-finite sample: dropped, and a trip when a touch is running.
+    fn reject(&mut self, what: Signal, now_s: f64, out: &mut Output) {
+        if self.phase.busy() {
+            self.trip(Trip::Invalid { what }, now_s, out);
+        } else {
+            debug!(?what, "non-finite sample dropped while idle");
+        }
+    }
+
+    /// The first signal whose newest sample is too old (a missing one counts from the start).
+    fn stale(&self, now_s: f64) -> Option<Trip> {
+        let started_s = self.active?.started_s;
+        let ages = [
+            (Signal::Wrench, now_s - self.wrench.map_or(started_s, |w| w.stamp_s)),
+            (Signal::Pose, now_s - self.pose.map_or(started_s, |p| p.stamp_s)),
+        ];
+        let (what, age_s) = ages.into_iter().find(|(_, age_s)| *age_s > self.params.wrench_timeout_s)?;
+        Some(Trip::Stale { what, age_s })
+    }
+
+    /// The newest measured TCP pose (the commanded one before any arrived).
+    fn measured(&self) -> Pose {
+        match (self.pose, self.active) {
+            (Some(p), _) => Pose { position: p.position, orientation: p.orientation },
+            (None, Some(a)) => a.commanded,
+            (None, None) => {
+                Pose { position: nalgebra::Point3::origin(), orientation: nalgebra::UnitQuaternion::identity() }
+            }
+        }
+    }
+
+    /// The measured pose moved `backoff_m` along +n.
+    fn backoff(&self) -> Pose {
+        let tcp = self.measured();
+        let up = self.active.map_or(Vector3::zeros(), |a| a.req.normal.into_inner() * self.params.backoff_m);
+        Pose { position: tcp.position + up, ..tcp }
+    }
+
+    /// From the measured TCP position (so a pressing equilibrium is let go at once) straight
+    /// along +n up to the safe height; never down.
+    fn retract(&self, then: TouchResult, now_s: f64) -> Phase {
+        let Some(a) = self.active else { return Phase::Idle };
+        let from = Pose { position: self.measured().position, orientation: a.commanded.orientation };
+        let h = height(&from.position, &a.req.normal).max(a.req.safe_height_m);
+        let to = Pose { position: at_height(&from.position, &a.req.normal, h), ..from };
+        Phase::Retract { seg: self.segment(from, to, now_s, self.params.travel_speed_mps), then }
+    }
+
+    fn segment(&self, from: Pose, to: Pose, now_s: f64, speed_mps: f64) -> Segment {
+        Segment::new(from, to, now_s, speed_mps, self.params.rotation_speed_radps)
+    }
+
+    fn enter(&mut self, next: Phase, out: &mut Output) {
+        debug!(from = ?self.phase.kind(), to = ?next.kind(), "touch phase");
+        out.events.push(Event::Entered(next.kind()));
+        match &next {
+            Phase::Done { result, .. } => out.events.push(Event::Done(*result)),
+            Phase::Tripped { trip, .. } => out.events.push(Event::Tripped(*trip)),
+            _ => {}
+        }
+        self.phase = next;
+    }
+
+    /// Puts this instant's equilibrium, through the limiter, into `out`.
+    fn emit(&mut self, now_s: f64, out: &mut Output) {
+        let Some((pose, compliance)) = self.phase.equilibrium(now_s) else { return };
+        let Some(a) = self.active.as_mut() else { return };
+        let sp: Setpoint = motion::setpoint(&self.params, &pose, &a.req.normal, compliance);
+        a.commanded = Pose { position: sp.position, orientation: sp.orientation };
+        out.setpoint = Some(sp);
+    }
+}
+
+fn all_finite<D: nalgebra::Dim, S: nalgebra::RawStorage<f64, D>>(
+    v: &nalgebra::Matrix<f64, D, nalgebra::U1, S>,
+) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+fn check_request(req: &TouchRequest) -> Result<(), TouchError> {
+    let bad = |reason: &str| Err(TouchError::InvalidRequest(reason.to_string()));
+    if !all_finite(&req.target.coords) || !req.safe_height_m.is_finite() || !req.lowest_face_m.is_finite() {
+        return bad("target and heights must be finite");
+    }
+    if !all_finite(&req.normal.into_inner()) || (req.normal.norm() - 1.0).abs() > 1e-6 {
+        return bad("normal must be a finite unit vector");
+    }
+    if !all_finite(&req.orientation.coords) || (req.orientation.coords.norm() - 1.0).abs() > 1e-6 {
+        return bad("orientation must be a finite unit quaternion");
+    }
+    if req.lowest_face_m >= req.safe_height_m {
+        return bad("lowest_face_m must be below safe_height_m");
+    }
+    Ok(())
+}

@@ -1,0 +1,161 @@
+//! The guarded touch move, as a pure state machine (sans-IO).
+//!
+//! A [`TouchMachine`] never reads a clock and does no I/O. Its driver feeds it wrench samples
+//! ([`TouchMachine::on_wrench`]), TCP pose samples ([`TouchMachine::on_pose`]) and the time
+//! ([`TouchMachine::tick`], at about 1 kHz), each with `now`, and sends on the [`Setpoint`]s it
+//! returns. One touch: rise along +n to the safe height, travel to above the target, settle and
+//! tare the wrench, descend along −n with a compliant normal until the tared force along n
+//! reaches the threshold, release (equilibrium back to the measured contact point), retract to
+//! the safe height, done. The contact stop is returned by the very `on_wrench` call that saw
+//! the crossing sample, so its latency is the driver's alone.
+//!
+//! Guards in every busy phase: force limit (back off along +n), stale or invalid samples
+//! (hold at the measured pose), a descent that never ends (back off). Every setpoint is
+//! clamped into the workspace box. Times (`now`, sample stamps) are seconds on one clock:
+//! ROS time on the robot, the recorded clock on replay.
+
+mod machine;
+mod motion;
+mod params;
+
+pub use machine::TouchMachine;
+pub use motion::{Pose, Setpoint};
+pub use params::{ParamError, TouchParams, Workspace};
+
+use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
+
+/// One touch to make.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TouchRequest {
+    /// Robot frame: the point above which to descend (moved along n to the safe height).
+    pub target: Point3<f64>,
+    /// Outward surface normal n in the robot frame; the approach is along −n.
+    pub normal: Unit<Vector3<f64>>,
+    /// TCP orientation for the descent.
+    pub orientation: UnitQuaternion<f64>,
+    /// Height along n (n·p, robot frame) of the plane where travelling is safe.
+    pub safe_height_m: f64,
+    /// Height along n of the lowest face the probe can meet.
+    pub lowest_face_m: f64,
+}
+
+/// The external force and torque on the end effector, base frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WrenchSample {
+    pub stamp_s: f64,
+    pub force: Vector3<f64>,
+    pub torque: Vector3<f64>,
+}
+
+/// The measured TCP pose, base frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseSample {
+    pub stamp_s: f64,
+    pub position: Point3<f64>,
+    pub orientation: UnitQuaternion<f64>,
+}
+
+/// A contact, with what a latency benchmark needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// The measured TCP position at the crossing (the latest pose sample).
+    pub position: Point3<f64>,
+    /// The equilibrium commanded at the crossing (the last setpoint returned before it).
+    pub equilibrium: Point3<f64>,
+    /// Height of `position` along n.
+    pub height_m: f64,
+    /// The wrench sample that crossed the threshold, as received.
+    pub sample: WrenchSample,
+    /// Its tared force along n.
+    pub normal_force_n: f64,
+    /// `now` of the `on_wrench` call that received the crossing sample.
+    pub detected_s: f64,
+    /// `now` when the stop setpoint was returned; equal to `detected_s` by construction.
+    pub stop_emitted_s: f64,
+}
+
+/// How a touch ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TouchResult {
+    Contact(Contact),
+    /// The TCP descended past the lowest face minus the margin without contact.
+    NoContact,
+    /// Canceled; the probe was retracted to the safe height.
+    Canceled,
+}
+
+/// Which input a guard is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    Wrench,
+    Pose,
+    Clock,
+}
+
+/// A guard stopped the touch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Trip {
+    /// |tared force| above the limit; the equilibrium was backed off along +n.
+    Force { measured_n: f64, limit_n: f64 },
+    /// The newest sample is older than the timeout; holding at the measured pose.
+    Stale { what: Signal, age_s: f64 },
+    /// A sample (or `now`) had a NaN or infinite value; holding at the measured pose.
+    Invalid { what: Signal },
+    /// The equilibrium reached its lowest point and neither contact nor the bottom followed
+    /// (a wrong `force_sign`, or the workspace box cutting the descent); backed off along +n.
+    Blocked { height_m: f64, normal_force_n: f64 },
+}
+
+/// The phases, as shown in feedback and logs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PhaseKind {
+    Idle,
+    Rise,
+    Travel,
+    Tare,
+    Descend,
+    Release,
+    Retract,
+    Done,
+    Tripped,
+}
+
+/// Something that happened while handling an input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Event {
+    /// A phase was entered.
+    Entered(PhaseKind),
+    /// The threshold was crossed; the stop setpoint is in the same [`Output`].
+    Contact(Contact),
+    /// The touch ended (after the retract).
+    Done(TouchResult),
+    Tripped(Trip),
+}
+
+/// What one input produced: the equilibrium to send now (if any) and events.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Output {
+    pub setpoint: Option<Setpoint>,
+    pub events: Vec<Event>,
+}
+
+/// Misuse of the sans-IO interface, or a request that cannot be run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TouchError {
+    #[error("a touch is running (phase {0:?})")]
+    Busy(PhaseKind),
+    #[error("no touch is running")]
+    NotBusy,
+    #[error("the last touch tripped ({0:?}); acknowledge it with reset() first")]
+    Tripped(Trip),
+    #[error("no TCP pose received yet")]
+    NoPose,
+    #[error("the TCP pose is {age_s} s old")]
+    StalePose { age_s: f64 },
+    #[error("invalid request: {0}")]
+    InvalidRequest(String),
+    #[error("the point above the target {0:?} is outside the workspace")]
+    OutsideWorkspace([f64; 3]),
+    #[error("`now` is not finite: {0}")]
+    InvalidTime(f64),
+}
