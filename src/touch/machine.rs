@@ -284,7 +284,7 @@ impl TouchMachine {
                 let tcp_m = height(&self.measured().position, &n);
                 if tcp_m <= bottom_m {
                     self.retract(TouchResult::NoContact, now_s)
-                } else if now_s >= seg.end_s() + p.descent_grace_s {
+                } else if now_s >= seg.end_s() + p.arrival_timeout_s {
                     let trip = Trip::Blocked { height_m: tcp_m, normal_force_n: self.normal_force_n };
                     Phase::Tripped { trip, hold: self.backoff() }
                 } else {
@@ -296,7 +296,13 @@ impl TouchMachine {
             {
                 self.retract(TouchResult::Contact(*contact), now_s)
             }
-            Phase::Retract { seg, then } if seg.finished(now_s) => Phase::Done { result: *then, hold: seg.to },
+            Phase::Retract { seg, then } if seg.finished(now_s) => {
+                let short_m = height(&seg.to.position, &n) - height(&self.measured().position, &n);
+                if short_m > p.arrival_tolerance_m && now_s < seg.end_s() + p.arrival_timeout_s {
+                    return false;
+                }
+                Phase::Done { result: *then, hold: seg.to }
+            }
             _ => return false,
         };
         self.enter(next, out);

@@ -63,8 +63,11 @@ pub struct TouchParams {
     pub release_s: f64,
     /// How far the equilibrium is moved along +n from the measured pose on a force trip.
     pub backoff_m: f64,
-    /// After the equilibrium reached its lowest point, how long to wait for contact or the bottom.
-    pub descent_grace_s: f64,
+    /// After a profile ended, how long to wait for the TCP: for contact or the bottom when
+    /// descending (else a `Blocked` trip), for the safe height when retracting (then done anyway).
+    pub arrival_timeout_s: f64,
+    /// The TCP has arrived at the safe height when it is within this of it.
+    pub arrival_tolerance_m: f64,
     /// Every setpoint is clamped into this box.
     pub workspace: Workspace,
     /// +1 when the sensor reports the force on the end effector (pressing gives force·n > 0), −1 otherwise.
@@ -90,7 +93,8 @@ impl Default for TouchParams {
             tare_min_samples: 5,
             release_s: 0.1,
             backoff_m: 0.005,
-            descent_grace_s: 0.5,
+            arrival_timeout_s: 0.5,
+            arrival_tolerance_m: 0.001,
             workspace: Workspace::default(),
             force_sign: 1.0,
         }
@@ -142,7 +146,8 @@ impl TouchParams {
         }
         range("release", self.release_s, 0.0, 5.0, false, "s")?;
         range("backoff", self.backoff_m, 0.0, 0.05, false, "m")?;
-        range("descent_grace", self.descent_grace_s, 0.0, 10.0, true, "s")?;
+        range("arrival_timeout", self.arrival_timeout_s, 0.0, 10.0, true, "s")?;
+        range("arrival_tolerance", self.arrival_tolerance_m, 0.0, 0.05, true, "m")?;
         self.validate_workspace()?;
         if self.force_sign != 1.0 && self.force_sign != -1.0 {
             let reason = format!("must be 1 or -1, got {}", self.force_sign);
