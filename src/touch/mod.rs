@@ -159,3 +159,8 @@ pub enum TouchError {
     #[error("`now` is not finite: {0}")]
     InvalidTime(f64),
 }
+
+#[cfg(test)]
+mod sim;
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,357 @@
+//! Unit tests: parameters, limiter, profiles, illegal calls and transitions, against a
+//! kinematic TCP (the pose is the last setpoint) and a linear floor.
+
+use super::motion::{self, Compliance, Segment};
+use super::*;
+
+const FLOOR_Z: f64 = 0.20;
+const FLOOR_N_PER_M: f64 = 1000.0;
+
+fn request() -> TouchRequest {
+    TouchRequest {
+        target: Point3::new(0.45, 0.0, 0.22),
+        normal: Vector3::z_axis(),
+        orientation: UnitQuaternion::identity(),
+        safe_height_m: 0.22,
+        lowest_face_m: FLOOR_Z,
+    }
+}
+
+/// A TCP that follows every setpoint exactly; the wrench is `bias` plus a linear floor.
+struct Kin {
+    m: TouchMachine,
+    now_s: f64,
+    tcp: Point3<f64>,
+    bias: Vector3<f64>,
+    /// Reported force = sign × true force.
+    sensor_sign: f64,
+    floor: bool,
+    events: Vec<Event>,
+    last: Option<Setpoint>,
+}
+
+impl Kin {
+    fn new(params: TouchParams) -> Self {
+        let m = TouchMachine::new(params).expect("valid params");
+        let tcp = Point3::new(0.42, 0.0, 0.21);
+        Kin { m, now_s: 0.0, tcp, bias: Vector3::zeros(), sensor_sign: 1.0, floor: true, events: vec![], last: None }
+    }
+
+    fn record(&mut self, out: Output) {
+        if let Some(sp) = out.setpoint {
+            self.tcp = sp.position;
+            self.last = Some(sp);
+        }
+        self.events.extend(out.events);
+    }
+
+    fn pose(&self) -> PoseSample {
+        PoseSample { stamp_s: self.now_s, position: self.tcp, orientation: UnitQuaternion::identity() }
+    }
+
+    fn wrench(&self) -> WrenchSample {
+        let depth = if self.floor { (FLOOR_Z - self.tcp.z).max(0.0) } else { 0.0 };
+        let force = (Vector3::z() * FLOOR_N_PER_M * depth) * self.sensor_sign + self.bias;
+        WrenchSample { stamp_s: self.now_s, force, torque: Vector3::zeros() }
+    }
+
+    fn step(&mut self) {
+        self.now_s += 0.001;
+        let out = self.m.on_pose(self.pose(), self.now_s);
+        self.record(out);
+        let out = self.m.on_wrench(self.wrench(), self.now_s);
+        self.record(out);
+        let out = self.m.tick(self.now_s);
+        self.record(out);
+    }
+
+    fn start(&mut self) -> Result<(), TouchError> {
+        self.step();
+        let out = self.m.start(request(), self.now_s)?;
+        self.record(out);
+        Ok(())
+    }
+
+    fn run_until(&mut self, kind: PhaseKind) {
+        while self.m.phase() != kind && self.now_s < 30.0 {
+            self.step();
+        }
+        assert_eq!(self.m.phase(), kind, "never reached");
+    }
+
+    fn run(&mut self) {
+        while self.m.is_busy() && self.now_s < 30.0 {
+            self.step();
+        }
+    }
+
+    fn entered(&self) -> Vec<PhaseKind> {
+        self.events.iter().filter_map(|e| if let Event::Entered(k) = e { Some(*k) } else { None }).collect()
+    }
+
+    fn outcome(&self) -> Option<Result<TouchResult, Trip>> {
+        self.events.iter().find_map(|e| match e {
+            Event::Done(r) => Some(Ok(*r)),
+            Event::Tripped(t) => Some(Err(*t)),
+            _ => None,
+        })
+    }
+}
+
+#[test]
+fn touch_params_validation_refusals() {
+    assert_eq!(TouchParams::default().validate(), Ok(()));
+    type Edit = fn(&mut TouchParams);
+    let cases: [(Edit, &str); 16] = [
+        (|p| p.force_threshold_n = 0.0, "force_threshold"),
+        (|p| p.force_threshold_n = f64::NAN, "force_threshold"),
+        (|p| p.max_force_n = 2.0, "max_force"),
+        (|p| p.approach_speed_mps = -0.01, "approach_speed"),
+        (|p| p.travel_speed_mps = 3.0, "travel_speed"),
+        (|p| p.normal_stiffness_n_per_m = 0.0, "normal_stiffness"),
+        (|p| p.lateral_stiffness_n_per_m = f64::INFINITY, "lateral_stiffness"),
+        (|p| p.rotational_stiffness_nm_per_rad = 1000.0, "rotational_stiffness"),
+        (|p| p.damping_ratio = 0.0, "damping_ratio"),
+        (|p| p.wrench_timeout_s = 0.0, "wrench_timeout"),
+        (|p| p.no_contact_margin_m = -0.001, "no_contact_margin"),
+        (|p| p.tare_s = 0.0, "tare"),
+        (|p| p.tare_min_samples = 0, "tare_min_samples"),
+        (|p| p.backoff_m = 0.5, "backoff"),
+        (|p| p.workspace.min.x = 0.9, "workspace"),
+        (|p| p.force_sign = 0.5, "force_sign"),
+    ];
+    for (edit, name) in cases {
+        let mut p = TouchParams::default();
+        edit(&mut p);
+        let err = p.validate().expect_err(name);
+        assert_eq!(err.name, name, "{err}");
+        assert!(!err.reason.is_empty());
+        assert!(TouchMachine::new(p).is_err(), "{name}: the machine refuses it too");
+    }
+}
+
+#[test]
+fn touch_workspace_clamp_table() {
+    let ws = Workspace { min: Point3::new(0.0, -1.0, 0.1), max: Point3::new(1.0, 1.0, 0.5) };
+    let cases = [
+        (Point3::new(0.5, 0.0, 0.3), Point3::new(0.5, 0.0, 0.3), false),
+        (Point3::new(-0.1, 0.0, 0.3), Point3::new(0.0, 0.0, 0.3), true),
+        (Point3::new(0.5, 2.0, 0.05), Point3::new(0.5, 1.0, 0.1), true),
+        (Point3::new(1.0, -1.0, 0.5), Point3::new(1.0, -1.0, 0.5), false),
+    ];
+    for (p, want, clamped) in cases {
+        assert_eq!(ws.clamp(&p), (want, clamped), "{p:?}");
+    }
+    let params = TouchParams { workspace: ws, ..TouchParams::default() };
+    let pose = Pose { position: Point3::new(2.0, 0.0, 0.0), orientation: UnitQuaternion::identity() };
+    let sp = motion::setpoint(&params, &pose, &Vector3::z_axis(), Compliance::Stiff);
+    assert!(sp.clamped && sp.position == Point3::new(1.0, 0.0, 0.1));
+}
+
+#[test]
+fn touch_stiffness_projection_table() {
+    let p = TouchParams::default();
+    let d = Unit::new_normalize(Vector3::new(1.0, 0.0, 1.0));
+    let cases = [
+        (Vector3::z_axis(), Compliance::Compliant, [2000.0, 2000.0, 200.0]),
+        (Vector3::x_axis(), Compliance::Compliant, [200.0, 2000.0, 2000.0]),
+        (Vector3::z_axis(), Compliance::Stiff, [2000.0, 2000.0, 2000.0]),
+        (d, Compliance::Compliant, [1100.0, 2000.0, 1100.0]),
+    ];
+    let pose = Pose { position: Point3::new(0.5, 0.0, 0.3), orientation: UnitQuaternion::identity() };
+    for (n, c, want) in cases {
+        let sp = motion::setpoint(&p, &pose, &n, c);
+        for (got, want) in sp.stiffness.iter().zip(want) {
+            assert!((got - want).abs() < 1e-9, "{n:?} {c:?}: {:?}", sp.stiffness);
+        }
+        assert_eq!(&sp.stiffness[3..], &[50.0; 3]);
+        assert_eq!(sp.damping_ratio, [1.0; 6]);
+    }
+}
+
+#[test]
+fn touch_segment_profile() {
+    let at = |x: f64| Pose { position: Point3::new(x, 0.0, 0.0), orientation: UnitQuaternion::identity() };
+    let seg = Segment::new(at(0.0), at(0.1), 1.0, 0.05, 0.5);
+    assert!((seg.duration_s - 2.0).abs() < 1e-12);
+    assert!((seg.at(2.0).position.x - 0.05).abs() < 1e-12);
+    assert_eq!(seg.at(0.0).position.x, 0.0);
+    assert_eq!(seg.at(5.0), at(0.1));
+    // A rotation slower than the translation sets the duration.
+    let turned = Pose { orientation: UnitQuaternion::from_euler_angles(0.0, 0.0, 1.0), ..at(0.0) };
+    let seg = Segment::new(at(0.0), turned, 0.0, 0.05, 0.5);
+    assert!((seg.duration_s - 2.0).abs() < 1e-9);
+    assert!((seg.at(1.0).orientation.angle() - 0.5).abs() < 1e-9);
+}
+
+#[test]
+fn touch_illegal_calls_table() {
+    type Case = (&'static str, fn(&mut Kin) -> Result<Output, TouchError>, fn(&TouchError) -> bool);
+    let cases: [Case; 9] = [
+        ("cancel idle", |k| k.m.cancel(k.now_s), |e| *e == TouchError::NotBusy),
+        ("start without pose", |k| k.m.start(request(), 0.0), |e| *e == TouchError::NoPose),
+        (
+            "start twice",
+            |k| {
+                k.start()?;
+                k.m.start(request(), k.now_s)
+            },
+            |e| *e == TouchError::Busy(PhaseKind::Rise),
+        ),
+        (
+            "stale pose",
+            |k| {
+                k.step();
+                k.m.start(request(), k.now_s + 1.0)
+            },
+            |e| matches!(e, TouchError::StalePose { age_s } if *age_s > 0.9),
+        ),
+        (
+            "outside workspace",
+            |k| {
+                k.step();
+                k.m.start(TouchRequest { target: Point3::new(2.0, 0.0, 0.22), ..request() }, k.now_s)
+            },
+            |e| matches!(e, TouchError::OutsideWorkspace(_)),
+        ),
+        (
+            "face above safe height",
+            |k| {
+                k.step();
+                k.m.start(TouchRequest { lowest_face_m: 0.3, ..request() }, k.now_s)
+            },
+            |e| matches!(e, TouchError::InvalidRequest(_)),
+        ),
+        (
+            "NaN target",
+            |k| {
+                k.step();
+                k.m.start(TouchRequest { target: Point3::new(f64::NAN, 0.0, 0.22), ..request() }, k.now_s)
+            },
+            |e| matches!(e, TouchError::InvalidRequest(_)),
+        ),
+        (
+            "NaN now",
+            |k| {
+                k.step();
+                k.m.start(request(), f64::NAN)
+            },
+            |e| matches!(e, TouchError::InvalidTime(_)),
+        ),
+        (
+            "reset while busy",
+            |k| {
+                k.start()?;
+                k.m.reset().map(|_| Output::default())
+            },
+            |e| *e == TouchError::Busy(PhaseKind::Rise),
+        ),
+    ];
+    for (name, call, check) in cases {
+        let mut k = Kin::new(TouchParams::default());
+        let err = call(&mut k).expect_err(name);
+        assert!(check(&err), "{name}: {err}");
+    }
+}
+
+#[test]
+fn touch_phase_sequence_with_bias() {
+    let mut k = Kin::new(TouchParams::default());
+    k.bias = Vector3::new(0.0, 1.0, 5.0);
+    k.start().expect("start");
+    k.run();
+    use PhaseKind::*;
+    assert_eq!(k.entered(), [Rise, Travel, Tare, Descend, Release, Retract, Done]);
+    let Some(Ok(TouchResult::Contact(c))) = k.outcome() else { panic!("{:?}", k.outcome()) };
+    // Linear floor: 3 N at 3 mm deep, bias removed by the tare.
+    assert!((c.height_m - (FLOOR_Z - 0.003)).abs() < 1e-4, "{}", c.height_m);
+    assert!((k.m.bias().expect("tared") - k.bias).norm() < 1e-9);
+    assert_eq!(k.m.start(request(), k.now_s).map(|_| ()), Ok(()), "a new touch may start after Done");
+}
+
+#[test]
+fn touch_opposite_sensor_sign_with_force_sign() {
+    let mut k = Kin::new(TouchParams { force_sign: -1.0, ..TouchParams::default() });
+    k.sensor_sign = -1.0;
+    k.start().expect("start");
+    k.run();
+    assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());
+}
+
+#[test]
+fn touch_cancel_in_every_busy_phase_table() {
+    use PhaseKind::*;
+    for phase in [Rise, Travel, Tare, Descend, Release, Retract] {
+        let mut k = Kin::new(TouchParams { release_s: 1.0, ..TouchParams::default() });
+        k.start().expect("start");
+        k.run_until(phase);
+        if phase == Descend {
+            k.step();
+        }
+        let out = k.m.cancel(k.now_s).expect("cancel");
+        assert!(out.events.contains(&Event::Entered(Retract)), "{phase:?}");
+        k.record(out);
+        k.run();
+        assert_eq!(k.outcome(), Some(Ok(TouchResult::Canceled)), "{phase:?}");
+        assert!((k.tcp.z - 0.22).abs() < 1e-9, "{phase:?}: at {}", k.tcp.z);
+        assert_eq!(k.m.cancel(k.now_s).map(|_| ()), Err(TouchError::NotBusy));
+    }
+}
+
+#[test]
+fn touch_guard_trips_table() {
+    type Case = (&'static str, PhaseKind, fn(&mut Kin), fn(&Trip) -> bool);
+    let cases: [Case; 5] = [
+        (
+            "force in rise",
+            PhaseKind::Rise,
+            |k| k.bias = Vector3::new(20.0, 0.0, 0.0),
+            |t| matches!(t, Trip::Force { measured_n, .. } if *measured_n > 19.0),
+        ),
+        ("NaN pose", PhaseKind::Travel, |k| k.tcp.y = f64::NAN, |t| *t == Trip::Invalid { what: Signal::Pose }),
+        ("NaN clock", PhaseKind::Tare, |k| k.now_s = f64::NAN, |t| *t == Trip::Invalid { what: Signal::Clock }),
+        (
+            "infinite wrench",
+            PhaseKind::Descend,
+            |k| k.bias.z = f64::INFINITY,
+            |t| *t == Trip::Invalid { what: Signal::Wrench },
+        ),
+        (
+            "samples stop",
+            PhaseKind::Descend,
+            |k| k.now_s += 0.2,
+            |t| matches!(t, Trip::Stale { what: Signal::Wrench, age_s } if *age_s > 0.05),
+        ),
+    ];
+    for (name, phase, inject, check) in cases {
+        let mut k = Kin::new(TouchParams::default());
+        k.start().expect("start");
+        k.run_until(phase);
+        let before = k.tcp;
+        inject(&mut k);
+        // Without samples (the clock alone moves on) only `tick` sees the fault.
+        if name == "samples stop" || name == "NaN clock" {
+            let out = k.m.tick(k.now_s);
+            k.record(out);
+        } else {
+            k.step();
+        }
+        let Some(Err(trip)) = k.outcome() else { panic!("{name}: {:?}", k.outcome()) };
+        assert!(check(&trip), "{name}: {trip:?}");
+        assert_eq!(k.m.phase(), PhaseKind::Tripped);
+        let hold = k.last.expect("hold").position;
+        assert!((hold - before).norm() < 0.006, "{name}: hold {hold:?} from {before:?}");
+        assert_eq!(k.m.start(request(), 0.0).map(|_| ()), Err(TouchError::Tripped(trip)), "{name}");
+        assert_eq!(k.m.reset(), Ok(()));
+        assert_eq!(k.m.phase(), PhaseKind::Idle);
+    }
+}
+
+#[test]
+fn touch_invalid_samples_dropped_while_idle() {
+    let mut k = Kin::new(TouchParams::default());
+    let bad = WrenchSample { stamp_s: 0.0, force: Vector3::new(f64::NAN, 0.0, 0.0), torque: Vector3::zeros() };
+    assert_eq!(k.m.on_wrench(bad, 0.0), Output::default());
+    assert_eq!(k.m.tick(0.0), Output::default());
+    k.start().expect("a good pose after the bad wrench starts fine");
+}
