@@ -130,6 +130,9 @@ impl TouchMachine {
 
     /// Starts a touch from the measured TCP pose; returns the first setpoint.
     ///
+    /// The rise goes along n to exactly the safe height (down to it, when the TCP starts above),
+    /// so the travel is in the safe plane. Until the tare, the force guard sees the raw force.
+    ///
     /// The descent moves the equilibrium down to `lowest_face − margin − threshold / k_n`: a
     /// TCP resting on anything above the bottom then presses with at least the threshold, and a
     /// free TCP passes the bottom (no contact).
