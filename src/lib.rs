@@ -12,3 +12,4 @@ pub mod map;
 pub mod registration;
 pub mod rng;
 pub mod sim;
+pub mod touch;
