@@ -1,0 +1,19 @@
+cmake_minimum_required(VERSION 3.8)
+project(touch_locator_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(action_msgs REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "action/LocateHole.action"
+  "msg/ImpedanceSetpoint.msg"
+  "msg/Touch.msg"
+  DEPENDENCIES builtin_interfaces geometry_msgs std_msgs action_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()
