@@ -10,3 +10,4 @@ pub mod bench;
 pub mod map;
 pub mod registration;
 pub mod rng;
+pub mod ros;

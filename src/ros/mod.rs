@@ -1,0 +1,4 @@
+//! The ROS 2 edge: message mirrors and the node's parameters, adapted to ros2-client.
+//! Pure parts only; nothing here opens a DDS participant.
+
+pub mod msgs;

@@ -1,0 +1,343 @@
+//! Serde mirrors of the ROS 2 messages the node speaks, in field order.
+//!
+//! ros2-client sends any `Serialize + DeserializeOwned` type that implements its empty
+//! [`ros2_client::Message`] trait, CDR-encoded by RustDDS (`CDRSerializerAdapter`, little
+//! endian): so a mirror is correct when its fields have the order and the CDR types of the
+//! `.msg` definition. Each mirror also carries its ROS type name and field list
+//! ([`RosType`]); the tests compare those with the files in `msg/` so they cannot drift.
+//!
+//! Conversions to nalgebra live in [`convert`]; [`to_cdr`] / [`from_cdr`] give the exact
+//! bytes a ros2-client publisher puts on the wire (encapsulation header included), which is
+//! also what an MCAP `cdr` channel stores.
+
+mod convert;
+#[cfg(test)]
+mod tests;
+
+pub use convert::QuaternionError;
+/// `builtin_interfaces/msg/Time`: ros2-client's own, serialized as `int32 sec, uint32 nanosec`.
+pub use ros2_client::builtin_interfaces::Time;
+
+use rustdds::no_key::SerializerAdapter;
+use rustdds::serialization::{deserialize_from_cdr_with_rep_id, CDRSerializerAdapter};
+use rustdds::RepresentationIdentifier;
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+/// A ROS interface type mirrored in Rust.
+pub trait RosType {
+    /// Full ROS type name, e.g. `geometry_msgs/msg/Point`, `touch_locator_msgs/action/LocateHole_Goal`.
+    const TYPE_NAME: &'static str;
+    /// `(ROS type, field name)` in definition order, as written in the `.msg` file.
+    const FIELDS: &'static [(&'static str, &'static str)];
+}
+
+/// Declares a message struct with public fields, its [`RosType`] and the empty
+/// [`ros2_client::Message`] impl, from one list of `"ros_type" name: RustType` fields.
+macro_rules! ros_message {
+    (
+        $(#[$meta:meta])*
+        pub struct $name:ident = $type_name:literal {
+            $( $(#[$fmeta:meta])* $ros:literal $field:ident : $rty:ty ),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        pub struct $name {
+            $( $(#[$fmeta])* pub $field: $rty, )*
+        }
+        impl ros2_client::Message for $name {}
+        impl RosType for $name {
+            const TYPE_NAME: &'static str = $type_name;
+            const FIELDS: &'static [(&'static str, &'static str)] = &[$(($ros, stringify!($field))),*];
+        }
+    };
+}
+
+impl RosType for Time {
+    const TYPE_NAME: &'static str = "builtin_interfaces/msg/Time";
+    const FIELDS: &'static [(&'static str, &'static str)] = &[("int32", "sec"), ("uint32", "nanosec")];
+}
+
+ros_message! {
+    /// `std_msgs/msg/Header`.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct Header = "std_msgs/msg/Header" {
+        "builtin_interfaces/Time" stamp: Time,
+        "string" frame_id: String,
+    }
+}
+
+impl Default for Header {
+    fn default() -> Self {
+        Header { stamp: Time::ZERO, frame_id: String::new() }
+    }
+}
+
+impl Header {
+    /// A header with the given stamp and frame.
+    pub fn new(stamp: Time, frame_id: impl Into<String>) -> Self {
+        Header { stamp, frame_id: frame_id.into() }
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Point` (metres in this node).
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Point = "geometry_msgs/msg/Point" {
+        "float64" x: f64,
+        "float64" y: f64,
+        "float64" z: f64,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Quaternion`. `Default` is the identity (ROS's default `w = 1`);
+    /// see [`Quaternion::to_unit`] for the goal's "all zeros = identity" rule.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    pub struct Quaternion = "geometry_msgs/msg/Quaternion" {
+        "float64" x: f64,
+        "float64" y: f64,
+        "float64" z: f64,
+        "float64" w: f64,
+    }
+}
+
+impl Default for Quaternion {
+    fn default() -> Self {
+        Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 }
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Vector3`.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Vector3 = "geometry_msgs/msg/Vector3" {
+        "float64" x: f64,
+        "float64" y: f64,
+        "float64" z: f64,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Pose`.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Pose = "geometry_msgs/msg/Pose" {
+        "geometry_msgs/Point" position: Point,
+        "geometry_msgs/Quaternion" orientation: Quaternion,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/PoseStamped`: the equilibrium pose of the impedance controller.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct PoseStamped = "geometry_msgs/msg/PoseStamped" {
+        "std_msgs/Header" header: Header,
+        "geometry_msgs/Pose" pose: Pose,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Wrench` (N, N·m).
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Wrench = "geometry_msgs/msg/Wrench" {
+        "geometry_msgs/Vector3" force: Vector3,
+        "geometry_msgs/Vector3" torque: Vector3,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/WrenchStamped`: Franka's external wrench.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct WrenchStamped = "geometry_msgs/msg/WrenchStamped" {
+        "std_msgs/Header" header: Header,
+        "geometry_msgs/Wrench" wrench: Wrench,
+    }
+}
+
+ros_message! {
+    /// `sensor_msgs/msg/JointState`; arrays may be empty or shorter than `name`.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct JointState = "sensor_msgs/msg/JointState" {
+        "std_msgs/Header" header: Header,
+        "string[]" name: Vec<String>,
+        "float64[]" position: Vec<f64>,
+        "float64[]" velocity: Vec<f64>,
+        "float64[]" effort: Vec<f64>,
+    }
+}
+
+ros_message! {
+    /// The goal of `touch_locator_msgs/action/LocateHole`.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct LocateHoleGoal = "touch_locator_msgs/action/LocateHole_Goal" {
+        /// Bundled map name (file stem in maps/) or a path to a map YAML.
+        "string" map: String,
+        /// Robot frame: believed goal point, raised along the normal to a safe height.
+        "geometry_msgs/Point" initial_guess: Point,
+        /// Map frame orientation in the robot frame; all zeros = identity.
+        "geometry_msgs/Quaternion" map_orientation: Quaternion,
+        "bool" base_height_known: bool,
+        /// Robot-frame height of the base plane along the normal (z0), metres.
+        "float64" base_height: f64,
+        /// "" = parameter `strategy`.
+        "string" strategy: String,
+        /// 0 = parameter `max_touches`.
+        "uint32" max_touches: u32,
+    }
+}
+
+ros_message! {
+    /// The result of `LocateHole`; `outcome` is one of the constants (see [`Outcome`]).
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct LocateHoleResult = "touch_locator_msgs/action/LocateHole_Result" {
+        "uint8" outcome: u8,
+        "string" message: String,
+        /// Robot frame: the touch point inside the goal region.
+        "geometry_msgs/Point" hole_position: Point,
+        "uint32" touches: u32,
+        "float64" elapsed_s: f64,
+        /// The z0 used (estimated when it was unknown).
+        "float64" base_height: f64,
+    }
+}
+
+impl LocateHoleResult {
+    pub const SUCCEEDED: u8 = 0;
+    pub const NOT_FOUND: u8 = 1;
+    pub const INCONSISTENT: u8 = 2;
+    pub const FORCE_LIMIT: u8 = 3;
+    pub const SENSOR_FAULT: u8 = 4;
+    pub const CANCELED: u8 = 5;
+    pub const INVALID_GOAL: u8 = 6;
+    /// `(ROS type, name, value)` of the constants, in definition order.
+    pub const CONSTANTS: &'static [(&'static str, &'static str, u8)] = &[
+        ("uint8", "SUCCEEDED", Self::SUCCEEDED),
+        ("uint8", "NOT_FOUND", Self::NOT_FOUND),
+        ("uint8", "INCONSISTENT", Self::INCONSISTENT),
+        ("uint8", "FORCE_LIMIT", Self::FORCE_LIMIT),
+        ("uint8", "SENSOR_FAULT", Self::SENSOR_FAULT),
+        ("uint8", "CANCELED", Self::CANCELED),
+        ("uint8", "INVALID_GOAL", Self::INVALID_GOAL),
+    ];
+
+    /// The typed outcome, `None` for a value no constant names.
+    pub fn outcome(&self) -> Option<Outcome> {
+        Outcome::from_code(self.outcome)
+    }
+}
+
+/// The outcome constants of `LocateHole_Result` as an enum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Outcome {
+    Succeeded = LocateHoleResult::SUCCEEDED,
+    /// Touch budget spent.
+    NotFound = LocateHoleResult::NOT_FOUND,
+    /// Every hypothesis eliminated (deterministic modes).
+    Inconsistent = LocateHoleResult::INCONSISTENT,
+    ForceLimit = LocateHoleResult::FORCE_LIMIT,
+    /// Stale, missing or invalid wrench / joint states.
+    SensorFault = LocateHoleResult::SENSOR_FAULT,
+    Canceled = LocateHoleResult::CANCELED,
+    /// Unknown map, bad quaternion, outside the workspace ...
+    InvalidGoal = LocateHoleResult::INVALID_GOAL,
+}
+
+impl Outcome {
+    pub const ALL: [Outcome; 7] = [
+        Outcome::Succeeded,
+        Outcome::NotFound,
+        Outcome::Inconsistent,
+        Outcome::ForceLimit,
+        Outcome::SensorFault,
+        Outcome::Canceled,
+        Outcome::InvalidGoal,
+    ];
+
+    /// The wire value.
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+
+    pub fn from_code(code: u8) -> Option<Outcome> {
+        Outcome::ALL.into_iter().find(|o| o.code() == code)
+    }
+}
+
+ros_message! {
+    /// The feedback of `LocateHole`.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct LocateHoleFeedback = "touch_locator_msgs/action/LocateHole_Feedback" {
+        /// Touches so far.
+        "uint32" touch: u32,
+        /// height_estimation | registration | spiral | moving.
+        "string" phase: String,
+        /// Last contact, robot frame.
+        "geometry_msgs/Point" contact: Point,
+        /// Region index of the last contact, -1 none.
+        "int32" region: i32,
+        /// m² of the current search region S_s.
+        "float64" candidate_area: f64,
+        /// Current estimate of the goal point, robot frame.
+        "geometry_msgs/Point" estimate: Point,
+    }
+}
+
+ros_message! {
+    /// `touch_locator_msgs/msg/ImpedanceSetpoint`: pose and stiffness together.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct ImpedanceSetpoint = "touch_locator_msgs/msg/ImpedanceSetpoint" {
+        "std_msgs/Header" header: Header,
+        "geometry_msgs/Pose" pose: Pose,
+        /// Translational x, y, z (N/m), then rotational x, y, z (N·m/rad).
+        "float64[6]" stiffness: [f64; 6],
+        /// Per axis, same order; 1.0 = critically damped.
+        "float64[6]" damping_ratio: [f64; 6],
+    }
+}
+
+ros_message! {
+    /// `touch_locator_msgs/msg/Touch`: one completed touch (see msg/msg/Touch.msg).
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Touch = "touch_locator_msgs/msg/Touch" {
+        "std_msgs/Header" header: Header,
+        "uint32" index: u32,
+        "geometry_msgs/Point" target: Point,
+        "geometry_msgs/Point" contact: Point,
+        "bool" contact_found: bool,
+        "int32" region: i32,
+        "string" region_name: String,
+        "float64" force_n: f64,
+        "float64" candidate_area: f64,
+        "string" phase: String,
+    }
+}
+
+/// A CDR payload that could not be encoded or decoded.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("CDR: {0}")]
+pub struct CdrError(pub String);
+
+/// The serialized payload exactly as a ros2-client publisher sends it: the 4-byte
+/// encapsulation header (CDR little endian, options 0) and the CDR body.
+pub fn to_cdr<T: Serialize>(message: &T) -> Result<Vec<u8>, CdrError> {
+    let encoding = <CDRSerializerAdapter<T> as SerializerAdapter<T>>::output_encoding();
+    let body =
+        <CDRSerializerAdapter<T> as SerializerAdapter<T>>::to_bytes(message).map_err(|e| CdrError(e.to_string()))?;
+    let mut out = Vec::with_capacity(4 + body.len());
+    out.extend_from_slice(&encoding.to_bytes());
+    out.extend_from_slice(&[0, 0]);
+    out.extend_from_slice(&body);
+    Ok(out)
+}
+
+/// Decodes a payload written by [`to_cdr`] or any ROS 2 publisher (CDR, either endianness).
+pub fn from_cdr<T: DeserializeOwned>(payload: &[u8]) -> Result<T, CdrError> {
+    if payload.len() < 4 {
+        return Err(CdrError(format!("payload of {} bytes has no encapsulation header", payload.len())));
+    }
+    let encoding = RepresentationIdentifier::from_bytes(&payload[..2]).map_err(|e| CdrError(e.to_string()))?;
+    if encoding != RepresentationIdentifier::CDR_LE && encoding != RepresentationIdentifier::CDR_BE {
+        return Err(CdrError(format!("unsupported encapsulation {encoding:?}")));
+    }
+    deserialize_from_cdr_with_rep_id::<T>(&payload[4..], encoding).map(|(v, _)| v).map_err(|e| CdrError(e.to_string()))
+}
