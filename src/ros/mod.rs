@@ -2,3 +2,4 @@
 //! Pure parts only; nothing here opens a DDS participant.
 
 pub mod msgs;
+pub mod params;
