@@ -11,5 +11,7 @@ pub mod kinematics;
 pub mod map;
 pub mod registration;
 pub mod rng;
+pub mod ros;
+
 pub mod sim;
 pub mod touch;
