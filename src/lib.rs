@@ -3,8 +3,10 @@
 //! Sensors 2025).
 //!
 //! The pure core: [`map`] (the prior map), [`registration`] (which point to touch next, what
-//! each touch tells), [`bench`] (a seeded touch model and the Table 1 benchmark). No I/O and
-//! no clock inside the core; drivers feed it.
+//! each touch tells), [`touch`] (the guarded touch move), [`session`] (one goal: both glued),
+//! [`kinematics`] (FR3 forward/inverse kinematics), [`bench`] (a seeded touch model and the
+//! Table 1 benchmark), [`sim`] (the simulated arm's physics). No I/O and no clock inside; the
+//! drivers feed them: [`ros`] (the ROS 2 node and simulated FR3 over DDS).
 
 pub mod bench;
 pub mod kinematics;
@@ -12,6 +14,6 @@ pub mod map;
 pub mod registration;
 pub mod rng;
 pub mod ros;
-
+pub mod session;
 pub mod sim;
 pub mod touch;

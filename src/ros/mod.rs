@@ -1,5 +1,6 @@
 //! The ROS 2 edge: message mirrors and the node's parameters, adapted to ros2-client.
 //! Pure parts only; nothing here opens a DDS participant.
 
+pub mod context;
 pub mod msgs;
 pub mod params;

@@ -1,0 +1,305 @@
+//! One `locate_hole` goal: the registration core and the guarded touch, glued (sans-IO).
+//!
+//! A [`Session`] owns a [`Search`] and a [`TouchMachine`]. Its driver (the ROS node, or a
+//! bag replay) feeds wrench samples, TCP poses and the time; it returns the setpoints to
+//! send and what happened ([`SessionEvent`]): a touch record and feedback after every touch,
+//! and the result once. Nothing here reads a clock or does I/O, so a recorded search replays
+//! exactly.
+
+use crate::map::{Map, RegionId};
+use crate::registration::{Finish, Observation, Outcome, Phase, Progress, Request, Search, SearchParams, Setup};
+use crate::touch::{Event, Output, PoseSample, Setpoint, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip, WrenchSample};
+use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
+use std::sync::Arc;
+
+/// How a goal ended; the codes of `LocateHole.action`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "SCREAMING_SNAKE_CASE")]
+pub enum GoalOutcome {
+    Succeeded = 0,
+    NotFound = 1,
+    Inconsistent = 2,
+    ForceLimit = 3,
+    SensorFault = 4,
+    Canceled = 5,
+    InvalidGoal = 6,
+}
+
+impl GoalOutcome {
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+}
+
+/// The end of a goal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalResult {
+    pub outcome: GoalOutcome,
+    pub message: String,
+    pub hole_position: Option<Point3<f64>>,
+    pub touches: u32,
+    pub elapsed_s: f64,
+    pub base_height_m: Option<f64>,
+}
+
+/// One completed touch (the `~/touches` message).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TouchRecord {
+    pub index: u32,
+    pub target: Point3<f64>,
+    pub contact: Option<Point3<f64>>,
+    pub region: Option<RegionId>,
+    pub region_name: String,
+    pub force_n: f64,
+    pub candidate_area_m2: f64,
+    pub phase: Phase,
+}
+
+/// What a session produced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SessionEvent {
+    Setpoint(Setpoint),
+    Touch(TouchRecord),
+    Feedback(Progress),
+    Finished(GoalResult),
+}
+
+/// A goal, validated.
+#[derive(Debug, Clone)]
+pub struct GoalSpec {
+    pub map: Arc<Map>,
+    pub setup: Setup,
+    pub search: SearchParams,
+    pub touch: TouchParams,
+    /// TCP orientation while touching.
+    pub orientation: UnitQuaternion<f64>,
+    /// Clearance above the highest face for travelling (m).
+    pub clearance_m: f64,
+    pub seed: u64,
+}
+
+/// Why a goal cannot start.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct InvalidGoal(pub String);
+
+/// How far below the initial guess a first touch may find the object when its base height
+/// is unknown (m).
+const UNKNOWN_DEPTH_M: f64 = 0.15;
+
+/// A goal in progress.
+pub struct Session {
+    search: Search,
+    touch: TouchMachine,
+    normal: Unit<Vector3<f64>>,
+    orientation: UnitQuaternion<f64>,
+    clearance_m: f64,
+    started_s: f64,
+    /// The touch in flight: its target and phase.
+    current: Option<(Point3<f64>, Phase)>,
+    finished: Option<GoalResult>,
+}
+
+impl Session {
+    /// Starts a goal: the first touch's setpoint comes with the returned events.
+    pub fn start(spec: GoalSpec, pose: PoseSample, now_s: f64) -> Result<(Session, Vec<SessionEvent>), InvalidGoal> {
+        if spec.search.strategy.slides() {
+            return Err(InvalidGoal(format!(
+                "strategy `{}` slides in contact, which the node does not drive; use it in `touch_locator bench`",
+                spec.search.strategy
+            )));
+        }
+        let normal = Unit::new_normalize(spec.setup.base_from_map * Vector3::z());
+        let mut touch = TouchMachine::new(spec.touch.clone()).map_err(|e| InvalidGoal(e.to_string()))?;
+        let search = Search::new(spec.map.clone(), spec.search.clone(), spec.setup.clone(), spec.seed)
+            .map_err(|e| InvalidGoal(e.to_string()))?;
+        touch.on_pose(pose, now_s);
+        let mut s = Session {
+            search,
+            touch,
+            normal,
+            orientation: spec.orientation,
+            clearance_m: spec.clearance_m,
+            started_s: now_s,
+            current: None,
+            finished: None,
+        };
+        let mut events = Vec::new();
+        s.next_touch(now_s, &mut events).map_err(InvalidGoal)?;
+        Ok((s, events))
+    }
+
+    pub fn is_finished(&self) -> bool {
+        self.finished.is_some()
+    }
+
+    pub fn search(&self) -> &Search {
+        &self.search
+    }
+
+    /// Heights along n: where travelling is safe, and the lowest face the probe can meet.
+    fn heights(&self) -> (f64, f64) {
+        let map = self.search.map();
+        let guess = self.normal.dot(&self.search.setup().initial_guess.coords);
+        match self.search.base_height() {
+            Some(z0) => ((z0 + map.top_height_m() + self.clearance_m).max(guess), z0 + map.bottom_height_m()),
+            None => (guess, guess - UNKNOWN_DEPTH_M),
+        }
+    }
+
+    /// Asks the search for the next move and starts its touch, or finishes.
+    fn next_touch(&mut self, now_s: f64, events: &mut Vec<SessionEvent>) -> Result<(), String> {
+        match self.search.poll() {
+            Request::Finished(f) => {
+                self.finish_search(f, now_s, events);
+                Ok(())
+            }
+            Request::Slide { .. } => {
+                self.finish(GoalOutcome::InvalidGoal, "sliding is not supported by the node".into(), now_s, events);
+                Ok(())
+            }
+            Request::Touch { target, phase } => {
+                let (safe, lowest) = self.heights();
+                let req = TouchRequest { target, normal: self.normal, orientation: self.orientation, safe_height_m: safe, lowest_face_m: lowest };
+                let out = self.touch.start(req, now_s).map_err(|e| format!("touch {} cannot start: {e}", self.search.touches() + 1))?;
+                self.current = Some((target, phase));
+                self.handle(out, now_s, events);
+                Ok(())
+            }
+        }
+    }
+
+    pub fn on_wrench(&mut self, sample: WrenchSample, now_s: f64) -> Vec<SessionEvent> {
+        let out = self.touch.on_wrench(sample, now_s);
+        self.collect(out, now_s)
+    }
+
+    pub fn on_pose(&mut self, sample: PoseSample, now_s: f64) -> Vec<SessionEvent> {
+        let out = self.touch.on_pose(sample, now_s);
+        self.collect(out, now_s)
+    }
+
+    pub fn tick(&mut self, now_s: f64) -> Vec<SessionEvent> {
+        let out = self.touch.tick(now_s);
+        self.collect(out, now_s)
+    }
+
+    /// Cancel: retract to the safe height, then CANCELED.
+    pub fn cancel(&mut self, now_s: f64) -> Vec<SessionEvent> {
+        let mut events = Vec::new();
+        if self.finished.is_some() {
+            return events;
+        }
+        match self.touch.cancel(now_s) {
+            Ok(out) => self.handle(out, now_s, &mut events),
+            Err(_) => self.finish(GoalOutcome::Canceled, "canceled between touches".into(), now_s, &mut events),
+        }
+        events
+    }
+
+    fn collect(&mut self, out: Output, now_s: f64) -> Vec<SessionEvent> {
+        let mut events = Vec::new();
+        if self.finished.is_none() {
+            self.handle(out, now_s, &mut events);
+        }
+        events
+    }
+
+    fn handle(&mut self, out: Output, now_s: f64, events: &mut Vec<SessionEvent>) {
+        if let Some(sp) = out.setpoint {
+            events.push(SessionEvent::Setpoint(sp));
+        }
+        for ev in out.events {
+            match ev {
+                Event::Done(TouchResult::Contact(c)) => {
+                    let force = c.normal_force_n;
+                    self.observed(Observation::Contact(c.position), Some(c.position), force, now_s, events)
+                }
+                Event::Done(TouchResult::NoContact) => self.observed(Observation::NoContact, None, 0.0, now_s, events),
+                Event::Done(TouchResult::Canceled) => {
+                    self.finish(GoalOutcome::Canceled, "canceled; the probe was retracted to the safe height".into(), now_s, events)
+                }
+                Event::Tripped(trip) => {
+                    let (outcome, msg) = match trip {
+                        Trip::Force { measured_n, limit_n } => (
+                            GoalOutcome::ForceLimit,
+                            format!("force {measured_n:.1} N above max_force {limit_n:.1} N; backed off along the normal"),
+                        ),
+                        Trip::Stale { what, age_s } => (
+                            GoalOutcome::SensorFault,
+                            format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
+                        ),
+                        Trip::Invalid { what } => {
+                            (GoalOutcome::SensorFault, format!("{what:?} input had NaN or infinite values; holding position"))
+                        }
+                        Trip::Blocked { height_m, normal_force_n } => (
+                            GoalOutcome::SensorFault,
+                            format!("descent blocked at {height_m:.4} m with {normal_force_n:.2} N along n: check force_sign and the workspace bounds"),
+                        ),
+                    };
+                    self.finish(outcome, msg, now_s, events);
+                }
+                Event::Entered(_) | Event::Contact(_) => {}
+            }
+            if self.finished.is_some() {
+                return;
+            }
+        }
+    }
+
+    fn observed(&mut self, obs: Observation, contact: Option<Point3<f64>>, force_n: f64, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let (target, phase) = self.current.take().unwrap_or((self.search.setup().initial_guess, Phase::Registration));
+        if let Err(e) = self.search.observe(obs) {
+            self.finish(GoalOutcome::SensorFault, format!("contact rejected: {e}"), now_s, events);
+            return;
+        }
+        let progress = self.search.progress();
+        let map = self.search.map();
+        events.push(SessionEvent::Touch(TouchRecord {
+            index: self.search.touches(),
+            target,
+            contact,
+            region: progress.last_region,
+            region_name: progress.last_region.map_or_else(String::new, |r| map.regions[r].name.clone()),
+            force_n,
+            candidate_area_m2: progress.candidate_area_m2,
+            phase,
+        }));
+        events.push(SessionEvent::Feedback(progress));
+        let _ = self.touch.reset();
+        if let Err(e) = self.next_touch(now_s, events) {
+            self.finish(GoalOutcome::SensorFault, e, now_s, events);
+        }
+    }
+
+    fn finish_search(&mut self, f: Finish, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let outcome = match f.outcome {
+            Outcome::Succeeded => GoalOutcome::Succeeded,
+            Outcome::NotFound => GoalOutcome::NotFound,
+            Outcome::Inconsistent => GoalOutcome::Inconsistent,
+        };
+        let r = GoalResult {
+            outcome,
+            message: f.message,
+            hole_position: f.hole_position,
+            touches: f.touches,
+            elapsed_s: now_s - self.started_s,
+            base_height_m: f.base_height_m,
+        };
+        self.finished = Some(r.clone());
+        events.push(SessionEvent::Finished(r));
+    }
+
+    fn finish(&mut self, outcome: GoalOutcome, message: String, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let r = GoalResult {
+            outcome,
+            message,
+            hole_position: None,
+            touches: self.search.touches(),
+            elapsed_s: now_s - self.started_s,
+            base_height_m: self.search.base_height(),
+        };
+        self.finished = Some(r.clone());
+        events.push(SessionEvent::Finished(r));
+    }
+}
