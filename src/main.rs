@@ -19,6 +19,21 @@ struct Cli {
 enum Command {
     /// Seeded trials of every strategy on every bundled map, as the paper's Table 1.
     Bench(BenchArgs),
+    /// The ROS 2 node: the `locate_hole` action on an FR3 (`--ros-args` as rcl takes them).
+    Node(NodeArgs),
+}
+
+#[derive(clap::Args)]
+struct NodeArgs {
+    /// The robot model (FR3 URDF).
+    #[arg(long, default_value = "config/fr3.urdf")]
+    urdf: PathBuf,
+    /// Keep DDS on loopback whatever ROS_AUTOMATIC_DISCOVERY_RANGE says.
+    #[arg(long)]
+    loopback: bool,
+    /// `--ros-args -p name:=value --params-file FILE -r from:=to __ns:=/ns __node:=name`.
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    ros_args: Vec<String>,
 }
 
 #[derive(clap::Args)]
@@ -66,9 +81,50 @@ struct BenchArgs {
 
 fn main() -> Result<()> {
     let cli = Cli::parse();
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            // RustDDS reports its own shutdown (entities removed after the participant) as errors.
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
+                tracing_subscriber::EnvFilter::new("info,rustdds=warn,rustdds::dds::pubsub=off,ros2_client=warn")
+            }),
+        )
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .with_writer(std::io::stderr)
+        .init();
     match cli.command {
         Command::Bench(args) => run_bench(args),
+        Command::Node(args) => run_node(args),
     }
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime> {
+    Ok(tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?)
+}
+
+/// Resolves once SIGINT or SIGTERM arrives.
+async fn shutdown_signal() {
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    tokio::select! {
+        _ = tokio::signal::ctrl_c() => {}
+        _ = term => {}
+    }
+}
+
+fn run_node(args: NodeArgs) -> Result<()> {
+    let ros = touch_locator::ros::params::parse_ros_args(&args.ros_args).map_err(anyhow::Error::msg)?;
+    if !ros.user_args.is_empty() {
+        bail!("unexpected arguments {:?}: ROS arguments go after --ros-args", ros.user_args);
+    }
+    let urdf = touch_locator::ros::node::find_resource(&args.urdf);
+    let cli = touch_locator::ros::node::NodeOptionsCli { ros, urdf, force_loopback: args.loopback };
+    runtime()?.block_on(touch_locator::ros::node::run_node(cli, shutdown_signal()))
 }
 
 fn run_bench(args: BenchArgs) -> Result<()> {

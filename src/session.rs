@@ -59,6 +59,8 @@ pub struct TouchRecord {
 #[derive(Debug, Clone, PartialEq)]
 pub enum SessionEvent {
     Setpoint(Setpoint),
+    /// The force threshold was crossed; the stop setpoint is the `Setpoint` before this.
+    ContactDetected { normal_force_n: f64, detected_s: f64 },
     Touch(TouchRecord),
     Feedback(Progress),
     Finished(GoalResult),
@@ -98,6 +100,9 @@ pub struct Session {
     /// The touch in flight: its target and phase.
     current: Option<(Point3<f64>, Phase)>,
     finished: Option<GoalResult>,
+    /// Tuning to apply from the next touch on.
+    retune: Option<(SearchParams, TouchParams)>,
+    last_pose: PoseSample,
 }
 
 impl Session {
@@ -123,10 +128,26 @@ impl Session {
             started_s: now_s,
             current: None,
             finished: None,
+            retune: None,
+            last_pose: pose,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events).map_err(InvalidGoal)?;
         Ok((s, events))
+    }
+
+    /// New tuning (σ_d, N_d, budget, touch thresholds and speeds), used from the next touch.
+    pub fn retune(&mut self, search: SearchParams, touch: TouchParams) {
+        self.retune = Some((search, touch));
+    }
+
+    fn apply_retune(&mut self, now_s: f64) -> Result<(), String> {
+        let Some((search, touch)) = self.retune.take() else { return Ok(()) };
+        self.search.retune(search.sigma_d, search.n_d, search.max_touches).map_err(|e| e.to_string())?;
+        let mut machine = TouchMachine::new(touch).map_err(|e| e.to_string())?;
+        machine.on_pose(self.last_pose, now_s);
+        self.touch = machine;
+        Ok(())
     }
 
     pub fn is_finished(&self) -> bool {
@@ -159,6 +180,7 @@ impl Session {
                 Ok(())
             }
             Request::Touch { target, phase } => {
+                self.apply_retune(now_s)?;
                 let (safe, lowest) = self.heights();
                 let req = TouchRequest { target, normal: self.normal, orientation: self.orientation, safe_height_m: safe, lowest_face_m: lowest };
                 let out = self.touch.start(req, now_s).map_err(|e| format!("touch {} cannot start: {e}", self.search.touches() + 1))?;
@@ -175,6 +197,9 @@ impl Session {
     }
 
     pub fn on_pose(&mut self, sample: PoseSample, now_s: f64) -> Vec<SessionEvent> {
+        if sample.position.coords.iter().chain(sample.orientation.coords.iter()).all(|v| v.is_finite()) {
+            self.last_pose = sample;
+        }
         let out = self.touch.on_pose(sample, now_s);
         self.collect(out, now_s)
     }
@@ -239,7 +264,10 @@ impl Session {
                     };
                     self.finish(outcome, msg, now_s, events);
                 }
-                Event::Entered(_) | Event::Contact(_) => {}
+                Event::Contact(c) => {
+                    events.push(SessionEvent::ContactDetected { normal_force_n: c.normal_force_n, detected_s: c.detected_s })
+                }
+                Event::Entered(_) => {}
             }
             if self.finished.is_some() {
                 return;

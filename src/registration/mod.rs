@@ -208,6 +208,14 @@ impl Search {
         self.touches
     }
 
+    /// Retunes σ_d, N_d and the touch budget from the next move on (`ros2 param set`).
+    pub fn retune(&mut self, sigma_d: f64, n_d: u32, max_touches: u32) -> Result<(), ParamError> {
+        let next = SearchParams { sigma_d, n_d, max_touches, ..self.params.clone() };
+        next.validate()?;
+        self.params = next;
+        Ok(())
+    }
+
     /// Robot-frame point above offset `delta`.
     pub fn target_of(&self, delta: Cell) -> Point3<f64> {
         let r = self.map.resolution_m;

@@ -1,0 +1,425 @@
+//! The `touch_locator` ROS 2 node: topics, the `locate_hole` action, parameters.
+//!
+//! One driver loop pumps the pure [`Session`]: wrench samples and joint states go in as they
+//! arrive (a contact stop is published from the very wrench sample that crossed the
+//! threshold), a 1 ms tick advances the motion, setpoints go out on the equilibrium-pose and
+//! impedance-setpoint topics. Goals and cancels arrive through channels fed by their own
+//! tasks, results are sent by tasks of their own (ros2-client's `send_result_response`
+//! waits for the client to ask), so the loop never blocks on a client.
+
+use super::context::{make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
+use super::goal::{feedback_msg, goal_spec, result_msg, touch_msg, touch_params, MapCache};
+use super::msgs::{
+    Header, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Pose, PoseStamped,
+    Time, Touch, WrenchStamped,
+};
+use super::params::{load_params_file, NodeParams, RosArgs};
+use crate::kinematics::Fr3Model;
+use crate::session::{GoalOutcome, GoalResult, Session, SessionEvent};
+use crate::touch::{PoseSample, Setpoint, WrenchSample};
+use anyhow::{Context as _, Result};
+use futures::StreamExt;
+use ros2_client::action::{self, ActionServerQosPolicies, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
+use ros2_client::qos::{Durability, History};
+use ros2_client::{ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, QosProfile, ServiceMapping};
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use tokio::sync::mpsc;
+use tracing::{debug, info, info_span, warn, Instrument};
+
+type Server = AsyncActionServer<LocateHoleGoal, LocateHoleResult, LocateHoleFeedback>;
+type Handle = ExecutingGoalHandle<LocateHoleGoal>;
+
+/// What the node is started with.
+#[derive(Debug, Clone)]
+pub struct NodeOptionsCli {
+    pub ros: RosArgs,
+    pub urdf: PathBuf,
+    /// Restrict DDS to loopback whatever the environment says.
+    pub force_loopback: bool,
+}
+
+/// A bundled file (`config/…`, `maps/…`): as given when it exists, else in the crate's own
+/// folder (so the binary works from any directory of a source checkout).
+pub fn find_resource(path: &std::path::Path) -> PathBuf {
+    if path.exists() || path.is_absolute() {
+        return path.to_path_buf();
+    }
+    let bundled = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+    if bundled.exists() {
+        bundled
+    } else {
+        path.to_path_buf()
+    }
+}
+
+/// The parameters from the defaults, `--params-file`s and `-p` overrides, in that order.
+pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams> {
+    let mut params = NodeParams::default();
+    for file in &ros.params_files {
+        let values = load_params_file(file, node).map_err(anyhow::Error::msg)?;
+        params.apply(&file.display().to_string(), &values).map_err(anyhow::Error::msg)?;
+    }
+    let overrides = ros.param_overrides(node);
+    params.apply("--ros-args -p", &overrides).map_err(anyhow::Error::msg)?;
+    Ok(params)
+}
+
+fn action_qos() -> ActionServerQosPolicies {
+    // ROS 2 action services and feedback are volatile; only the status topic is transient local.
+    let service = QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
+    ActionServerQosPolicies {
+        goal_service: service.clone(),
+        result_service: service.clone(),
+        cancel_service: service,
+        feedback_publisher: reliable_qos(10),
+        status_publisher: reliable_qos(1).durability(Durability::TransientLocal),
+    }
+}
+
+struct Outputs {
+    equilibrium: Publisher<PoseStamped>,
+    setpoint: Publisher<ImpedanceSetpoint>,
+    touches: Publisher<Touch>,
+}
+
+impl Outputs {
+    fn publish_setpoint(&self, sp: &Setpoint) {
+        let header = Header::new(Time::now(), "fr3_link0");
+        let pose = Pose { position: sp.position.into(), orientation: sp.orientation.into() };
+        if let Err(e) = self.equilibrium.publish(PoseStamped { header: header.clone(), pose }) {
+            warn!("equilibrium pose not published: {e:?}");
+        }
+        let msg = ImpedanceSetpoint { header, pose, stiffness: sp.stiffness, damping_ratio: sp.damping_ratio };
+        if let Err(e) = self.setpoint.publish(msg) {
+            warn!("impedance setpoint not published: {e:?}");
+        }
+    }
+}
+
+/// The goal being executed.
+struct Active {
+    handle: Handle,
+    session: Session,
+    span: tracing::Span,
+    /// Latency from receiving a crossing wrench sample to publishing its stop (s).
+    stop_latency_s: Vec<f64>,
+}
+
+/// Runs the node until `stop` resolves.
+pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output = ()>) -> Result<()> {
+    let name = cli.ros.node_name("touch_locator").to_string();
+    let namespace = cli.ros.namespace(&name).to_string();
+    let params = Arc::new(Mutex::new(initial_params(&cli.ros, &name)?));
+    let kin = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
+
+    let context = make_context(cli.force_loopback)?;
+    let snapshot = lock(&params).clone();
+    let (validator_params, setter_params) = (params.clone(), params.clone());
+    // ros2-client runs the set action for every declared value at creation: log only later sets.
+    let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let ready_in_setter = ready.clone();
+    let options = snapshot
+        .declare_all(NodeOptions::new().enable_rosout(true))
+        .parameter_validator(Box::new(move |n, v| lock(&validator_params).check(n, v)))
+        .parameter_set_action(Box::new(move |n, v| {
+            let r = lock(&setter_params).set(n, v);
+            if r.is_ok() && ready_in_setter.load(std::sync::atomic::Ordering::Relaxed) {
+                info!("parameter {n} = {}", show(v));
+            }
+            r
+        }));
+    let mut node = context.new_node(node_name(&namespace, &name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
+    ready.store(true, std::sync::atomic::Ordering::Relaxed);
+    let spinner = node.spinner().map_err(|e| anyhow::anyhow!("spinner: {e:?}"))?;
+    tokio::spawn(async move {
+        if let Err(e) = spinner.spin().await {
+            warn!("spinner stopped: {e:?}");
+        }
+    });
+
+    let topic = |node: &Node, param: &str, pkg: &str, ty: &str| -> Result<rustdds::Topic> {
+        let remapped = cli.ros.remap_name(&name, param);
+        let n = resolve(&remapped, &namespace, &name)?;
+        node.create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10)).map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))
+    };
+    let wrench_topic = topic(&node, &snapshot.wrench_topic, "geometry_msgs", "WrenchStamped")?;
+    let joints_topic = topic(&node, &snapshot.joint_states_topic, "sensor_msgs", "JointState")?;
+    let eq_topic = topic(&node, &snapshot.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
+    let sp_topic = topic(&node, &snapshot.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
+    let touches_topic = topic(&node, &snapshot.touches_topic, "touch_locator_msgs", "Touch")?;
+    let wrench_sub = node.create_subscription::<WrenchStamped>(&wrench_topic, Some(sensor_qos())).map_err(dds)?;
+    let joints_sub = node.create_subscription::<JointState>(&joints_topic, Some(sensor_qos().history(History::KeepLast { depth: 10 }))).map_err(dds)?;
+    let outputs = Outputs {
+        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
+        setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
+        touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
+    };
+    let action_name = resolve(&cli.ros.remap_name(&name, "~/locate_hole"), &namespace, &name)?;
+    let server: Arc<Server> = Arc::new(AsyncActionServer::new(
+        node.create_action_server(ServiceMapping::Enhanced, &action_name, &ActionTypeName::new("touch_locator_msgs", "LocateHole"), action_qos())
+            .map_err(dds)?,
+    ));
+    info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
+
+    let (goal_tx, mut goal_rx) = mpsc::channel::<NewGoalHandle<LocateHoleGoal>>(8);
+    let (cancel_tx, mut cancel_rx) = mpsc::channel(8);
+    spawn_receivers(server.clone(), goal_tx, cancel_tx);
+
+    let start = Instant::now();
+    let now = || start.elapsed().as_secs_f64();
+    let wrenches = wrench_sub.async_stream();
+    let joints = joints_sub.async_stream();
+    tokio::pin!(wrenches, joints);
+    let mut tick = tokio::time::interval(Duration::from_millis(1));
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let mut maps = MapCache::default();
+    let mut last_pose: Option<PoseSample> = None;
+    let mut active: Option<Active> = None;
+    let mut goals_started: u64 = 0;
+    let mut last_published_s = f64::NEG_INFINITY;
+    tokio::pin!(stop);
+    loop {
+        let events: Vec<SessionEvent> = tokio::select! {
+            _ = &mut stop => break,
+            Some(w) = wrenches.next() => match w {
+                Ok((msg, _)) => {
+                    let t = now();
+                    let (force, torque) = msg.wrench.to_vectors();
+                    // Staleness is judged by arrival time: robot and host clocks may differ.
+                    let sample = WrenchSample { stamp_s: t, force, torque };
+                    match &mut active {
+                        Some(a) => {
+                            let ev = a.session.on_wrench(sample, t);
+                            if let Some(SessionEvent::Setpoint(sp)) = ev.first() {
+                                // A stop or a guard's hold: out at once, not at the streaming rate.
+                                outputs.publish_setpoint(sp);
+                                last_published_s = now();
+                                if ev.iter().any(|e| matches!(e, SessionEvent::ContactDetected { .. })) {
+                                    a.stop_latency_s.push(last_published_s - t);
+                                }
+                            }
+                            ev.into_iter().filter(|e| !matches!(e, SessionEvent::Setpoint(_))).collect()
+                        }
+                        None => Vec::new(),
+                    }
+                }
+                Err(e) => { warn!("wrench sample unreadable: {e:?}"); Vec::new() }
+            },
+            Some(j) = joints.next() => match j {
+                Ok((msg, _)) => {
+                    let t = now();
+                    match kin.joints_from_state(&msg.name, &msg.position) {
+                        Ok(q) => {
+                            let tcp = kin.forward(&q);
+                            let sample = PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };
+                            last_pose = Some(sample);
+                            active.as_mut().map_or_else(Vec::new, |a| a.session.on_pose(sample, t))
+                        }
+                        Err(e) => { debug!("joint state unusable: {e}"); Vec::new() }
+                    }
+                }
+                Err(e) => { warn!("joint state unreadable: {e:?}"); Vec::new() }
+            },
+            _ = tick.tick() => {
+                let t = now();
+                if let Some(a) = &mut active {
+                    // Retune between touches: σ_d, N_d and thresholds apply from the next touch.
+                    let p = lock(&params).clone();
+                    a.session.retune(p.search_params(), touch_params(&p));
+                    a.session.tick(t)
+                } else { Vec::new() }
+            },
+            Some(g) = goal_rx.recv() => {
+                if active.is_some() {
+                    info!(goal = ?g.goal_id(), "second goal rejected: one goal at a time");
+                    if let Err(e) = server.reject_goal(g).await { warn!("reject failed: {e:?}"); }
+                    Vec::new()
+                } else {
+                    goals_started += 1;
+                    let p = lock(&params).clone();
+                    match start_goal(&server, g, &p, &mut maps, last_pose, now(), goals_started).await {
+                        Ok(Some((a, ev))) => { active = Some(a); ev }
+                        Ok(None) => Vec::new(),
+                        Err(e) => { warn!("goal not started: {e}"); Vec::new() }
+                    }
+                }
+            },
+            Some(c) = cancel_rx.recv() => {
+                let c: action::CancelHandle = c;
+                match &mut active {
+                    Some(a) if c.contains_goal(&a.handle.goal_id()) => {
+                        info!(parent: &a.span, "cancel requested: retracting");
+                        if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(a.handle.goal_id())).await {
+                            warn!("cancel response failed: {e:?}");
+                        }
+                        a.session.cancel(now())
+                    }
+                    _ => {
+                        if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::empty()).await {
+                            warn!("cancel response failed: {e:?}");
+                        }
+                        Vec::new()
+                    }
+                }
+            },
+        };
+        let t = now();
+        let mut finished = None;
+        for ev in events {
+            match ev {
+                SessionEvent::Setpoint(sp) => {
+                    // Stream the motion at up to 250 Hz; the stop comes from the wrench branch at once.
+                    if t - last_published_s >= 0.004 {
+                        outputs.publish_setpoint(&sp);
+                        last_published_s = t;
+                    }
+                }
+                SessionEvent::Touch(rec) => {
+                    if let Some(a) = &active {
+                        info!(parent: &a.span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
+                            "touch {}: contact {:?} on `{}`, {:.1} mm² left", rec.index, rec.contact.map(|c| [c.x, c.y, c.z]), rec.region_name, rec.candidate_area_m2 * 1e6);
+                    }
+                    if let Err(e) = outputs.touches.publish(touch_msg(&rec, Time::now(), "fr3_link0")) {
+                        warn!("touch not published: {e:?}");
+                    }
+                }
+                SessionEvent::Feedback(p) => {
+                    if let Some(a) = &active {
+                        if let Err(e) = server.publish_feedback(a.handle.clone(), feedback_msg(&p)).await {
+                            warn!("feedback not published: {e:?}");
+                        }
+                    }
+                }
+                SessionEvent::Finished(r) => finished = Some(r),
+                SessionEvent::ContactDetected { normal_force_n, .. } => debug!("contact at {normal_force_n:.2} N"),
+            }
+        }
+        if let Some(r) = finished {
+            if let Some(a) = active.take() {
+                finish_goal(&server, a, r);
+            }
+        }
+    }
+    info!("touch_locator stopping");
+    Ok(())
+}
+
+/// Validates and accepts a goal; an invalid one is accepted and ended INVALID_GOAL at once.
+async fn start_goal(
+    server: &Arc<Server>,
+    g: NewGoalHandle<LocateHoleGoal>,
+    p: &NodeParams,
+    maps: &mut MapCache,
+    pose: Option<PoseSample>,
+    now_s: f64,
+    seed: u64,
+) -> Result<Option<(Active, Vec<SessionEvent>)>, String> {
+    let id = g.goal_id();
+    let goal = server.get_new_goal(g.clone()).ok_or("goal vanished before it was read")?;
+    let span = info_span!("goal", id = %format!("{id:?}"), map = %goal.map);
+    let accepted = server.accept_goal(g).await.map_err(|e| format!("accept: {e:?}"))?;
+    let handle = server.start_executing_goal(accepted).await.map_err(|e| format!("execute: {e:?}"))?;
+    let spec = goal_spec(&goal, p, maps, seed);
+    let fail = |outcome: GoalOutcome, message: String| GoalResult { outcome, message, hole_position: None, touches: 0, elapsed_s: 0.0, base_height_m: None };
+    let started = match (spec, pose) {
+        (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
+        (Ok(_), None) => Err(fail(GoalOutcome::SensorFault, "no joint states received yet: the TCP pose is unknown".into())),
+        (Ok(spec), Some(pose)) => {
+            let strategy = spec.search.strategy;
+            match Session::start(spec, pose, now_s) {
+                Ok((session, events)) => {
+                    info!(parent: &span, strategy = %strategy, "goal accepted: {} from ({:.3}, {:.3}, {:.3})", goal.map, goal.initial_guess.x, goal.initial_guess.y, goal.initial_guess.z);
+                    Ok((session, events))
+                }
+                Err(e) => {
+                    let outcome = if e.0.contains("TCP pose") || e.0.contains("pose is") { GoalOutcome::SensorFault } else { GoalOutcome::InvalidGoal };
+                    Err(fail(outcome, e.0))
+                }
+            }
+        }
+    };
+    match started {
+        Ok((session, events)) => Ok(Some((Active { handle, session, span, stop_latency_s: Vec::new() }, events))),
+        Err(r) => {
+            warn!(parent: &span, "goal refused: {}", r.message);
+            spawn_result(server.clone(), handle, r);
+            Ok(None)
+        }
+    }
+}
+
+fn finish_goal(server: &Arc<Server>, a: Active, r: GoalResult) {
+    let mut lat = a.stop_latency_s.clone();
+    lat.sort_by(f64::total_cmp);
+    let p99 = lat.get(((lat.len() as f64 * 0.99) as usize).min(lat.len().saturating_sub(1))).copied();
+    info!(parent: &a.span, outcome = ?r.outcome, touches = r.touches, elapsed_s = r.elapsed_s,
+        "goal ended {:?}: {} (contact-stop latency p99 {:?} µs over {} stops)", r.outcome, r.message, p99.map(|v| (v * 1e6).round()), lat.len());
+    spawn_result(server.clone(), a.handle, r);
+}
+
+fn spawn_result(server: Arc<Server>, handle: Handle, r: GoalResult) {
+    let status = match r.outcome {
+        GoalOutcome::Succeeded => GoalEndStatus::Succeeded,
+        GoalOutcome::Canceled => GoalEndStatus::Canceled,
+        _ => GoalEndStatus::Aborted,
+    };
+    let msg = result_msg(&r);
+    tokio::spawn(
+        async move {
+            match tokio::time::timeout(Duration::from_secs(60), server.send_result_response(handle, status, msg)).await {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => warn!("result not sent: {e:?}"),
+                Err(_) => warn!("result not sent: the client did not ask for it within 60 s"),
+            }
+        }
+        .in_current_span(),
+    );
+}
+
+fn spawn_receivers(server: Arc<Server>, goals: mpsc::Sender<NewGoalHandle<LocateHoleGoal>>, cancels: mpsc::Sender<action::CancelHandle>) {
+    let s = server.clone();
+    tokio::spawn(async move {
+        loop {
+            match s.receive_new_goal().await {
+                Ok(g) => {
+                    if goals.send(g).await.is_err() {
+                        break;
+                    }
+                }
+                Err(e) => warn!("goal request unreadable: {e:?}"),
+            }
+        }
+    });
+    tokio::spawn(async move {
+        loop {
+            match server.receive_cancel_request().await {
+                Ok(c) => {
+                    if cancels.send(c).await.is_err() {
+                        break;
+                    }
+                }
+                Err(e) => warn!("cancel request unreadable: {e:?}"),
+            }
+        }
+    });
+}
+
+fn lock(p: &Mutex<NodeParams>) -> std::sync::MutexGuard<'_, NodeParams> {
+    p.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn dds<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+    anyhow::Error::new(RosError::Dds(format!("{e:?}")))
+}
+
+fn show(v: &ParameterValue) -> String {
+    match v {
+        ParameterValue::Double(d) => d.to_string(),
+        ParameterValue::Integer(i) => i.to_string(),
+        ParameterValue::String(s) => format!("{s:?}"),
+        ParameterValue::Boolean(b) => b.to_string(),
+        other => format!("{other:?}"),
+    }
+}
