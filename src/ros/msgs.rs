@@ -31,6 +31,14 @@ pub trait RosType {
     const FIELDS: &'static [(&'static str, &'static str)];
 }
 
+/// ros2-client's type name of a mirror: `pkg/msg/Type` → (`pkg`, `Type`).
+pub fn message_type_name<T: RosType>() -> ros2_client::MessageTypeName {
+    let mut parts = T::TYPE_NAME.split('/');
+    let package = parts.next().unwrap_or_default();
+    let name = parts.next_back().unwrap_or_default();
+    ros2_client::MessageTypeName::new(package, name)
+}
+
 /// Declares a message struct with public fields, its [`RosType`] and the empty
 /// [`ros2_client::Message`] impl, from one list of `"ros_type" name: RustType` fields.
 macro_rules! ros_message {
@@ -86,6 +94,15 @@ ros_message! {
         "float64" x: f64,
         "float64" y: f64,
         "float64" z: f64,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/PointStamped` (the simulator's ground truth).
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct PointStamped = "geometry_msgs/msg/PointStamped" {
+        "std_msgs/Header" header: Header,
+        "geometry_msgs/Point" point: Point,
     }
 }
 

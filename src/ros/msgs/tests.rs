@@ -92,6 +92,7 @@ fn type_names_are_fully_qualified() {
         Time::TYPE_NAME,
         Header::TYPE_NAME,
         Point::TYPE_NAME,
+        PointStamped::TYPE_NAME,
         Quaternion::TYPE_NAME,
         Vector3::TYPE_NAME,
         Pose::TYPE_NAME,
@@ -197,6 +198,7 @@ fn every_mirror_round_trips_through_cdr() {
     round_trip(v);
     round_trip(pose);
     round_trip(PoseStamped { header: header(), pose });
+    round_trip(PointStamped { header: header(), point: p });
     round_trip(wrench);
     round_trip(WrenchStamped { header: header(), wrench });
     round_trip(JointState {
@@ -249,6 +251,18 @@ fn every_mirror_round_trips_through_cdr() {
         candidate_area: 2.0e-5,
         phase: "registration".into(),
     });
+}
+
+#[test]
+fn point_stamped_is_geometry_msgs_point_stamped() {
+    // geometry_msgs/msg/PointStamped.msg: `std_msgs/Header header`, `Point point`.
+    let expected = vec![("std_msgs/Header".to_string(), "header".to_string()), ("geometry_msgs/Point".into(), "point".into())];
+    assert_eq!(fields_of::<PointStamped>(), expected);
+    let stamped = PointStamped { header: Header::new(Time::ZERO, "ab"), point: Point { x: 1.0, y: 2.0, z: 3.0 } };
+    let bytes = to_cdr(&stamped).unwrap();
+    // header: sec, nanosec, length 3, "ab\0", then padding to 8 from the body start (16).
+    assert_eq!(bytes.len(), 4 + 16 + 24);
+    assert_eq!(&bytes[4 + 16..], &le(&[1.0, 2.0, 3.0])[..]);
 }
 
 #[test]
