@@ -8,7 +8,9 @@
 
 use crate::map::{Map, RegionId};
 use crate::registration::{Finish, Observation, Outcome, Phase, Progress, Request, Search, SearchParams, Setup};
-use crate::touch::{Event, Output, PoseSample, Setpoint, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip, WrenchSample};
+use crate::touch::{
+    Event, Output, PoseSample, Setpoint, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip, WrenchSample,
+};
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use std::sync::Arc;
 
@@ -160,8 +162,17 @@ impl Session {
             }
             Request::Touch { target, phase } => {
                 let (safe, lowest) = self.heights();
-                let req = TouchRequest { target, normal: self.normal, orientation: self.orientation, safe_height_m: safe, lowest_face_m: lowest };
-                let out = self.touch.start(req, now_s).map_err(|e| format!("touch {} cannot start: {e}", self.search.touches() + 1))?;
+                let req = TouchRequest {
+                    target,
+                    normal: self.normal,
+                    orientation: self.orientation,
+                    safe_height_m: safe,
+                    lowest_face_m: lowest,
+                };
+                let out = self
+                    .touch
+                    .start(req, now_s)
+                    .map_err(|e| format!("touch {} cannot start: {e}", self.search.touches() + 1))?;
                 self.current = Some((target, phase));
                 self.handle(out, now_s, events);
                 Ok(())
@@ -216,9 +227,12 @@ impl Session {
                     self.observed(Observation::Contact(c.position), Some(c.position), force, now_s, events)
                 }
                 Event::Done(TouchResult::NoContact) => self.observed(Observation::NoContact, None, 0.0, now_s, events),
-                Event::Done(TouchResult::Canceled) => {
-                    self.finish(GoalOutcome::Canceled, "canceled; the probe was retracted to the safe height".into(), now_s, events)
-                }
+                Event::Done(TouchResult::Canceled) => self.finish(
+                    GoalOutcome::Canceled,
+                    "canceled; the probe was retracted to the safe height".into(),
+                    now_s,
+                    events,
+                ),
                 Event::Tripped(trip) => {
                     let (outcome, msg) = match trip {
                         Trip::Force { measured_n, limit_n } => (
@@ -247,7 +261,14 @@ impl Session {
         }
     }
 
-    fn observed(&mut self, obs: Observation, contact: Option<Point3<f64>>, force_n: f64, now_s: f64, events: &mut Vec<SessionEvent>) {
+    fn observed(
+        &mut self,
+        obs: Observation,
+        contact: Option<Point3<f64>>,
+        force_n: f64,
+        now_s: f64,
+        events: &mut Vec<SessionEvent>,
+    ) {
         let (target, phase) = self.current.take().unwrap_or((self.search.setup().initial_guess, Phase::Registration));
         if let Err(e) = self.search.observe(obs) {
             self.finish(GoalOutcome::SensorFault, format!("contact rejected: {e}"), now_s, events);

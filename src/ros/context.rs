@@ -45,7 +45,8 @@ pub fn make_context(force_loopback: bool) -> Result<Context, RosError> {
 
 /// A node name from a namespace (`/` or `/a/b`) and a base name.
 pub fn node_name(namespace: &str, name: &str) -> Result<NodeName, RosError> {
-    NodeName::new(namespace, name).map_err(|e| RosError::Name { name: format!("{namespace}/{name}"), reason: format!("{e:?}") })
+    NodeName::new(namespace, name)
+        .map_err(|e| RosError::Name { name: format!("{namespace}/{name}"), reason: format!("{e:?}") })
 }
 
 /// Resolves a topic or service name as rcl does: `~/x` is private to the node, `x` is
