@@ -256,7 +256,8 @@ fn every_mirror_round_trips_through_cdr() {
 #[test]
 fn point_stamped_is_geometry_msgs_point_stamped() {
     // geometry_msgs/msg/PointStamped.msg: `std_msgs/Header header`, `Point point`.
-    let expected = vec![("std_msgs/Header".to_string(), "header".to_string()), ("geometry_msgs/Point".into(), "point".into())];
+    let expected =
+        vec![("std_msgs/Header".to_string(), "header".to_string()), ("geometry_msgs/Point".into(), "point".into())];
     assert_eq!(fields_of::<PointStamped>(), expected);
     let stamped = PointStamped { header: Header::new(Time::ZERO, "ab"), point: Point { x: 1.0, y: 2.0, z: 3.0 } };
     let bytes = to_cdr(&stamped).unwrap();
@@ -288,6 +289,7 @@ fn outcome_codes_match_the_constants() {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 0.7071 on purpose: a hand-typed value
 fn quaternion_rules() {
     let zero = Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 0.0 };
     assert_eq!(zero.to_unit().unwrap(), UnitQuaternion::identity());
