@@ -1,6 +1,8 @@
-//! The simulated FR3: pure physics of a probe on a Cartesian impedance controller touching
-//! the object of a map. No clock and no I/O; a driver steps it and carries its state to ROS.
+//! The simulated FR3: [`plant`] is the pure physics of a probe on a Cartesian impedance
+//! controller touching the object of a map (no clock, no I/O); [`node`] drives it as a ROS 2
+//! node (`touch_locator sim`), its pure parts (ticks, faults, messages) kept apart from DDS.
 
+pub mod node;
 pub mod plant;
 
 pub use plant::{Placement, Plant, PlantConfig, PlantError, Truth, Wrench};

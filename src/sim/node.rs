@@ -1,0 +1,388 @@
+//! The simulated FR3 as a ROS 2 node (`touch_locator sim`): it listens to the impedance
+//! controller's inputs, steps the [`Plant`] at 1 kHz of simulated time and publishes what
+//! franka_ros2 publishes, plus the ground truth.
+//!
+//! | topic (default, remappable with `-r`) | type | QoS | dir |
+//! |---|---|---|---|
+//! | `/cartesian_impedance_example_controller/equilibrium_pose` | geometry_msgs/PoseStamped | reliable, depth 10 | in |
+//! | `/touch_locator/impedance_setpoint` | touch_locator_msgs/ImpedanceSetpoint (stiffness only) | reliable, depth 10 | in |
+//! | `/franka_robot_state_broadcaster/external_wrench_in_base_frame` | geometry_msgs/WrenchStamped | best effort, depth 1 | out |
+//! | `/joint_states` | sensor_msgs/JointState | reliable, depth 10 | out |
+//! | `~/true_hole` | geometry_msgs/PointStamped | latched | out |
+//! | `~/true_map_pose` | geometry_msgs/PoseStamped | latched | out |
+//!
+//! Every header has frame `fr3_link0` and a stamp from [`SimClock::stamp`]: the wall clock at
+//! the start plus simulated time (so the wall clock itself when `time_scale` is 1).
+//! The wrench and joint states go out once per wake-up that ran at least one tick (every
+//! millisecond of wall time at most, so 1 kHz at `time_scale` 1), from the last tick's state.
+//! The latest stiffness applies with the latest equilibrium pose; the setpoint's own pose
+//! and damping ratios are ignored (the plant has one damping ratio).
+
+mod arm;
+mod clock;
+mod fault;
+#[cfg(test)]
+mod tests;
+
+pub use arm::{FaultTrigger, SimArm, BASE_FRAME, HELD_STIFFNESS};
+pub use clock::{SimClock, TimeScaleError, MAX_TICKS_PER_WAKE, TICK_S};
+pub use fault::{ApproachCounter, Fault, APPROACH_SPEED_MPS, APPROACH_ZONE_M, SPIKE_DURATION_S};
+
+use crate::kinematics::{Fr3Model, KinematicsError};
+use crate::map::{Map, MapError};
+use crate::rng::Rng;
+use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
+use crate::ros::msgs::{
+    message_type_name, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
+};
+use crate::ros::params::RosArgs;
+use crate::sim::{Placement, Plant, PlantConfig, PlantError};
+use nalgebra::{Point3, Rotation3, Vector3};
+use ros2_client::{Node, NodeOptions, Publisher, QosProfile, Subscription};
+use std::future::Future;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use tracing::{debug, info, warn};
+
+/// The node's default name (`__node:=` renames it).
+pub const NODE_NAME: &str = "touch_locator_sim";
+/// Default topic names, as the node under test and franka_ros2 use them.
+pub const EQUILIBRIUM_TOPIC: &str = "/cartesian_impedance_example_controller/equilibrium_pose";
+pub const SETPOINT_TOPIC: &str = "/touch_locator/impedance_setpoint";
+pub const WRENCH_TOPIC: &str = "/franka_robot_state_broadcaster/external_wrench_in_base_frame";
+pub const JOINT_STATES_TOPIC: &str = "/joint_states";
+pub const TRUE_HOLE_TOPIC: &str = "~/true_hole";
+pub const TRUE_MAP_POSE_TOPIC: &str = "~/true_map_pose";
+/// The default initial guess is this far above the map's top face (m).
+pub const GUESS_ABOVE_TOP_M: f64 = 0.03;
+/// The default base height puts the ready TCP this far above the top face (m).
+pub const READY_ABOVE_TOP_M: f64 = 0.05;
+/// Ground truth is republished this often (wall seconds).
+const TRUTH_PERIOD_S: f64 = 1.0;
+
+/// What the simulation is: the object, where it truly is, and the sensor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOptions {
+    /// The map YAML file.
+    pub map: PathBuf,
+    /// Seed of the placement and the sensor noise.
+    pub seed: u64,
+    /// Rotation of the object about the map normal, unknown to the node (rad).
+    pub yaw_error_rad: f64,
+    /// True base-plane height z₀ along the map normal, robot frame (m).
+    pub base_height_m: f64,
+    /// The arm moves this times every commanded lateral displacement from the initial guess.
+    pub displacement_scale: f64,
+    /// Force noise, 1σ per component (N).
+    pub wrench_noise_n: f64,
+    /// Constant force offset (N), base frame.
+    pub wrench_bias_n: [f64; 3],
+    /// Simulated seconds per wall second.
+    pub time_scale: f64,
+    /// Robot-frame point whose map point is drawn uniformly over the map; `None`:
+    /// [`default_initial_guess`].
+    pub initial_guess: Option<[f64; 3]>,
+    pub fault: Option<Fault>,
+    /// The FR3 URDF; `None`: [`default_urdf_path`].
+    pub urdf: Option<PathBuf>,
+}
+
+impl SimOptions {
+    /// Defaults for a map: base height from [`default_base_height_m`], the plant's default
+    /// sensor (noise 0.05 N, its bias), no yaw error, exact displacements, real time.
+    pub fn for_map(map: impl Into<PathBuf>) -> Result<SimOptions, SimError> {
+        let map_path = map.into();
+        let map = Map::load(&map_path)?;
+        let model = Fr3Model::load(default_urdf_path())?;
+        let sensor = PlantConfig::default();
+        Ok(SimOptions {
+            base_height_m: default_base_height_m(&map, &model),
+            map: map_path,
+            seed: 0,
+            yaw_error_rad: 0.0,
+            displacement_scale: 1.0,
+            wrench_noise_n: sensor.wrench_noise_n,
+            wrench_bias_n: sensor.wrench_bias_n.into(),
+            time_scale: 1.0,
+            initial_guess: None,
+            fault: None,
+            urdf: None,
+        })
+    }
+}
+
+/// Why the simulator could not start or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    #[error(transparent)]
+    Map(#[from] MapError),
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
+    #[error("plant: {0}")]
+    Plant(#[from] PlantError),
+    #[error(transparent)]
+    Clock(#[from] TimeScaleError),
+    #[error(transparent)]
+    Ros(#[from] RosError),
+    #[error("option `{field}`: {reason}")]
+    Option { field: &'static str, reason: String },
+}
+
+/// `config/fr3.urdf` under the current directory if there, else under the crate root.
+pub fn default_urdf_path() -> PathBuf {
+    let relative = Path::new("config/fr3.urdf");
+    if relative.is_file() {
+        relative.to_path_buf()
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(relative)
+    }
+}
+
+/// The map's orientation in the robot frame (R₀): the map file's, else the identity.
+pub fn base_from_map(map: &Map) -> Rotation3<f64> {
+    map.base_from_map.unwrap_or_else(Rotation3::identity)
+}
+
+/// The TCP of [`Fr3Model::ready_pose`].
+pub fn ready_tcp(model: &Fr3Model) -> Point3<f64> {
+    Point3::from(model.forward(&Fr3Model::ready_pose()).translation.vector)
+}
+
+/// A base height that puts the ready TCP [`READY_ABOVE_TOP_M`] above the map's top face.
+pub fn default_base_height_m(map: &Map, model: &Fr3Model) -> f64 {
+    let n = base_from_map(map) * Vector3::z();
+    n.dot(&ready_tcp(model).coords) - map.top_height_m() - READY_ABOVE_TOP_M
+}
+
+/// The ready TCP moved along the map normal to `base_height_m` + top face +
+/// [`GUESS_ABOVE_TOP_M`]: the sim's default initial guess, for a client to send the same.
+pub fn default_initial_guess(map: &Map, model: &Fr3Model, base_height_m: f64) -> Point3<f64> {
+    let n = base_from_map(map) * Vector3::z();
+    let tcp = ready_tcp(model);
+    let height = base_height_m + map.top_height_m() + GUESS_ABOVE_TOP_M;
+    tcp + n * (height - n.dot(&tcp.coords))
+}
+
+/// The simulated arm of `opts`, at the ready pose: loads the map and the URDF, draws the
+/// placement from the seed. Deterministic: the same options give the same arm.
+pub fn simulated_arm(opts: &SimOptions) -> Result<SimArm, SimError> {
+    let map = Arc::new(Map::load(&opts.map)?);
+    let model = Fr3Model::load(opts.urdf.clone().unwrap_or_else(default_urdf_path))?;
+    let finite = |field: &'static str, values: &[f64]| match values.iter().all(|v| v.is_finite()) {
+        true => Ok(()),
+        false => Err(SimError::Option { field, reason: format!("{values:?} must be finite") }),
+    };
+    finite("base_height_m", &[opts.base_height_m])?;
+    finite("yaw_error_rad", &[opts.yaw_error_rad])?;
+    let guess = match opts.initial_guess {
+        Some(g) => finite("initial_guess", &g).map(|()| Point3::from(g))?,
+        None => default_initial_guess(&map, &model, opts.base_height_m),
+    };
+    let q0 = Fr3Model::ready_pose();
+    let tcp = model.forward(&q0);
+    let mut rng = Rng::stream(opts.seed, 1);
+    let placement = Placement::draw(&map, base_from_map(&map), guess, opts.base_height_m, opts.yaw_error_rad, &mut rng);
+    let cfg = PlantConfig {
+        wrench_noise_n: opts.wrench_noise_n,
+        wrench_bias_n: opts.wrench_bias_n.into(),
+        displacement_scale: opts.displacement_scale,
+        seed: opts.seed,
+        ..PlantConfig::default()
+    };
+    let mut plant = Plant::new(map, placement, cfg, tcp)?;
+    plant.set_displacement_origin(guess);
+    Ok(SimArm::new(plant, model, q0, opts.fault)?)
+}
+
+/// The resolved topic names of a node.
+#[derive(Debug, Clone, PartialEq)]
+struct TopicNames {
+    equilibrium: ros2_client::Name,
+    setpoint: ros2_client::Name,
+    wrench: ros2_client::Name,
+    joint_states: ros2_client::Name,
+    true_hole: ros2_client::Name,
+    true_map_pose: ros2_client::Name,
+}
+
+impl TopicNames {
+    fn new(ros: &RosArgs, namespace: &str, node: &str) -> Result<TopicNames, RosError> {
+        let name = |default: &str| resolve(&ros.remap_name(node, default), namespace, node);
+        Ok(TopicNames {
+            equilibrium: name(EQUILIBRIUM_TOPIC)?,
+            setpoint: name(SETPOINT_TOPIC)?,
+            wrench: name(WRENCH_TOPIC)?,
+            joint_states: name(JOINT_STATES_TOPIC)?,
+            true_hole: name(TRUE_HOLE_TOPIC)?,
+            true_map_pose: name(TRUE_MAP_POSE_TOPIC)?,
+        })
+    }
+}
+
+/// The node's DDS endpoints.
+struct Endpoints {
+    equilibrium: Subscription<PoseStamped>,
+    setpoint: Subscription<ImpedanceSetpoint>,
+    wrench: Publisher<WrenchStamped>,
+    joint_states: Publisher<JointState>,
+    true_hole: Publisher<PointStamped>,
+    true_map_pose: Publisher<PoseStamped>,
+}
+
+fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
+    move |e| RosError::Dds(format!("{what}: {e:?}"))
+}
+
+fn publisher<T: RosType + serde::Serialize>(
+    node: &mut Node,
+    name: &ros2_client::Name,
+    qos: QosProfile,
+) -> Result<Publisher<T>, RosError> {
+    let topic = node.create_topic(name, message_type_name::<T>(), &qos).map_err(dds(&name.to_string()))?;
+    node.create_publisher(&topic, Some(qos)).map_err(dds(&name.to_string()))
+}
+
+fn subscription<T: RosType + 'static>(
+    node: &mut Node,
+    name: &ros2_client::Name,
+    qos: QosProfile,
+) -> Result<Subscription<T>, RosError> {
+    let topic = node.create_topic(name, message_type_name::<T>(), &qos).map_err(dds(&name.to_string()))?;
+    node.create_subscription(&topic, Some(qos)).map_err(dds(&name.to_string()))
+}
+
+impl Endpoints {
+    fn new(node: &mut Node, names: &TopicNames) -> Result<Endpoints, RosError> {
+        Ok(Endpoints {
+            equilibrium: subscription(node, &names.equilibrium, reliable_qos(10))?,
+            setpoint: subscription(node, &names.setpoint, reliable_qos(10))?,
+            wrench: publisher(node, &names.wrench, sensor_qos())?,
+            joint_states: publisher(node, &names.joint_states, reliable_qos(10))?,
+            true_hole: publisher(node, &names.true_hole, latched_qos())?,
+            true_map_pose: publisher(node, &names.true_map_pose, latched_qos())?,
+        })
+    }
+
+    /// Applies every command received since the last call.
+    fn take_commands(&self, arm: &mut SimArm) {
+        loop {
+            match self.equilibrium.take() {
+                Ok(Some((msg, _))) => match msg.pose.to_isometry() {
+                    Ok(pose) => arm.set_equilibrium_pose(pose).unwrap_or_else(|e| warn!("equilibrium refused: {e}")),
+                    Err(e) => warn!("equilibrium refused: {e}"),
+                },
+                Ok(None) => break,
+                Err(e) => {
+                    warn!("equilibrium pose: {e:?}");
+                    break;
+                }
+            }
+        }
+        loop {
+            match self.setpoint.take() {
+                Ok(Some((msg, _))) => {
+                    arm.set_stiffness(msg.stiffness).unwrap_or_else(|e| warn!("impedance setpoint refused: {e}"))
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    warn!("impedance setpoint: {e:?}");
+                    break;
+                }
+            }
+        }
+    }
+
+    fn publish_state(&self, arm: &mut SimArm, stamp: Time, ik_ok: &mut bool) {
+        if let Some(wrench) = arm.wrench_message(stamp) {
+            if let Err(e) = self.wrench.publish(wrench) {
+                debug!("wrench publish: {e:?}");
+            }
+        }
+        match (arm.update_joints(), *ik_ok) {
+            (Ok(()), false) => {
+                info!("inverse kinematics recovered");
+                *ik_ok = true;
+            }
+            (Err(e), true) => {
+                warn!("inverse kinematics failed, joint states hold the last solution: {e}");
+                *ik_ok = false;
+            }
+            _ => {}
+        }
+        if let Err(e) = self.joint_states.publish(arm.joint_state_message(stamp)) {
+            debug!("joint state publish: {e:?}");
+        }
+    }
+
+    fn publish_truth(&self, arm: &SimArm, stamp: Time) {
+        if let Err(e) = self.true_hole.publish(arm.true_hole_message(stamp)) {
+            debug!("true_hole publish: {e:?}");
+        }
+        if let Err(e) = self.true_map_pose.publish(arm.true_map_pose_message(stamp)) {
+            debug!("true_map_pose publish: {e:?}");
+        }
+    }
+}
+
+/// Runs the simulated FR3 node until `stop` completes (or an error). Opens a DDS participant
+/// with [`make_context`]`(true)` (loopback only).
+pub async fn run_sim(opts: SimOptions, ros: RosArgs, stop: impl Future) -> anyhow::Result<()> {
+    let mut arm = simulated_arm(&opts)?;
+    let mut clock = SimClock::new(opts.time_scale, Time::now())?;
+    let truth = arm.plant().truth();
+    let hole = truth.hole_center;
+    info!(
+        map = %opts.map.display(), seed = opts.seed, base_height_m = truth.base_height_m,
+        yaw_error_rad = opts.yaw_error_rad, fault = ?opts.fault.map(|f| f.to_string()),
+        "simulated FR3: true hole centre ({:.5}, {:.5}, {:.5})", hole.x, hole.y, hole.z
+    );
+    let context = make_context(true)?;
+    let base_name = ros.node_name(NODE_NAME).to_string();
+    let namespace = ros.namespace(&base_name).to_string();
+    let mut node = context
+        .new_node(node_name(&namespace, &base_name)?, NodeOptions::new().enable_rosout(true))
+        .map_err(dds("node"))?;
+    let names = TopicNames::new(&ros, &namespace, &base_name)?;
+    let endpoints = Endpoints::new(&mut node, &names)?;
+    info!(node = %node.fully_qualified_name(), wrench = %names.wrench, joint_states = %names.joint_states,
+        equilibrium = %names.equilibrium, setpoint = %names.setpoint, "sim node up");
+    let spinner = node.spinner().map_err(dds("spinner"))?;
+    let spin = async move {
+        if let Err(e) = spinner.spin().await {
+            warn!("spinner stopped: {e:?}");
+        }
+        std::future::pending::<()>().await
+    };
+    let drive = async {
+        let start = Instant::now();
+        let mut wake = tokio::time::interval(Duration::from_millis(1));
+        wake.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+        let mut next_truth_s = 0.0;
+        let mut ik_ok = true;
+        loop {
+            wake.tick().await;
+            endpoints.take_commands(&mut arm);
+            let elapsed_s = start.elapsed().as_secs_f64();
+            let ticks = clock.due(elapsed_s);
+            for _ in 0..ticks {
+                if let Some(trigger) = arm.tick() {
+                    debug!(fault = %trigger.fault, time_s = trigger.time_s, approach = arm.approaches(), "fault injected");
+                }
+            }
+            if ticks > 0 {
+                endpoints.publish_state(&mut arm, clock.stamp(), &mut ik_ok);
+            }
+            if elapsed_s >= next_truth_s {
+                endpoints.publish_truth(&arm, clock.stamp());
+                next_truth_s += TRUTH_PERIOD_S;
+            }
+        }
+    };
+    tokio::select! {
+        () = drive => {}
+        () = spin => {}
+        _ = stop => info!("sim node stopping"),
+    }
+    Ok(())
+}
