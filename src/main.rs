@@ -7,6 +7,8 @@ use std::sync::Arc;
 use touch_locator::bench::{self, BenchPlan};
 use touch_locator::map::Map;
 use touch_locator::registration::{SearchParams, StrategyKind};
+use touch_locator::ros::params::parse_ros_args;
+use touch_locator::sim::node::{run_sim, Fault, SimOptions};
 
 #[derive(Parser)]
 #[command(name = "touch_locator", version, about = "Find a hole by touch: map registration from contact heights")]
@@ -19,6 +21,51 @@ struct Cli {
 enum Command {
     /// Seeded trials of every strategy on every bundled map, as the paper's Table 1.
     Bench(BenchArgs),
+    /// The simulated FR3 as a ROS 2 node (loopback only): wrench, joint states, ground truth.
+    Sim(SimArgs),
+}
+
+#[derive(clap::Args)]
+struct SimArgs {
+    /// Bundled map name (file stem in --maps-dir) or a path to a map YAML.
+    #[arg(long, default_value = "audio_socket")]
+    map: String,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Seed of the true placement and the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Rotation of the object about the map normal, unknown to the node (rad).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    yaw_error: f64,
+    /// True base-plane height z0 along the map normal (m); default: ready TCP 5 cm above the top face.
+    #[arg(long, allow_hyphen_values = true)]
+    base_height: Option<f64>,
+    /// The arm moves this times every commanded lateral displacement.
+    #[arg(long, default_value_t = 1.0)]
+    displacement_scale: f64,
+    /// Simulated seconds per wall second.
+    #[arg(long, default_value_t = 1.0)]
+    time_scale: f64,
+    /// Force noise, 1 sigma per component (N); default: the plant's.
+    #[arg(long)]
+    wrench_noise: Option<f64>,
+    /// Constant force offset x,y,z (N); default: the plant's.
+    #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+    wrench_bias: Option<Vec<f64>>,
+    /// Robot-frame point x,y,z whose map point is drawn uniformly (m); default: above the ready TCP.
+    #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+    initial_guess: Option<Vec<f64>>,
+    /// Fault on the K-th approach: dropout@K or spike@K:N.
+    #[arg(long)]
+    fault: Option<Fault>,
+    /// The FR3 URDF (default: config/fr3.urdf here, else in the crate).
+    #[arg(long)]
+    urdf: Option<PathBuf>,
+    /// ROS arguments: --ros-args -r from:=to -r __node:=name -r __ns:=/ns ...
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    ros_args: Vec<String>,
 }
 
 #[derive(clap::Args)]
@@ -65,10 +112,52 @@ struct BenchArgs {
 }
 
 fn main() -> Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
+        )
+        .with_writer(std::io::stderr)
+        .init();
     let cli = Cli::parse();
     match cli.command {
         Command::Bench(args) => run_bench(args),
+        Command::Sim(args) => run_sim_command(args),
     }
+}
+
+fn three(field: &str, values: Option<Vec<f64>>) -> Result<Option<[f64; 3]>> {
+    values.map(|v| <[f64; 3]>::try_from(v).map_err(|v| anyhow::anyhow!("--{field}: need x,y,z, got {v:?}"))).transpose()
+}
+
+fn run_sim_command(args: SimArgs) -> Result<()> {
+    let ros = parse_ros_args(&args.ros_args).map_err(|e| anyhow::anyhow!(e))?;
+    if let Some(extra) = ros.user_args.first() {
+        bail!("unexpected argument `{extra}` (ROS arguments go after --ros-args)");
+    }
+    let map = Map::resolve(&args.map, &args.maps_dir);
+    let mut opts = SimOptions::for_map(&map).with_context(|| format!("map {}", map.display()))?;
+    opts.seed = args.seed;
+    opts.yaw_error_rad = args.yaw_error;
+    opts.displacement_scale = args.displacement_scale;
+    opts.time_scale = args.time_scale;
+    opts.fault = args.fault;
+    opts.urdf = args.urdf;
+    opts.base_height_m = args.base_height.unwrap_or(opts.base_height_m);
+    opts.wrench_noise_n = args.wrench_noise.unwrap_or(opts.wrench_noise_n);
+    opts.wrench_bias_n = three("wrench-bias", args.wrench_bias)?.unwrap_or(opts.wrench_bias_n);
+    opts.initial_guess = three("initial-guess", args.initial_guess)?;
+    let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?;
+    runtime.block_on(async {
+        let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
+        let stop = async move {
+            tokio::select! {
+                _ = tokio::signal::ctrl_c() => {}
+                _ = term.recv() => {}
+            }
+        };
+        run_sim(opts, ros, stop).await
+    })
 }
 
 fn run_bench(args: BenchArgs) -> Result<()> {
