@@ -379,10 +379,14 @@ pub async fn run_sim(opts: SimOptions, ros: RosArgs, stop: impl Future) -> anyho
             }
         }
     };
+    tokio::pin!(spin);
     tokio::select! {
         () = drive => {}
-        () = spin => {}
+        () = &mut spin => {}
         _ = stop => info!("sim node stopping"),
     }
+    // The node tells its spinner to stop when dropped: drop it while the spinner still lives.
+    drop(endpoints);
+    drop(node);
     Ok(())
 }
