@@ -7,6 +7,8 @@ use std::sync::Arc;
 use touch_locator::bench::{self, BenchPlan};
 use touch_locator::map::Map;
 use touch_locator::registration::{SearchParams, StrategyKind};
+use touch_locator::ros::params::parse_ros_args;
+use touch_locator::sim::node::{run_sim, Fault, SimOptions};
 
 #[derive(Parser)]
 #[command(name = "touch_locator", version, about = "Find a hole by touch: map registration from contact heights")]
@@ -21,6 +23,38 @@ enum Command {
     Bench(BenchArgs),
     /// The ROS 2 node: the `locate_hole` action on an FR3 (`--ros-args` as rcl takes them).
     Node(NodeArgs),
+    /// A whole simulated search: the simulated FR3, the node and a client calling locate_hole.
+    Demo(DemoArgs),
+    /// The simulated FR3 as a ROS 2 node (loopback only): wrench, joint states, ground truth.
+    Sim(SimArgs),
+}
+
+#[derive(clap::Args)]
+struct DemoArgs {
+    /// Bundled map name or path to a map YAML.
+    #[arg(long, default_value = "audio_socket")]
+    map: String,
+    /// Strategy (empty: the node's `strategy` parameter, `informed`).
+    #[arg(long, default_value = "")]
+    strategy: String,
+    /// Seed of the object's true placement.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Do not tell the node the base height (Alg. 2 estimates it).
+    #[arg(long)]
+    unknown_height: bool,
+    /// Simulated seconds per wall second.
+    #[arg(long, default_value_t = 1.0)]
+    time_scale: f64,
+    /// Touch budget (0: the node's `max_touches`).
+    #[arg(long, default_value_t = 0)]
+    max_touches: u32,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Extra node parameter, `name:=value` (repeatable).
+    #[arg(long = "param")]
+    params: Vec<String>,
 }
 
 #[derive(clap::Args)]
@@ -32,6 +66,49 @@ struct NodeArgs {
     #[arg(long)]
     loopback: bool,
     /// `--ros-args -p name:=value --params-file FILE -r from:=to __ns:=/ns __node:=name`.
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    ros_args: Vec<String>,
+}
+
+#[derive(clap::Args)]
+struct SimArgs {
+    /// Bundled map name (file stem in --maps-dir) or a path to a map YAML.
+    #[arg(long, default_value = "audio_socket")]
+    map: String,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Seed of the true placement and the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Rotation of the object about the map normal, unknown to the node (rad).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    yaw_error: f64,
+    /// True base-plane height z0 along the map normal (m); default: ready TCP 5 cm above the top face.
+    #[arg(long, allow_hyphen_values = true)]
+    base_height: Option<f64>,
+    /// The arm moves this times every commanded lateral displacement.
+    #[arg(long, default_value_t = 1.0)]
+    displacement_scale: f64,
+    /// Simulated seconds per wall second.
+    #[arg(long, default_value_t = 1.0)]
+    time_scale: f64,
+    /// Force noise, 1 sigma per component (N); default: the plant's.
+    #[arg(long)]
+    wrench_noise: Option<f64>,
+    /// Constant force offset x,y,z (N); default: the plant's.
+    #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+    wrench_bias: Option<Vec<f64>>,
+    /// Robot-frame point x,y,z whose map point is drawn uniformly (m); default: above the ready TCP.
+    #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+    initial_guess: Option<Vec<f64>>,
+    /// Fault on the K-th approach: dropout@K or spike@K:N.
+    #[arg(long)]
+    fault: Option<Fault>,
+    /// The FR3 URDF (default: config/fr3.urdf here, else in the crate).
+    #[arg(long)]
+    urdf: Option<PathBuf>,
+    /// ROS arguments: --ros-args -r from:=to -r __node:=name -r __ns:=/ns ...
     #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
     ros_args: Vec<String>,
 }
@@ -94,7 +171,45 @@ fn main() -> Result<()> {
     match cli.command {
         Command::Bench(args) => run_bench(args),
         Command::Node(args) => run_node(args),
+        Command::Demo(args) => run_demo(args),
+        Command::Sim(args) => run_sim_command(args),
     }
+}
+
+fn run_demo(args: DemoArgs) -> Result<()> {
+    use touch_locator::ros::demo;
+    if !demo::in_private_netns() {
+        // DDS stays on this machine: run inside a private, loopback-only network namespace.
+        if !nix_is_root() {
+            bail!("the demo opens DDS participants and runs only in a private network namespace: run it as root (it makes one) or under netns-run");
+        }
+        let status = demo::reexec_in_private_netns()?;
+        std::process::exit(status.code().unwrap_or(1));
+    }
+    let opts = demo::DemoOptions {
+        map: args.map,
+        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        strategy: args.strategy,
+        seed: args.seed,
+        unknown_height: args.unknown_height,
+        time_scale: args.time_scale,
+        sim_args: Vec::new(),
+        node_params: args.params,
+        max_touches: args.max_touches,
+    };
+    let report = runtime()?.block_on(demo::run_demo(opts))?;
+    demo::print_report(&report);
+    if !report.inside_true_hole {
+        bail!("the search did not end inside the true hole");
+    }
+    Ok(())
+}
+
+fn nix_is_root() -> bool {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("Uid:")).map(|l| l.split_whitespace().nth(1) == Some("0")))
+        .unwrap_or(false)
 }
 
 fn runtime() -> Result<tokio::runtime::Runtime> {
@@ -125,6 +240,30 @@ fn run_node(args: NodeArgs) -> Result<()> {
     let urdf = touch_locator::ros::node::find_resource(&args.urdf);
     let cli = touch_locator::ros::node::NodeOptionsCli { ros, urdf, force_loopback: args.loopback };
     runtime()?.block_on(touch_locator::ros::node::run_node(cli, shutdown_signal()))
+}
+
+fn three(field: &str, values: Option<Vec<f64>>) -> Result<Option<[f64; 3]>> {
+    values.map(|v| <[f64; 3]>::try_from(v).map_err(|v| anyhow::anyhow!("--{field}: need x,y,z, got {v:?}"))).transpose()
+}
+
+fn run_sim_command(args: SimArgs) -> Result<()> {
+    let ros = parse_ros_args(&args.ros_args).map_err(|e| anyhow::anyhow!(e))?;
+    if let Some(extra) = ros.user_args.first() {
+        bail!("unexpected argument `{extra}` (ROS arguments go after --ros-args)");
+    }
+    let map = Map::resolve(&args.map, &args.maps_dir);
+    let mut opts = SimOptions::for_map(&map).with_context(|| format!("map {}", map.display()))?;
+    opts.seed = args.seed;
+    opts.yaw_error_rad = args.yaw_error;
+    opts.displacement_scale = args.displacement_scale;
+    opts.time_scale = args.time_scale;
+    opts.fault = args.fault;
+    opts.urdf = args.urdf;
+    opts.base_height_m = args.base_height.unwrap_or(opts.base_height_m);
+    opts.wrench_noise_n = args.wrench_noise.unwrap_or(opts.wrench_noise_n);
+    opts.wrench_bias_n = three("wrench-bias", args.wrench_bias)?.unwrap_or(opts.wrench_bias_n);
+    opts.initial_guess = three("initial-guess", args.initial_guess)?;
+    runtime()?.block_on(run_sim(opts, ros, shutdown_signal()))
 }
 
 fn run_bench(args: BenchArgs) -> Result<()> {
