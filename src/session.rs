@@ -62,7 +62,10 @@ pub struct TouchRecord {
 pub enum SessionEvent {
     Setpoint(Setpoint),
     /// The force threshold was crossed; the stop setpoint is the `Setpoint` before this.
-    ContactDetected { normal_force_n: f64, detected_s: f64 },
+    ContactDetected {
+        normal_force_n: f64,
+        detected_s: f64,
+    },
     Touch(TouchRecord),
     Feedback(Progress),
     Finished(GoalResult),
@@ -278,9 +281,8 @@ impl Session {
                     };
                     self.finish(outcome, msg, now_s, events);
                 }
-                Event::Contact(c) => {
-                    events.push(SessionEvent::ContactDetected { normal_force_n: c.normal_force_n, detected_s: c.detected_s })
-                }
+                Event::Contact(c) => events
+                    .push(SessionEvent::ContactDetected { normal_force_n: c.normal_force_n, detected_s: c.detected_s }),
                 Event::Entered(_) => {}
             }
             if self.finished.is_some() {

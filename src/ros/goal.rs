@@ -92,10 +92,15 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, maps: &mut MapCache, see
         }
     }
     // The probe points along −n: the TCP frame is the map frame turned half a turn about x.
-    let tcp = UnitQuaternion::from_rotation_matrix(&base_from_map) * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let tcp = UnitQuaternion::from_rotation_matrix(&base_from_map)
+        * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
     Ok(GoalSpec {
         map,
-        setup: Setup { base_from_map, initial_guess: guess, base_height_m: goal.base_height_known.then_some(goal.base_height) },
+        setup: Setup {
+            base_from_map,
+            initial_guess: guess,
+            base_height_m: goal.base_height_known.then_some(goal.base_height),
+        },
         search,
         touch: touch_params(p),
         orientation: tcp,
@@ -186,8 +191,14 @@ mod tests {
         };
         check(LocateHoleGoal { map: "no_such_map".into(), ..goal() }, "no_such_map");
         check(LocateHoleGoal { map: String::new(), ..goal() }, "`map`");
-        check(LocateHoleGoal { map_orientation: Quaternion { x: 1.0, y: 1.0, z: 0.0, w: 0.0 }, ..goal() }, "map_orientation");
-        check(LocateHoleGoal { map_orientation: Quaternion { x: f64::NAN, y: 0.0, z: 0.0, w: 1.0 }, ..goal() }, "map_orientation");
+        check(
+            LocateHoleGoal { map_orientation: Quaternion { x: 1.0, y: 1.0, z: 0.0, w: 0.0 }, ..goal() },
+            "map_orientation",
+        );
+        check(
+            LocateHoleGoal { map_orientation: Quaternion { x: f64::NAN, y: 0.0, z: 0.0, w: 1.0 }, ..goal() },
+            "map_orientation",
+        );
         check(LocateHoleGoal { initial_guess: Point { x: 3.0, y: 0.0, z: 0.1 }, ..goal() }, "workspace");
         check(LocateHoleGoal { initial_guess: Point { x: f64::NAN, y: 0.0, z: 0.1 }, ..goal() }, "initial_guess");
         check(LocateHoleGoal { strategy: "psychic".into(), ..goal() }, "strategy");

@@ -2,6 +2,7 @@
 //! Pure parts only; nothing here opens a DDS participant.
 
 pub mod context;
+pub mod demo;
 pub mod goal;
 pub mod msgs;
 pub mod node;

@@ -19,9 +19,13 @@ use crate::session::{GoalOutcome, GoalResult, Session, SessionEvent};
 use crate::touch::{PoseSample, Setpoint, WrenchSample};
 use anyhow::{Context as _, Result};
 use futures::StreamExt;
-use ros2_client::action::{self, ActionServerQosPolicies, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
+use ros2_client::action::{
+    self, ActionServerQosPolicies, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle,
+};
 use ros2_client::qos::{Durability, History};
-use ros2_client::{ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, QosProfile, ServiceMapping};
+use ros2_client::{
+    ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, QosProfile, ServiceMapping,
+};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -68,7 +72,8 @@ pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams> {
 
 fn action_qos() -> ActionServerQosPolicies {
     // ROS 2 action services and feedback are volatile; only the status topic is transient local.
-    let service = QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
+    let service =
+        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
     ActionServerQosPolicies {
         goal_service: service.clone(),
         result_service: service.clone(),
@@ -130,7 +135,8 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
             }
             r
         }));
-    let mut node = context.new_node(node_name(&namespace, &name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
+    let mut node =
+        context.new_node(node_name(&namespace, &name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
     ready.store(true, std::sync::atomic::Ordering::Relaxed);
     let spinner = node.spinner().map_err(|e| anyhow::anyhow!("spinner: {e:?}"))?;
     tokio::spawn(async move {
@@ -142,7 +148,8 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let topic = |node: &Node, param: &str, pkg: &str, ty: &str| -> Result<rustdds::Topic> {
         let remapped = cli.ros.remap_name(&name, param);
         let n = resolve(&remapped, &namespace, &name)?;
-        node.create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10)).map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))
+        node.create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10))
+            .map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))
     };
     let wrench_topic = topic(&node, &snapshot.wrench_topic, "geometry_msgs", "WrenchStamped")?;
     let joints_topic = topic(&node, &snapshot.joint_states_topic, "sensor_msgs", "JointState")?;
@@ -150,7 +157,9 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let sp_topic = topic(&node, &snapshot.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
     let touches_topic = topic(&node, &snapshot.touches_topic, "touch_locator_msgs", "Touch")?;
     let wrench_sub = node.create_subscription::<WrenchStamped>(&wrench_topic, Some(sensor_qos())).map_err(dds)?;
-    let joints_sub = node.create_subscription::<JointState>(&joints_topic, Some(sensor_qos().history(History::KeepLast { depth: 10 }))).map_err(dds)?;
+    let joints_sub = node
+        .create_subscription::<JointState>(&joints_topic, Some(sensor_qos().history(History::KeepLast { depth: 10 })))
+        .map_err(dds)?;
     let outputs = Outputs {
         equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
@@ -158,8 +167,13 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     };
     let action_name = resolve(&cli.ros.remap_name(&name, "~/locate_hole"), &namespace, &name)?;
     let server: Arc<Server> = Arc::new(AsyncActionServer::new(
-        node.create_action_server(ServiceMapping::Enhanced, &action_name, &ActionTypeName::new("touch_locator_msgs", "LocateHole"), action_qos())
-            .map_err(dds)?,
+        node.create_action_server(
+            ServiceMapping::Enhanced,
+            &action_name,
+            &ActionTypeName::new("touch_locator_msgs", "LocateHole"),
+            action_qos(),
+        )
+        .map_err(dds)?,
     ));
     info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
 
@@ -322,10 +336,19 @@ async fn start_goal(
     let accepted = server.accept_goal(g).await.map_err(|e| format!("accept: {e:?}"))?;
     let handle = server.start_executing_goal(accepted).await.map_err(|e| format!("execute: {e:?}"))?;
     let spec = goal_spec(&goal, p, maps, seed);
-    let fail = |outcome: GoalOutcome, message: String| GoalResult { outcome, message, hole_position: None, touches: 0, elapsed_s: 0.0, base_height_m: None };
+    let fail = |outcome: GoalOutcome, message: String| GoalResult {
+        outcome,
+        message,
+        hole_position: None,
+        touches: 0,
+        elapsed_s: 0.0,
+        base_height_m: None,
+    };
     let started = match (spec, pose) {
         (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
-        (Ok(_), None) => Err(fail(GoalOutcome::SensorFault, "no joint states received yet: the TCP pose is unknown".into())),
+        (Ok(_), None) => {
+            Err(fail(GoalOutcome::SensorFault, "no joint states received yet: the TCP pose is unknown".into()))
+        }
         (Ok(spec), Some(pose)) => {
             let strategy = spec.search.strategy;
             match Session::start(spec, pose, now_s) {
@@ -334,7 +357,11 @@ async fn start_goal(
                     Ok((session, events))
                 }
                 Err(e) => {
-                    let outcome = if e.0.contains("TCP pose") || e.0.contains("pose is") { GoalOutcome::SensorFault } else { GoalOutcome::InvalidGoal };
+                    let outcome = if e.0.contains("TCP pose") || e.0.contains("pose is") {
+                        GoalOutcome::SensorFault
+                    } else {
+                        GoalOutcome::InvalidGoal
+                    };
                     Err(fail(outcome, e.0))
                 }
             }
@@ -368,7 +395,8 @@ fn spawn_result(server: Arc<Server>, handle: Handle, r: GoalResult) {
     let msg = result_msg(&r);
     tokio::spawn(
         async move {
-            match tokio::time::timeout(Duration::from_secs(60), server.send_result_response(handle, status, msg)).await {
+            match tokio::time::timeout(Duration::from_secs(60), server.send_result_response(handle, status, msg)).await
+            {
                 Ok(Ok(())) => {}
                 Ok(Err(e)) => warn!("result not sent: {e:?}"),
                 Err(_) => warn!("result not sent: the client did not ask for it within 60 s"),
@@ -378,7 +406,11 @@ fn spawn_result(server: Arc<Server>, handle: Handle, r: GoalResult) {
     );
 }
 
-fn spawn_receivers(server: Arc<Server>, goals: mpsc::Sender<NewGoalHandle<LocateHoleGoal>>, cancels: mpsc::Sender<action::CancelHandle>) {
+fn spawn_receivers(
+    server: Arc<Server>,
+    goals: mpsc::Sender<NewGoalHandle<LocateHoleGoal>>,
+    cancels: mpsc::Sender<action::CancelHandle>,
+) {
     let s = server.clone();
     tokio::spawn(async move {
         loop {
