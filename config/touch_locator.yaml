@@ -13,10 +13,10 @@ touch_locator:
     # guarded touch
     force_threshold: 3.0    # (0, 50] N along the normal that counts as contact
     max_force: 15.0         # (force_threshold, 100] N: abort FORCE_LIMIT
-    approach_speed: 0.01    # (0, 0.05] m/s descent
-    travel_speed: 0.05      # (0, 0.25] m/s free moves
-    clearance: 0.01         # [0.002, 0.1] m above the highest face
-    normal_stiffness: 200.0     # [10, 3000] N/m along the approach
+    approach_speed: 0.025   # (0, 0.05] m/s descent
+    travel_speed: 0.1       # (0, 0.25] m/s free moves
+    clearance: 0.005        # [0.002, 0.1] m above the highest face
+    normal_stiffness: 1500.0    # [10, 3000] N/m along the approach
     lateral_stiffness: 2000.0   # [10, 5000] N/m across it
     wrench_timeout: 0.05    # (0.001, 1] s: older wrench = SENSOR_FAULT
     workspace_min: [0.2, -0.6, 0.0]   # m, robot base frame, below workspace_max

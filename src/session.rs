@@ -94,6 +94,10 @@ pub struct InvalidGoal(pub String);
 /// is unknown (m).
 const UNKNOWN_DEPTH_M: f64 = 0.15;
 
+/// The quick part of a descent stops this far above the highest face the probe can meet:
+/// room for the arm to slow from the travel speed to the approach speed (m).
+const APPROACH_MARGIN_M: f64 = 0.003;
+
 /// A goal in progress.
 pub struct Session {
     search: Search,
@@ -163,12 +167,18 @@ impl Session {
         &self.search
     }
 
+    /// The phase of the touch in flight (for logs and timing).
+    pub fn touch_phase(&self) -> crate::touch::PhaseKind {
+        self.touch.phase()
+    }
+
     /// Heights along n: where travelling is safe, and the lowest face the probe can meet.
     fn heights(&self) -> (f64, f64) {
         let map = self.search.map();
         let guess = self.normal.dot(&self.search.setup().initial_guess.coords);
-        match self.search.base_height() {
-            Some(z0) => ((z0 + map.top_height_m() + self.clearance_m).max(guess), z0 + map.bottom_height_m()),
+        // Every base height still possible must be safe to travel over and reachable below.
+        match self.search.base_height_range() {
+            Some((lo, hi)) => ((hi + map.top_height_m() + self.clearance_m).max(guess), lo + map.bottom_height_m()),
             None => (guess, guess - UNKNOWN_DEPTH_M),
         }
     }
@@ -187,12 +197,15 @@ impl Session {
             Request::Touch { target, phase } => {
                 self.apply_retune(now_s)?;
                 let (safe, lowest) = self.heights();
+                // Quick down to a little above the highest face the hypotheses allow here.
+                let approach_until_m = self.search.highest_contact_m().map_or(f64::INFINITY, |h| h + APPROACH_MARGIN_M);
                 let req = TouchRequest {
                     target,
                     normal: self.normal,
                     orientation: self.orientation,
                     safe_height_m: safe,
                     lowest_face_m: lowest,
+                    approach_until_m,
                 };
                 let out = self
                     .touch

@@ -56,6 +56,10 @@ fn latest<T: serde::de::DeserializeOwned + 'static>(sub: &Subscription<T>) -> Op
 
 #[test]
 fn the_sim_node_presses_with_the_commanded_stiffness_and_reports_truth() {
+    assert!(
+        touch_locator::ros::demo::in_private_netns(),
+        "this test opens DDS participants: run it in a private network namespace (tests/run.sh or netns-run)"
+    );
     let mut opts = SimOptions::for_map(Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml")).unwrap();
     opts.seed = 11;
     opts.wrench_noise_n = 0.0;

@@ -261,6 +261,18 @@ impl Search {
         Request::Finished(f)
     }
 
+    /// The lowest and highest base height still possible (equal once known or resolved).
+    pub fn base_height_range(&self) -> Option<(f64, f64)> {
+        if let Some(z0) = self.setup.base_height_m {
+            return Some((z0, z0));
+        }
+        let hyps = self.hyps()?;
+        let zs = hyps.list.iter().map(|h| h.base_height_m);
+        let lo = zs.clone().fold(f64::INFINITY, f64::min);
+        let hi = zs.fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then_some((lo, hi))
+    }
+
     /// The base height: known, resolved, or the best so far.
     pub fn base_height(&self) -> Option<f64> {
         if let Some(z0) = self.setup.base_height_m {
@@ -447,6 +459,30 @@ impl Search {
             Mode::Sweep { sweep, hyps } => sweep.registers() && hyps.as_ref().is_none_or(|h| h.is_empty()),
             Mode::Random { .. } => false,
         }
+    }
+
+    /// The highest contact the touch in flight can make, as a height along the normal in
+    /// the robot frame: the highest face any surviving hypothesis puts under the probe.
+    /// `None` when unknown (no touch in flight, or the belief mode). Lets the driver descend
+    /// quickly down to just above it.
+    pub fn highest_contact_m(&self) -> Option<f64> {
+        let (delta, _) = self.pending.as_ref()?;
+        if self.touches == 0 {
+            return self.setup.base_height_m.map(|z0| z0 + self.map.top_height_m());
+        }
+        let hyps = match &self.mode {
+            Mode::Discrete { hyps } | Mode::Sweep { hyps, .. } => hyps.as_ref()?,
+            _ => return self.base_height().map(|z0| z0 + self.map.top_height_m()),
+        };
+        let mut best: Option<f64> = None;
+        for h in &hyps.list {
+            // Regions are sorted by height: the first one hit from the top is this hypothesis's highest.
+            if let Some(r) = self.map.regions.iter().rev().find(|r| h.cells.count_shifted(&r.cells, *delta) > 0) {
+                let z = h.base_height_m + r.height_m;
+                best = Some(best.map_or(z, |b: f64| b.max(z)));
+            }
+        }
+        best
     }
 
     /// Feedback snapshot.

@@ -278,13 +278,13 @@ node_params! {
     /// Force that aborts the goal FORCE_LIMIT (N); must exceed force_threshold.
     max_force_n ("max_force"): f64 = 15.0, Range::real(0.0, true, 100.0, false);
     /// Descent speed while probing (m/s).
-    approach_speed_mps ("approach_speed"): f64 = 0.01, Range::real(0.0, true, 0.05, false);
+    approach_speed_mps ("approach_speed"): f64 = 0.025, Range::real(0.0, true, 0.05, false);
     /// Speed of free moves above the object (m/s).
-    travel_speed_mps ("travel_speed"): f64 = 0.05, Range::real(0.0, true, 0.25, false);
+    travel_speed_mps ("travel_speed"): f64 = 0.1, Range::real(0.0, true, 0.25, false);
     /// Safe height above the highest face of the map (m).
-    clearance_m ("clearance"): f64 = 0.01, Range::real(0.002, false, 0.1, false);
+    clearance_m ("clearance"): f64 = 0.005, Range::real(0.002, false, 0.1, false);
     /// Impedance stiffness along the approach direction (N/m).
-    normal_stiffness_npm ("normal_stiffness"): f64 = 200.0, Range::real(10.0, false, 3000.0, false);
+    normal_stiffness_npm ("normal_stiffness"): f64 = 1500.0, Range::real(10.0, false, 3000.0, false);
     /// Impedance stiffness across the approach direction (N/m).
     lateral_stiffness_npm ("lateral_stiffness"): f64 = 2000.0, Range::real(10.0, false, 5000.0, false);
     /// Age after which the wrench counts as stale: SENSOR_FAULT (s).

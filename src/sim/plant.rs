@@ -115,7 +115,7 @@ impl Default for PlantConfig {
         PlantConfig {
             mass_kg: 1.0,
             damping_ratio: 0.9,
-            contact_stiffness_n_per_m: 5e4,
+            contact_stiffness_n_per_m: 2e4,
             contact_damping_n_s_per_m: 20.0,
             wrench_noise_n: 0.05,
             torque_noise_nm: 0.005,

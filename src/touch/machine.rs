@@ -24,6 +24,10 @@ enum Phase {
         sum: Vector3<f64>,
         count: u32,
     },
+    /// Quick and stiff down to just above the highest face the probe can meet.
+    Approach {
+        seg: Segment,
+    },
     /// `seg` ends at the equilibrium's lowest point, below the bottom (see [`TouchMachine::start`]).
     Descend {
         seg: Segment,
@@ -54,7 +58,7 @@ impl Phase {
             Phase::Rise { .. } => PhaseKind::Rise,
             Phase::Travel { .. } => PhaseKind::Travel,
             Phase::Tare { .. } => PhaseKind::Tare,
-            Phase::Descend { .. } => PhaseKind::Descend,
+            Phase::Approach { .. } | Phase::Descend { .. } => PhaseKind::Descend,
             Phase::Release { .. } => PhaseKind::Release,
             Phase::Retract { .. } => PhaseKind::Retract,
             Phase::Done { .. } => PhaseKind::Done,
@@ -70,7 +74,7 @@ impl Phase {
     fn equilibrium(&self, now_s: f64) -> Option<(Pose, Compliance)> {
         match self {
             Phase::Idle => None,
-            Phase::Rise { seg } | Phase::Travel { seg } | Phase::Retract { seg, .. } => {
+            Phase::Rise { seg } | Phase::Travel { seg } | Phase::Approach { seg } | Phase::Retract { seg, .. } => {
                 Some((seg.at(now_s), Compliance::Stiff))
             }
             Phase::Tare { hold, .. } | Phase::Done { hold, .. } => Some((*hold, Compliance::Stiff)),
@@ -214,7 +218,9 @@ impl TouchMachine {
         let magnitude_n = force.norm();
         if magnitude_n > self.params.max_force_n {
             self.trip(Trip::Force { measured_n: magnitude_n, limit_n: self.params.max_force_n }, now_s, &mut out);
-        } else if matches!(self.phase, Phase::Descend { .. }) && self.normal_force_n >= self.params.force_threshold_n {
+        } else if matches!(self.phase, Phase::Descend { .. } | Phase::Approach { .. })
+            && self.normal_force_n >= self.params.force_threshold_n
+        {
             self.contact(sample, now_s, &mut out);
         }
         out
@@ -276,13 +282,16 @@ impl TouchMachine {
                 if now_s >= t0_s + p.settle_s + p.tare_s && *count >= p.tare_min_samples =>
             {
                 let bias = sum / f64::from(*count);
-                let lowest_m = bottom_m - p.force_threshold_n / p.normal_stiffness_n_per_m;
-                let to = Pose { position: at_height(&hold.position, &n, lowest_m), ..*hold };
-                let seg = self.segment(*hold, to, now_s, p.approach_speed_mps);
                 self.active = Some(Active { bias, ..a });
                 debug!(bias = ?bias, "touch tared");
-                Phase::Descend { seg }
+                if a.req.approach_until_m < height(&hold.position, &n) - p.arrival_tolerance_m {
+                    let to = Pose { position: at_height(&hold.position, &n, a.req.approach_until_m), ..*hold };
+                    Phase::Approach { seg: self.segment(*hold, to, now_s, p.travel_speed_mps) }
+                } else {
+                    self.descend(*hold, now_s)
+                }
             }
+            Phase::Approach { seg } if seg.finished(now_s) => self.descend(seg.to, now_s),
             Phase::Descend { seg } => {
                 let tcp_m = height(&self.measured().position, &n);
                 if tcp_m <= bottom_m {
@@ -310,6 +319,16 @@ impl TouchMachine {
         };
         self.enter(next, out);
         true
+    }
+
+    /// The slow, compliant part of the descent, from `from` to the equilibrium's lowest point.
+    fn descend(&self, from: Pose, now_s: f64) -> Phase {
+        let Some(a) = self.active else { return Phase::Idle };
+        let p = &self.params;
+        let bottom_m = a.req.lowest_face_m - p.no_contact_margin_m;
+        let lowest_m = bottom_m - p.force_threshold_n / p.normal_stiffness_n_per_m;
+        let to = Pose { position: at_height(&from.position, &a.req.normal, lowest_m), ..from };
+        Phase::Descend { seg: self.segment(from, to, now_s, p.approach_speed_mps) }
     }
 
     /// The crossing: stop at the measured contact point (the release), in this very call.

@@ -37,6 +37,9 @@ pub struct TouchRequest {
     pub safe_height_m: f64,
     /// Height along n of the lowest face the probe can meet.
     pub lowest_face_m: f64,
+    /// Height along n down to which the descent may be quick (stiff, at the travel speed):
+    /// just above the highest face the probe can meet. At or above the safe height: none.
+    pub approach_until_m: f64,
 }
 
 /// The external force and torque on the end effector, base frame.

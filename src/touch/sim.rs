@@ -196,6 +196,7 @@ pub(super) fn request() -> TouchRequest {
         orientation: UnitQuaternion::identity(),
         safe_height_m: SAFE_Z,
         lowest_face_m: FLOOR_Z,
+        approach_until_m: f64::INFINITY,
     }
 }
 
@@ -366,7 +367,8 @@ fn sim_touch_workspace_clamps_the_descent() {
 
 #[test]
 fn sim_touch_wrong_force_sign_ends_blocked() {
-    let params = TouchParams { force_sign: -1.0, ..TouchParams::default() };
+    // A soft normal, so that the push stays under max_force and the Blocked guard is what ends it.
+    let params = TouchParams { force_sign: -1.0, normal_stiffness_n_per_m: 200.0, ..TouchParams::default() };
     let mut pair = floor_pair(params, 10);
     pair.start(request());
     pair.run(30.0);

@@ -14,6 +14,7 @@ fn request() -> TouchRequest {
         orientation: UnitQuaternion::identity(),
         safe_height_m: 0.22,
         lowest_face_m: FLOOR_Z,
+        approach_until_m: f64::INFINITY,
     }
 }
 
@@ -152,6 +153,7 @@ fn touch_workspace_clamp_table() {
 fn touch_stiffness_projection_table() {
     let p = TouchParams::default();
     let d = Unit::new_normalize(Vector3::new(1.0, 0.0, 1.0));
+    let p = TouchParams { normal_stiffness_n_per_m: 200.0, lateral_stiffness_n_per_m: 2000.0, ..p };
     let cases = [
         (Vector3::z_axis(), Compliance::Compliant, [2000.0, 2000.0, 200.0]),
         (Vector3::x_axis(), Compliance::Compliant, [200.0, 2000.0, 2000.0]),

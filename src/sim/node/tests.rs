@@ -210,7 +210,10 @@ fn a_spike_fires_on_the_second_approach_only() {
     assert!(force > 39.0, "spiked force·n {force}");
     run(&mut arm, SPIKE_DURATION_S + 0.5);
     let resting = force_along_n(&mut arm).unwrap();
-    assert!((resting - 10.0).abs() < 0.5, "the spike is over: held stiffness 2000 N/m × 5 mm, got {resting}");
+    // Held stiffness 2000 N/m × 5 mm, in series with the surface.
+    let kc = crate::sim::plant::PlantConfig::default().contact_stiffness_n_per_m;
+    let expected = 2000.0 * 0.005 * kc / (kc + 2000.0);
+    assert!((resting - expected).abs() < 0.5, "the spike is over: expected {expected:.2} N, got {resting}");
 }
 
 #[test]

@@ -66,9 +66,10 @@ fn stiff_commands_stay_stable_at_1khz() {
     plant.set_equilibrium(at(top - Vector3::z() * 0.002), [5000.0; 6]).expect("equilibrium");
     assert!(plant.max_substep_s() > DT_S, "1 kHz must need no sub-steps at K = 5000");
     run(&mut plant, 1.0, |_| {});
-    // Rests on the face: 5000·(2 mm − δ) = 5·10⁴·δ.
+    // Rests on the face: 5000·(2 mm − δ) = k_c·δ.
+    let kc = PlantConfig::exact().contact_stiffness_n_per_m;
     let force = plant.contact_force_n().z;
-    assert!((force - 5000.0 * 0.002 / 1.1).abs() < 0.01, "force {force}");
+    assert!((force - 5000.0 * 0.002 * kc / (kc + 5000.0)).abs() < 0.01, "force {force}");
     assert!(plant.velocity_mps().norm() < 1e-6);
 }
 

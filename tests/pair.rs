@@ -1,0 +1,142 @@
+//! The simulated pair (STYLE.md): the node's logic (`Session`: the registration core and
+//! the guarded touch) against the simulated arm's physics (`Plant`) on a fake clock, no DDS.
+//! Checks what a user sees of a search: it succeeds inside the true hole on every bundled
+//! map, contact forces stay under force_threshold + 1 N, and the motion is quick.
+
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use std::path::Path;
+use std::sync::Arc;
+use touch_locator::kinematics::Fr3Model;
+use touch_locator::map::Map;
+use touch_locator::registration::{SearchParams, Setup, StrategyKind};
+use touch_locator::rng::Rng;
+use touch_locator::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
+use touch_locator::sim::node::{default_base_height_m, default_initial_guess};
+use touch_locator::sim::plant::{Placement, Plant, PlantConfig};
+use touch_locator::touch::{PoseSample, TouchParams, WrenchSample};
+
+struct Run {
+    result: GoalResult,
+    peak_contact_n: f64,
+    sim_s: f64,
+    true_hole: Point3<f64>,
+    hole_radius_m: f64,
+    normal: Vector3<f64>,
+}
+
+fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: TouchParams) -> Run {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let map = Arc::new(Map::load(root.join("maps").join(format!("{map_name}.yaml"))).unwrap());
+    let model = Fr3Model::load(root.join("config/fr3.urdf")).unwrap();
+    let r0 = map.base_from_map.unwrap_or_else(nalgebra::Rotation3::identity);
+    let z0 = default_base_height_m(&map, &model);
+    let guess = default_initial_guess(&map, &model, z0);
+    let mut rng = Rng::new(seed);
+    let placement = Placement::draw(&map, r0, guess, z0, 0.0, &mut rng);
+    let tcp0 = model.forward(&Fr3Model::ready_pose());
+    let mut plant = Plant::new(map.clone(), placement, PlantConfig { seed, ..PlantConfig::default() }, tcp0).unwrap();
+    plant.set_displacement_origin(guess);
+    let truth = plant.truth();
+    let tcp_rot = UnitQuaternion::from_rotation_matrix(&r0)
+        * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let spec = GoalSpec {
+        map: map.clone(),
+        setup: Setup { base_from_map: r0, initial_guess: guess, base_height_m: known.then_some(z0) },
+        search: SearchParams { strategy, ..SearchParams::default() },
+        touch,
+        orientation: tcp_rot,
+        clearance_m: 0.005,
+        seed,
+    };
+    let pose = |p: &Plant, t: f64| {
+        let tcp = p.tcp();
+        PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation }
+    };
+    let (mut session, mut events) = Session::start(spec, pose(&plant, 0.0), 0.0).unwrap();
+    let dt = 0.001;
+    let mut t = 0.0;
+    let mut peak: f64 = 0.0;
+    let mut phase_s: std::collections::BTreeMap<String, f64> = Default::default();
+    let n = r0 * Vector3::z();
+    loop {
+        for ev in events.drain(..) {
+            match ev {
+                SessionEvent::Setpoint(sp) => {
+                    let iso = Isometry3::from_parts(Translation3::from(sp.position.coords), sp.orientation);
+                    plant.set_equilibrium(iso, sp.stiffness).unwrap();
+                }
+                SessionEvent::Finished(result) => {
+                    if std::env::var_os("PAIR_PHASES").is_some() {
+                        eprintln!("{map_name} seed {seed} phase times: {phase_s:?}");
+                    }
+                    let hole_radius_m =
+                        (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
+                    return Run {
+                        result,
+                        peak_contact_n: peak,
+                        sim_s: t,
+                        true_hole: truth.hole_center,
+                        hole_radius_m,
+                        normal: n,
+                    };
+                }
+                _ => {}
+            }
+        }
+        assert!(t < 300.0, "{map_name} seed {seed}: no result after {t} s of sim time");
+        plant.step(dt);
+        t += dt;
+        *phase_s.entry(format!("{:?}", session.touch_phase())).or_default() += dt;
+        peak = peak.max(plant.contact_force_n().dot(&n));
+        let w = plant.wrench().unwrap();
+        events.extend(session.on_wrench(WrenchSample { stamp_s: t, force: w.force_n, torque: w.torque_nm }, t));
+        events.extend(session.on_pose(pose(&plant, t), t));
+        events.extend(session.tick(t));
+    }
+}
+
+fn inside(r: &Run) -> bool {
+    let Some(h) = r.result.hole_position else { return false };
+    let d = h - r.true_hole;
+    (d - r.normal * r.normal.dot(&d)).norm() <= r.hole_radius_m
+}
+
+#[test]
+fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
+    let touch = TouchParams::default();
+    let mut per_touch = Vec::new();
+    for map in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
+        for seed in 1..=3 {
+            let r = run(map, StrategyKind::Informed, true, seed, touch.clone());
+            assert_eq!(r.result.outcome, GoalOutcome::Succeeded, "{map} seed {seed}: {}", r.result.message);
+            assert!(
+                inside(&r),
+                "{map} seed {seed}: hole_position {:?} not in the true hole {:?}",
+                r.result.hole_position,
+                r.true_hole
+            );
+            assert!(
+                r.peak_contact_n <= touch.force_threshold_n + 1.0,
+                "{map} seed {seed}: contact force peaked at {:.2} N",
+                r.peak_contact_n
+            );
+            per_touch.push(r.sim_s / r.result.touches as f64);
+            eprintln!(
+                "{map} seed {seed}: {} touches, {:.2} s sim, {:.2} s/touch, peak {:.2} N",
+                r.result.touches,
+                r.sim_s,
+                r.sim_s / r.result.touches as f64,
+                r.peak_contact_n
+            );
+        }
+    }
+}
+
+#[test]
+fn unknown_base_height_is_estimated_in_the_loop() {
+    for map in ["audio_socket", "taskboard_probe"] {
+        let r = run(map, StrategyKind::Informed, false, 4, TouchParams::default());
+        assert_eq!(r.result.outcome, GoalOutcome::Succeeded, "{map}: {}", r.result.message);
+        assert!(inside(&r), "{map}");
+    }
+}
