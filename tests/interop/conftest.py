@@ -42,18 +42,15 @@ def touch_locator_bin() -> Path:
     return path
 
 
-@pytest.fixture
-def start_process(tmp_path):
-    """Start a process for the test; it is stopped (SIGINT, then SIGKILL) at teardown.
+class Processes:
+    """Processes started for a test or a module, stopped (SIGINT, then SIGKILL) at teardown."""
 
-    `start_process(args, env=None) -> Popen`: `env` is merged over os.environ; output goes
-    to a log file in the test's tmp_path, printed when the test ends (shown on failure).
-        node = start_process([touch_locator_bin, "node", "--ros-args", "-p", "n_d:=3"])
-    """
-    started = []
+    def __init__(self, log_dir):
+        self.log_dir = Path(log_dir)
+        self.started = []
 
-    def start(args, env=None):
-        log_path = tmp_path / f"proc{len(started)}-{Path(str(args[0])).name}.log"
+    def start(self, args, env=None):
+        log_path = self.log_dir / f"proc{len(self.started)}-{Path(str(args[0])).name}.log"
         log = open(log_path, "wb")
         proc = subprocess.Popen(
             [str(a) for a in args],
@@ -63,19 +60,60 @@ def start_process(tmp_path):
             stderr=subprocess.STDOUT,
             start_new_session=True,
         )
-        started.append((proc, log, log_path))
+        proc.log_path = log_path
+        self.started.append((proc, log, log_path))
         return proc
 
-    yield start
+    def stop_all(self):
+        for proc, log, log_path in self.started:
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+                try:
+                    proc.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+            log.close()
+            print(f"--- {log_path.name} (exit {proc.returncode}) ---")
+            print(log_path.read_text(errors="replace")[-4000:])
 
-    for proc, log, log_path in started:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-        log.close()
-        print(f"--- {log_path.name} (exit {proc.returncode}) ---")
-        print(log_path.read_text(errors="replace")[-4000:])
+
+@pytest.fixture
+def start_process(tmp_path):
+    """Start a process for the test; it is stopped (SIGINT, then SIGKILL) at teardown.
+
+    `start_process(args, env=None) -> Popen`: `env` is merged over os.environ; output goes
+    to a log file in the test's tmp_path (`proc.log_path`), printed when the test ends
+    (shown on failure).
+        node = start_process([touch_locator_bin, "node", "--ros-args", "-p", "n_d:=3"])
+    """
+    processes = Processes(tmp_path)
+    yield processes.start
+    processes.stop_all()
+
+
+@pytest.fixture(scope="module")
+def start_module_process(tmp_path_factory):
+    """`start_process` for module-scoped fixtures: stopped when the module's tests are done."""
+    processes = Processes(tmp_path_factory.mktemp("module-procs"))
+    yield processes.start
+    processes.stop_all()
+
+
+_domains = iter(range(10, 200))
+
+
+def _next_domain():
+    return next(_domains)
+
+
+@pytest.fixture
+def ros_domain():
+    """A ROS_DOMAIN_ID of this test's own, so tests cannot hear each other's nodes."""
+    return _next_domain()
+
+
+@pytest.fixture(scope="module")
+def module_ros_domain():
+    """A ROS_DOMAIN_ID shared by one module's tests and no other's."""
+    return _next_domain()

@@ -27,6 +27,12 @@ py_include=$("$python" -c 'import sysconfig; print(sysconfig.get_paths()["includ
 [ -f "$py_include/Python.h" ] ||
   die "no Python.h in $py_include: install the Python 3.11 headers (Debian: python3.11-dev)"
 mkdir -p "$cache"
+# tests/.cache may be a link to another checkout's cache (a git worktree sharing it): use the
+# folder it points at, since a venv is tied to its real path and the stamp names that path.
+cache=$(cd "$cache" && pwd -P)
+venv=$cache/venv
+msgs_build=$cache/msgs-build
+msgs_install=$cache/msgs-install
 
 # 1. The venv, from the pinned list. The stamp also names the venv's path and the base
 # interpreter, since a venv does not survive being moved or its Python being replaced.
