@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The one test command: builds everything, then runs every test inside a private network
-# namespace (loopback only) so that no DDS traffic can leave this machine.
+# namespace (loopback only) so that no DDS traffic can leave this machine: the cargo tests,
+# then the interop tests against real ROS 2 peers (tests/interop/run.sh: rclpy from the
+# PyPI wheels, installed once into tests/.cache).
 #   tests/run.sh            # from anywhere; needs root for the namespace (unshare -n)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,3 +25,8 @@ unshare -n bash -euo pipefail -c '
   ip route add 224.0.0.0/4 dev lo
   cargo test --release --locked --offline
 '
+
+step "interop tests: rclpy peers against the node and the sim (tests/interop/run.sh)"
+interop_start=$SECONDS
+TOUCH_LOCATOR_BIN=$(cd "${CARGO_TARGET_DIR:-target}" && pwd)/release/touch_locator tests/interop/run.sh
+echo "tests/run.sh: the interop tests took $((SECONDS - interop_start)) s"
