@@ -178,7 +178,7 @@ impl Session {
         let guess = self.normal.dot(&self.search.setup().initial_guess.coords);
         // Every base height still possible must be safe to travel over and reachable below.
         match self.search.base_height_range() {
-            Some((lo, hi)) => ((hi + map.top_height_m() + self.clearance_m).max(guess), lo + map.bottom_height_m()),
+            Some((lo, hi)) => (hi + map.top_height_m() + self.clearance_m, lo + map.bottom_height_m()),
             None => (guess, guess - UNKNOWN_DEPTH_M),
         }
     }

@@ -120,7 +120,7 @@ fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
                 "{map} seed {seed}: contact force peaked at {:.2} N",
                 r.peak_contact_n
             );
-            per_touch.push(r.sim_s / r.result.touches as f64);
+            per_touch.push((map, r.sim_s / r.result.touches as f64));
             eprintln!(
                 "{map} seed {seed}: {} touches, {:.2} s sim, {:.2} s/touch, peak {:.2} N",
                 r.result.touches,
@@ -130,6 +130,11 @@ fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
             );
         }
     }
+    // Simulated time (deterministic), not wall clock: the motion defaults keep a touch short.
+    let audio: Vec<f64> = per_touch.iter().filter(|(m, _)| *m == "audio_socket").map(|(_, s)| *s).collect();
+    let mean = audio.iter().sum::<f64>() / audio.len() as f64;
+    eprintln!("audio_socket: {mean:.2} s of simulated time per touch");
+    assert!(mean <= 1.0, "audio_socket: {mean:.2} s per touch at the default motion parameters");
 }
 
 #[test]
