@@ -13,8 +13,9 @@
 //!   below the top of a higher face is pushed up onto it instead of being stopped.
 //! - The commanded-displacement error of the paper: the arm reaches
 //!   `o + s·lateral(x_eq − o) + normal(x_eq − o)` for a commanded `x_eq`, where `o` is the
-//!   displacement origin (the initial guess) and `s` is `displacement_scale`. As in the
-//!   bench's touch model, [`Plant::tcp`] reports where the arm really is.
+//!   displacement origin (the initial guess) and `s` is `displacement_scale`. Like a
+//!   calibration error, it is invisible to the arm: [`Plant::tcp`] (and so the joint states)
+//!   reports the commanded lateral position, [`Plant::true_tcp`] where the arm really is.
 
 use crate::map::{Map, RegionId};
 use crate::rng::Rng;
@@ -333,8 +334,19 @@ impl Plant {
         n * (self.cfg.contact_stiffness_n_per_m * depth_m + self.cfg.contact_damping_n_s_per_m * inward_mps)
     }
 
-    /// The TCP pose where the arm really is.
+    /// The TCP pose the arm reports (its joint encoders and kinematics): with a displacement
+    /// error the arm believes it is where it was commanded to go, so the lateral offset from
+    /// the displacement origin is divided by the scale. Contact is made at [`Self::true_tcp`].
     pub fn tcp(&self) -> Isometry3<f64> {
+        let n = self.placement.normal();
+        let d = self.position - self.displacement_origin;
+        let normal = n * n.dot(&d);
+        let believed = self.displacement_origin + normal + (d - normal) / self.cfg.displacement_scale;
+        Isometry3::from_parts(Translation3::from(believed.coords), self.orientation)
+    }
+
+    /// The TCP pose where the arm really is.
+    pub fn true_tcp(&self) -> Isometry3<f64> {
         Isometry3::from_parts(Translation3::from(self.position.coords), self.orientation)
     }
 

@@ -99,7 +99,7 @@ impl SimArm {
     /// towards that face (m/s).
     pub fn clearance(&self) -> (f64, f64) {
         let placement = self.plant.truth().placement;
-        let p = self.plant.tcp().translation.vector.into();
+        let p = self.plant.true_tcp().translation.vector.into();
         let face_m = self.plant.map().regions[self.plant.surface_region_under(&p)].height_m;
         let clearance_m = placement.map_point(&p).z - face_m;
         (clearance_m, -self.plant.velocity_mps().dot(&placement.normal()))

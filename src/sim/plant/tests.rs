@@ -143,13 +143,16 @@ fn displacement_scale_stretches_lateral_moves_only() {
     let d = Vector3::new(0.01, -0.005, 0.004);
     plant.set_equilibrium(at(start + d), [1000.0; 6]).expect("equilibrium");
     run(&mut plant, 2.0, |_| {});
-    let moved = plant.tcp().translation.vector - start.coords;
+    let moved = plant.true_tcp().translation.vector - start.coords;
     let expected = Vector3::new(0.012, -0.006, 0.004);
     assert!((moved - expected).norm() < 1e-6, "moved {moved:?}");
+    // The arm reports where it was told to go: the error is invisible to it.
+    let reported = plant.tcp().translation.vector - start.coords;
+    assert!((reported - d).norm() < 1e-6, "reported {reported:?}");
     // From another origin, the same command lands elsewhere.
     plant.set_displacement_origin(start + Vector3::new(0.01, 0.0, 0.0));
     run(&mut plant, 2.0, |_| {});
-    let moved = plant.tcp().translation.vector - start.coords;
+    let moved = plant.true_tcp().translation.vector - start.coords;
     assert!((moved - Vector3::new(0.01, -0.006, 0.004)).norm() < 1e-6, "moved {moved:?}");
 }
 
