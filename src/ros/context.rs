@@ -35,7 +35,12 @@ pub fn localhost_only(force_loopback: bool) -> bool {
 /// A DDS context on the configured domain; restricted to the loopback interface when
 /// [`localhost_only`] says so.
 pub fn make_context(force_loopback: bool) -> Result<Context, RosError> {
-    let mut builder = rustdds::DomainParticipantBuilder::new(domain_id()?);
+    make_context_on(domain_id()?, force_loopback)
+}
+
+/// A DDS context on `domain` (whatever `ROS_DOMAIN_ID` says), else as [`make_context`].
+pub fn make_context_on(domain: u16, force_loopback: bool) -> Result<Context, RosError> {
+    let mut builder = rustdds::DomainParticipantBuilder::new(domain);
     if localhost_only(force_loopback) {
         builder = builder.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
     }

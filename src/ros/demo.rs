@@ -6,19 +6,16 @@
 //! DDS stays on this machine: the demo runs in a private network namespace (it makes one
 //! itself when started as root outside one) and every participant is bound to loopback.
 
-use super::context::{latched_qos, make_context, node_name, reliable_qos, resolve};
-use super::msgs::{LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Point, PointStamped, Quaternion, Touch};
+use super::client::{self, Children, ClientNode};
+use super::context::{latched_qos, make_context, reliable_qos};
+use super::msgs::{LocateHoleGoal, LocateHoleResult, Point, PointStamped, Quaternion, Touch};
 use crate::kinematics::Fr3Model;
 use crate::map::Map;
 use crate::sim::node::{base_from_map, default_base_height_m, default_initial_guess, default_urdf_path};
 use anyhow::{bail, Context as _, Result};
-use futures::StreamExt;
 use nalgebra::{Point3, UnitQuaternion};
-use ros2_client::action::ActionClientQosPolicies;
-use ros2_client::qos::{Durability, History};
-use ros2_client::{ActionTypeName, MessageTypeName, NodeOptions, QosProfile, ServiceMapping};
 use std::path::PathBuf;
-use std::process::{Child, Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
 /// What the demo runs.
@@ -74,36 +71,6 @@ pub fn reexec_in_private_netns() -> Result<std::process::ExitStatus> {
         .context("unshare -n (a private network namespace needs root; or run the demo under netns-run)")
 }
 
-struct Children(Vec<(String, Child)>);
-
-impl Drop for Children {
-    fn drop(&mut self) {
-        for (name, child) in &mut self.0 {
-            // SIGINT first so they shut down DDS cleanly.
-            let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
-            let deadline = Instant::now() + Duration::from_secs(3);
-            while Instant::now() < deadline {
-                if let Ok(Some(_)) = child.try_wait() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            if let Ok(None) = child.try_wait() {
-                eprintln!("demo: {name} did not stop, killing it");
-                let _ = child.kill();
-                let _ = child.wait();
-            }
-        }
-    }
-}
-
-fn spawn(name: &str, args: &[String]) -> Result<(String, Child)> {
-    let exe = std::env::current_exe()?;
-    let child =
-        Command::new(exe).args(args).stdin(Stdio::null()).spawn().with_context(|| format!("starting the {name}"))?;
-    Ok((name.to_string(), child))
-}
-
 /// The goal the demo sends for a map: the sim's own initial guess, the map's orientation.
 pub fn demo_goal(map: &Map, opts: &DemoOptions) -> Result<(LocateHoleGoal, f64)> {
     let model = Fr3Model::load(default_urdf_path())?;
@@ -132,69 +99,18 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let map_path = Map::resolve(&opts.map, &opts.maps_dir);
     let map = Map::load(&map_path)?;
     let (goal, z0) = demo_goal(&map, &opts)?;
-    let mut sim_args = vec![
-        "sim".to_string(),
-        "--map".into(),
-        map_path.display().to_string(),
-        "--seed".into(),
-        opts.seed.to_string(),
-        "--base-height".into(),
-        z0.to_string(),
-        "--time-scale".into(),
-        opts.time_scale.to_string(),
-    ];
-    sim_args.extend(opts.sim_args.iter().cloned());
-    let mut node_args = vec!["node".to_string(), "--loopback".into(), "--ros-args".into(), "-p".into()];
-    node_args.push(format!("maps_dir:={}", opts.maps_dir.display()));
-    for p in &opts.node_params {
-        node_args.push("-p".into());
-        node_args.push(p.clone());
-    }
-    let _children = Children(vec![spawn("simulated FR3", &sim_args)?, spawn("node", &node_args)?]);
+    let exe = std::env::current_exe().context("cannot find this executable")?;
+    let sim_args = client::sim_args(&map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
+    let node_args = client::node_args(&opts.maps_dir, &opts.node_params);
+    let mut children = Children::default();
+    children.spawn("simulated FR3", &exe, &sim_args, &[])?;
+    children.spawn("node", &exe, &node_args, &[])?;
 
     let context = make_context(true)?;
-    let mut node = context
-        .new_node(node_name("/", "touch_locator_demo")?, NodeOptions::new().enable_rosout(true))
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let spinner = node.spinner().map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    tokio::spawn(spinner.spin());
-    let truth_topic = node
-        .create_topic(
-            &resolve("/touch_locator_sim/true_hole", "/", "d")?,
-            MessageTypeName::new("geometry_msgs", "PointStamped"),
-            &latched_qos(),
-        )
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let truth_sub = node
-        .create_subscription::<PointStamped>(&truth_topic, Some(latched_qos()))
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let touches_topic = node
-        .create_topic(
-            &resolve("/touch_locator/touches", "/", "d")?,
-            MessageTypeName::new("touch_locator_msgs", "Touch"),
-            &reliable_qos(100),
-        )
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let touches_sub = node
-        .create_subscription::<Touch>(&touches_topic, Some(reliable_qos(100)))
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-    let service =
-        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
-    let qos = ActionClientQosPolicies {
-        goal_service: service.clone(),
-        result_service: service.clone(),
-        cancel_service: service,
-        feedback_subscription: reliable_qos(10),
-        status_subscription: reliable_qos(1).durability(Durability::TransientLocal),
-    };
-    let client = node
-        .create_action_client::<LocateHoleGoal, LocateHoleResult, LocateHoleFeedback>(
-            ServiceMapping::Enhanced,
-            &resolve("/touch_locator/locate_hole", "/", "d")?,
-            &ActionTypeName::new("touch_locator_msgs", "LocateHole"),
-            qos,
-        )
-        .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+    let mut node = ClientNode::new(&context, "touch_locator_demo")?;
+    let truth_sub = node.subscribe::<PointStamped>("/touch_locator_sim/true_hole", latched_qos())?;
+    let touches_sub = node.subscribe::<Touch>("/touch_locator/touches", reliable_qos(100))?;
+    let action = node.locate_hole_client("/touch_locator/locate_hole")?;
 
     println!(
         "demo: map `{}`, strategy `{}`, seed {}, base height {}",
@@ -206,52 +122,32 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let g = &goal.initial_guess;
     println!("demo: calling locate_hole from ({:.4}, {:.4}, {:.4})", g.x, g.y, g.z);
     let started = Instant::now();
-    // The node and the sim take a moment to start and be discovered: retry the goal.
-    let goal_id = loop {
-        match tokio::time::timeout(Duration::from_secs(3), client.async_send_goal(goal.clone())).await {
-            Ok(Ok((id, resp))) if resp.accepted => break id,
-            Ok(Ok(_)) => bail!("the node rejected the goal"),
-            Ok(Err(e)) => eprintln!("demo: goal not sent yet ({e:?}); retrying"),
-            Err(_) => eprintln!("demo: no answer from the action server yet; retrying"),
-        }
-        if started.elapsed() > Duration::from_secs(60) {
-            bail!("no action server answered within 60 s");
-        }
-    };
-    let result_fut = client.async_request_result(goal_id);
-    tokio::pin!(result_fut);
-    let feedback = client.feedback_stream(goal_id);
-    tokio::pin!(feedback);
-    let touches = touches_sub.async_stream();
-    tokio::pin!(touches);
-    let truth = truth_sub.async_stream();
-    tokio::pin!(truth);
-    let mut true_hole: Option<Point3<f64>> = None;
-    let deadline = tokio::time::sleep(Duration::from_secs(600));
-    tokio::pin!(deadline);
-    let result = loop {
-        tokio::select! {
-            r = &mut result_fut => break r.map_err(|e| anyhow::anyhow!("result: {e:?}"))?.1,
-            Some(Ok((t, _))) = touches.next() => {
-                let t: Touch = t;
-                let c = &t.contact;
-                println!("  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
-                    t.index, c.x, c.y, c.z, t.region_name, t.phase, t.force_n, t.candidate_area * 1e6);
-            }
-            Some(_) = feedback.next() => {}
-            Some(Ok((p, _))) = truth.next() => {
-                let p: PointStamped = p;
-                true_hole = Some(Point3::new(p.point.x, p.point.y, p.point.z));
-            }
-            _ = &mut deadline => bail!("no result within 600 s"),
-        }
-    };
-    // The truth is latched; make sure we have it.
-    if true_hole.is_none() {
-        if let Ok(Some(Ok((p, _)))) = tokio::time::timeout(Duration::from_secs(5), truth.next()).await {
-            true_hole = Some(Point3::new(p.point.x, p.point.y, p.point.z));
-        }
+    // The node and the sim take a moment to start and be discovered.
+    node.wait_for_action(&action, Duration::from_secs(60)).await?;
+    let (goal_id, answer) = client::send_goal(&action, &goal, Duration::from_secs(60)).await?;
+    if !answer.accepted {
+        bail!("the node rejected the goal");
     }
+    let run = client::follow_goal(&action, goal_id, Some(&touches_sub), Duration::from_secs(600), |t| {
+        let c = &t.contact;
+        println!(
+            "  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
+            t.index,
+            c.x,
+            c.y,
+            c.z,
+            t.region_name,
+            t.phase,
+            t.force_n,
+            t.candidate_area * 1e6
+        );
+    })
+    .await?;
+    let result = run.result;
+    // The truth is latched (and republished every second).
+    let true_hole = client::next_message(&truth_sub, Duration::from_secs(5))
+        .await
+        .map(|p| Point3::new(p.point.x, p.point.y, p.point.z));
     let wall_s = started.elapsed().as_secs_f64();
     let n = base_from_map(&map) * nalgebra::Vector3::z();
     let hole = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);

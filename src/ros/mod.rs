@@ -1,6 +1,7 @@
 //! The ROS 2 edge: message mirrors and the node's parameters, adapted to ros2-client.
-//! Pure parts only; nothing here opens a DDS participant.
+//! `client`, `context`, `demo` and `node` open DDS participants; the rest is pure.
 
+pub mod client;
 pub mod context;
 pub mod demo;
 pub mod goal;
