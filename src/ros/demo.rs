@@ -8,12 +8,11 @@
 
 use super::client::{self, Children, ClientNode};
 use super::context::{latched_qos, make_context, reliable_qos};
-use super::msgs::{LocateHoleGoal, LocateHoleResult, Point, PointStamped, Quaternion, Touch};
-use crate::kinematics::Fr3Model;
+use super::msgs::{LocateHoleResult, Point, PointStamped, Touch};
 use crate::map::Map;
-use crate::sim::node::{base_from_map, default_base_height_m, default_initial_guess, default_urdf_path};
+use crate::sim::node::base_from_map;
 use anyhow::{bail, Context as _, Result};
-use nalgebra::{Point3, UnitQuaternion};
+use nalgebra::Point3;
 use std::path::PathBuf;
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -71,34 +70,13 @@ pub fn reexec_in_private_netns() -> Result<std::process::ExitStatus> {
         .context("unshare -n (a private network namespace needs root; or run the demo under netns-run)")
 }
 
-/// The goal the demo sends for a map: the sim's own initial guess, the map's orientation.
-pub fn demo_goal(map: &Map, opts: &DemoOptions) -> Result<(LocateHoleGoal, f64)> {
-    let model = Fr3Model::load(default_urdf_path())?;
-    let z0 = default_base_height_m(map, &model);
-    let guess = default_initial_guess(map, &model, z0);
-    let r0 = base_from_map(map);
-    let q = if r0 == nalgebra::Rotation3::identity() {
-        Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }
-    } else {
-        UnitQuaternion::from_rotation_matrix(&r0).into()
-    };
-    let goal = LocateHoleGoal {
-        map: opts.map.clone(),
-        initial_guess: guess.into(),
-        map_orientation: q,
-        base_height_known: !opts.unknown_height,
-        base_height: if opts.unknown_height { 0.0 } else { z0 },
-        strategy: opts.strategy.clone(),
-        max_touches: opts.max_touches,
-    };
-    Ok((goal, z0))
-}
-
 /// Runs the demo; call it inside a private network namespace.
 pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let map_path = Map::resolve(&opts.map, &opts.maps_dir);
     let map = Map::load(&map_path)?;
-    let (goal, z0) = demo_goal(&map, &opts)?;
+    let (mut goal, z0) = client::sim_goal(&map, &opts.map, !opts.unknown_height)?;
+    goal.strategy = opts.strategy.clone();
+    goal.max_touches = opts.max_touches;
     let exe = std::env::current_exe().context("cannot find this executable")?;
     let sim_args = client::sim_args(&map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
     let node_args = client::node_args(&opts.maps_dir, &opts.node_params);

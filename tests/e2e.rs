@@ -1,0 +1,481 @@
+//! End to end over DDS: `touch_locator sim` and `touch_locator node` (this tree's binary) as
+//! child processes, the task planner played here with `touch_locator::ros::client`.
+//! Each test has a ROS domain of its own (10 + its index) and stops its processes at the
+//! end; every wait is bounded. Opens DDS participants: run only inside a private network
+//! namespace (tests/run.sh, or /work/shared/bin/netns-run), one test at a time
+//! (`--test-threads=1`: the searches run in real time and need the cores).
+
+use nalgebra::{Point3, Vector2, Vector3};
+use ros2_client::action::GoalStatusEnum;
+use ros2_client::rcl_interfaces::{
+    GetParametersRequest, GetParametersResponse, SetParametersRequest, SetParametersResponse,
+};
+use ros2_client::{Name, Parameter, ParameterValue, QosProfile, ServiceMapping, ServiceTypeName, Subscription};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+use touch_locator::map::Map;
+use touch_locator::ros::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
+use touch_locator::ros::context::{latched_qos, make_context_on, reliable_qos, sensor_qos};
+use touch_locator::ros::msgs::{
+    JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch,
+};
+use touch_locator::sim::node::{base_from_map, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC};
+
+/// The binary cargo built for these tests. The target folder may be shared with other
+/// checkouts of this crate that write the same path: [`exe`] runs a private copy, taken once.
+const EXE: &str = env!("CARGO_BIN_EXE_touch_locator");
+/// Discovery of the node's action server.
+const START_TIMEOUT: Duration = Duration::from_secs(60);
+/// One whole search in real time (about 6 s a touch).
+const SEARCH_TIMEOUT: Duration = Duration::from_secs(300);
+const ACTION: &str = "/touch_locator/locate_hole";
+/// The node's `clearance` parameter default (m).
+const CLEARANCE_M: f64 = 0.01;
+
+/// A copy of [`EXE`] made at the first use, so a rebuild elsewhere cannot swap it mid-run.
+fn exe() -> &'static Path {
+    static COPY: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    COPY.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("touch_locator-e2e-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let copy = dir.join("touch_locator");
+        std::fs::copy(EXE, &copy).unwrap();
+        copy
+    })
+}
+
+fn maps_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("maps")
+}
+
+/// Every equilibrium pose the node published, with its arrival time.
+type PoseLog = Arc<Mutex<Vec<(Instant, Point3<f64>)>>>;
+
+/// A sim and a node on a domain of their own, and a client.
+struct Rig {
+    children: Children,
+    map: Map,
+    /// The goal for the sim's defaults (base height known).
+    goal: LocateHoleGoal,
+    z0: f64,
+    true_hole: Subscription<PointStamped>,
+    true_map_pose: Subscription<PoseStamped>,
+    touches: Subscription<Touch>,
+    equilibrium: PoseLog,
+    action: LocateHoleClient,
+    node: ClientNode,
+    context: ros2_client::Context,
+    rt: tokio::runtime::Runtime,
+}
+
+struct RigSpec<'a> {
+    domain: u16,
+    map: &'a str,
+    seed: u64,
+    sim: bool,
+    sim_args: &'a [&'a str],
+}
+
+impl<'a> RigSpec<'a> {
+    fn new(domain: u16, map: &'a str) -> Self {
+        RigSpec { domain, map, seed: 1, sim: true, sim_args: &[] }
+    }
+}
+
+impl Rig {
+    fn start(spec: RigSpec) -> Rig {
+        let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
+        let _in_rt = rt.enter();
+        let map_path = Map::resolve(spec.map, &maps_dir());
+        let map = Map::load(&map_path).unwrap();
+        let (goal, z0) = client::sim_goal(&map, spec.map, true).unwrap();
+        let env = [
+            ("ROS_DOMAIN_ID", spec.domain.to_string()),
+            ("RUST_LOG", "warn,rustdds=error,rustdds::dds::pubsub=off,ros2_client=error".into()),
+        ];
+        let mut children = Children::default();
+        if spec.sim {
+            let extra: Vec<String> = spec.sim_args.iter().map(|s| s.to_string()).collect();
+            let args = client::sim_args(&map_path, spec.seed, z0, 1.0, &extra);
+            children.spawn("sim", exe(), &args, &env).unwrap();
+        }
+        children.spawn("node", exe(), &client::node_args(&maps_dir(), &[]), &env).unwrap();
+
+        let context = make_context_on(spec.domain, true).unwrap();
+        let mut node = ClientNode::new(&context, "e2e_client").unwrap();
+        let true_hole = node.subscribe("/touch_locator_sim/true_hole", latched_qos()).unwrap();
+        let true_map_pose = node.subscribe("/touch_locator_sim/true_map_pose", latched_qos()).unwrap();
+        let touches = node.subscribe("/touch_locator/touches", reliable_qos(100)).unwrap();
+        let eq_sub: Subscription<PoseStamped> = node.subscribe(EQUILIBRIUM_TOPIC, reliable_qos(100)).unwrap();
+        let equilibrium = PoseLog::default();
+        let log = equilibrium.clone();
+        rt.spawn(async move {
+            use futures::StreamExt;
+            let stream = eq_sub.async_stream();
+            futures::pin_mut!(stream);
+            while let Some(m) = stream.next().await {
+                if let Ok((p, _)) = m {
+                    let p: PoseStamped = p;
+                    let pos = p.pose.position;
+                    log.lock().unwrap().push((Instant::now(), Point3::new(pos.x, pos.y, pos.z)));
+                }
+            }
+        });
+        let action = node.locate_hole_client(ACTION).unwrap();
+        let mut joint_states = node.subscribe::<JointState>(JOINT_STATES_TOPIC, sensor_qos()).unwrap();
+        let rig =
+            Rig { children, map, goal, z0, true_hole, true_map_pose, touches, equilibrium, action, node, context, rt };
+        rig.rt.block_on(rig.node.wait_for_action(&rig.action, START_TIMEOUT)).unwrap();
+        if spec.sim {
+            rig.wait_for_sim(&mut joint_states);
+        }
+        rig
+    }
+
+    /// Waits for the sim's joint states here, then a moment for the node to have them too:
+    /// a goal before the node knows the TCP pose ends SENSOR_FAULT at once.
+    fn wait_for_sim(&self, joint_states: &mut Subscription<JointState>) {
+        let first = self.rt.block_on(client::next_message(joint_states, START_TIMEOUT));
+        assert!(first.is_some(), "no joint states from the sim within {START_TIMEOUT:?}");
+        std::thread::sleep(Duration::from_secs(1));
+    }
+
+    /// The map normal in the robot frame.
+    fn normal(&self) -> Vector3<f64> {
+        base_from_map(&self.map) * Vector3::z()
+    }
+
+    /// Sends a goal that must be accepted; returns its id.
+    fn send(&self, goal: &LocateHoleGoal) -> ros2_client::action::GoalId {
+        let (id, answer) = self.rt.block_on(client::send_goal(&self.action, goal, START_TIMEOUT)).unwrap();
+        assert!(answer.accepted, "the node rejected goal {goal:?}");
+        id
+    }
+
+    fn follow(&self, id: ros2_client::action::GoalId) -> GoalRun {
+        let run = self.rt.block_on(client::follow_goal(&self.action, id, Some(&self.touches), SEARCH_TIMEOUT, |t| {
+            eprintln!("  touch {}: on `{}` [{}]", t.index, t.region_name, t.phase)
+        }));
+        let run = run.unwrap();
+        eprintln!("  result {}: {} ({} touches)", run.result.outcome, run.result.message, run.result.touches);
+        run
+    }
+
+    fn run(&self, goal: &LocateHoleGoal) -> GoalRun {
+        let id = self.send(goal);
+        self.follow(id)
+    }
+
+    /// The sim's ground truth: the hole centre and the map pose (latched).
+    fn truth(&self) -> (Point3<f64>, nalgebra::Isometry3<f64>) {
+        let hole = self.rt.block_on(client::next_message(&self.true_hole, Duration::from_secs(10))).expect("true_hole");
+        let pose = self
+            .rt
+            .block_on(client::next_message(&self.true_map_pose, Duration::from_secs(10)))
+            .expect("true_map_pose");
+        (hole.point.into(), pose.pose.to_isometry().unwrap())
+    }
+
+    /// Asserts SUCCEEDED with the reported hole position in the sim's true goal region.
+    fn assert_in_true_hole(&self, r: &LocateHoleResult) {
+        assert_eq!(r.outcome, LocateHoleResult::SUCCEEDED, "not SUCCEEDED: {}", r.message);
+        let (centre, map_pose) = self.truth();
+        let p: Point3<f64> = r.hole_position.into();
+        let local = map_pose.inverse_transform_point(&p);
+        let region = self.map.region_at(self.map.cell_of(Vector2::new(local.x, local.y)));
+        let d = p - centre;
+        let n = self.normal();
+        let off_m = (d - n * n.dot(&d)).norm();
+        assert_eq!(
+            self.map.regions[region].name,
+            self.map.regions[self.map.goal].name,
+            "hole_position {p:?} is on `{}`, {:.2} mm from the true hole centre {centre:?}",
+            self.map.regions[region].name,
+            off_m * 1e3
+        );
+        eprintln!("  inside the true hole, {:.2} mm from its centre", off_m * 1e3);
+    }
+
+    /// Cancels a goal; the node's answer, within 10 s.
+    async fn cancel(&self, id: ros2_client::action::GoalId) -> Result<ros2_client::action::CancelGoalResponse, String> {
+        let call = self.action.async_cancel_goal(id, ros2_client::builtin_interfaces::Time::now());
+        match tokio::time::timeout(Duration::from_secs(10), call).await {
+            Ok(r) => r.map_err(|e| format!("{e:?}")),
+            Err(_) => Err("no answer to the cancel within 10 s".into()),
+        }
+    }
+
+    /// Equilibrium heights along the normal received since `since`.
+    fn heights_since(&self, since: Instant) -> Vec<(Instant, f64)> {
+        let n = self.normal();
+        self.equilibrium
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|(t, _)| *t >= since)
+            .map(|(t, p)| (*t, n.dot(&p.coords)))
+            .collect()
+    }
+
+    fn poses(&self) -> Vec<(Instant, Point3<f64>)> {
+        self.equilibrium.lock().unwrap().clone()
+    }
+
+    fn check_alive(&mut self) {
+        if let Some((name, status)) = self.children.exited() {
+            panic!("the {name} exited early: {status}");
+        }
+    }
+}
+
+impl Drop for Rig {
+    fn drop(&mut self) {
+        self.children.stop();
+    }
+}
+
+/// A successful search, judged against the sim's ground truth; feedback and `~/touches`
+/// one per touch.
+fn search(domain: u16, map: &str, base_height_known: bool) {
+    let mut rig = Rig::start(RigSpec::new(domain, map));
+    let mut goal = rig.goal.clone();
+    if !base_height_known {
+        goal.base_height_known = false;
+        goal.base_height = 0.0;
+    }
+    let run = rig.run(&goal);
+    rig.check_alive();
+    let r = &run.result;
+    assert_eq!(run.status, GoalStatusEnum::Succeeded);
+    rig.assert_in_true_hole(r);
+    assert!(r.touches >= 1);
+    assert_eq!(run.feedback.len(), r.touches as usize, "one feedback per touch: {:?}", run.feedback);
+    let fb: Vec<u32> = run.feedback.iter().map(|f| f.touch).collect();
+    assert_eq!(fb, (1..=r.touches).collect::<Vec<_>>(), "feedback touch counts");
+    let idx: Vec<u32> = run.touches.iter().map(|t| t.index).collect();
+    assert_eq!(idx, (1..=r.touches).collect::<Vec<_>>(), "one ~/touches message per touch");
+    assert!(run.touches.iter().all(|t| t.contact_found), "every touch found the object");
+    let (_, map_pose) = rig.truth();
+    let true_z0 = rig.normal().dot(&map_pose.translation.vector);
+    assert!((true_z0 - rig.z0).abs() < 1e-9, "the sim's base height {true_z0} is not the one asked {}", rig.z0);
+    if base_height_known {
+        assert!((r.base_height - rig.z0).abs() < 1e-9, "base height changed: {}", r.base_height);
+    } else {
+        assert!((r.base_height - true_z0).abs() < 0.001, "estimated base height {} m, true {true_z0} m", r.base_height);
+        assert!(run.feedback[0].phase == "height_estimation", "first touch phase {}", run.feedback[0].phase);
+    }
+}
+
+#[test]
+fn t01_audio_socket_known_height() {
+    search(11, "audio_socket", true);
+}
+
+#[test]
+fn t02_taskboard_probe_known_height() {
+    search(12, "taskboard_probe", true);
+}
+
+#[test]
+fn t03_taskboard_connector_known_height() {
+    search(13, "taskboard_connector", true);
+}
+
+#[test]
+fn t04_audio_socket_unknown_height() {
+    search(14, "audio_socket", false);
+}
+
+#[test]
+fn t05_taskboard_probe_unknown_height() {
+    search(15, "taskboard_probe", false);
+}
+
+/// The arm moves 1.2 times every commanded displacement: the probabilistic registration
+/// (σ_d = 0.2) absorbs it. Two seeds, each must succeed.
+#[test]
+fn t06_probabilistic_under_displacement_error() {
+    for (i, seed) in [1u64, 2].into_iter().enumerate() {
+        let spec = RigSpec {
+            seed,
+            sim_args: &["--displacement-scale", "1.2"],
+            ..RigSpec::new(16 + i as u16 * 10, "audio_socket")
+        };
+        let mut rig = Rig::start(spec);
+        let goal = LocateHoleGoal { strategy: "probabilistic".into(), ..rig.goal.clone() };
+        eprintln!("seed {seed}");
+        let run = rig.run(&goal);
+        rig.check_alive();
+        rig.assert_in_true_hole(&run.result);
+    }
+}
+
+/// Cancel while descending below the safe height: CANCELED, and the last equilibrium pose
+/// back at or above the safe height.
+#[test]
+fn t07_cancel_mid_descent_retracts() {
+    let mut rig = Rig::start(RigSpec::new(17, "audio_socket"));
+    let safe_m = rig.z0 + rig.map.top_height_m() + CLEARANCE_M;
+    let sent = Instant::now();
+    let id = rig.send(&rig.goal.clone());
+    // Wait until the commanded probe is 2 mm below the safe height: mid-descent.
+    let deadline = Instant::now() + Duration::from_secs(20);
+    let low = loop {
+        if let Some((_, h)) = rig.heights_since(sent).into_iter().find(|(_, h)| *h < safe_m - 0.002) {
+            break h;
+        }
+        assert!(Instant::now() < deadline, "the probe did not descend below the safe height within 20 s");
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let touches_before = rig.rt.block_on(async { client::next_message(&rig.touches, Duration::ZERO).await });
+    assert!(touches_before.is_none(), "cancel meant mid-descent of the first touch, a touch completed");
+    let cancel = rig.rt.block_on(rig.cancel(id));
+    let cancel = cancel.expect("cancel answered");
+    assert_eq!(cancel.goals_canceling.len(), 1, "cancel response {cancel:?}");
+    let run = rig.follow(id);
+    rig.check_alive();
+    assert_eq!(run.result.outcome, LocateHoleResult::CANCELED, "{}", run.result.message);
+    assert_eq!(run.status, GoalStatusEnum::Canceled);
+    let heights = rig.heights_since(sent);
+    let lowest = heights.iter().map(|(_, h)| *h).fold(f64::INFINITY, f64::min);
+    let (_, last) = *heights.last().unwrap();
+    eprintln!("  canceled at {low:.4} m, lowest {lowest:.4} m, last {last:.4} m, safe {safe_m:.4} m");
+    assert!(last >= safe_m - 0.001, "last equilibrium {last:.4} m below the safe height {safe_m:.4} m");
+}
+
+/// A second goal while one runs is rejected; the first goes on and succeeds.
+#[test]
+fn t08_concurrent_goal_rejected() {
+    let mut rig = Rig::start(RigSpec::new(18, "audio_socket"));
+    let id = rig.send(&rig.goal.clone());
+    std::thread::sleep(Duration::from_secs(1));
+    let _in_rt = rig.rt.enter();
+    let mut other = ClientNode::new(&rig.context, "e2e_second_client").unwrap();
+    let second = other.locate_hole_client(ACTION).unwrap();
+    rig.rt.block_on(other.wait_for_action(&second, START_TIMEOUT)).unwrap();
+    let (_, answer) = rig.rt.block_on(client::send_goal(&second, &rig.goal, START_TIMEOUT)).unwrap();
+    assert!(!answer.accepted, "a second goal was accepted while one runs");
+    let run = rig.follow(id);
+    rig.check_alive();
+    assert_eq!(run.status, GoalStatusEnum::Succeeded);
+    rig.assert_in_true_hole(&run.result);
+}
+
+/// The wrench stops on the second approach: SENSOR_FAULT, and the equilibrium held.
+#[test]
+fn t09_wrench_dropout_is_a_sensor_fault_and_holds() {
+    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", "dropout@2"], ..RigSpec::new(19, "audio_socket") });
+    let run = rig.run(&rig.goal.clone());
+    let ended = Instant::now();
+    rig.check_alive();
+    assert_eq!(run.result.outcome, LocateHoleResult::SENSOR_FAULT, "{}", run.result.message);
+    assert!(run.result.message.to_lowercase().contains("stale"), "{}", run.result.message);
+    assert_eq!(run.result.touches, 1, "the fault comes on the second approach");
+    let before = rig.poses().last().map(|(_, p)| *p).unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let after: Vec<_> = rig.poses().into_iter().filter(|(t, _)| *t > ended).collect();
+    for (t, p) in &after {
+        assert!((p - before).norm() < 0.001, "equilibrium moved {:.2} mm after the fault", (p - before).norm() * 1e3);
+        for (u, q) in &after {
+            if *u >= *t + Duration::from_millis(300) {
+                assert!((q - p).norm() < 0.001, "equilibrium still moving");
+            }
+        }
+    }
+    eprintln!("  {} equilibrium poses after the result, none moved", after.len());
+}
+
+/// A force spike on the second approach: FORCE_LIMIT.
+#[test]
+fn t10_force_spike_is_a_force_limit() {
+    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", "spike@2:40"], ..RigSpec::new(20, "audio_socket") });
+    let run = rig.run(&rig.goal.clone());
+    rig.check_alive();
+    assert_eq!(run.result.outcome, LocateHoleResult::FORCE_LIMIT, "{}", run.result.message);
+    assert_eq!(run.result.touches, 1, "the spike comes on the second approach");
+}
+
+/// An unknown map and a quaternion that is not a rotation: INVALID_GOAL, naming the field.
+#[test]
+fn t11_invalid_goals_name_the_field() {
+    let rig = Rig::start(RigSpec::new(21, "audio_socket"));
+    let unknown = LocateHoleGoal { map: "no_such_map".into(), ..rig.goal.clone() };
+    let run = rig.run(&unknown);
+    assert_eq!(run.result.outcome, LocateHoleResult::INVALID_GOAL, "{}", run.result.message);
+    assert!(
+        run.result.message.contains("`map`") && run.result.message.contains("no_such_map"),
+        "{}",
+        run.result.message
+    );
+    let bad_q = LocateHoleGoal { map_orientation: Quaternion { x: 1.0, y: 1.0, z: 0.0, w: 0.0 }, ..rig.goal.clone() };
+    let run = rig.run(&bad_q);
+    assert_eq!(run.result.outcome, LocateHoleResult::INVALID_GOAL, "{}", run.result.message);
+    assert!(run.result.message.contains("map_orientation"), "{}", run.result.message);
+    assert_eq!(run.result.touches, 0);
+    // The node is still serving: a valid goal is accepted after the invalid ones.
+    let (id, answer) = rig.rt.block_on(client::send_goal(&rig.action, &rig.goal, START_TIMEOUT)).unwrap();
+    assert!(answer.accepted);
+    let cancel = rig.rt.block_on(rig.cancel(id));
+    assert_eq!(cancel.expect("cancel answered").goals_canceling.len(), 1);
+}
+
+/// Parameters through the parameter services: out of range refused, old value kept.
+#[test]
+fn t12_out_of_range_parameter_refused() {
+    let mut rig = Rig::start(RigSpec { sim: false, ..RigSpec::new(22, "audio_socket") });
+    let qos = QosProfile::publisher_default().history(ros2_client::qos::History::KeepLast { depth: 1 });
+    let node = &mut rig.node.node;
+    let set = node
+        .create_client::<SetParametersRequest, SetParametersResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/touch_locator", "set_parameters").unwrap(),
+            &ServiceTypeName::new("rcl_interfaces", "SetParameters"),
+            qos.clone(),
+            qos.clone(),
+        )
+        .unwrap();
+    let get = node
+        .create_client::<GetParametersRequest, GetParametersResponse>(
+            ServiceMapping::Enhanced,
+            &Name::new("/touch_locator", "get_parameters").unwrap(),
+            &ServiceTypeName::new("rcl_interfaces", "GetParameters"),
+            qos.clone(),
+            qos,
+        )
+        .unwrap();
+    let rt = &rig.rt;
+    let node = &rig.node.node;
+    rt.block_on(async {
+        let t = Duration::from_secs(30);
+        tokio::time::timeout(t, set.wait_for_service(node)).await.expect("set_parameters service");
+        tokio::time::timeout(t, get.wait_for_service(node)).await.expect("get_parameters service");
+    });
+    let set_one = |name: &str, value: ParameterValue| {
+        let req = SetParametersRequest { parameter: vec![Parameter { name: name.into(), value }.into()] };
+        rt.block_on(async {
+            let id = set.async_send_request(req).await.unwrap();
+            tokio::time::timeout(Duration::from_secs(10), set.async_receive_response(id)).await.unwrap().unwrap()
+        })
+        .results
+    };
+    let get_one = |name: &str| -> ParameterValue {
+        let req = GetParametersRequest { names: vec![name.into()] };
+        let resp = rt.block_on(async {
+            let id = get.async_send_request(req).await.unwrap();
+            tokio::time::timeout(Duration::from_secs(10), get.async_receive_response(id)).await.unwrap().unwrap()
+        });
+        assert_eq!(resp.values.len(), 1);
+        resp.values[0].clone().into()
+    };
+    assert!(matches!(get_one("n_d"), ParameterValue::Integer(20)), "n_d default {:?}", get_one("n_d"));
+    let r = set_one("n_d", ParameterValue::Integer(0));
+    assert_eq!(r.len(), 1);
+    assert!(!r[0].successful, "n_d = 0 accepted");
+    assert!(r[0].reason.contains("range"), "reason: {}", r[0].reason);
+    eprintln!("  n_d = 0 refused: {}", r[0].reason);
+    assert!(matches!(get_one("n_d"), ParameterValue::Integer(20)), "n_d after the refusal {:?}", get_one("n_d"));
+    let r = set_one("sigma_d", ParameterValue::Double(0.3));
+    assert!(r[0].successful, "sigma_d = 0.3 refused: {}", r[0].reason);
+    assert!(matches!(get_one("sigma_d"), ParameterValue::Double(v) if v == 0.3), "sigma_d {:?}", get_one("sigma_d"));
+}
