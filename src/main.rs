@@ -27,6 +27,27 @@ enum Command {
     Demo(DemoArgs),
     /// The simulated FR3 as a ROS 2 node (loopback only): wrench, joint states, ground truth.
     Sim(SimArgs),
+    /// Contact-stop latency of the node over DDS loopback, against a minimal plant played here.
+    BenchLatency(BenchLatencyArgs),
+}
+
+#[derive(clap::Args)]
+struct BenchLatencyArgs {
+    /// Contacts to measure.
+    #[arg(long, default_value_t = 50)]
+    contacts: usize,
+    /// Force at contact (N); above the node's force_threshold, below its max_force.
+    #[arg(long, default_value_t = 8.0)]
+    force: f64,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Node parameter, `name:=value` (repeatable); the default speeds up the motion between contacts.
+    #[arg(long = "param", default_values_t = ["approach_speed:=0.04".to_string(), "travel_speed:=0.2".to_string()])]
+    params: Vec<String>,
+    /// Bound of the whole run (s).
+    #[arg(long, default_value_t = 600.0)]
+    timeout_s: f64,
 }
 
 #[derive(clap::Args)]
@@ -173,19 +194,42 @@ fn main() -> Result<()> {
         Command::Node(args) => run_node(args),
         Command::Demo(args) => run_demo(args),
         Command::Sim(args) => run_sim_command(args),
+        Command::BenchLatency(args) => run_bench_latency(args),
     }
 }
 
-fn run_demo(args: DemoArgs) -> Result<()> {
+/// Re-executes in a private, loopback-only network namespace unless already in one, so that
+/// DDS stays on this machine.
+fn ensure_private_netns(what: &str) -> Result<()> {
     use touch_locator::ros::demo;
     if !demo::in_private_netns() {
-        // DDS stays on this machine: run inside a private, loopback-only network namespace.
         if !nix_is_root() {
-            bail!("the demo opens DDS participants and runs only in a private network namespace: run it as root (it makes one) or under netns-run");
+            bail!("{what} opens DDS participants and runs only in a private network namespace: run it as root (it makes one) or under netns-run");
         }
         let status = demo::reexec_in_private_netns()?;
         std::process::exit(status.code().unwrap_or(1));
     }
+    Ok(())
+}
+
+fn run_bench_latency(args: BenchLatencyArgs) -> Result<()> {
+    use touch_locator::ros::latency;
+    ensure_private_netns("bench-latency")?;
+    let opts = latency::LatencyOptions {
+        contacts: args.contacts,
+        force_n: args.force,
+        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        node_params: args.params,
+        timeout: std::time::Duration::from_secs_f64(args.timeout_s),
+    };
+    let report = runtime()?.block_on(latency::run_latency(opts))?;
+    latency::print_report(&report);
+    Ok(())
+}
+
+fn run_demo(args: DemoArgs) -> Result<()> {
+    use touch_locator::ros::demo;
+    ensure_private_netns("the demo")?;
     let opts = demo::DemoOptions {
         map: args.map,
         maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
