@@ -110,6 +110,8 @@ struct Active {
     span: tracing::Span,
     /// Latency from receiving a crossing wrench sample to publishing its stop (s).
     stop_latency_s: Vec<f64>,
+    /// The parameter generation the session was last tuned with.
+    params_generation: u64,
 }
 
 /// Runs the node until `stop` resolves.
@@ -125,13 +127,19 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     // ros2-client runs the set action for every declared value at creation: log only later sets.
     let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
     let ready_in_setter = ready.clone();
+    // Bumped by every accepted set, so the loop retunes only when something changed.
+    let generation = Arc::new(std::sync::atomic::AtomicU64::new(0));
+    let generation_in_setter = generation.clone();
     let options = snapshot
         .declare_all(NodeOptions::new().enable_rosout(true))
         .parameter_validator(Box::new(move |n, v| lock(&validator_params).check(n, v)))
         .parameter_set_action(Box::new(move |n, v| {
             let r = lock(&setter_params).set(n, v);
-            if r.is_ok() && ready_in_setter.load(std::sync::atomic::Ordering::Relaxed) {
-                info!("parameter {n} = {}", show(v));
+            if r.is_ok() {
+                generation_in_setter.fetch_add(1, std::sync::atomic::Ordering::Release);
+                if ready_in_setter.load(std::sync::atomic::Ordering::Relaxed) {
+                    info!("parameter {n} = {}", show(v));
+                }
             }
             r
         }));
@@ -239,9 +247,13 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
             _ = tick.tick() => {
                 let t = now();
                 if let Some(a) = &mut active {
-                    // Retune between touches: σ_d, N_d and thresholds apply from the next touch.
-                    let p = lock(&params).clone();
-                    a.session.retune(p.search_params(), touch_params(&p));
+                    // Retune after a `ros2 param set`: σ_d, N_d and thresholds apply from the next touch.
+                    let seen = generation.load(std::sync::atomic::Ordering::Acquire);
+                    if seen != a.params_generation {
+                        let p = lock(&params).clone();
+                        a.session.retune(p.search_params(), touch_params(&p));
+                        a.params_generation = seen;
+                    }
                     a.session.tick(t)
                 } else { Vec::new() }
             },
@@ -252,8 +264,9 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     Vec::new()
                 } else {
                     goals_started += 1;
+                    let gen_now = generation.load(std::sync::atomic::Ordering::Acquire);
                     let p = lock(&params).clone();
-                    match start_goal(&server, g, &p, &mut maps, last_pose, now(), goals_started).await {
+                    match start_goal(&server, g, &p, &mut maps, last_pose, now(), goals_started, gen_now).await {
                         Ok(Some((a, ev))) => { active = Some(a); ev }
                         Ok(None) => Vec::new(),
                         Err(e) => { warn!("goal not started: {e}"); Vec::new() }
@@ -321,6 +334,7 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
 }
 
 /// Validates and accepts a goal; an invalid one is accepted and ended INVALID_GOAL at once.
+#[allow(clippy::too_many_arguments)] // the loop's state, passed rather than bundled for one call site
 async fn start_goal(
     server: &Arc<Server>,
     g: NewGoalHandle<LocateHoleGoal>,
@@ -329,6 +343,7 @@ async fn start_goal(
     pose: Option<PoseSample>,
     now_s: f64,
     seed: u64,
+    generation: u64,
 ) -> Result<Option<(Active, Vec<SessionEvent>)>, String> {
     let id = g.goal_id();
     let goal = server.get_new_goal(g.clone()).ok_or("goal vanished before it was read")?;
@@ -368,7 +383,10 @@ async fn start_goal(
         }
     };
     match started {
-        Ok((session, events)) => Ok(Some((Active { handle, session, span, stop_latency_s: Vec::new() }, events))),
+        Ok((session, events)) => Ok(Some((
+            Active { handle, session, span, stop_latency_s: Vec::new(), params_generation: generation },
+            events,
+        ))),
         Err(r) => {
             warn!(parent: &span, "goal refused: {}", r.message);
             spawn_result(server.clone(), handle, r);
