@@ -108,6 +108,8 @@ struct Active {
     handle: Handle,
     session: Session,
     span: tracing::Span,
+    /// The span of the touch in flight (a child of the goal's).
+    touch_span: tracing::Span,
     /// Latency from receiving a crossing wrench sample to publishing its stop (s).
     stop_latency_s: Vec<f64>,
     /// The parameter generation the session was last tuned with.
@@ -304,9 +306,10 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     }
                 }
                 SessionEvent::Touch(rec) => {
-                    if let Some(a) = &active {
-                        info!(parent: &a.span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
+                    if let Some(a) = &mut active {
+                        info!(parent: &a.touch_span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
                             "touch {}: contact {:?} on `{}`, {:.1} mm² left", rec.index, rec.contact.map(|c| [c.x, c.y, c.z]), rec.region_name, rec.candidate_area_m2 * 1e6);
+                        a.touch_span = info_span!(parent: &a.span, "touch", n = rec.index + 1);
                     }
                     if let Err(e) = outputs.touches.publish(touch_msg(&rec, Time::now(), "fr3_link0")) {
                         warn!("touch not published: {e:?}");
@@ -320,7 +323,11 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     }
                 }
                 SessionEvent::Finished(r) => finished = Some(r),
-                SessionEvent::ContactDetected { normal_force_n, .. } => debug!("contact at {normal_force_n:.2} N"),
+                SessionEvent::ContactDetected { normal_force_n, .. } => {
+                    if let Some(a) = &active {
+                        debug!(parent: &a.touch_span, "contact at {normal_force_n:.2} N");
+                    }
+                }
             }
         }
         if let Some(r) = finished {
