@@ -390,10 +390,13 @@ async fn start_goal(
         }
     };
     match started {
-        Ok((session, events)) => Ok(Some((
-            Active { handle, session, span, stop_latency_s: Vec::new(), params_generation: generation },
-            events,
-        ))),
+        Ok((session, events)) => {
+            let touch_span = info_span!(parent: &span, "touch", n = 1);
+            Ok(Some((
+                Active { handle, session, span, touch_span, stop_latency_s: Vec::new(), params_generation: generation },
+                events,
+            )))
+        }
         Err(r) => {
             warn!(parent: &span, "goal refused: {}", r.message);
             spawn_result(server.clone(), handle, r);
