@@ -95,6 +95,10 @@ pub fn sim_args(map: &Path, seed: u64, base_height_m: f64, time_scale: f64, extr
 pub fn node_args(maps_dir: &Path, params: &[String]) -> Vec<String> {
     let mut args = vec!["node".to_string(), "--loopback".into(), "--ros-args".into(), "-p".into()];
     args.push(format!("maps_dir:={}", maps_dir.display()));
+    // The simulated arm shares the host's cores with the node and is not real time: a 250 ms
+    // staleness guard (50 ms is the default, for a real FR3 streaming at 1 kHz). `params` win.
+    args.push("-p".into());
+    args.push("wrench_timeout:=0.25".into());
     for p in params {
         args.push("-p".into());
         args.push(p.clone());

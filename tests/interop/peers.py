@@ -161,14 +161,14 @@ def make_goal(map_name="audio_socket", strategy="", max_touches=0, guess=None, b
 
 # --- Processes --------------------------------------------------------------------------
 
-# Faster than the defaults (0.01, 0.05 m/s) so a search takes seconds. At 0.03 m/s the sim's
-# peak contact force already overshoots force_threshold + 1.5 N (4.56 N seen), so 0.02.
-FAST_MOTION = ["approach_speed:=0.02", "travel_speed:=0.15"]
+# The node runs at its default motion (travel 0.1 m/s, approach 0.025 m/s). The simulated arm shares two cores with the node and the tests and is not real time: give
+# the staleness guard 250 ms (50 ms is the default, for a real FR3 streaming at 1 kHz).
+SIM_PARAMS = ["wrench_timeout:=0.25"]
 
 
 def node_args(binary, params=()):
     args = [binary, "node", "--loopback", "--urdf", URDF, "--ros-args", "-p", f"maps_dir:={MAPS_DIR}"]
-    for p in [*FAST_MOTION, *params]:
+    for p in [*SIM_PARAMS, *params]:
         args += ["-p", p]
     return args
 
