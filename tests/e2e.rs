@@ -31,7 +31,9 @@ const START_TIMEOUT: Duration = Duration::from_secs(60);
 const SEARCH_TIMEOUT: Duration = Duration::from_secs(300);
 const ACTION: &str = "/touch_locator/locate_hole";
 /// The node's `clearance` parameter default (m).
-const CLEARANCE_M: f64 = 0.01;
+fn clearance_m() -> f64 {
+    touch_locator::ros::params::NodeParams::default().clearance_m
+}
 
 /// A copy of [`EXE`] made at the first use, so a rebuild elsewhere cannot swap it mid-run.
 fn exe() -> &'static Path {
@@ -316,7 +318,7 @@ fn t06_probabilistic_under_displacement_error() {
 #[test]
 fn t07_cancel_mid_descent_retracts() {
     let mut rig = Rig::start(RigSpec::new(17, "audio_socket"));
-    let safe_m = rig.z0 + rig.map.top_height_m() + CLEARANCE_M;
+    let safe_m = rig.z0 + rig.map.top_height_m() + clearance_m();
     let sent = Instant::now();
     let id = rig.send(&rig.goal.clone());
     // Wait until the commanded probe is 2 mm below the safe height: mid-descent.

@@ -3,13 +3,17 @@
 Each test starts its own Rust sim and node on a ROS_DOMAIN_ID of its own.
 """
 
+import re
+
 import pytest
 
 import peers
 
 HOLE_RADIUS_M = 0.00175  # maps/audio_socket.yaml
 TOP_FACE_M = 0.010  # the housing, the map's highest face
-CLEARANCE_M = 0.010  # the node's default `clearance`
+# The node's default `clearance`, from the bundled params file (a Rust test keeps it equal
+# to the built-in defaults).
+CLEARANCE_M = float(re.search(r"^\s*clearance:\s*([0-9.eE+-]+)", (peers.REPO_ROOT / "config" / "touch_locator.yaml").read_text(), re.M).group(1))
 EQUILIBRIUM_TOPIC = "/cartesian_impedance_example_controller/equilibrium_pose"
 
 
