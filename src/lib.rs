@@ -8,6 +8,7 @@
 //! Table 1 benchmark), [`sim`] (the simulated arm's physics). No I/O and no clock inside; the
 //! drivers feed them: [`ros`] (the ROS 2 node and simulated FR3 over DDS).
 
+pub mod bag;
 pub mod bench;
 pub mod kinematics;
 pub mod map;

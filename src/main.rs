@@ -27,6 +27,11 @@ enum Command {
     Demo(DemoArgs),
     /// The simulated FR3 as a ROS 2 node (loopback only): wrench, joint states, ground truth.
     Sim(SimArgs),
+    /// Inspect a recorded goal (MCAP).
+    #[command(subcommand)]
+    Bag(BagCommand),
+    /// Replay a bag through the node's logic (no DDS) and compare every output; exit 1 on a mismatch.
+    Replay { file: PathBuf },
 }
 
 #[derive(clap::Args)]
@@ -55,6 +60,24 @@ struct DemoArgs {
     /// Extra node parameter, `name:=value` (repeatable).
     #[arg(long = "param")]
     params: Vec<String>,
+    /// Folder for the goal's MCAP bag.
+    #[arg(long, default_value = "out/bags")]
+    record_dir: PathBuf,
+    /// Do not record a bag.
+    #[arg(long)]
+    no_record: bool,
+    /// Fault the sim injects: dropout@K or spike@K:N.
+    #[arg(long)]
+    fault: Option<String>,
+    /// Cancel the goal after this many touches.
+    #[arg(long)]
+    cancel_after: Option<u32>,
+}
+
+#[derive(Subcommand)]
+enum BagCommand {
+    /// Topics with types and counts, duration, the goal and the result.
+    Info { file: PathBuf },
 }
 
 #[derive(clap::Args)]
@@ -173,7 +196,25 @@ fn main() -> Result<()> {
         Command::Node(args) => run_node(args),
         Command::Demo(args) => run_demo(args),
         Command::Sim(args) => run_sim_command(args),
+        Command::Bag(BagCommand::Info { file }) => {
+            let bytes = std::fs::read(&file).with_context(|| format!("bag {}", file.display()))?;
+            let bag = touch_locator::bag::read::read_bag(&bytes)?;
+            print!("{}", touch_locator::bag::info::describe(&bag, bytes.len()));
+            Ok(())
+        }
+        Command::Replay { file } => run_replay(&file),
     }
+}
+
+fn run_replay(file: &std::path::Path) -> Result<()> {
+    let bytes = std::fs::read(file).with_context(|| format!("bag {}", file.display()))?;
+    let bag = touch_locator::bag::read::read_bag(&bytes)?;
+    let report = touch_locator::bag::replay::replay(&bag)?;
+    println!("{}", report.summary());
+    if !report.matched() {
+        std::process::exit(1);
+    }
+    Ok(())
 }
 
 fn run_demo(args: DemoArgs) -> Result<()> {
@@ -193,13 +234,16 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         seed: args.seed,
         unknown_height: args.unknown_height,
         time_scale: args.time_scale,
-        sim_args: Vec::new(),
+        sim_args: args.fault.map(|f| vec!["--fault".to_string(), f]).unwrap_or_default(),
         node_params: args.params,
         max_touches: args.max_touches,
+        record_dir: (!args.no_record).then_some(args.record_dir),
+        cancel_after: args.cancel_after,
     };
+    let expect_hole = opts.cancel_after.is_none() && opts.sim_args.is_empty();
     let report = runtime()?.block_on(demo::run_demo(opts))?;
     demo::print_report(&report);
-    if !report.inside_true_hole {
+    if expect_hole && !report.inside_true_hole {
         bail!("the search did not end inside the true hole");
     }
     Ok(())

@@ -35,6 +35,10 @@ pub struct DemoOptions {
     /// Extra `-p name:=value` for the node.
     pub node_params: Vec<String>,
     pub max_touches: u32,
+    /// Folder the node records the goal's bag into (`None`: no bag).
+    pub record_dir: Option<PathBuf>,
+    /// Cancel the goal after this many touches.
+    pub cancel_after: Option<u32>,
 }
 
 /// How the demo went, for the caller to judge.
@@ -46,6 +50,8 @@ pub struct DemoReport {
     pub error_m: Option<f64>,
     pub inside_true_hole: bool,
     pub wall_s: f64,
+    /// The goal's bag, when recording.
+    pub bag: Option<PathBuf>,
 }
 
 /// Whether this process sees only the loopback interface (a private network namespace).
@@ -146,6 +152,11 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     sim_args.extend(opts.sim_args.iter().cloned());
     let mut node_args = vec!["node".to_string(), "--loopback".into(), "--ros-args".into(), "-p".into()];
     node_args.push(format!("maps_dir:={}", opts.maps_dir.display()));
+    if let Some(dir) = &opts.record_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("bag folder {}", dir.display()))?;
+        let dir = dir.canonicalize().unwrap_or_else(|_| dir.clone());
+        node_args.extend(["-p".into(), format!("record_dir:={}", dir.display())]);
+    }
     for p in &opts.node_params {
         node_args.push("-p".into());
         node_args.push(p.clone());
@@ -235,6 +246,10 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
             Some(Ok((t, _))) = touches.next() => {
                 let t: Touch = t;
                 let c = &t.contact;
+                if opts.cancel_after.is_some_and(|n| t.index + 1 >= n) {
+                    println!("demo: canceling the goal after touch {}", t.index);
+                    if let Err(e) = client.cancel_goal(goal_id) { eprintln!("demo: cancel not sent: {e:?}"); }
+                }
                 println!("  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
                     t.index, c.x, c.y, c.z, t.region_name, t.phase, t.force_n, t.candidate_area * 1e6);
             }
@@ -261,7 +276,21 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     });
     let radius = (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
     let inside = result.outcome == LocateHoleResult::SUCCEEDED && error_m.is_some_and(|e| e <= radius);
-    Ok(DemoReport { result, true_hole, error_m, inside_true_hole: inside, wall_s })
+    let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
+    Ok(DemoReport { result, true_hole, error_m, inside_true_hole: inside, wall_s, bag })
+}
+
+/// The bag the node wrote in `dir` since `since` (it is closed before the result is sent).
+fn newest_bag(dir: &std::path::Path, since: Instant) -> Option<PathBuf> {
+    let cutoff = std::time::SystemTime::now() - since.elapsed() - Duration::from_secs(1);
+    std::fs::read_dir(dir)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "mcap"))
+        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
+        .filter(|(m, _)| *m >= cutoff)
+        .max()
+        .map(|(_, p)| p)
 }
 
 /// Prints the report the way an operator reads it.
@@ -286,5 +315,8 @@ pub fn print_report(r: &DemoReport) {
             if r.inside_true_hole { "inside" } else { "NOT inside" }
         ),
         _ => println!("  (no ground truth received from the sim)"),
+    }
+    if let Some(b) = &r.bag {
+        println!("demo: bag {}", b.display());
     }
 }

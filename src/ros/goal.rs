@@ -1,9 +1,12 @@
 //! Between the action's messages and the core: goal validation, result and feedback.
 
-use super::msgs::{Header, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Point, Time, Touch};
+use super::msgs::{
+    Header, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, MapMetaData, OccupancyGrid, Point, Pose, Quaternion,
+    Time, Touch,
+};
 use super::params::NodeParams;
-use crate::map::Map;
-use crate::registration::{Progress, Setup, StrategyKind};
+use crate::map::{Cell, Map};
+use crate::registration::{Progress, Search, Setup, StrategyKind};
 use crate::session::{GoalResult, GoalSpec, TouchRecord};
 use crate::touch::{TouchParams, Workspace};
 use nalgebra::{Point3, Rotation3, UnitQuaternion, Vector3};
@@ -52,7 +55,11 @@ pub fn touch_params(p: &NodeParams) -> TouchParams {
 /// Validates a goal against the parameters in force; the error text goes to the client
 /// with INVALID_GOAL.
 pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, maps: &mut MapCache, seed: u64) -> Result<GoalSpec, String> {
-    let map = maps.get(&goal.map, &p.maps_dir)?;
+    goal_spec_for(goal, p, maps.get(&goal.map, &p.maps_dir)?, seed)
+}
+
+/// [`goal_spec`] with the goal's map already loaded (a bag replay has it from the bag).
+pub fn goal_spec_for(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64) -> Result<GoalSpec, String> {
     let q = goal.map_orientation;
     let orientation = goal.map_orientation.to_unit().map_err(|e| format!("goal field `map_orientation` {q:?}: {e}"))?;
     let base_from_map: Rotation3<f64> = orientation.to_rotation_matrix();
@@ -150,10 +157,44 @@ pub fn touch_msg(t: &TouchRecord, stamp: Time, frame_id: &str) -> Touch {
     }
 }
 
+/// Frame of `~/search_region`: the map frame (x, y in the map plane, origin at its corner).
+pub const SEARCH_REGION_FRAME: &str = "touch_locator_map";
+
+/// The candidate region as an occupancy grid in the map frame: in the deterministic modes the
+/// cells where the first touch may have landed (100), in `probabilistic` the belief over the
+/// probe's current cell (0..100, relative to its maximum). Empty before the first touch.
+pub fn search_region_msg(search: &Search, stamp: Time) -> OccupancyGrid {
+    let map = search.map();
+    let r = map.resolution_m;
+    let (origin, w, h, data): (Cell, usize, usize, Vec<i8>) = match (search.belief(), search.candidates()) {
+        (Some(b), _) => {
+            let ((x0, y0), w, h) = b.window();
+            let cells: Vec<f32> = (0..h * w).map(|i| b.prob((x0 + (i % w) as i32, y0 + (i / w) as i32))).collect();
+            let max = cells.iter().cloned().fold(0.0f32, f32::max);
+            let scale = if max > 0.0 { 100.0 / max } else { 0.0 };
+            ((x0, y0), w, h, cells.iter().map(|&v| (v * scale).round() as i8).collect())
+        }
+        (None, Some(hyps)) => {
+            let (w, h) = (map.width, map.height);
+            let inside = |i: usize| hyps.list.iter().any(|hy| hy.cells.contains(((i % w) as i32, (i / w) as i32)));
+            ((0, 0), w, h, (0..w * h).map(|i| if inside(i) { 100 } else { 0 }).collect())
+        }
+        (None, None) => ((0, 0), 0, 0, Vec::new()),
+    };
+    let origin = Pose {
+        position: Point { x: origin.0 as f64 * r, y: origin.1 as f64 * r, z: 0.0 },
+        orientation: Quaternion::default(),
+    };
+    OccupancyGrid {
+        header: Header::new(stamp, SEARCH_REGION_FRAME),
+        info: MapMetaData { map_load_time: stamp, resolution: r as f32, width: w as u32, height: h as u32, origin },
+        data,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::msgs::Quaternion;
 
     fn goal() -> LocateHoleGoal {
         LocateHoleGoal {

@@ -7,3 +7,5 @@ pub mod goal;
 pub mod msgs;
 pub mod node;
 pub mod params;
+pub mod recording;
+pub mod route;

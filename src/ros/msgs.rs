@@ -329,6 +329,36 @@ ros_message! {
     }
 }
 
+ros_message! {
+    /// `nav_msgs/msg/MapMetaData`.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct MapMetaData = "nav_msgs/msg/MapMetaData" {
+        "builtin_interfaces/Time" map_load_time: Time,
+        "float32" resolution: f32,
+        "uint32" width: u32,
+        "uint32" height: u32,
+        "geometry_msgs/Pose" origin: Pose,
+    }
+}
+
+ros_message! {
+    /// `nav_msgs/msg/OccupancyGrid`: the live view of the search region (`~/search_region`).
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct OccupancyGrid = "nav_msgs/msg/OccupancyGrid" {
+        "std_msgs/Header" header: Header,
+        "nav_msgs/MapMetaData" info: MapMetaData,
+        "int8[]" data: Vec<i8>,
+    }
+}
+
+ros_message! {
+    /// `std_msgs/msg/String`.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct StringMsg = "std_msgs/msg/String" {
+        "string" data: String,
+    }
+}
+
 /// A CDR payload that could not be encoded or decoded.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("CDR: {0}")]

@@ -8,12 +8,15 @@
 //! waits for the client to ask), so the loop never blocks on a client.
 
 use super::context::{make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
-use super::goal::{feedback_msg, goal_spec, result_msg, touch_msg, touch_params, MapCache};
+use super::goal::{feedback_msg, goal_spec, result_msg, search_region_msg, touch_msg, touch_params, MapCache};
 use super::msgs::{
-    Header, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Pose, PoseStamped,
+    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, PoseStamped,
     Time, Touch, WrenchStamped,
 };
 use super::params::{load_params_file, NodeParams, RosArgs};
+use super::recording::{BagContext, GoalBag};
+use super::route::{setpoint_msgs, OutputGate, BASE_FRAME};
+use crate::bag::{log_time_ns, Role, Topics};
 use crate::kinematics::Fr3Model;
 use crate::session::{GoalOutcome, GoalResult, Session, SessionEvent};
 use crate::touch::{PoseSample, Setpoint, WrenchSample};
@@ -28,7 +31,7 @@ use ros2_client::{
 };
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use tokio::sync::mpsc;
 use tracing::{debug, info, info_span, warn, Instrument};
 
@@ -87,19 +90,19 @@ struct Outputs {
     equilibrium: Publisher<PoseStamped>,
     setpoint: Publisher<ImpedanceSetpoint>,
     touches: Publisher<Touch>,
+    search_region: Publisher<OccupancyGrid>,
 }
 
 impl Outputs {
-    fn publish_setpoint(&self, sp: &Setpoint) {
-        let header = Header::new(Time::now(), "fr3_link0");
-        let pose = Pose { position: sp.position.into(), orientation: sp.orientation.into() };
-        if let Err(e) = self.equilibrium.publish(PoseStamped { header: header.clone(), pose }) {
+    fn publish_setpoint(&self, sp: &Setpoint) -> (PoseStamped, ImpedanceSetpoint) {
+        let (pose, setpoint) = setpoint_msgs(sp, Time::now());
+        if let Err(e) = self.equilibrium.publish(pose.clone()) {
             warn!("equilibrium pose not published: {e:?}");
         }
-        let msg = ImpedanceSetpoint { header, pose, stiffness: sp.stiffness, damping_ratio: sp.damping_ratio };
-        if let Err(e) = self.setpoint.publish(msg) {
+        if let Err(e) = self.setpoint.publish(setpoint.clone()) {
             warn!("impedance setpoint not published: {e:?}");
         }
+        (pose, setpoint)
     }
 }
 
@@ -110,6 +113,7 @@ struct Active {
     span: tracing::Span,
     /// Latency from receiving a crossing wrench sample to publishing its stop (s).
     stop_latency_s: Vec<f64>,
+    bag: GoalBag,
 }
 
 /// Runs the node until `stop` resolves.
@@ -118,6 +122,8 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let namespace = cli.ros.namespace(&name).to_string();
     let params = Arc::new(Mutex::new(initial_params(&cli.ros, &name)?));
     let kin = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
+    // Bags carry the model the poses were computed with.
+    let urdf = std::fs::read_to_string(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
 
     let context = make_context(cli.force_loopback)?;
     let snapshot = lock(&params).clone();
@@ -145,17 +151,20 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
         }
     });
 
-    let topic = |node: &Node, param: &str, pkg: &str, ty: &str| -> Result<rustdds::Topic> {
+    let topic = |node: &Node, param: &str, pkg: &str, ty: &str| -> Result<(rustdds::Topic, String)> {
         let remapped = cli.ros.remap_name(&name, param);
         let n = resolve(&remapped, &namespace, &name)?;
-        node.create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10))
-            .map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))
+        let t = node
+            .create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10))
+            .map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))?;
+        Ok((t, n.to_string()))
     };
-    let wrench_topic = topic(&node, &snapshot.wrench_topic, "geometry_msgs", "WrenchStamped")?;
-    let joints_topic = topic(&node, &snapshot.joint_states_topic, "sensor_msgs", "JointState")?;
-    let eq_topic = topic(&node, &snapshot.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
-    let sp_topic = topic(&node, &snapshot.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
-    let touches_topic = topic(&node, &snapshot.touches_topic, "touch_locator_msgs", "Touch")?;
+    let (wrench_topic, wrench_name) = topic(&node, &snapshot.wrench_topic, "geometry_msgs", "WrenchStamped")?;
+    let (joints_topic, joints_name) = topic(&node, &snapshot.joint_states_topic, "sensor_msgs", "JointState")?;
+    let (eq_topic, eq_name) = topic(&node, &snapshot.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
+    let (sp_topic, sp_name) = topic(&node, &snapshot.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
+    let (touches_topic, touches_name) = topic(&node, &snapshot.touches_topic, "touch_locator_msgs", "Touch")?;
+    let (region_topic, _) = topic(&node, "~/search_region", "nav_msgs", "OccupancyGrid")?;
     let wrench_sub = node.create_subscription::<WrenchStamped>(&wrench_topic, Some(sensor_qos())).map_err(dds)?;
     let joints_sub = node
         .create_subscription::<JointState>(&joints_topic, Some(sensor_qos().history(History::KeepLast { depth: 10 })))
@@ -164,8 +173,10 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
         equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
         touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
+        search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
     };
     let action_name = resolve(&cli.ros.remap_name(&name, "~/locate_hole"), &namespace, &name)?;
+    let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
     let server: Arc<Server> = Arc::new(AsyncActionServer::new(
         node.create_action_server(
             ServiceMapping::Enhanced,
@@ -181,8 +192,10 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let (cancel_tx, mut cancel_rx) = mpsc::channel(8);
     spawn_receivers(server.clone(), goal_tx, cancel_tx);
 
+    // The session's clock: seconds since `start`, from whole nanoseconds (bags record those).
     let start = Instant::now();
-    let now = || start.elapsed().as_secs_f64();
+    let epoch_ns = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| log_time_ns(0, d));
+    let clock = || start.elapsed();
     let wrenches = wrench_sub.async_stream();
     let joints = joints_sub.async_stream();
     tokio::pin!(wrenches, joints);
@@ -190,73 +203,82 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let mut maps = MapCache::default();
     let mut last_pose: Option<PoseSample> = None;
+    let mut last_joints: Option<(JointState, Duration)> = None;
     let mut active: Option<Active> = None;
     let mut goals_started: u64 = 0;
-    let mut last_published_s = f64::NEG_INFINITY;
+    let mut gate = OutputGate::default();
     tokio::pin!(stop);
     loop {
-        let events: Vec<SessionEvent> = tokio::select! {
+        // Every branch says when it happened: the `now` fed to the session.
+        let (at, events, from_wrench): (Duration, Vec<SessionEvent>, bool) = tokio::select! {
             _ = &mut stop => break,
             Some(w) = wrenches.next() => match w {
                 Ok((msg, _)) => {
-                    let t = now();
+                    let at = clock();
+                    let t = at.as_secs_f64();
                     let (force, torque) = msg.wrench.to_vectors();
                     // Staleness is judged by arrival time: robot and host clocks may differ.
                     let sample = WrenchSample { stamp_s: t, force, torque };
                     match &mut active {
                         Some(a) => {
-                            let ev = a.session.on_wrench(sample, t);
-                            if let Some(SessionEvent::Setpoint(sp)) = ev.first() {
-                                // A stop or a guard's hold: out at once, not at the streaming rate.
-                                outputs.publish_setpoint(sp);
-                                last_published_s = now();
-                                if ev.iter().any(|e| matches!(e, SessionEvent::ContactDetected { .. })) {
-                                    a.stop_latency_s.push(last_published_s - t);
-                                }
-                            }
-                            ev.into_iter().filter(|e| !matches!(e, SessionEvent::Setpoint(_))).collect()
+                            a.bag.record(Role::Wrench, at, Some(msg.header.stamp), &msg);
+                            (at, a.session.on_wrench(sample, t), true)
                         }
-                        None => Vec::new(),
+                        None => (at, Vec::new(), false),
                     }
                 }
-                Err(e) => { warn!("wrench sample unreadable: {e:?}"); Vec::new() }
+                Err(e) => { warn!("wrench sample unreadable: {e:?}"); (clock(), Vec::new(), false) }
             },
             Some(j) = joints.next() => match j {
                 Ok((msg, _)) => {
-                    let t = now();
+                    let at = clock();
+                    let t = at.as_secs_f64();
+                    if let Some(a) = &mut active {
+                        a.bag.record(Role::JointStates, at, Some(msg.header.stamp), &msg);
+                    }
                     match kin.joints_from_state(&msg.name, &msg.position) {
                         Ok(q) => {
                             let tcp = kin.forward(&q);
                             let sample = PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };
                             last_pose = Some(sample);
-                            active.as_mut().map_or_else(Vec::new, |a| a.session.on_pose(sample, t))
+                            last_joints = Some((msg, at));
+                            (at, active.as_mut().map_or_else(Vec::new, |a| a.session.on_pose(sample, t)), false)
                         }
-                        Err(e) => { debug!("joint state unusable: {e}"); Vec::new() }
+                        Err(e) => { debug!("joint state unusable: {e}"); (at, Vec::new(), false) }
                     }
                 }
-                Err(e) => { warn!("joint state unreadable: {e:?}"); Vec::new() }
+                Err(e) => { warn!("joint state unreadable: {e:?}"); (clock(), Vec::new(), false) }
             },
             _ = tick.tick() => {
-                let t = now();
+                let at = clock();
                 if let Some(a) = &mut active {
                     // Retune between touches: σ_d, N_d and thresholds apply from the next touch.
                     let p = lock(&params).clone();
+                    a.bag.tick(at, &p);
                     a.session.retune(p.search_params(), touch_params(&p));
-                    a.session.tick(t)
-                } else { Vec::new() }
+                    (at, a.session.tick(at.as_secs_f64()), false)
+                } else { (at, Vec::new(), false) }
             },
             Some(g) = goal_rx.recv() => {
+                let at = clock();
                 if active.is_some() {
                     info!(goal = ?g.goal_id(), "second goal rejected: one goal at a time");
                     if let Err(e) = server.reject_goal(g).await { warn!("reject failed: {e:?}"); }
-                    Vec::new()
+                    (at, Vec::new(), false)
                 } else {
                     goals_started += 1;
                     let p = lock(&params).clone();
-                    match start_goal(&server, g, &p, &mut maps, last_pose, now(), goals_started).await {
-                        Ok(Some((a, ev))) => { active = Some(a); ev }
-                        Ok(None) => Vec::new(),
-                        Err(e) => { warn!("goal not started: {e}"); Vec::new() }
+                    match start_goal(&server, g, &p, &mut maps, last_pose, at.as_secs_f64(), goals_started).await {
+                        Ok(Some((mut a, ev, goal))) => {
+                            let ctx = BagContext { epoch_ns, urdf: &urdf, topics: &topics, last_joints: last_joints.as_ref() };
+                            let id = format!("{:?}", a.handle.goal_id());
+                            a.bag = GoalBag::start(&ctx, &goal, id, goals_started, &p, a.session.search().map(), at);
+                            gate = OutputGate::default();
+                            active = Some(a);
+                            (at, ev, false)
+                        }
+                        Ok(None) => (at, Vec::new(), false),
+                        Err(e) => { warn!("goal not started: {e}"); (at, Vec::new(), false) }
                     }
                 }
             },
@@ -268,56 +290,87 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                         if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(a.handle.goal_id())).await {
                             warn!("cancel response failed: {e:?}");
                         }
-                        a.session.cancel(now())
+                        let at = clock();
+                        a.bag.cancel(at);
+                        (at, a.session.cancel(at.as_secs_f64()), false)
                     }
                     _ => {
                         if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::empty()).await {
                             warn!("cancel response failed: {e:?}");
                         }
-                        Vec::new()
+                        (clock(), Vec::new(), false)
                     }
                 }
             },
         };
-        let t = now();
-        let mut finished = None;
-        for ev in events {
-            match ev {
-                SessionEvent::Setpoint(sp) => {
-                    // Stream the motion at up to 250 Hz; the stop comes from the wrench branch at once.
-                    if t - last_published_s >= 0.004 {
-                        outputs.publish_setpoint(&sp);
-                        last_published_s = t;
-                    }
-                }
-                SessionEvent::Touch(rec) => {
-                    if let Some(a) = &active {
-                        info!(parent: &a.span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
-                            "touch {}: contact {:?} on `{}`, {:.1} mm² left", rec.index, rec.contact.map(|c| [c.x, c.y, c.z]), rec.region_name, rec.candidate_area_m2 * 1e6);
-                    }
-                    if let Err(e) = outputs.touches.publish(touch_msg(&rec, Time::now(), "fr3_link0")) {
-                        warn!("touch not published: {e:?}");
-                    }
-                }
-                SessionEvent::Feedback(p) => {
-                    if let Some(a) = &active {
-                        if let Err(e) = server.publish_feedback(a.handle.clone(), feedback_msg(&p)).await {
-                            warn!("feedback not published: {e:?}");
-                        }
-                    }
-                }
-                SessionEvent::Finished(r) => finished = Some(r),
-                SessionEvent::ContactDetected { normal_force_n, .. } => debug!("contact at {normal_force_n:.2} N"),
-            }
-        }
-        if let Some(r) = finished {
-            if let Some(a) = active.take() {
+        let routed = gate.route(events, at.as_secs_f64(), from_wrench);
+        let Some(a) = &mut active else { continue };
+        if let Some(r) = send_outputs(&server, &outputs, a, routed, at, from_wrench, clock).await {
+            if let Some(mut a) = active.take() {
+                let msg = result_msg(&r);
+                std::mem::replace(&mut a.bag, GoalBag::off()).finish(Some(&msg), at);
                 finish_goal(&server, a, r);
             }
         }
     }
+    if let Some(a) = active.take() {
+        a.bag.finish(None, clock());
+    }
     info!("touch_locator stopping");
     Ok(())
+}
+
+/// Publishes and records a step's routed events; returns the result when the goal ended.
+async fn send_outputs(
+    server: &Arc<Server>,
+    outputs: &Outputs,
+    a: &mut Active,
+    events: Vec<SessionEvent>,
+    at: Duration,
+    from_wrench: bool,
+    clock: impl Fn() -> Duration,
+) -> Option<GoalResult> {
+    let stop = from_wrench
+        && matches!(events.first(), Some(SessionEvent::Setpoint(_)))
+        && events.iter().any(|e| matches!(e, SessionEvent::ContactDetected { .. }));
+    let mut finished = None;
+    for ev in events {
+        match ev {
+            SessionEvent::Setpoint(sp) => {
+                let (pose, setpoint) = outputs.publish_setpoint(&sp);
+                if stop && from_wrench {
+                    a.stop_latency_s.push((clock() - at).as_secs_f64());
+                }
+                a.bag.record(Role::EquilibriumPose, at, Some(pose.header.stamp), &pose);
+                a.bag.record(Role::ImpedanceSetpoint, at, Some(setpoint.header.stamp), &setpoint);
+            }
+            SessionEvent::Touch(rec) => {
+                info!(parent: &a.span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
+                    "touch {}: contact {:?} on `{}`, {:.1} mm² left", rec.index, rec.contact.map(|c| [c.x, c.y, c.z]), rec.region_name, rec.candidate_area_m2 * 1e6);
+                let msg = touch_msg(&rec, Time::now(), BASE_FRAME);
+                if let Err(e) = outputs.touches.publish(msg.clone()) {
+                    warn!("touch not published: {e:?}");
+                }
+                a.bag.record(Role::Touches, at, Some(msg.header.stamp), &msg);
+                let grid = search_region_msg(a.session.search(), Time::now());
+                if let Err(e) = outputs.search_region.publish(grid.clone()) {
+                    warn!("search region not published: {e:?}");
+                }
+                a.bag.record(Role::SearchRegion, at, Some(grid.header.stamp), &grid);
+                a.bag.flush();
+            }
+            SessionEvent::Feedback(p) => {
+                let msg = feedback_msg(&p);
+                a.bag.record(Role::Feedback, at, None, &msg);
+                if let Err(e) = server.publish_feedback(a.handle.clone(), msg).await {
+                    warn!("feedback not published: {e:?}");
+                }
+            }
+            SessionEvent::Finished(r) => finished = Some(r),
+            SessionEvent::ContactDetected { normal_force_n, .. } => debug!("contact at {normal_force_n:.2} N"),
+        }
+    }
+    finished
 }
 
 /// Validates and accepts a goal; an invalid one is accepted and ended INVALID_GOAL at once.
@@ -329,7 +382,7 @@ async fn start_goal(
     pose: Option<PoseSample>,
     now_s: f64,
     seed: u64,
-) -> Result<Option<(Active, Vec<SessionEvent>)>, String> {
+) -> Result<Option<(Active, Vec<SessionEvent>, LocateHoleGoal)>, String> {
     let id = g.goal_id();
     let goal = server.get_new_goal(g.clone()).ok_or("goal vanished before it was read")?;
     let span = info_span!("goal", id = %format!("{id:?}"), map = %goal.map);
@@ -368,7 +421,10 @@ async fn start_goal(
         }
     };
     match started {
-        Ok((session, events)) => Ok(Some((Active { handle, session, span, stop_latency_s: Vec::new() }, events))),
+        Ok((session, events)) => {
+            let a = Active { handle, session, span, stop_latency_s: Vec::new(), bag: GoalBag::off() };
+            Ok(Some((a, events, goal)))
+        }
         Err(r) => {
             warn!(parent: &span, "goal refused: {}", r.message);
             spawn_result(server.clone(), handle, r);

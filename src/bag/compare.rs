@@ -1,0 +1,115 @@
+//! Recorded and replayed outputs as flat field lists, compared with a tolerance.
+
+use crate::ros::msgs::{
+    ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, OccupancyGrid, Point, Pose, PoseStamped, Touch,
+};
+
+/// Tolerance of a replayed number (m, rad, N, s): exact replays match bit for bit.
+pub const TOLERANCE: f64 = 1e-9;
+
+/// One field's value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Num(f64),
+    Text(String),
+}
+
+/// A message as `(field, value)` pairs, headers left out (their stamps are wall clock).
+pub type Fields = Vec<(&'static str, Value)>;
+
+fn num(v: impl Into<f64>) -> Value {
+    Value::Num(v.into())
+}
+
+fn point(out: &mut Fields, names: [&'static str; 3], p: &Point) {
+    out.extend([(names[0], num(p.x)), (names[1], num(p.y)), (names[2], num(p.z))]);
+}
+
+fn pose(out: &mut Fields, p: &Pose) {
+    point(out, ["x", "y", "z"], &p.position);
+    let q = &p.orientation;
+    out.extend([("qx", num(q.x)), ("qy", num(q.y)), ("qz", num(q.z)), ("qw", num(q.w))]);
+}
+
+pub fn pose_stamped(m: &PoseStamped) -> Fields {
+    let mut f = Vec::new();
+    pose(&mut f, &m.pose);
+    f
+}
+
+pub fn impedance_setpoint(m: &ImpedanceSetpoint) -> Fields {
+    let mut f = Vec::new();
+    pose(&mut f, &m.pose);
+    const K: [&str; 6] = ["kx", "ky", "kz", "krx", "kry", "krz"];
+    const D: [&str; 6] = ["dx", "dy", "dz", "drx", "dry", "drz"];
+    f.extend(K.iter().zip(m.stiffness).map(|(n, v)| (*n, num(v))));
+    f.extend(D.iter().zip(m.damping_ratio).map(|(n, v)| (*n, num(v))));
+    f
+}
+
+pub fn touch(m: &Touch) -> Fields {
+    let mut f = vec![("index", num(m.index))];
+    point(&mut f, ["target.x", "target.y", "target.z"], &m.target);
+    point(&mut f, ["contact.x", "contact.y", "contact.z"], &m.contact);
+    f.extend([
+        ("contact_found", num(u8::from(m.contact_found))),
+        ("region", num(m.region)),
+        ("region_name", Value::Text(m.region_name.clone())),
+        ("force_n", num(m.force_n)),
+        ("candidate_area", num(m.candidate_area)),
+        ("phase", Value::Text(m.phase.clone())),
+    ]);
+    f
+}
+
+pub fn feedback(m: &LocateHoleFeedback) -> Fields {
+    let mut f = vec![("touch", num(m.touch)), ("phase", Value::Text(m.phase.clone()))];
+    point(&mut f, ["contact.x", "contact.y", "contact.z"], &m.contact);
+    f.extend([("region", num(m.region)), ("candidate_area", num(m.candidate_area))]);
+    point(&mut f, ["estimate.x", "estimate.y", "estimate.z"], &m.estimate);
+    f
+}
+
+pub fn result(m: &LocateHoleResult) -> Fields {
+    let mut f = vec![("outcome", num(m.outcome)), ("touches", num(m.touches))];
+    point(&mut f, ["hole_position.x", "hole_position.y", "hole_position.z"], &m.hole_position);
+    f.extend([("elapsed_s", num(m.elapsed_s)), ("message", Value::Text(m.message.clone()))]);
+    f
+}
+
+pub fn grid(m: &OccupancyGrid) -> Fields {
+    let mut f =
+        vec![("width", num(m.info.width)), ("height", num(m.info.height)), ("resolution", num(m.info.resolution))];
+    point(&mut f, ["origin.x", "origin.y", "origin.z"], &m.info.origin.position);
+    let occupied = m.data.iter().filter(|&&v| v > 0).count() as f64;
+    f.push(("occupied_cells", num(occupied)));
+    f.push(("data", Value::Text(format!("{:016x}", fnv(&m.data)))));
+    f
+}
+
+/// FNV-1a of the cells: equal grids have equal text, and a mismatch prints short.
+fn fnv(data: &[i8]) -> u64 {
+    data.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b as u8)).wrapping_mul(0x100_0000_01b3))
+}
+
+/// The first field that differs: `(field, expected, got)`.
+pub fn diff(expected: &Fields, got: &Fields) -> Option<(String, String, String)> {
+    for ((name, e), (_, g)) in expected.iter().zip(got) {
+        let same = match (e, g) {
+            // NaN = NaN here: an unknown base height is NaN in both.
+            (Value::Num(a), Value::Num(b)) => (a - b).abs() <= TOLERANCE || (a.is_nan() && b.is_nan()) || a == b,
+            (a, b) => a == b,
+        };
+        if !same {
+            return Some((name.to_string(), show(e), show(g)));
+        }
+    }
+    (expected.len() != got.len()).then(|| ("fields".into(), expected.len().to_string(), got.len().to_string()))
+}
+
+fn show(v: &Value) -> String {
+    match v {
+        Value::Num(x) => format!("{x:?}"),
+        Value::Text(s) => format!("{s:?}"),
+    }
+}
