@@ -246,7 +246,7 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
             Some(Ok((t, _))) = touches.next() => {
                 let t: Touch = t;
                 let c = &t.contact;
-                if opts.cancel_after.is_some_and(|n| t.index + 1 >= n) {
+                if opts.cancel_after.is_some_and(|n| t.index >= n) {
                     println!("demo: canceling the goal after touch {}", t.index);
                     if let Err(e) = client.cancel_goal(goal_id) { eprintln!("demo: cancel not sent: {e:?}"); }
                 }

@@ -7,7 +7,7 @@
 //! tasks, results are sent by tasks of their own (ros2-client's `send_result_response`
 //! waits for the client to ask), so the loop never blocks on a client.
 
-use super::context::{make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
+use super::context::{action_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
 use super::goal::{feedback_msg, goal_spec, result_msg, search_region_msg, touch_msg, touch_params, MapCache};
 use super::msgs::{
     ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, PoseStamped,
@@ -22,13 +22,9 @@ use crate::session::{GoalOutcome, GoalResult, Session, SessionEvent};
 use crate::touch::{PoseSample, Setpoint, WrenchSample};
 use anyhow::{Context as _, Result};
 use futures::StreamExt;
-use ros2_client::action::{
-    self, ActionServerQosPolicies, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle,
-};
-use ros2_client::qos::{Durability, History};
-use ros2_client::{
-    ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, QosProfile, ServiceMapping,
-};
+use ros2_client::action::{self, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
+use ros2_client::qos::History;
+use ros2_client::{ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, ServiceMapping};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
@@ -71,19 +67,6 @@ pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams> {
     let overrides = ros.param_overrides(node);
     params.apply("--ros-args -p", &overrides).map_err(anyhow::Error::msg)?;
     Ok(params)
-}
-
-fn action_qos() -> ActionServerQosPolicies {
-    // ROS 2 action services and feedback are volatile; only the status topic is transient local.
-    let service =
-        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
-    ActionServerQosPolicies {
-        goal_service: service.clone(),
-        result_service: service.clone(),
-        cancel_service: service,
-        feedback_publisher: reliable_qos(10),
-        status_publisher: reliable_qos(1).durability(Durability::TransientLocal),
-    }
 }
 
 struct Outputs {
