@@ -204,7 +204,12 @@ fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
 
 /// Replays a bag read by [`super::read::read_bag`].
 pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
-    let m = bag.metadata("touch_locator").ok_or_else(|| BagError::Format("no `touch_locator` metadata".into()))?;
+    let m = bag.metadata("touch_locator").ok_or_else(|| match &bag.truncated {
+        Some(why) => {
+            BagError::Format(format!("truncated before its `touch_locator` metadata ({why}): nothing to replay"))
+        }
+        None => BagError::Format("no `touch_locator` metadata: not a touch_locator bag".into()),
+    })?;
     if let Some(d) = bag.metadata("touch_locator_result").and_then(|r| r.get("dropped_messages")) {
         if d != "0" {
             return Err(BagError::Format(format!("the recorder dropped {d} messages: this bag cannot replay exactly")));

@@ -85,6 +85,20 @@ pub fn latched_qos() -> QosProfile {
     reliable_qos(1).durability(Durability::TransientLocal)
 }
 
+/// The `locate_hole` server's QoS, as rclpy's action server uses them.
+pub fn action_qos() -> ActionServerQosPolicies {
+    // ROS 2 action services and feedback are volatile; only the status topic is transient local.
+    let service =
+        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
+    ActionServerQosPolicies {
+        goal_service: service.clone(),
+        result_service: service.clone(),
+        cancel_service: service,
+        feedback_publisher: reliable_qos(10),
+        status_publisher: reliable_qos(1).durability(Durability::TransientLocal),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,19 +111,5 @@ mod tests {
         assert_eq!(n("/joint_states"), "/joint_states");
         assert_eq!(resolve("~/x", "/", "n").unwrap().to_string(), "/n/x");
         assert!(resolve("bad name", "/", "n").is_err());
-    }
-}
-
-/// The `locate_hole` server's QoS, as rclpy's action server uses them.
-pub fn action_qos() -> ActionServerQosPolicies {
-    // ROS 2 action services and feedback are volatile; only the status topic is transient local.
-    let service =
-        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
-    ActionServerQosPolicies {
-        goal_service: service.clone(),
-        result_service: service.clone(),
-        cancel_service: service,
-        feedback_publisher: reliable_qos(10),
-        status_publisher: reliable_qos(1).durability(Durability::TransientLocal),
     }
 }
