@@ -31,6 +31,10 @@ pub struct DemoOptions {
     /// Extra `-p name:=value` for the node.
     pub node_params: Vec<String>,
     pub max_touches: u32,
+    /// Folder the node records the goal's bag into (`None`: no bag).
+    pub record_dir: Option<PathBuf>,
+    /// Cancel the goal after this many touches.
+    pub cancel_after: Option<u32>,
 }
 
 /// How the demo went, for the caller to judge.
@@ -42,6 +46,8 @@ pub struct DemoReport {
     pub error_m: Option<f64>,
     pub inside_true_hole: bool,
     pub wall_s: f64,
+    /// The goal's bag, when recording.
+    pub bag: Option<PathBuf>,
 }
 
 /// Whether this process sees only the loopback interface (a private network namespace).
@@ -79,7 +85,13 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     goal.max_touches = opts.max_touches;
     let exe = std::env::current_exe().context("cannot find this executable")?;
     let sim_args = client::sim_args(&map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
-    let node_args = client::node_args(&opts.maps_dir, &opts.node_params);
+    let mut node_params = opts.node_params.clone();
+    if let Some(dir) = &opts.record_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("bag folder {}", dir.display()))?;
+        let dir = dir.canonicalize().unwrap_or_else(|_| dir.clone());
+        node_params.insert(0, format!("record_dir:={}", dir.display()));
+    }
+    let node_args = client::node_args(&opts.maps_dir, &node_params);
     let mut children = Children::default();
     children.spawn("simulated FR3", &exe, &sim_args, &[])?;
     children.spawn("node", &exe, &node_args, &[])?;
@@ -107,6 +119,12 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
         bail!("the node rejected the goal");
     }
     let run = client::follow_goal(&action, goal_id, Some(&touches_sub), Duration::from_secs(600), |t| {
+        if opts.cancel_after.is_some_and(|n| t.index == n) {
+            println!("demo: canceling the goal after touch {}", t.index);
+            if let Err(e) = action.cancel_goal(goal_id) {
+                eprintln!("demo: cancel not sent: {e:?}");
+            }
+        }
         let c = &t.contact;
         println!(
             "  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
@@ -135,7 +153,21 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     });
     let radius = (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
     let inside = result.outcome == LocateHoleResult::SUCCEEDED && error_m.is_some_and(|e| e <= radius);
-    Ok(DemoReport { result, true_hole, error_m, inside_true_hole: inside, wall_s })
+    let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
+    Ok(DemoReport { result, true_hole, error_m, inside_true_hole: inside, wall_s, bag })
+}
+
+/// The bag the node wrote in `dir` since `since` (it is closed before the result is sent).
+fn newest_bag(dir: &std::path::Path, since: Instant) -> Option<PathBuf> {
+    let cutoff = std::time::SystemTime::now() - since.elapsed() - Duration::from_secs(1);
+    std::fs::read_dir(dir)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "mcap"))
+        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
+        .filter(|(m, _)| *m >= cutoff)
+        .max()
+        .map(|(_, p)| p)
 }
 
 /// Prints the report the way an operator reads it.
@@ -160,5 +192,8 @@ pub fn print_report(r: &DemoReport) {
             if r.inside_true_hole { "inside" } else { "NOT inside" }
         ),
         _ => println!("  (no ground truth received from the sim)"),
+    }
+    if let Some(b) = &r.bag {
+        println!("demo: bag {}", b.display());
     }
 }

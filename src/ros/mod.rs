@@ -9,3 +9,5 @@ pub mod latency;
 pub mod msgs;
 pub mod node;
 pub mod params;
+pub mod recording;
+pub mod route;
