@@ -206,7 +206,7 @@ fn main() -> Result<()> {
         .with_env_filter(
             // RustDDS reports its own shutdown (entities removed after the participant) as errors.
             tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
-                tracing_subscriber::EnvFilter::new("info,rustdds=warn,rustdds::dds::pubsub=off,ros2_client=warn")
+                tracing_subscriber::EnvFilter::new("info,rustdds=error,rustdds::dds::pubsub=off,ros2_client=error")
             }),
         )
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))

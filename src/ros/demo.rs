@@ -112,8 +112,7 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let g = &goal.initial_guess;
     println!("demo: calling locate_hole from ({:.4}, {:.4}, {:.4})", g.x, g.y, g.z);
     let started = Instant::now();
-    // The node and the sim take a moment to start and be discovered.
-    node.wait_for_action(&action, Duration::from_secs(60)).await?;
+    // The node and the sim take a moment to start and be discovered: send_goal retries.
     let (goal_id, answer) = client::send_goal(&action, &goal, Duration::from_secs(60)).await?;
     if !answer.accepted {
         bail!("the node rejected the goal");

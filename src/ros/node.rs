@@ -251,6 +251,26 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     if let Err(e) = server.reject_goal(g).await { warn!("reject failed: {e:?}"); }
                     (at, Vec::new(), false)
                 } else {
+                    if last_pose.is_none() {
+                        // A goal right after start-up: give the joint states a moment to arrive.
+                        let deadline = tokio::time::Instant::now() + Duration::from_secs(2);
+                        while last_pose.is_none() {
+                            match tokio::time::timeout_at(deadline, joints.next()).await {
+                                Ok(Some(Ok((msg, _)))) => {
+                                    let jat = clock();
+                                    if let Ok(q) = kin.joints_from_state(&msg.name, &msg.position) {
+                                        let tcp = kin.forward(&q);
+                                        let position = tcp.translation.vector.into();
+                                        last_pose = Some(PoseSample { stamp_s: jat.as_secs_f64(), position, orientation: tcp.rotation });
+                                        last_joints = Some((msg, jat));
+                                    }
+                                }
+                                Ok(Some(Err(_))) => {}
+                                Ok(None) | Err(_) => break,
+                            }
+                        }
+                    }
+                    let at = clock();
                     goals_started += 1;
                     let p = lock(&params).clone();
                     match start_goal(&server, g, &p, &mut maps, last_pose, at.as_secs_f64(), goals_started).await {
@@ -353,7 +373,9 @@ async fn send_outputs(
                 }
             }
             SessionEvent::Finished(r) => finished = Some(r),
-            SessionEvent::ContactDetected { normal_force_n, .. } => debug!("contact at {normal_force_n:.2} N"),
+            SessionEvent::ContactDetected { normal_force_n, .. } => {
+                debug!(parent: &a.touch_span, "contact at {normal_force_n:.2} N")
+            }
         }
     }
     finished
@@ -386,7 +408,7 @@ async fn start_goal(
     let started = match (spec, pose) {
         (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
         (Ok(_), None) => {
-            Err(fail(GoalOutcome::SensorFault, "no joint states received yet: the TCP pose is unknown".into()))
+            Err(fail(GoalOutcome::SensorFault, "no joint states within 2 s of the goal: the TCP pose is unknown (is the joint_states_topic right?)".into()))
         }
         (Ok(spec), Some(pose)) => {
             let strategy = spec.search.strategy;
