@@ -94,7 +94,7 @@ impl Default for TouchParams {
             release_s: 0.1,
             backoff_m: 0.005,
             arrival_timeout_s: 0.5,
-            arrival_tolerance_m: 0.002,
+            arrival_tolerance_m: 0.001,
             workspace: Workspace::default(),
             force_sign: 1.0,
         }
