@@ -348,6 +348,9 @@ fn t07_cancel_mid_descent_retracts() {
     rig.check_alive();
     assert_eq!(run.result.outcome, LocateHoleResult::CANCELED, "{}", run.result.message);
     assert_eq!(run.status, GoalStatusEnum::Canceled);
+    // The result can overtake the last equilibrium poses on a loaded host (another topic):
+    // let them arrive before reading the last one.
+    std::thread::sleep(Duration::from_millis(500));
     let heights = rig.heights_since(sent);
     let lowest = heights.iter().map(|(_, h)| *h).fold(f64::INFINITY, f64::min);
     let (_, last) = *heights.last().unwrap();
