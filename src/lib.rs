@@ -12,6 +12,7 @@ pub mod bag;
 pub mod bench;
 pub mod kinematics;
 pub mod map;
+pub mod plot;
 pub mod registration;
 pub mod rng;
 pub mod ros;

@@ -34,6 +34,36 @@ enum Command {
     Bag(BagCommand),
     /// Replay a bag through the node's logic (no DDS) and compare every output; exit 1 on a mismatch.
     Replay { file: PathBuf },
+    /// PNG figures: one per touch of a re-run bench trial (Figs. 3/6), or convergence curves from `bench --json` (Figs. 8-13).
+    Plot(PlotArgs),
+}
+
+#[derive(clap::Args)]
+struct PlotArgs {
+    /// `bench --json` output: draw P(success within k touches) per (scenario, map) instead.
+    #[arg(long)]
+    bench: Option<PathBuf>,
+    /// Bundled map name or path to a map YAML (per-touch figures).
+    #[arg(long, default_value = "audio_socket")]
+    map: String,
+    /// Strategy of the re-run search.
+    #[arg(long, default_value = "paper")]
+    strategy: StrategyKind,
+    /// Bench scenario (known, unknown, noisy, sliding, sliding_coarse): noise and base-height knowledge.
+    #[arg(long, default_value = "known")]
+    scenario: String,
+    /// Bench seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Bench trial index (same placement as that trial of `bench --seed`).
+    #[arg(long, default_value_t = 0)]
+    trial: u64,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Output folder (created).
+    #[arg(long)]
+    out: PathBuf,
 }
 
 #[derive(Subcommand)]
@@ -225,7 +255,39 @@ fn main() -> Result<()> {
             Ok(())
         }
         Command::Replay { file } => run_replay(&file),
+        Command::Plot(args) => run_plot(args),
     }
+}
+
+fn run_plot(args: PlotArgs) -> Result<()> {
+    use touch_locator::plot;
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    if let Some(json) = &args.bench {
+        let text = std::fs::read_to_string(json).with_context(|| format!("reading {}", json.display()))?;
+        for p in plot::plot_bench_json(&text, &args.out)? {
+            println!("{}", p.display());
+        }
+        return Ok(());
+    }
+    let Some(scenario) = bench::scenarios().into_iter().find(|s| s.name == args.scenario) else {
+        bail!("unknown scenario {:?}", args.scenario);
+    };
+    let path = Map::resolve(&args.map, &args.maps_dir);
+    let map = Arc::new(Map::load(&path).with_context(|| format!("loading map {}", path.display()))?);
+    let mut params = SearchParams { strategy: args.strategy, ..SearchParams::default() };
+    if args.strategy == StrategyKind::Random {
+        params.max_touches = params.max_touches.max(100_000);
+    }
+    let steps = plot::record_trial(&map, &scenario, &params, args.seed, args.trial)?;
+    let title = format!("{} {}", map.name, args.strategy.as_str());
+    let mut summary = String::from("k\tcontact_cell\tcandidate_cells\tp_e\n");
+    for st in &steps {
+        let p = plot::render_step(&map, st, &title, &args.out)?;
+        println!("{}", p.display());
+        summary += &format!("{}\t{:?}\t{}\t{:?}\n", st.k, st.contacts.last(), st.candidate_cells, st.pe);
+    }
+    std::fs::write(args.out.join("steps.txt"), summary)?;
+    Ok(())
 }
 
 fn run_replay(file: &std::path::Path) -> Result<()> {

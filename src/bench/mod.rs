@@ -127,20 +127,19 @@ pub struct Trial {
     pub decision_s: Vec<f64>,
 }
 
-/// Runs one trial.
-pub fn run_trial(
+/// The search and the touch model of trial `trial`, before its first touch.
+pub fn run_trial_setup(
     map: &Arc<Map>,
     scenario: &Scenario,
     params: &SearchParams,
     seed: u64,
     trial: u64,
-    motion: &MotionModel,
-) -> Trial {
+) -> (Search, TouchModel) {
     let base_from_map = map.base_from_map.unwrap_or_else(Rotation3::identity);
     let mut rng = Rng::stream(seed, trial);
     let base_height = rng.range(-0.02, 0.02);
     let guess = Point3::new(0.45, 0.05, 0.0) + base_from_map * nalgebra::Vector3::new(0.0, 0.0, base_height + 0.03);
-    let mut model = TouchModel::draw(
+    let model = TouchModel::draw(
         map.clone(),
         base_from_map,
         guess,
@@ -152,10 +151,23 @@ pub fn run_trial(
         Setup { base_from_map, initial_guess: guess, base_height_m: scenario.known_height.then_some(base_height) };
     let mut params = params.clone();
     params.spiral.delta_r_m *= scenario.delta_r_factor;
-    let mut search = match Search::new(map.clone(), params, setup, rng.next_u64()) {
+    let search = match Search::new(map.clone(), params, setup, rng.next_u64()) {
         Ok(s) => s,
         Err(e) => panic!("bench parameters invalid: {e}"),
     };
+    (search, model)
+}
+
+/// Runs one trial.
+pub fn run_trial(
+    map: &Arc<Map>,
+    scenario: &Scenario,
+    params: &SearchParams,
+    seed: u64,
+    trial: u64,
+    motion: &MotionModel,
+) -> Trial {
+    let (mut search, mut model) = run_trial_setup(map, scenario, params, seed, trial);
     let mut decision_s = Vec::new();
     loop {
         let t = Instant::now();

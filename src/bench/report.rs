@@ -44,6 +44,10 @@ pub struct Row {
     /// Outcomes other than success, by name.
     pub failures: std::collections::BTreeMap<String, usize>,
     pub paper: Option<PaperFigure>,
+    /// Touches of each trial, in trial order (for the convergence curves of Figs. 8–13).
+    pub touches_per_trial: Vec<u32>,
+    /// Whether each trial succeeded, in trial order.
+    pub succeeded_per_trial: Vec<bool>,
 }
 
 /// The paper's Table 1 entry.
@@ -81,6 +85,8 @@ impl Row {
                 std_touches: sd,
                 time_s: t,
             }),
+            touches_per_trial: trials.iter().map(|t| t.touches).collect(),
+            succeeded_per_trial: trials.iter().map(|t| t.succeeded).collect(),
         }
     }
 }

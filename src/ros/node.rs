@@ -407,9 +407,10 @@ async fn start_goal(
     };
     let started = match (spec, pose) {
         (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
-        (Ok(_), None) => {
-            Err(fail(GoalOutcome::SensorFault, "no joint states within 2 s of the goal: the TCP pose is unknown (is the joint_states_topic right?)".into()))
-        }
+        (Ok(_), None) => Err(fail(
+            GoalOutcome::SensorFault,
+            "no joint states within 2 s of the goal: the TCP pose is unknown (is the joint_states_topic right?)".into(),
+        )),
         (Ok(spec), Some(pose)) => {
             let strategy = spec.search.strategy;
             match Session::start(spec, pose, now_s) {
