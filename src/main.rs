@@ -40,6 +40,8 @@ enum Command {
 
 #[derive(clap::Args)]
 struct PlotArgs {
+    /// A recorded goal (MCAP): one picture per touch, from the bag alone.
+    file: Option<PathBuf>,
     /// `bench --json` output: draw P(success within k touches) per (scenario, map) instead.
     #[arg(long)]
     bench: Option<PathBuf>,
@@ -262,6 +264,14 @@ fn main() -> Result<()> {
 fn run_plot(args: PlotArgs) -> Result<()> {
     use touch_locator::plot;
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    if let Some(file) = &args.file {
+        let bytes = std::fs::read(file).with_context(|| format!("bag {}", file.display()))?;
+        let bag = touch_locator::bag::read::read_bag(&bytes)?;
+        for p in plot::bag::plot_bag(&bag, &args.out)? {
+            println!("{}", p.display());
+        }
+        return Ok(());
+    }
     if let Some(json) = &args.bench {
         let text = std::fs::read_to_string(json).with_context(|| format!("reading {}", json.display()))?;
         for p in plot::plot_bench_json(&text, &args.out)? {

@@ -2,6 +2,7 @@
 //! (Figs. 8–13), drawn with `plotters`' bitmap backend and an embedded DejaVu Sans font, so
 //! that nothing depends on system fonts.
 
+pub mod bag;
 pub mod convergence;
 pub mod steps;
 

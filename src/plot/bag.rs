@@ -1,0 +1,112 @@
+//! `touch_locator plot FILE.mcap`: a recorded search as pictures, from the bag alone.
+//!
+//! Per recorded touch: the candidate region S_s(k) is the recorded `~/search_region` grid
+//! (deterministic modes: the first-touch cells, shifted here by the touch's offset; the
+//! probabilistic belief as recorded), and the touches are placed on the map where the
+//! search ended believing them: the first touch at the goal cell minus the last touch's
+//! offset when the search succeeded (the last touch was in the goal), else at the map centre.
+//! A bag from a real robot knows no more than that.
+
+use super::steps::{render_step, Step, StepPanel};
+use crate::bag::read::Bag;
+use crate::bag::Role;
+use crate::map::{Cell, CellSet, Map};
+use crate::registration::paper_point;
+use crate::ros::msgs::{from_cdr, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Point, Touch};
+use anyhow::{anyhow, Context, Result};
+use nalgebra::{Point3, Rotation3};
+use std::path::{Path, PathBuf};
+
+/// Renders every touch of `bag` into `dir`; returns the files written.
+pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
+    let m =
+        bag.metadata("touch_locator").ok_or_else(|| anyhow!("no `touch_locator` metadata: not a touch_locator bag"))?;
+    let field = |k: &str| m.get(k).map(String::as_str).ok_or_else(|| anyhow!("metadata `touch_locator` lacks `{k}`"));
+    let map = Map::from_yaml(field("map_yaml")?, Path::new(field("map_path")?))?;
+    let goal: LocateHoleGoal = serde_json::from_str(field("goal")?).context("recorded goal")?;
+    let r0: Rotation3<f64> = goal.map_orientation.to_unit()?.to_rotation_matrix();
+    let guess: Point3<f64> = goal.initial_guess.into();
+    let roles = bag.roles()?;
+    let (mut touches, mut grids, mut result) = (Vec::new(), Vec::new(), None);
+    for msg in &bag.messages {
+        match roles.get(&msg.channel_id) {
+            Some(Role::Touches) => touches.push(from_cdr::<Touch>(&msg.data)?),
+            Some(Role::SearchRegion) => grids.push(from_cdr::<OccupancyGrid>(&msg.data)?),
+            Some(Role::Result) => result = Some(from_cdr::<LocateHoleResult>(&msg.data)?),
+            _ => {}
+        }
+    }
+    // Offset of a touch target from the first touch, map cells, as the robot believes it.
+    let offset = |p: &Point| -> Cell {
+        let v = r0.inverse() * (Point3::from(*p) - guess) / map.resolution_m;
+        (v.x.round() as i32, v.y.round() as i32)
+    };
+    let succeeded = result.as_ref().is_some_and(|r| r.outcome == LocateHoleResult::SUCCEEDED);
+    let p0 = match touches.last() {
+        Some(t) if succeeded => {
+            let d = offset(&t.target);
+            (map.goal_cell.0 - d.0, map.goal_cell.1 - d.1)
+        }
+        _ => ((map.width / 2) as i32, (map.height / 2) as i32),
+    };
+    let strategy = if goal.strategy.is_empty() { "default strategy".to_string() } else { goal.strategy.clone() };
+    let title = format!("{} {strategy} (bag; contacts where the robot believed them)", map.name);
+    let mut contacts = Vec::new();
+    let mut files = Vec::new();
+    for (t, grid) in touches.iter().zip(&grids) {
+        let d = offset(&t.target);
+        contacts.push((p0.0 + d.0, p0.1 + d.1));
+        let (panel, pe) = panel(&map, grid, d);
+        let candidate_cells = (t.candidate_area / map.cell_area_m2()).round() as usize;
+        let step = Step { k: t.index, contacts: contacts.clone(), panel, pe, candidate_cells };
+        files.push(render_step(&map, &step, &title, dir)?);
+    }
+    Ok(files)
+}
+
+/// The right-hand panel from a recorded grid: first-touch cells shifted to the probe's
+/// offset `d`, or the belief over the probe's current cell, placed as recorded.
+fn panel(map: &Map, grid: &OccupancyGrid, d: Cell) -> (StepPanel, Option<Cell>) {
+    let (w, h) = (grid.info.width as usize, grid.info.height as usize);
+    let origin = (
+        (grid.info.origin.position.x / map.resolution_m).round() as i32,
+        (grid.info.origin.position.y / map.resolution_m).round() as i32,
+    );
+    let binary = grid.data.iter().all(|&v| v == 0 || v == 100);
+    if w == map.width && h == map.height && origin == (0, 0) && binary {
+        let at = |x: i32, y: i32| {
+            x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h && grid.data[y as usize * w + x as usize] > 0
+        };
+        let shifted = CellSet::from_fn(map.width, map.height, false, |x, y| at(x as i32 - d.0, y as i32 - d.1));
+        let pe = paper_point(&shifted);
+        (StepPanel::Cells(shifted), pe)
+    } else if w > 0 && h > 0 {
+        let p: Vec<f32> = grid.data.iter().map(|&v| f32::from(v.max(0)) / 100.0).collect();
+        let best = p
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(i, _)| (origin.0 + (i % w) as i32, origin.1 + (i / w) as i32));
+        (StepPanel::Belief { origin, w, h, p }, best)
+    } else {
+        (StepPanel::Empty, None)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_committed_bag_becomes_one_picture_per_touch() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let bytes = std::fs::read(root.join("bags/audio_socket_known.mcap")).unwrap();
+        let bag = crate::bag::read::read_bag(&bytes).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let files = plot_bag(&bag, dir.path()).unwrap();
+        assert_eq!(files.len(), 9, "the bag holds a 9-touch search");
+        let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&files[8]).unwrap()));
+        let reader = decoder.read_info().unwrap();
+        assert_eq!((reader.info().width, reader.info().height), (800, 400));
+    }
+}
