@@ -15,7 +15,7 @@ use futures::StreamExt;
 use nalgebra::{Rotation3, UnitQuaternion};
 use ros2_client::action::{ActionClient, ActionClientQosPolicies, GoalId, SendGoalResponse};
 use ros2_client::action_msgs::GoalStatusEnum;
-use ros2_client::qos::{Durability, History};
+use ros2_client::qos::Durability;
 use ros2_client::{ActionTypeName, Context, Node, NodeOptions, Publisher, QosProfile, ServiceMapping, Subscription};
 use std::path::Path;
 use std::process::{Child, Command, ExitStatus, Stdio};
@@ -136,8 +136,7 @@ pub type LocateHoleClient = ActionClient<LocateHoleGoal, LocateHoleResult, Locat
 
 /// The node's action QoS, seen from a client: volatile services and feedback, latched status.
 pub fn action_client_qos() -> ActionClientQosPolicies {
-    let service =
-        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
+    let service = super::context::action_service_qos();
     ActionClientQosPolicies {
         goal_service: service.clone(),
         result_service: service.clone(),

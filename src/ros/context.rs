@@ -90,11 +90,15 @@ pub fn latched_qos() -> QosProfile {
     reliable_qos(1).durability(Durability::TransientLocal)
 }
 
+/// The action's services: reliable, volatile, keep last 10 (ROS 2 action services and
+/// feedback are volatile; only the status topic is transient local).
+pub fn action_service_qos() -> QosProfile {
+    QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 })
+}
+
 /// The `locate_hole` server's QoS, as rclpy's action server uses them.
 pub fn action_qos() -> ActionServerQosPolicies {
-    // ROS 2 action services and feedback are volatile; only the status topic is transient local.
-    let service =
-        QosProfile::publisher_default().durability(Durability::Volatile).history(History::KeepLast { depth: 10 });
+    let service = action_service_qos();
     ActionServerQosPolicies {
         goal_service: service.clone(),
         result_service: service.clone(),
