@@ -10,6 +10,7 @@ use touch_locator::kinematics::Fr3Model;
 use touch_locator::map::Map;
 use touch_locator::registration::{SearchParams, Setup, StrategyKind};
 use touch_locator::rng::Rng;
+use touch_locator::ros::route::OutputGate;
 use touch_locator::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
 use touch_locator::sim::node::{default_base_height_m, default_initial_guess};
 use touch_locator::sim::plant::{Placement, Plant, PlantConfig};
@@ -17,6 +18,10 @@ use touch_locator::touch::{PoseSample, TouchParams, WrenchSample};
 
 struct Run {
     result: GoalResult,
+    /// Height along the normal of the last setpoint sent (through the node's rate limit).
+    last_setpoint_m: f64,
+    /// The height the session retracts to between touches.
+    safe_m: f64,
     peak_contact_n: f64,
     sim_s: f64,
     true_hole: Point3<f64>,
@@ -25,6 +30,19 @@ struct Run {
 }
 
 fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: TouchParams) -> Run {
+    run_with(map_name, strategy, known, seed, touch, None)
+}
+
+/// The pair, with the session's events routed through the node's `OutputGate` as the node
+/// sends them; `cancel_at_s` cancels the goal at that sim time.
+fn run_with(
+    map_name: &str,
+    strategy: StrategyKind,
+    known: bool,
+    seed: u64,
+    touch: TouchParams,
+    cancel_at_s: Option<f64>,
+) -> Run {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let map = Arc::new(Map::load(root.join("maps").join(format!("{map_name}.yaml"))).unwrap());
     let model = Fr3Model::load(root.join("config/fr3.urdf")).unwrap();
@@ -52,18 +70,24 @@ fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: To
         let tcp = p.tcp();
         PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation }
     };
-    let (mut session, mut events) = Session::start(spec, pose(&plant, 0.0), 0.0).unwrap();
+    let (mut session, events) = Session::start(spec, pose(&plant, 0.0), 0.0).unwrap();
+    let mut gate = OutputGate::default();
+    let mut events = gate.route(events, 0.0, false);
+    let mut cancel_at_s = cancel_at_s;
+    let mut last_setpoint_m = f64::NAN;
+    let n = r0 * Vector3::z();
+    let safe_m = z0 + map.top_height_m() + 0.005;
     let dt = 0.001;
     let mut t = 0.0;
     let mut peak: f64 = 0.0;
     let mut phase_s: std::collections::BTreeMap<String, f64> = Default::default();
-    let n = r0 * Vector3::z();
     loop {
         for ev in events.drain(..) {
             match ev {
                 SessionEvent::Setpoint(sp) => {
                     let iso = Isometry3::from_parts(Translation3::from(sp.position.coords), sp.orientation);
                     plant.set_equilibrium(iso, sp.stiffness).unwrap();
+                    last_setpoint_m = n.dot(&sp.position.coords);
                 }
                 SessionEvent::Finished(result) => {
                     if std::env::var_os("PAIR_PHASES").is_some() {
@@ -73,6 +97,8 @@ fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: To
                         (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
                     return Run {
                         result,
+                        last_setpoint_m,
+                        safe_m,
                         peak_contact_n: peak,
                         sim_s: t,
                         true_hole: truth.hole_center,
@@ -89,9 +115,14 @@ fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: To
         *phase_s.entry(format!("{:?}", session.touch_phase())).or_default() += dt;
         peak = peak.max(plant.contact_force_n().dot(&n));
         let w = plant.wrench().unwrap();
-        events.extend(session.on_wrench(WrenchSample { stamp_s: t, force: w.force_n, torque: w.torque_nm }, t));
-        events.extend(session.on_pose(pose(&plant, t), t));
-        events.extend(session.tick(t));
+        let from_wrench = session.on_wrench(WrenchSample { stamp_s: t, force: w.force_n, torque: w.torque_nm }, t);
+        events.extend(gate.route(from_wrench, t, true));
+        events.extend(gate.route(session.on_pose(pose(&plant, t), t), t, false));
+        events.extend(gate.route(session.tick(t), t, false));
+        if cancel_at_s.is_some_and(|c| t >= c) {
+            cancel_at_s = None;
+            events.extend(gate.route(session.cancel(t), t, false));
+        }
     }
 }
 
@@ -144,4 +175,30 @@ fn unknown_base_height_is_estimated_in_the_loop() {
         assert_eq!(r.result.outcome, GoalOutcome::Succeeded, "{map}: {}", r.result.message);
         assert!(inside(&r), "{map}");
     }
+}
+
+/// Cancel at every 3 ms of the first touch (rise, travel, tare, quick approach, descent,
+/// release, retract): CANCELED every time, and the last setpoint sent — the equilibrium the
+/// controller is left holding — is at or above the safe height. Routed through the node's
+/// rate limit: a retract shorter than one stream period once left the last sent setpoint
+/// below the safe height (seen in CI as e2e t07).
+#[test]
+fn a_cancel_anywhere_in_a_touch_leaves_the_probe_at_the_safe_height() {
+    let full = run("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default());
+    let first_touch_s = full.sim_s / full.result.touches as f64;
+    let mut cancels = 0;
+    let mut c = 0.002;
+    while c < first_touch_s {
+        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default(), Some(c));
+        assert_eq!(r.result.outcome, GoalOutcome::Canceled, "cancel at {c:.3} s: {}", r.result.message);
+        assert!(
+            r.last_setpoint_m >= r.safe_m - 1e-9,
+            "cancel at {c:.3} s: last setpoint at {:.5} m, below the safe height {:.5} m",
+            r.last_setpoint_m,
+            r.safe_m
+        );
+        cancels += 1;
+        c += 0.003;
+    }
+    assert!(cancels > 100, "only {cancels} cancel times tried");
 }
