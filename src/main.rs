@@ -485,7 +485,7 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     } else {
         println!("touch_locator bench: {} trials per row, seed {}", plan.trials, plan.seed);
         bench::print_table(&out, &mut stdout)?;
-        println!("touches: descents, first included; path: lateral travel and sliding; time: motion model (travel 50 mm/s, approach and slide 10 mm/s, 5 mm lift); decide: wall clock per decision");
+        println!("touches: descents, first included; path: lateral travel and sliding; time: motion model (travel 50 mm/s, approach and slide 10 mm/s, 5 mm lift); decide: wall clock per decision; bound: no strategy can average fewer touches on that map (known height, exact touches; see src/bench/bound.rs)");
     }
     Ok(())
 }

@@ -4,6 +4,7 @@
 //! true placement for every strategy. Touch counts, success and path lengths are
 //! deterministic for a seed; only the decision times vary from run to run.
 
+pub mod bound;
 pub mod model;
 mod report;
 
@@ -255,5 +256,9 @@ pub fn run_row(
             t
         })
         .collect();
-    Row::new(scenario, &map.name, strategy, &trials)
+    let mut row = Row::new(scenario, &map.name, strategy, &trials);
+    if scenario.known_height && scenario.noise == Noise::NONE {
+        row.touch_lower_bound = Some(bound::touch_lower_bound(map));
+    }
+    row
 }

@@ -44,6 +44,9 @@ pub struct Row {
     /// Outcomes other than success, by name.
     pub failures: std::collections::BTreeMap<String, usize>,
     pub paper: Option<PaperFigure>,
+    /// No strategy can average fewer touches on this map (known height, exact touches;
+    /// `bound::touch_lower_bound`).
+    pub touch_lower_bound: Option<f64>,
     /// Touches of each trial, in trial order (for the convergence curves of Figs. 8–13).
     pub touches_per_trial: Vec<u32>,
     /// Whether each trial succeeded, in trial order.
@@ -85,6 +88,7 @@ impl Row {
                 std_touches: sd,
                 time_s: t,
             }),
+            touch_lower_bound: None,
             touches_per_trial: trials.iter().map(|t| t.touches).collect(),
             succeeded_per_trial: trials.iter().map(|t| t.succeeded).collect(),
         }
@@ -95,8 +99,8 @@ impl Row {
 pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Result<()> {
     writeln!(
         out,
-        "{:<15} {:<20} {:<13} {:>6} {:>8} {:>7} {:>6} {:>5} {:>9} {:>8} {:>10}   paper (success, mean ± std, time)",
-        "scenario", "map", "strategy", "trials", "success", "mean", "std", "max", "path mm", "time s", "decide µs"
+        "{:<15} {:<20} {:<13} {:>6} {:>8} {:>7} {:>6} {:>5} {:>6} {:>9} {:>8} {:>10}   paper (success, mean ± std, time)",
+        "scenario", "map", "strategy", "trials", "success", "mean", "std", "max", "bound", "path mm", "time s", "decide µs"
     )?;
     for r in rows {
         let paper = match &r.paper {
@@ -108,7 +112,7 @@ pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Resu
         };
         writeln!(
             out,
-            "{:<15} {:<20} {:<13} {:>6} {:>7.0}% {:>7.2} {:>6.2} {:>5.0} {:>9.1} {:>8.2} {:>10.0}   {paper}",
+            "{:<15} {:<20} {:<13} {:>6} {:>7.0}% {:>7.2} {:>6.2} {:>5.0} {:>6} {:>9.1} {:>8.2} {:>10.0}   {paper}",
             r.scenario,
             r.map,
             r.strategy.as_str(),
@@ -117,6 +121,7 @@ pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Resu
             r.touches.mean,
             r.touches.std,
             r.touches.max,
+            r.touch_lower_bound.map_or_else(|| "—".to_string(), |b| format!("{b:.2}")),
             r.path_mm.mean,
             r.model_time_s.mean,
             r.decision_us,
