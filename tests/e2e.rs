@@ -2,8 +2,9 @@
 //! child processes, the task planner played here with `touch_locator::ros::client`.
 //! Each test has a ROS domain of its own (10 + its index) and stops its processes at the
 //! end; every wait is bounded. Opens DDS participants: run only inside a private network
-//! namespace (tests/run.sh, or /work/shared/bin/netns-run), one test at a time
-//! (`--test-threads=1`: the searches run in real time and need the cores).
+//! namespace (tests/run.sh, or /work/shared/bin/netns-run). One rig at a time, whatever the
+//! test harness's thread count: the searches run in real time and need the cores (two rigs
+//! on a loaded 2-core host starve a sim past the 50 ms `wrench_timeout`: SENSOR_FAULT).
 
 use nalgebra::{Point3, Vector2, Vector3};
 use ros2_client::action::GoalStatusEnum;
@@ -69,7 +70,12 @@ struct Rig {
     node: ClientNode,
     context: ros2_client::Context,
     rt: tokio::runtime::Runtime,
+    /// Held while the rig lives; released after `Drop` stopped the processes.
+    _one_at_a_time: std::sync::MutexGuard<'static, ()>,
 }
+
+/// Serialises the rigs of this test binary (a failed test poisons it: ignored).
+static RIGS: Mutex<()> = Mutex::new(());
 
 struct RigSpec<'a> {
     domain: u16,
@@ -87,6 +93,7 @@ impl<'a> RigSpec<'a> {
 
 impl Rig {
     fn start(spec: RigSpec) -> Rig {
+        let one_at_a_time = RIGS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
         let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
         let _in_rt = rt.enter();
         let map_path = Map::resolve(spec.map, &maps_dir());
@@ -126,8 +133,21 @@ impl Rig {
         });
         let action = node.locate_hole_client(ACTION).unwrap();
         let mut joint_states = node.subscribe::<JointState>(JOINT_STATES_TOPIC, sensor_qos()).unwrap();
-        let rig =
-            Rig { children, map, goal, z0, true_hole, true_map_pose, touches, equilibrium, action, node, context, rt };
+        let rig = Rig {
+            children,
+            map,
+            goal,
+            z0,
+            true_hole,
+            true_map_pose,
+            touches,
+            equilibrium,
+            action,
+            node,
+            context,
+            rt,
+            _one_at_a_time: one_at_a_time,
+        };
         rig.rt.block_on(rig.node.wait_for_action(&rig.action, START_TIMEOUT)).unwrap();
         if spec.sim {
             rig.wait_for_sim(&mut joint_states);
