@@ -218,10 +218,18 @@ class Peer:
         rclpy.shutdown(context=self.context)
 
 
+def wait_for_node(peer, name="touch_locator", timeout_s=30.0):
+    """Waits until a node of that name is in the ROS graph. Service and action clients are
+    made after it, as `ros2 param` and `ros2 action` do: a Fast DDS service client made at the
+    same moment as its server can miss it for good (eProsima/Fast-DDS#2314)."""
+    peer.spin_until(lambda: name in peer.node.get_node_names(), timeout_s, f"node {name} in the ROS graph")
+
+
 def action_client(peer, name="/touch_locator/locate_hole"):
     from rclpy.action import ActionClient
     from touch_locator_msgs.action import LocateHole
 
+    wait_for_node(peer, name.strip("/").split("/")[0])
     return ActionClient(peer.node, LocateHole, name)
 
 

@@ -56,18 +56,27 @@ def test_cancel_mid_search_retracts_then_ends_canceled(sim_and_node):
     response = peer.wait(handle.get_result_async(), 30, "the result of the canceled goal")
     # What the arm was told and where it was when the result arrived.
     last_equilibrium_z = equilibria[-1].pose.position.z
-    last_joints = joints[-1]
+    tcp_at_result_z = tcp_z(joints[-1])
     assert response.status == GoalStatus.STATUS_CANCELED, (response.status, response.result.message)
     assert response.result.outcome == LocateHole.Result.CANCELED, response.result.message
     assert low_z < z0 + TOP_FACE_M
     assert last_equilibrium_z >= safe_z - 0.001, (last_equilibrium_z, safe_z)
-    q = [dict(zip(last_joints.name, last_joints.position))[n] for n in peers.JOINT_NAMES]
-    tcp_z = peers.fk(q)[2, 3]
-    assert tcp_z >= safe_z - 0.001, f"the probe is at z {tcp_z:.4f}, below the safe height {safe_z:.4f}"
-    # Nothing moves it down again afterwards.
+    # The node reports the retract done once the probe is within arrival_tolerance (1 mm) of
+    # the safe height; the joint states this peer has processed may lag the node's by a few
+    # samples on a loaded host (at 100 mm/s, 1 mm is 10 ms): 2 mm at the result ...
+    assert tcp_at_result_z >= safe_z - 0.002, \
+        f"at the result the probe was at z {tcp_at_result_z:.4f}, below the safe height {safe_z:.4f}"
+    # ... and nothing moves it down again afterwards: it settles at the safe height.
     n = len(equilibria)
     peer.spin_for(0.5)
     assert all(p.pose.position.z >= safe_z - 0.001 for p in equilibria[n:])
+    settled_z = tcp_z(joints[-1])
+    assert settled_z >= safe_z - 0.0003, f"the probe settled at z {settled_z:.4f}, below the safe height {safe_z:.4f}"
+
+
+def tcp_z(joint_state):
+    q = [dict(zip(joint_state.name, joint_state.position))[n] for n in peers.JOINT_NAMES]
+    return peers.fk(q)[2, 3]
 
 
 def test_second_goal_is_rejected_while_one_runs(sim_and_node):
@@ -103,6 +112,8 @@ def test_parameters_through_the_parameter_services(sim_and_node):
     from rclpy.parameter_client import AsyncParameterClient
 
     peer, _, node = sim_and_node
+    # Seen once in five loaded runs before the client waited for the node: 30 s without them.
+    peers.wait_for_node(peer)
     params = AsyncParameterClient(peer.node, "/touch_locator")
     peer.spin_until(params.services_are_ready, 30, "the parameter services of /touch_locator")
 
