@@ -291,6 +291,15 @@ impl Session {
                             GoalOutcome::SensorFault,
                             format!("descent blocked at {height_m:.4} m with {normal_force_n:.2} N along n: check force_sign and the workspace bounds"),
                         ),
+                        Trip::RetractShort { height_m, short_m } => (
+                            GoalOutcome::SensorFault,
+                            format!(
+                                "retract: the TCP stayed {:.1} mm short of the safe height (at {height_m:.4} m) after arrival_timeout: \
+                                 the arm does not follow the equilibrium (controller not running, or the probe caught); \
+                                 the equilibrium stays at the safe height",
+                                short_m * 1000.0
+                            ),
+                        ),
                     };
                     self.finish(outcome, msg, now_s, events);
                 }

@@ -22,6 +22,8 @@ struct Run {
     last_setpoint_m: f64,
     /// The height the session retracts to between touches.
     safe_m: f64,
+    /// Height of the TCP (as measured) when the goal was canceled.
+    tcp_at_cancel_m: Option<f64>,
     peak_contact_n: f64,
     sim_s: f64,
     true_hole: Point3<f64>,
@@ -30,7 +32,7 @@ struct Run {
 }
 
 fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: TouchParams) -> Run {
-    run_with(map_name, strategy, known, seed, touch, None)
+    run_with(map_name, strategy, known, seed, touch, None, false)
 }
 
 /// The pair, with the session's events routed through the node's `OutputGate` as the node
@@ -42,6 +44,7 @@ fn run_with(
     seed: u64,
     touch: TouchParams,
     cancel_at_s: Option<f64>,
+    controller_stops_at_cancel: bool,
 ) -> Run {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let map = Arc::new(Map::load(root.join("maps").join(format!("{map_name}.yaml"))).unwrap());
@@ -75,6 +78,7 @@ fn run_with(
     let mut events = gate.route(events, 0.0, false);
     let mut cancel_at_s = cancel_at_s;
     let mut last_setpoint_m = f64::NAN;
+    let mut tcp_at_cancel_m = None;
     let n = r0 * Vector3::z();
     let safe_m = z0 + map.top_height_m() + 0.005;
     let dt = 0.001;
@@ -84,6 +88,7 @@ fn run_with(
     loop {
         for ev in events.drain(..) {
             match ev {
+                SessionEvent::Setpoint(_) if controller_stops_at_cancel && cancel_at_s.is_none() => {}
                 SessionEvent::Setpoint(sp) => {
                     let iso = Isometry3::from_parts(Translation3::from(sp.position.coords), sp.orientation);
                     plant.set_equilibrium(iso, sp.stiffness).unwrap();
@@ -99,6 +104,7 @@ fn run_with(
                         result,
                         last_setpoint_m,
                         safe_m,
+                        tcp_at_cancel_m,
                         peak_contact_n: peak,
                         sim_s: t,
                         true_hole: truth.hole_center,
@@ -121,6 +127,7 @@ fn run_with(
         events.extend(gate.route(session.tick(t), t, false));
         if cancel_at_s.is_some_and(|c| t >= c) {
             cancel_at_s = None;
+            tcp_at_cancel_m = Some(n.dot(&plant.tcp().translation.vector));
             events.extend(gate.route(session.cancel(t), t, false));
         }
     }
@@ -189,7 +196,7 @@ fn a_cancel_anywhere_in_a_touch_leaves_the_probe_at_the_safe_height() {
     let mut cancels = 0;
     let mut c = 0.002;
     while c < first_touch_s {
-        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default(), Some(c));
+        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default(), Some(c), false);
         assert_eq!(r.result.outcome, GoalOutcome::Canceled, "cancel at {c:.3} s: {}", r.result.message);
         assert!(
             r.last_setpoint_m >= r.safe_m - 1e-9,
@@ -201,4 +208,37 @@ fn a_cancel_anywhere_in_a_touch_leaves_the_probe_at_the_safe_height() {
         c += 0.003;
     }
     assert!(cancels > 100, "only {cancels} cancel times tried");
+}
+
+/// The controller stops taking setpoints at the cancel: where the probe was more than
+/// arrival_tolerance below the safe height, the goal does not end CANCELED with "retracted";
+/// it ends SENSOR_FAULT saying how far short the probe stayed. Cancels every 20 ms of a touch.
+#[test]
+fn a_retract_the_arm_does_not_follow_ends_in_a_sensor_fault_not_canceled() {
+    let touch = TouchParams::default();
+    let full = run("audio_socket", StrategyKind::Informed, true, 5, touch.clone());
+    let (mut faults, mut c) = (0, 0.01);
+    while c < full.sim_s / full.result.touches as f64 {
+        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, touch.clone(), Some(c), true);
+        let short_m = r.safe_m - r.tcp_at_cancel_m.unwrap();
+        if short_m > touch.arrival_tolerance_m + 1e-4 {
+            assert_eq!(
+                r.result.outcome,
+                GoalOutcome::SensorFault,
+                "cancel at {c:.2} s, {short_m:.4} m short: {}",
+                r.result.message
+            );
+            assert!(r.result.message.contains("short of the safe height"), "{}", r.result.message);
+            faults += 1;
+        } else if short_m < touch.arrival_tolerance_m - 1e-4 {
+            assert_eq!(
+                r.result.outcome,
+                GoalOutcome::Canceled,
+                "cancel at {c:.2} s, {short_m:.4} m short: {}",
+                r.result.message
+            );
+        }
+        c += 0.02;
+    }
+    assert!(faults >= 5, "only {faults} cancels with the probe low");
 }

@@ -309,11 +309,15 @@ impl TouchMachine {
                 self.retract(TouchResult::Contact(*contact), now_s)
             }
             Phase::Retract { seg, then } if seg.finished(now_s) => {
-                let short_m = height(&seg.to.position, &n) - height(&self.measured().position, &n);
-                if short_m > p.arrival_tolerance_m && now_s < seg.end_s() + p.arrival_timeout_s {
+                let tcp_m = height(&self.measured().position, &n);
+                let short_m = height(&seg.to.position, &n) - tcp_m;
+                if short_m <= p.arrival_tolerance_m {
+                    Phase::Done { result: *then, hold: seg.to }
+                } else if now_s < seg.end_s() + p.arrival_timeout_s {
                     return false;
+                } else {
+                    Phase::Tripped { trip: Trip::RetractShort { height_m: tcp_m, short_m }, hold: seg.to }
                 }
-                Phase::Done { result: *then, hold: seg.to }
             }
             _ => return false,
         };
@@ -357,6 +361,7 @@ impl TouchMachine {
         let hold = match trip {
             Trip::Force { .. } | Trip::Blocked { .. } => self.backoff(),
             Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
+            Trip::RetractShort { .. } => self.active.map_or_else(|| self.measured(), |a| a.commanded),
         };
         self.enter(Phase::Tripped { trip, hold }, out);
         self.emit(now_s, out);

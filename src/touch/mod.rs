@@ -107,6 +107,10 @@ pub enum Trip {
     /// The equilibrium reached its lowest point and neither contact nor the bottom followed
     /// (a wrong `force_sign`, or the workspace box cutting the descent); backed off along +n.
     Blocked { height_m: f64, normal_force_n: f64 },
+    /// A retract ended `arrival_timeout` ago and the TCP is still `short_m` below the safe
+    /// height (at `height_m`): the arm does not follow the equilibrium (controller not
+    /// running, or the probe caught). The equilibrium stays at the safe height.
+    RetractShort { height_m: f64, short_m: f64 },
 }
 
 /// The phases, as shown in feedback and logs.

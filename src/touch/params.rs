@@ -64,7 +64,7 @@ pub struct TouchParams {
     /// How far the equilibrium is moved along +n from the measured pose on a force trip.
     pub backoff_m: f64,
     /// After a profile ended, how long to wait for the TCP: for contact or the bottom when
-    /// descending (else a `Blocked` trip), for the safe height when retracting (then done anyway).
+    /// descending (else a `Blocked` trip), for the safe height when retracting (else `RetractShort`).
     pub arrival_timeout_s: f64,
     /// The TCP has arrived at the safe height when it is within this of it.
     pub arrival_tolerance_m: f64,

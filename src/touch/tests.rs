@@ -29,18 +29,32 @@ struct Kin {
     floor: bool,
     events: Vec<Event>,
     last: Option<Setpoint>,
+    /// The arm stops following the setpoints.
+    frozen: bool,
 }
 
 impl Kin {
     fn new(params: TouchParams) -> Self {
         let m = TouchMachine::new(params).expect("valid params");
         let tcp = Point3::new(0.42, 0.0, 0.21);
-        Kin { m, now_s: 0.0, tcp, bias: Vector3::zeros(), sensor_sign: 1.0, floor: true, events: vec![], last: None }
+        Kin {
+            m,
+            now_s: 0.0,
+            tcp,
+            bias: Vector3::zeros(),
+            sensor_sign: 1.0,
+            floor: true,
+            events: vec![],
+            last: None,
+            frozen: false,
+        }
     }
 
     fn record(&mut self, out: Output) {
         if let Some(sp) = out.setpoint {
-            self.tcp = sp.position;
+            if !self.frozen {
+                self.tcp = sp.position;
+            }
             self.last = Some(sp);
         }
         self.events.extend(out.events);
@@ -356,4 +370,37 @@ fn touch_invalid_samples_dropped_while_idle() {
     assert_eq!(k.m.on_wrench(bad, 0.0), Output::default());
     assert_eq!(k.m.tick(0.0), Output::default());
     k.start().expect("a good pose after the bad wrench starts fine");
+}
+
+/// The arm stops following mid-retract (controller stopped, probe caught): the touch does not
+/// report itself retracted; after arrival_timeout it trips RetractShort and the equilibrium
+/// stays at the safe height.
+#[test]
+fn a_retract_the_arm_does_not_follow_trips_instead_of_reporting_done() {
+    for cancel in [false, true] {
+        let mut k = Kin::new(TouchParams::default());
+        k.start().expect("start");
+        k.run_until(PhaseKind::Descend);
+        for _ in 0..200 {
+            k.step(); // 5 mm down
+        }
+        assert!(k.tcp.z < 0.22 - 0.004);
+        if cancel {
+            let out = k.m.cancel(k.now_s).expect("cancel");
+            k.record(out);
+        } else {
+            k.run_until(PhaseKind::Retract);
+        }
+        assert_eq!(k.m.phase(), PhaseKind::Retract);
+        k.frozen = true;
+        let stuck_z = k.tcp.z;
+        let t0 = k.now_s;
+        k.run();
+        let Some(Err(Trip::RetractShort { height_m, short_m })) = k.outcome() else {
+            panic!("cancel {cancel}: {:?}", k.outcome())
+        };
+        assert!((height_m - stuck_z).abs() < 1e-12 && (short_m - (0.22 - stuck_z)).abs() < 1e-12);
+        assert!(k.now_s - t0 >= TouchParams::default().arrival_timeout_s, "tripped after {} s", k.now_s - t0);
+        assert!((k.last.as_ref().unwrap().position.z - 0.22).abs() < 1e-9, "the equilibrium left the safe height");
+    }
 }
