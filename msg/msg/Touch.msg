@@ -3,7 +3,7 @@
 # Stamp of the contact (or of the end of the descent when nothing was hit); frame_id is the
 # robot base frame.
 std_msgs/Header header
-# Touch number within the goal, 0 for the first.
+# Touch number within the goal, 1 for the first (the feedback's `touch` after it).
 uint32 index
 # Robot frame: the point the probe descended towards (metres).
 geometry_msgs/Point target
