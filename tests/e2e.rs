@@ -4,7 +4,7 @@
 //! end; every wait is bounded. Opens DDS participants: run only inside a private network
 //! namespace (tests/run.sh, or /work/shared/bin/netns-run). One rig at a time, whatever the
 //! test harness's thread count: the searches run in real time and need the cores (two rigs
-//! on a loaded 2-core host starve a sim past the 50 ms `wrench_timeout`: SENSOR_FAULT).
+//! on a loaded 2-core host starve a sim past the rigs' 0.25 s `wrench_timeout`: SENSOR_FAULT).
 
 use nalgebra::{Point3, Vector2, Vector3};
 use ros2_client::action::GoalStatusEnum;
