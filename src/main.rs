@@ -125,7 +125,7 @@ struct DemoArgs {
     /// Do not record a bag.
     #[arg(long)]
     no_record: bool,
-    /// Fault the sim injects: dropout@K or spike@K:N.
+    /// Fault the sim injects: dropout@K, spike@K:N or nojoint@K:J.
     #[arg(long)]
     fault: Option<String>,
     /// Cancel the goal after this many touches.
@@ -178,7 +178,7 @@ struct SimArgs {
     /// Robot-frame point x,y,z whose map point is drawn uniformly (m); default: above the ready TCP.
     #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
     initial_guess: Option<Vec<f64>>,
-    /// Fault on the K-th approach: dropout@K or spike@K:N.
+    /// Fault on the K-th approach: dropout@K (wrench stops), spike@K:N (N newtons for 20 ms) or nojoint@K:J (joint states without fr3_jointJ).
     #[arg(long)]
     fault: Option<Fault>,
     /// The FR3 URDF (default: config/fr3.urdf here, else in the crate).

@@ -9,7 +9,8 @@
 use crate::map::{Map, RegionId};
 use crate::registration::{Finish, Observation, Outcome, Phase, Progress, Request, Search, SearchParams, Setup};
 use crate::touch::{
-    Event, Output, PoseSample, Setpoint, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip, WrenchSample,
+    Event, Output, PoseSample, Setpoint, Signal, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip,
+    WrenchSample,
 };
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use std::sync::Arc;
@@ -112,6 +113,8 @@ pub struct Session {
     /// Tuning to apply from the next touch on.
     retune: Option<(SearchParams, TouchParams)>,
     last_pose: PoseSample,
+    /// Why the newest joint state gave no pose (cleared by the next usable one).
+    pose_unusable: Option<String>,
 }
 
 impl Session {
@@ -139,6 +142,7 @@ impl Session {
             finished: None,
             retune: None,
             last_pose: pose,
+            pose_unusable: None,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events).map_err(InvalidGoal)?;
@@ -227,8 +231,16 @@ impl Session {
         if sample.position.coords.iter().chain(sample.orientation.coords.iter()).all(|v| v.is_finite()) {
             self.last_pose = sample;
         }
+        self.pose_unusable = None;
         let out = self.touch.on_pose(sample, now_s);
         self.collect(out, now_s)
+    }
+
+    /// A joint state arrived that gives no pose (a joint missing, lengths that differ, ...):
+    /// no pose for the touch machine, and if the pose then goes stale, the SENSOR_FAULT
+    /// message says why.
+    pub fn on_pose_unusable(&mut self, reason: String) {
+        self.pose_unusable = Some(reason);
     }
 
     pub fn tick(&mut self, now_s: f64) -> Vec<SessionEvent> {
@@ -282,7 +294,13 @@ impl Session {
                         ),
                         Trip::Stale { what, age_s } => (
                             GoalOutcome::SensorFault,
-                            format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
+                            match (&self.pose_unusable, what) {
+                                (Some(why), Signal::Pose) => format!(
+                                    "Pose input stale ({:.0} ms old) while moving: joint states arrive but are unusable ({why}); holding position",
+                                    age_s * 1000.0
+                                ),
+                                _ => format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
+                            },
                         ),
                         Trip::Invalid { what } => {
                             (GoalOutcome::SensorFault, format!("{what:?} input had NaN or infinite values; holding position"))

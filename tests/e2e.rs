@@ -244,6 +244,27 @@ impl Rig {
         self.equilibrium.lock().unwrap().clone()
     }
 
+    /// After a fault ended the goal at `ended`: 1.5 s later, no equilibrium pose since then
+    /// has moved more than 1 mm from the last one before.
+    fn assert_held_after(&self, ended: Instant) {
+        let before = self.poses().last().map(|(_, p)| *p).unwrap();
+        std::thread::sleep(Duration::from_millis(1500));
+        let after: Vec<_> = self.poses().into_iter().filter(|(t, _)| *t > ended).collect();
+        for (t, p) in &after {
+            assert!(
+                (p - before).norm() < 0.001,
+                "equilibrium moved {:.2} mm after the fault",
+                (p - before).norm() * 1e3
+            );
+            for (u, q) in &after {
+                if *u >= *t + Duration::from_millis(300) {
+                    assert!((q - p).norm() < 0.001, "equilibrium still moving");
+                }
+            }
+        }
+        eprintln!("  {} equilibrium poses after the result, none moved", after.len());
+    }
+
     fn check_alive(&mut self) {
         if let Some((name, status)) = self.children.exited() {
             panic!("the {name} exited early: {status}");
@@ -407,18 +428,26 @@ fn t09_wrench_dropout_is_a_sensor_fault_and_holds() {
     assert_eq!(run.result.outcome, LocateHoleResult::SENSOR_FAULT, "{}", run.result.message);
     assert!(run.result.message.to_lowercase().contains("stale"), "{}", run.result.message);
     assert_eq!(run.result.touches, 1, "the fault comes on the second approach");
-    let before = rig.poses().last().map(|(_, p)| *p).unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
-    let after: Vec<_> = rig.poses().into_iter().filter(|(t, _)| *t > ended).collect();
-    for (t, p) in &after {
-        assert!((p - before).norm() < 0.001, "equilibrium moved {:.2} mm after the fault", (p - before).norm() * 1e3);
-        for (u, q) in &after {
-            if *u >= *t + Duration::from_millis(300) {
-                assert!((q - p).norm() < 0.001, "equilibrium still moving");
-            }
-        }
-    }
-    eprintln!("  {} equilibrium poses after the result, none moved", after.len());
+    rig.assert_held_after(ended);
+}
+
+/// The joint states lose fr3_joint3 on the second approach: SENSOR_FAULT naming the joint,
+/// the equilibrium held; a new goal while they stay broken ends the same way.
+#[test]
+fn t13_joint_states_missing_a_joint_are_a_sensor_fault_naming_it() {
+    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", "nojoint@2:3"], ..RigSpec::new(23, "audio_socket") });
+    let run = rig.run(&rig.goal.clone());
+    let ended = Instant::now();
+    rig.check_alive();
+    assert_eq!(run.result.outcome, LocateHoleResult::SENSOR_FAULT, "{}", run.result.message);
+    assert!(run.result.message.contains("fr3_joint3"), "{}", run.result.message);
+    assert_eq!(run.result.touches, 1, "the fault comes on the second approach");
+    rig.assert_held_after(ended);
+    let again = rig.run(&rig.goal.clone());
+    assert_eq!(again.result.outcome, LocateHoleResult::SENSOR_FAULT, "{}", again.result.message);
+    assert!(again.result.message.contains("fr3_joint3"), "{}", again.result.message);
+    assert_eq!(again.result.touches, 0);
+    eprintln!("  {}", again.result.message);
 }
 
 /// A force spike on the second approach: FORCE_LIMIT.

@@ -117,7 +117,15 @@ impl Replayer {
             }
             Role::JointStates => {
                 let msg: JointState = decode(role, data)?;
-                let Ok(q) = self.kin.joints_from_state(&msg.name, &msg.position) else { return Ok(()) };
+                let q = match self.kin.joints_from_state(&msg.name, &msg.position) {
+                    Ok(q) => q,
+                    Err(e) => {
+                        if let Some(s) = self.session.as_mut() {
+                            s.on_pose_unusable(e.to_string());
+                        }
+                        return Ok(());
+                    }
+                };
                 let tcp = self.kin.forward(&q);
                 let sample =
                     PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };

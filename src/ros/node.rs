@@ -192,6 +192,8 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let mut active: Option<Active> = None;
     let mut goals_started: u64 = 0;
     let mut gate = OutputGate::default();
+    // Why the newest joint state gave no pose, if it did not (warned once per reason).
+    let mut joint_problem: Option<String> = None;
     tokio::pin!(stop);
     loop {
         // Every branch says when it happened: the `now` fed to the session.
@@ -223,13 +225,26 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     }
                     match kin.joints_from_state(&msg.name, &msg.position) {
                         Ok(q) => {
+                            if joint_problem.take().is_some() {
+                                info!("joint states on {} usable again", joints_name);
+                            }
                             let tcp = kin.forward(&q);
                             let sample = PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };
                             last_pose = Some(sample);
                             last_joints = Some((msg, at));
                             (at, active.as_mut().map_or_else(Vec::new, |a| a.session.on_pose(sample, t)), false)
                         }
-                        Err(e) => { debug!("joint state unusable: {e}"); (at, Vec::new(), false) }
+                        Err(e) => {
+                            let why = e.to_string();
+                            if joint_problem.as_deref() != Some(why.as_str()) {
+                                warn!("joint state on {} unusable: {why}; the TCP pose is not updated", joints_name);
+                                joint_problem = Some(why.clone());
+                            }
+                            if let Some(a) = &mut active {
+                                a.session.on_pose_unusable(why);
+                            }
+                            (at, Vec::new(), false)
+                        }
                     }
                 }
                 Err(e) => { warn!("joint state unreadable: {e:?}"); (clock(), Vec::new(), false) }
@@ -258,11 +273,15 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                             match tokio::time::timeout_at(deadline, joints.next()).await {
                                 Ok(Some(Ok((msg, _)))) => {
                                     let jat = clock();
-                                    if let Ok(q) = kin.joints_from_state(&msg.name, &msg.position) {
-                                        let tcp = kin.forward(&q);
-                                        let position = tcp.translation.vector.into();
-                                        last_pose = Some(PoseSample { stamp_s: jat.as_secs_f64(), position, orientation: tcp.rotation });
-                                        last_joints = Some((msg, jat));
+                                    match kin.joints_from_state(&msg.name, &msg.position) {
+                                        Ok(q) => {
+                                            let tcp = kin.forward(&q);
+                                            let position = tcp.translation.vector.into();
+                                            last_pose = Some(PoseSample { stamp_s: jat.as_secs_f64(), position, orientation: tcp.rotation });
+                                            last_joints = Some((msg, jat));
+                                            joint_problem = None;
+                                        }
+                                        Err(e) => joint_problem = Some(e.to_string()),
                                     }
                                 }
                                 Ok(Some(Err(_))) => {}
@@ -273,7 +292,13 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                     let at = clock();
                     goals_started += 1;
                     let p = lock(&params).clone();
-                    match start_goal(&server, g, &p, &mut maps, last_pose, at.as_secs_f64(), goals_started).await {
+                    // The newest joint state decides: an unusable one means the pose is not known now.
+                    let pose = match (&joint_problem, last_pose) {
+                        (Some(why), _) => Err(format!("joint states on {joints_name} arrive but are unusable: {why}")),
+                        (None, Some(pose)) => Ok(pose),
+                        (None, None) => Err(format!("no joint states on {joints_name} within 2 s of the goal: the TCP pose is unknown (is joint_states_topic right?)")),
+                    };
+                    match start_goal(&server, g, &p, &mut maps, pose, at.as_secs_f64(), goals_started).await {
                         Ok(Some((mut a, ev, goal))) => {
                             let ctx = BagContext { epoch_ns, urdf: &urdf, topics: &topics, last_joints: last_joints.as_ref() };
                             let id = format!("{:?}", a.handle.goal_id());
@@ -387,7 +412,7 @@ async fn start_goal(
     g: NewGoalHandle<LocateHoleGoal>,
     p: &NodeParams,
     maps: &mut MapCache,
-    pose: Option<PoseSample>,
+    pose: Result<PoseSample, String>,
     now_s: f64,
     seed: u64,
 ) -> Result<Option<(Active, Vec<SessionEvent>, LocateHoleGoal)>, String> {
@@ -407,11 +432,8 @@ async fn start_goal(
     };
     let started = match (spec, pose) {
         (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
-        (Ok(_), None) => Err(fail(
-            GoalOutcome::SensorFault,
-            "no joint states within 2 s of the goal: the TCP pose is unknown (is the joint_states_topic right?)".into(),
-        )),
-        (Ok(spec), Some(pose)) => {
+        (Ok(_), Err(why)) => Err(fail(GoalOutcome::SensorFault, why)),
+        (Ok(spec), Ok(pose)) => {
             let strategy = spec.search.strategy;
             match Session::start(spec, pose, now_s) {
                 Ok((session, events)) => {

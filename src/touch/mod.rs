@@ -157,7 +157,7 @@ pub enum TouchError {
     Tripped(Trip),
     #[error("no TCP pose received yet")]
     NoPose,
-    #[error("the TCP pose is {age_s} s old")]
+    #[error("the TCP pose is {age_s:.3} s old")]
     StalePose { age_s: f64 },
     #[error("invalid request: {0}")]
     InvalidRequest(String),

@@ -43,6 +43,8 @@ pub struct SimArm {
     stiffness: [f64; 6],
     approaches: ApproachCounter,
     fault: Option<Fault>,
+    /// Index (0-based) of a joint the joint states leave out, once a JointMissing fault fired.
+    missing_joint: Option<usize>,
 }
 
 impl SimArm {
@@ -60,6 +62,7 @@ impl SimArm {
             stiffness: HELD_STIFFNESS,
             approaches: ApproachCounter::default(),
             fault,
+            missing_joint: None,
         })
     }
 
@@ -91,6 +94,7 @@ impl SimArm {
         match fault {
             Fault::WrenchDropout { .. } => self.plant.set_wrench_dropout(true),
             Fault::ForceSpike { magnitude_n, .. } => self.plant.inject_force_spike(magnitude_n, SPIKE_DURATION_S),
+            Fault::JointMissing { joint, .. } => self.missing_joint = Some(usize::from(joint) - 1),
         }
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }
@@ -140,11 +144,12 @@ impl SimArm {
             _ => vec![0.0; 7],
         };
         self.last_published = Some(now);
+        let kept = |i: &usize| Some(*i) != self.missing_joint;
         JointState {
             header: Header::new(stamp, BASE_FRAME),
-            name: JOINT_NAMES.iter().map(|n| n.to_string()).collect(),
-            position: now.q.to_vec(),
-            velocity,
+            name: (0..7).filter(kept).map(|i| JOINT_NAMES[i].to_string()).collect(),
+            position: (0..7).filter(kept).map(|i| now.q[i]).collect(),
+            velocity: (0..7).filter(kept).map(|i| velocity[i]).collect(),
             effort: Vec::new(),
         }
     }

@@ -18,23 +18,29 @@ pub enum Fault {
     /// The measured force gets `magnitude_n` along +n for [`SPIKE_DURATION_S`]; the arm is
     /// not pushed.
     ForceSpike { on_approach: u32, magnitude_n: f64 },
+    /// From that approach on, the joint states leave out `fr3_joint{joint}` (1–7).
+    JointMissing { on_approach: u32, joint: u8 },
 }
 
 impl Fault {
     /// The approach (1-based) that triggers the fault.
     pub fn on_approach(&self) -> u32 {
         match *self {
-            Fault::WrenchDropout { on_approach } | Fault::ForceSpike { on_approach, .. } => on_approach,
+            Fault::WrenchDropout { on_approach }
+            | Fault::ForceSpike { on_approach, .. }
+            | Fault::JointMissing { on_approach, .. } => on_approach,
         }
     }
 }
 
-/// `dropout@K` or `spike@K:N` (K ≥ 1, N newtons, finite).
+/// `dropout@K`, `spike@K:N` (K ≥ 1, N newtons, finite) or `nojoint@K:J` (J in 1–7).
 impl FromStr for Fault {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        let usage = || format!("fault `{text}`: expected dropout@K or spike@K:N (K ≥ 1, N in newtons)");
+        let usage = || {
+            format!("fault `{text}`: expected dropout@K, spike@K:N or nojoint@K:J (K ≥ 1, N in newtons, J a joint 1-7)")
+        };
         let (kind, rest) = text.split_once('@').ok_or_else(usage)?;
         let approach = |k: &str| k.trim().parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(usage);
         match kind.trim() {
@@ -43,6 +49,11 @@ impl FromStr for Fault {
                 let (k, n) = rest.split_once(':').ok_or_else(usage)?;
                 let magnitude_n = n.trim().parse::<f64>().ok().filter(|n| n.is_finite()).ok_or_else(usage)?;
                 Ok(Fault::ForceSpike { on_approach: approach(k)?, magnitude_n })
+            }
+            "nojoint" => {
+                let (k, j) = rest.split_once(':').ok_or_else(usage)?;
+                let joint = j.trim().parse::<u8>().ok().filter(|j| (1..=7).contains(j)).ok_or_else(usage)?;
+                Ok(Fault::JointMissing { on_approach: approach(k)?, joint })
             }
             _ => Err(usage()),
         }
@@ -54,6 +65,7 @@ impl fmt::Display for Fault {
         match self {
             Fault::WrenchDropout { on_approach } => write!(f, "dropout@{on_approach}"),
             Fault::ForceSpike { on_approach, magnitude_n } => write!(f, "spike@{on_approach}:{magnitude_n}"),
+            Fault::JointMissing { on_approach, joint } => write!(f, "nojoint@{on_approach}:{joint}"),
         }
     }
 }

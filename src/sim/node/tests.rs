@@ -52,6 +52,10 @@ fn faults_parse_and_print() {
         ("spike@x:3", None),
         ("spike@1:nan", None),
         ("stall@1", None),
+        ("nojoint@2:3", Some(Fault::JointMissing { on_approach: 2, joint: 3 })),
+        ("nojoint@2:0", None),
+        ("nojoint@2:8", None),
+        ("nojoint@2", None),
     ];
     for (text, expected) in cases {
         let parsed = text.parse::<Fault>();
