@@ -512,8 +512,8 @@ fn t12_out_of_range_parameter_refused() {
     let node = &rig.node.node;
     rt.block_on(async {
         let t = Duration::from_secs(30);
-        tokio::time::timeout(t, set.wait_for_service(node)).await.expect("set_parameters service");
-        tokio::time::timeout(t, get.wait_for_service(node)).await.expect("get_parameters service");
+        client::rearmed_wait(t, || set.wait_for_service(node)).await.expect("set_parameters service");
+        client::rearmed_wait(t, || get.wait_for_service(node)).await.expect("get_parameters service");
     });
     let set_one = |name: &str, value: ParameterValue| {
         let req = SetParametersRequest { parameter: vec![Parameter { name: name.into(), value }.into()] };

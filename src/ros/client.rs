@@ -197,13 +197,33 @@ impl ClientNode {
 
     /// Waits until the action's goal, result and cancel services are matched.
     pub async fn wait_for_action(&self, client: &LocateHoleClient, timeout: Duration) -> Result<()> {
-        let all = async {
+        let all = || async {
             client.goal_client().wait_for_service(&self.node).await;
             client.result_client().wait_for_service(&self.node).await;
             client.cancel_client().wait_for_service(&self.node).await;
         };
-        tokio::time::timeout(timeout, all).await.map_err(|_| anyhow!("no action server within {timeout:?}"))
+        rearmed_wait(timeout, all).await.map_err(|_| anyhow!("no action server within {timeout:?}"))
     }
+}
+
+/// Runs a ros2-client match wait (`wait_for_service` and the like), made anew every 500 ms
+/// until `timeout`. Such a wait checks the match state once when it is made, then only when
+/// a graph event reaches it, through a channel of 8 that drops events when full: in the
+/// burst of events at start-up the one it needs can be dropped, and it then waits for good
+/// with the match already recorded (e2e t07 in CI: "no action server within 60 s"). Each new
+/// wait checks the recorded state first.
+pub async fn rearmed_wait<F, Fut>(
+    timeout: Duration,
+    make_wait: F,
+) -> std::result::Result<(), tokio::time::error::Elapsed>
+where
+    F: Fn() -> Fut,
+    Fut: std::future::Future<Output = ()>,
+{
+    tokio::time::timeout(timeout, async {
+        while tokio::time::timeout(Duration::from_millis(500), make_wait()).await.is_err() {}
+    })
+    .await
 }
 
 /// Sends a goal, retrying while the server does not answer, for up to `patience`. The
@@ -282,5 +302,31 @@ pub async fn next_message<T: serde::de::DeserializeOwned + 'static>(
     match tokio::time::timeout(timeout, stream.next()).await {
         Ok(Some(Ok((msg, _)))) => Some(msg),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicU32, Ordering};
+
+    /// A wait that missed its event stays pending for good; the re-armed one returns once a
+    /// newly made wait sees the match. Paused clock: no real time passes.
+    #[tokio::test(start_paused = true)]
+    async fn a_wait_that_missed_its_event_is_made_anew_until_it_sees_the_match() {
+        let made = AtomicU32::new(0);
+        let make = || {
+            let n = made.fetch_add(1, Ordering::SeqCst);
+            async move {
+                if n < 3 {
+                    std::future::pending::<()>().await // the event was dropped
+                }
+            }
+        };
+        assert!(rearmed_wait(Duration::from_secs(10), make).await.is_ok());
+        assert_eq!(made.load(Ordering::SeqCst), 4);
+        // Never matched: it gives up at the timeout.
+        let never = || std::future::pending::<()>();
+        assert!(rearmed_wait(Duration::from_secs(3), never).await.is_err());
     }
 }
