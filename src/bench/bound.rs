@@ -25,14 +25,11 @@ use crate::map::Map;
 /// Lower bound on the mean touches (the first included) of any strategy on `map`, known base
 /// height, exact touches, the first touch uniform over the map.
 pub fn touch_lower_bound(map: &Map) -> f64 {
-    let total: usize = map.labels.len();
+    let total = map.width * map.height;
     if total == 0 {
         return f64::NAN;
     }
-    let mut cells = vec![0usize; map.regions.len()];
-    for &l in &map.labels {
-        cells[l] += 1;
-    }
+    let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
     let h = cells[map.goal] as f64;
     let b = (map.regions.len() - 1).max(1) as f64;
     let mut mean = 0.0;

@@ -253,9 +253,11 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
                 let at = clock();
                 if let Some(a) = &mut active {
                     // Retune between touches: σ_d, N_d and thresholds apply from the next touch.
-                    let p = lock(&params).clone();
+                    // Read under the lock, not cloned: this runs every 1 ms.
+                    let p = lock(&params);
                     a.bag.tick(at, &p);
                     a.session.retune(p.search_params(), touch_params(&p));
+                    drop(p);
                     (at, a.session.tick(at.as_secs_f64()), false)
                 } else { (at, Vec::new(), false) }
             },
