@@ -2,20 +2,33 @@
 //! (Nemec, Simonič, Ude, "Active Touch Sensing for Robust Hole Detection in Assembly Tasks",
 //! Sensors 2025).
 //!
-//! The pure core: [`map`] (the prior map), [`registration`] (which point to touch next, what
-//! each touch tells), [`touch`] (the guarded touch move), [`session`] (one goal: both glued),
-//! [`kinematics`] (FR3 forward/inverse kinematics), [`bench`] (a seeded touch model and the
-//! Table 1 benchmark), [`sim`] (the simulated arm's physics). No I/O and no clock inside; the
-//! drivers feed them: [`ros`] (the ROS 2 node and simulated FR3 over DDS).
+//! Layers, lowest first; a module uses only the layers below it (`tests/layers.rs` checks):
+//! 1. [`rng`], [`tuning`], [`map`], [`kinematics`], [`msgs`]: foundations (pure).
+//! 2. [`registration`], [`touch`]: which point to touch next and the guarded touch move (pure).
+//! 3. [`session`] (one goal: both glued), [`bench`] (the seeded touch model, Table 1).
+//! 4. [`params`]: the node's parameter table, from the core's tunables (pure).
+//! 5. [`driver`]: everything between the wire and the session, sans-IO.
+//! 6. [`bag`] (records and replays through the driver), [`plot`].
+//! 7. [`ros`]: the node, a thin pump of the driver over DDS.
+//! 8. [`sim`]: the simulated arm (plant physics, its ROS node, the pair harness).
+//! 9. [`tools`]: the demo, the action client, the latency bench.
+//!
+//! No I/O and no clock below the pumps: the wall clock is read only in `ros`, `sim`'s node,
+//! `tools`, `main.rs` and the bench's decision timing.
 
 pub mod bag;
 pub mod bench;
+pub mod driver;
 pub mod kinematics;
 pub mod map;
+pub mod msgs;
+pub mod params;
 pub mod plot;
 pub mod registration;
 pub mod rng;
 pub mod ros;
 pub mod session;
 pub mod sim;
+pub mod tools;
 pub mod touch;
+pub mod tuning;

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use touch_locator::bench::{self, BenchPlan};
 use touch_locator::map::Map;
 use touch_locator::registration::{SearchParams, StrategyKind};
-use touch_locator::ros::params::parse_ros_args;
+use touch_locator::params::parse_ros_args;
 use touch_locator::sim::node::{run_sim, Fault, SimOptions};
 
 #[derive(Parser)]
@@ -314,7 +314,7 @@ fn run_replay(file: &std::path::Path) -> Result<()> {
 /// Re-executes in a private, loopback-only network namespace unless already in one, so that
 /// DDS stays on this machine.
 fn ensure_private_netns(what: &str) -> Result<()> {
-    use touch_locator::ros::demo;
+    use touch_locator::tools::demo;
     if !demo::in_private_netns() {
         if !nix_is_root() {
             bail!("{what} opens DDS participants and runs only in a private network namespace: run it as root (it makes one) or under netns-run");
@@ -326,7 +326,7 @@ fn ensure_private_netns(what: &str) -> Result<()> {
 }
 
 fn run_bench_latency(args: BenchLatencyArgs) -> Result<()> {
-    use touch_locator::ros::latency;
+    use touch_locator::tools::latency;
     ensure_private_netns("bench-latency")?;
     let opts = latency::LatencyOptions {
         contacts: args.contacts,
@@ -341,7 +341,7 @@ fn run_bench_latency(args: BenchLatencyArgs) -> Result<()> {
 }
 
 fn run_demo(args: DemoArgs) -> Result<()> {
-    use touch_locator::ros::demo;
+    use touch_locator::tools::demo;
     ensure_private_netns("the demo")?;
     let opts = demo::DemoOptions {
         map: args.map,
@@ -393,7 +393,7 @@ async fn shutdown_signal() {
 }
 
 fn run_node(args: NodeArgs) -> Result<()> {
-    let ros = touch_locator::ros::params::parse_ros_args(&args.ros_args).map_err(anyhow::Error::msg)?;
+    let ros = touch_locator::params::parse_ros_args(&args.ros_args).map_err(anyhow::Error::msg)?;
     if !ros.user_args.is_empty() {
         bail!("unexpected arguments {:?}: ROS arguments go after --ros-args", ros.user_args);
     }

@@ -7,11 +7,14 @@
 //! exactly.
 
 use crate::map::{Map, RegionId};
-use crate::registration::{Finish, Observation, Outcome, Phase, Progress, Request, Search, SearchParams, Setup};
-use crate::touch::{
-    Event, Output, PoseSample, Setpoint, Signal, TouchMachine, TouchParams, TouchRequest, TouchResult, Trip,
-    WrenchSample,
+use crate::registration::{
+    Finish, Observation, Outcome, ParamError, Phase, Progress, Request, Search, SearchParams, Setup, StrategyKind,
 };
+use crate::touch::{
+    Event, Output, PoseSample, Setpoint, Signal, TouchError, TouchMachine, TouchParams, TouchRequest, TouchResult,
+    Trip, WrenchSample,
+};
+use crate::tuning::{Range, Tunable};
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use std::sync::Arc;
 
@@ -86,10 +89,33 @@ pub struct GoalSpec {
     pub seed: u64,
 }
 
+/// Safe height above the highest face of the map for travelling (m): default and range.
+pub const DEFAULT_CLEARANCE_M: f64 = 0.005;
+pub const CLEARANCE: Tunable = Tunable { name: "clearance", unit: "m", range: Range::real(0.002, false, 0.1, false) };
+
 /// Why a goal cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct InvalidGoal(pub String);
+pub enum StartError {
+    #[error("strategy `{0}` slides in contact, which the node does not drive; use it in `touch_locator bench`")]
+    Sliding(StrategyKind),
+    #[error("{0}")]
+    Tuning(#[from] ParamError),
+    #[error("touch {index} cannot start: {source}")]
+    Touch { index: u32, source: TouchError },
+}
+
+impl StartError {
+    /// The goal outcome of a goal that could not start: a TCP pose that is missing or stale
+    /// is the sensors' fault; everything else is the goal's.
+    pub fn outcome(&self) -> GoalOutcome {
+        match self {
+            StartError::Touch { source: TouchError::NoPose | TouchError::StalePose { .. }, .. } => {
+                GoalOutcome::SensorFault
+            }
+            _ => GoalOutcome::InvalidGoal,
+        }
+    }
+}
 
 /// How far below the initial guess a first touch may find the object when its base height
 /// is unknown (m).
@@ -110,8 +136,10 @@ pub struct Session {
     /// The touch in flight: its target and phase.
     current: Option<(Point3<f64>, Phase)>,
     finished: Option<GoalResult>,
-    /// Tuning to apply from the next touch on.
-    retune: Option<(SearchParams, TouchParams)>,
+    /// The tuning of the goal in force; applied afresh to every touch after the first.
+    tuning: (SearchParams, TouchParams),
+    /// Whether the next touch is the goal's first (it runs with the machine made at start).
+    first_touch: bool,
     last_pose: PoseSample,
     /// Why the newest joint state gave no pose (cleared by the next usable one).
     pose_unusable: Option<String>,
@@ -119,17 +147,13 @@ pub struct Session {
 
 impl Session {
     /// Starts a goal: the first touch's setpoint comes with the returned events.
-    pub fn start(spec: GoalSpec, pose: PoseSample, now_s: f64) -> Result<(Session, Vec<SessionEvent>), InvalidGoal> {
+    pub fn start(spec: GoalSpec, pose: PoseSample, now_s: f64) -> Result<(Session, Vec<SessionEvent>), StartError> {
         if spec.search.strategy.slides() {
-            return Err(InvalidGoal(format!(
-                "strategy `{}` slides in contact, which the node does not drive; use it in `touch_locator bench`",
-                spec.search.strategy
-            )));
+            return Err(StartError::Sliding(spec.search.strategy));
         }
         let normal = Unit::new_normalize(spec.setup.base_from_map * Vector3::z());
-        let mut touch = TouchMachine::new(spec.touch.clone()).map_err(|e| InvalidGoal(e.to_string()))?;
-        let search = Search::new(spec.map.clone(), spec.search.clone(), spec.setup.clone(), spec.seed)
-            .map_err(|e| InvalidGoal(e.to_string()))?;
+        let mut touch = TouchMachine::new(spec.touch.clone())?;
+        let search = Search::new(spec.map.clone(), spec.search.clone(), spec.setup.clone(), spec.seed)?;
         touch.on_pose(pose, now_s);
         let mut s = Session {
             search,
@@ -140,24 +164,30 @@ impl Session {
             started_s: now_s,
             current: None,
             finished: None,
-            retune: None,
+            tuning: (spec.search.clone(), spec.touch.clone()),
+            first_touch: true,
             last_pose: pose,
             pose_unusable: None,
         };
         let mut events = Vec::new();
-        s.next_touch(now_s, &mut events).map_err(InvalidGoal)?;
+        s.next_touch(now_s, &mut events)?;
         Ok((s, events))
     }
 
     /// New tuning (σ_d, N_d, budget, touch thresholds and speeds), used from the next touch.
+    /// The caller keeps the goal's own fields (its budget) in `search`.
     pub fn retune(&mut self, search: SearchParams, touch: TouchParams) {
-        self.retune = Some((search, touch));
+        self.tuning = (search, touch);
     }
 
-    fn apply_retune(&mut self, now_s: f64) -> Result<(), String> {
-        let Some((search, touch)) = self.retune.take() else { return Ok(()) };
-        self.search.retune(search.sigma_d, search.n_d, search.max_touches).map_err(|e| e.to_string())?;
-        let mut machine = TouchMachine::new(touch).map_err(|e| e.to_string())?;
+    /// Every touch after the first starts with the tuning in force and a fresh touch machine.
+    fn apply_tuning(&mut self, now_s: f64) -> Result<(), StartError> {
+        if std::mem::replace(&mut self.first_touch, false) {
+            return Ok(());
+        }
+        let (search, touch) = self.tuning.clone();
+        self.search.retune(search.sigma_d, search.n_d, search.max_touches)?;
+        let mut machine = TouchMachine::new(touch)?;
         machine.on_pose(self.last_pose, now_s);
         self.touch = machine;
         Ok(())
@@ -188,7 +218,7 @@ impl Session {
     }
 
     /// Asks the search for the next move and starts its touch, or finishes.
-    fn next_touch(&mut self, now_s: f64, events: &mut Vec<SessionEvent>) -> Result<(), String> {
+    fn next_touch(&mut self, now_s: f64, events: &mut Vec<SessionEvent>) -> Result<(), StartError> {
         match self.search.poll() {
             Request::Finished(f) => {
                 self.finish_search(f, now_s, events);
@@ -199,7 +229,7 @@ impl Session {
                 Ok(())
             }
             Request::Touch { target, phase } => {
-                self.apply_retune(now_s)?;
+                self.apply_tuning(now_s)?;
                 let (safe, lowest) = self.heights();
                 // Quick down to a little above the highest face the hypotheses allow here.
                 let approach_until_m = self.search.highest_contact_m().map_or(f64::INFINITY, |h| h + APPROACH_MARGIN_M);
@@ -211,10 +241,8 @@ impl Session {
                     lowest_face_m: lowest,
                     approach_until_m,
                 };
-                let out = self
-                    .touch
-                    .start(req, now_s)
-                    .map_err(|e| format!("touch {} cannot start: {e}", self.search.touches() + 1))?;
+                let index = self.search.touches() + 1;
+                let out = self.touch.start(req, now_s).map_err(|source| StartError::Touch { index, source })?;
                 self.current = Some((target, phase));
                 self.handle(out, now_s, events);
                 Ok(())
@@ -359,7 +387,7 @@ impl Session {
         events.push(SessionEvent::Feedback(progress));
         let _ = self.touch.reset();
         if let Err(e) = self.next_touch(now_s, events) {
-            self.finish(GoalOutcome::SensorFault, e, now_s, events);
+            self.finish(GoalOutcome::SensorFault, e.to_string(), now_s, events);
         }
     }
 

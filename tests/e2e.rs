@@ -1,5 +1,5 @@
 //! End to end over DDS: `touch_locator sim` and `touch_locator node` (this tree's binary) as
-//! child processes, the task planner played here with `touch_locator::ros::client`.
+//! child processes, the task planner played here with `touch_locator::tools::client`.
 //! Each test has a ROS domain of its own (10 + its index) and stops its processes at the
 //! end; every wait is bounded. Opens DDS participants: run only inside a private network
 //! namespace (tests/run.sh, or /work/shared/bin/netns-run). One rig at a time, whatever the
@@ -16,9 +16,9 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use touch_locator::map::Map;
-use touch_locator::ros::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
+use touch_locator::tools::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
 use touch_locator::ros::context::{latched_qos, make_context_on, reliable_qos, sensor_qos};
-use touch_locator::ros::msgs::{
+use touch_locator::msgs::{
     JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch,
 };
 use touch_locator::sim::node::{base_from_map, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC};
@@ -33,7 +33,7 @@ const SEARCH_TIMEOUT: Duration = Duration::from_secs(300);
 const ACTION: &str = "/touch_locator/locate_hole";
 /// The node's `clearance` parameter default (m).
 fn clearance_m() -> f64 {
-    touch_locator::ros::params::NodeParams::default().clearance_m
+    touch_locator::params::NodeParams::default().clearance_m
 }
 
 /// A copy of [`EXE`] made at the first use, so a rebuild elsewhere cannot swap it mid-run.

@@ -10,7 +10,7 @@ use touch_locator::kinematics::Fr3Model;
 use touch_locator::map::Map;
 use touch_locator::registration::{SearchParams, Setup, StrategyKind};
 use touch_locator::rng::Rng;
-use touch_locator::ros::route::OutputGate;
+use touch_locator::driver::gate::OutputGate;
 use touch_locator::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
 use touch_locator::sim::node::{default_base_height_m, default_initial_guess};
 use touch_locator::sim::plant::{Placement, Plant, PlantConfig};

@@ -9,10 +9,10 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 use touch_locator::kinematics::{Fr3Model, JOINT_NAMES};
 use touch_locator::ros::context::{latched_qos, make_context, node_name, reliable_qos, sensor_qos};
-use touch_locator::ros::msgs::{
+use touch_locator::msgs::{
     message_type_name, Header, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
 };
-use touch_locator::ros::params::RosArgs;
+use touch_locator::params::RosArgs;
 use touch_locator::sim::node::{
     default_urdf_path, run_sim, simulated_arm, SimOptions, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC, SETPOINT_TOPIC,
     WRENCH_TOPIC,
@@ -57,7 +57,7 @@ fn latest<T: serde::de::DeserializeOwned + 'static>(sub: &Subscription<T>) -> Op
 #[test]
 fn the_sim_node_presses_with_the_commanded_stiffness_and_reports_truth() {
     assert!(
-        touch_locator::ros::demo::in_private_netns(),
+        touch_locator::tools::demo::in_private_netns(),
         "this test opens DDS participants: run it in a private network namespace (tests/run.sh or netns-run)"
     );
     let mut opts = SimOptions::for_map(Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml")).unwrap();

@@ -1,6 +1,6 @@
 //! Recorded and replayed outputs as flat field lists, compared with a tolerance.
 
-use crate::ros::msgs::{
+use crate::msgs::{
     ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, OccupancyGrid, Point, Pose, PoseStamped, Touch,
 };
 

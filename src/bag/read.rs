@@ -34,6 +34,8 @@ pub struct Bag {
     pub messages: Vec<BagMessage>,
     /// Metadata records by name, in file order.
     pub metadata: Vec<(String, BTreeMap<String, String>)>,
+    /// Attachments (name, bytes), in file order: the map's height image.
+    pub attachments: Vec<(String, Vec<u8>)>,
     /// Why reading stopped before the footer: `Some` for a truncated or damaged file.
     pub truncated: Option<String>,
 }
@@ -140,6 +142,7 @@ fn take(bag: &mut Bag, record: Record<'_>) -> bool {
             data: data.into_owned(),
         }),
         Record::Metadata(m) => bag.metadata.push((m.name, m.metadata)),
+        Record::Attachment { header, data, .. } => bag.attachments.push((header.name, data.into_owned())),
         Record::Footer(_) => return true,
         _ => {}
     }

@@ -5,9 +5,8 @@
 //! metadata, and replay refuses a bag that lost messages.
 
 use super::writer::BagWriter;
-use super::{log_time_ns, BagError, BagStart, Role};
-use crate::ros::msgs::{to_cdr, Time};
-use serde::Serialize;
+use super::{log_time_ns, BagError, BagStart, Record, Role};
+use crate::msgs::{LocateHoleResult, Time};
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
@@ -93,15 +92,15 @@ impl Recorder {
         &self.path
     }
 
-    /// Records `msg` on `role`'s channel: handled `at` after the node started; `stamp` is its
-    /// header stamp (the publish time), the log time when it has none.
-    pub fn record<T: Serialize>(&mut self, role: Role, at: Duration, stamp: Option<Time>, msg: &T) {
+    /// Records a CDR payload on `role`'s channel: handled `at` after the node started; `stamp`
+    /// is its header stamp (the publish time), the log time when it has none.
+    pub fn record(&mut self, role: Role, at: Duration, stamp: Option<Time>, data: Vec<u8>) {
         let log_ns = log_time_ns(self.epoch_ns, at);
         let publish_ns = stamp.map_or(log_ns, |s| u64::try_from(s.to_nanos()).unwrap_or(0));
-        let Ok(data) = to_cdr(msg) else {
+        if data.is_empty() {
             self.dropped += 1;
             return;
-        };
+        }
         match self.tx.try_send(Command::Message { role, log_ns, publish_ns, data }) {
             Ok(()) => {}
             Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => self.dropped += 1,
@@ -131,5 +130,73 @@ impl Drop for Recorder {
     fn drop(&mut self) {
         let result = BTreeMap::from([("outcome".to_string(), "UNFINISHED".to_string())]);
         let _ = self.close(result);
+    }
+}
+
+/// What became of a goal's bag, for the pump to log.
+#[derive(Debug)]
+pub enum BagEvent {
+    Recording(PathBuf),
+    Written(PathBuf),
+    NotRecording(BagError),
+    NotClosed(BagError),
+}
+
+/// The recorder of the goal in progress, fed the driver's [`Record`]s.
+#[derive(Default)]
+pub struct BagSink {
+    recorder: Option<Recorder>,
+}
+
+impl BagSink {
+    /// Does what `rec` says; the bag's start and end are reported.
+    pub fn apply(&mut self, rec: Record) -> Option<BagEvent> {
+        match rec {
+            Record::Start(start) => {
+                let now_ns = log_time_ns(start.epoch_ns, start.at);
+                match Recorder::start(Path::new(&start.params.record_dir), &start, now_ns) {
+                    Ok(r) => {
+                        let path = r.path().to_path_buf();
+                        self.recorder = Some(r);
+                        Some(BagEvent::Recording(path))
+                    }
+                    Err(e) => Some(BagEvent::NotRecording(e)),
+                }
+            }
+            Record::Message { role, at, stamp, cdr } => {
+                if let Some(r) = &mut self.recorder {
+                    r.record(role, at, stamp, cdr);
+                }
+                None
+            }
+            Record::Flush => {
+                if let Some(r) = &mut self.recorder {
+                    r.flush();
+                }
+                None
+            }
+            Record::Finish { result, .. } => self.finish(result.as_ref()),
+        }
+    }
+
+    /// Records the result (none when the node stopped first) and closes the bag.
+    fn finish(&mut self, result: Option<&LocateHoleResult>) -> Option<BagEvent> {
+        let r = self.recorder.take()?;
+        let mut meta = BTreeMap::new();
+        match result {
+            Some(res) => {
+                let outcome = res.outcome().map_or_else(|| res.outcome.to_string(), |o| format!("{o:?}"));
+                meta.insert("outcome".to_string(), outcome);
+                meta.insert("result".to_string(), serde_json::to_string(res).unwrap_or_default());
+            }
+            None => {
+                meta.insert("outcome".to_string(), "INTERRUPTED".to_string());
+                meta.insert("result".to_string(), "the node stopped before the goal ended".to_string());
+            }
+        }
+        Some(match r.finish(meta) {
+            Ok(path) => BagEvent::Written(path),
+            Err(e) => BagEvent::NotClosed(e),
+        })
     }
 }

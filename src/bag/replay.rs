@@ -1,28 +1,24 @@
-//! Replay: drives a [`Session`] from a bag's recorded inputs on the recorded clock, through
-//! the node's own [`OutputGate`], and compares every output with the recorded one.
+//! Replay: feeds a bag's recorded inputs to the node's own [`Driver`] on the recorded clock
+//! and compares every output with the recorded one. The driver is made from the bag alone
+//! (its parameters, map bytes, robot model, seed and clock).
 
 use super::compare::{self, Fields};
 use super::read::Bag;
-use super::{now_s, params_from_yaml, BagError, Role};
+use super::{now_s, recorded_map, BagError, Role, Topics};
+use crate::driver::maps::{FixedMap, LoadedMap};
+use crate::driver::{Driver, DriverConfig, Input, Output};
 use crate::kinematics::Fr3Model;
-use crate::map::Map;
-use crate::ros::goal::{feedback_msg, goal_spec_for, result_msg, search_region_msg, touch_msg, touch_params};
-use crate::ros::msgs::{
+use crate::msgs::{
     from_cdr, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid,
-    PoseStamped, StringMsg, Time, Touch, WrenchStamped,
+    PoseStamped, StringMsg, Touch, WrenchStamped,
 };
-use crate::ros::params::NodeParams;
-use crate::ros::route::{setpoint_msgs, OutputGate, BASE_FRAME};
-use crate::session::{Session, SessionEvent};
-use crate::touch::{PoseSample, WrenchSample};
+use crate::params::NodeParams;
 use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
-use std::path::Path;
-use std::sync::Arc;
+use std::time::Duration;
 
 /// The outputs the replay compares.
-const OUTPUTS: [Role; 6] =
-    [Role::EquilibriumPose, Role::ImpedanceSetpoint, Role::Touches, Role::SearchRegion, Role::Feedback, Role::Result];
+const OUTPUTS: [Role; 6] = Role::OUTPUTS;
 
 /// The first output that differs.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,109 +89,68 @@ fn meta<'a>(m: &'a BTreeMap<String, String>, key: &str) -> Result<&'a str, BagEr
     m.get(key).map(String::as_str).ok_or_else(|| BagError::Format(format!("metadata `touch_locator` lacks `{key}`")))
 }
 
-/// The goal's replay state.
-struct Replayer {
-    map: Arc<Map>,
-    kin: Fr3Model,
-    seed: u64,
-    params: NodeParams,
-    last_pose: Option<PoseSample>,
-    session: Option<Session>,
-    gate: OutputGate,
-    produced: Produced,
-    result: Option<LocateHoleResult>,
+/// The recorded input of a message, `None` for outputs.
+fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
+    Ok(Some(match role {
+        Role::Wrench => Input::Wrench(decode::<WrenchStamped>(role, data)?),
+        Role::JointStates => Input::JointState(decode::<JointState>(role, data)?),
+        Role::Tick => Input::Tick,
+        Role::Cancel => Input::Cancel,
+        Role::Goal => Input::Goal { goal: decode::<LocateHoleGoal>(role, data)?, id: "replayed".into() },
+        Role::Params => {
+            let msg: StringMsg = decode(role, data)?;
+            Input::Params(NodeParams::from_yaml(&msg.data).map_err(|e| BagError::Format(e.to_string()))?)
+        }
+        _ => return Ok(None),
+    }))
 }
 
-impl Replayer {
-    fn step(&mut self, role: Role, data: &[u8], t: f64) -> Result<(), BagError> {
-        let (events, from_wrench) = match role {
-            Role::Wrench => {
-                let msg: WrenchStamped = decode(role, data)?;
-                let (force, torque) = msg.wrench.to_vectors();
-                let sample = WrenchSample { stamp_s: t, force, torque };
-                (self.session.as_mut().map(|s| s.on_wrench(sample, t)), true)
+/// Keeps the driver's outputs that a bag records, as fields.
+fn collect(outputs: Vec<Output>, t: f64, produced: &mut Produced, result: &mut Option<LocateHoleResult>) {
+    let mut push = |role: Role, f: Fields| produced.entry(role).or_default().push((t, f));
+    for out in outputs {
+        match out {
+            Output::Setpoint { pose, setpoint, .. } => {
+                push(Role::EquilibriumPose, compare::pose_stamped(&pose));
+                push(Role::ImpedanceSetpoint, compare::impedance_setpoint(&setpoint));
             }
-            Role::JointStates => {
-                let msg: JointState = decode(role, data)?;
-                let q = match self.kin.joints_from_state(&msg.name, &msg.position) {
-                    Ok(q) => q,
-                    Err(e) => {
-                        if let Some(s) = self.session.as_mut() {
-                            s.on_pose_unusable(e.to_string());
-                        }
-                        return Ok(());
-                    }
-                };
-                let tcp = self.kin.forward(&q);
-                let sample =
-                    PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };
-                self.last_pose = Some(sample);
-                (self.session.as_mut().map(|s| s.on_pose(sample, t)), false)
+            Output::Touch(msg) => push(Role::Touches, compare::touch(&msg)),
+            Output::SearchRegion(grid) => push(Role::SearchRegion, compare::grid(&grid)),
+            Output::Feedback(msg) => push(Role::Feedback, compare::feedback(&msg)),
+            Output::Result(msg) => {
+                push(Role::Result, compare::result(&msg));
+                *result = Some(msg);
             }
-            Role::Tick => {
-                let (search, touch) = (self.params.search_params(), touch_params(&self.params));
-                (
-                    self.session.as_mut().map(|s| {
-                        s.retune(search, touch);
-                        s.tick(t)
-                    }),
-                    false,
-                )
-            }
-            Role::Params => {
-                let msg: StringMsg = decode(role, data)?;
-                self.params = params_from_yaml(&msg.data)?;
-                return Ok(());
-            }
-            Role::Cancel => (self.session.as_mut().map(|s| s.cancel(t)), false),
-            Role::Goal => {
-                let goal: LocateHoleGoal = decode(role, data)?;
-                let spec = goal_spec_for(&goal, &self.params, self.map.clone(), self.seed).map_err(BagError::Format)?;
-                let pose = self.last_pose.ok_or_else(|| BagError::Format("goal before any joint state".into()))?;
-                let (session, events) =
-                    Session::start(spec, pose, t).map_err(|e| BagError::Format(format!("goal: {e}")))?;
-                self.session = Some(session);
-                (Some(events), false)
-            }
-            _ => return Ok(()),
-        };
-        if let Some(events) = events {
-            let routed = self.gate.route(events, t, from_wrench);
-            self.emit(routed, t);
+            Output::Accepted | Output::Rejected { .. } | Output::Record(_) | Output::Notice(_) => {}
         }
-        Ok(())
     }
+}
 
-    fn emit(&mut self, events: Vec<SessionEvent>, t: f64) {
-        let mut push = |role: Role, f: Fields| self.produced.entry(role).or_default().push((t, f));
-        let mut finished = false;
-        for ev in events {
-            match ev {
-                SessionEvent::Setpoint(sp) => {
-                    let (pose, setpoint) = setpoint_msgs(&sp, Time::ZERO);
-                    push(Role::EquilibriumPose, compare::pose_stamped(&pose));
-                    push(Role::ImpedanceSetpoint, compare::impedance_setpoint(&setpoint));
-                }
-                SessionEvent::Touch(rec) => {
-                    push(Role::Touches, compare::touch(&touch_msg(&rec, Time::ZERO, BASE_FRAME)));
-                    if let Some(s) = &self.session {
-                        push(Role::SearchRegion, compare::grid(&search_region_msg(s.search(), Time::ZERO)));
-                    }
-                }
-                SessionEvent::Feedback(p) => push(Role::Feedback, compare::feedback(&feedback_msg(&p))),
-                SessionEvent::Finished(r) => {
-                    let msg = result_msg(&r);
-                    push(Role::Result, compare::result(&msg));
-                    self.result = Some(msg);
-                    finished = true;
-                }
-                SessionEvent::ContactDetected { .. } => {}
-            }
+/// The driver the bag's node ran, from the bag's metadata.
+fn driver_of(bag: &Bag) -> Result<(Driver, u64), BagError> {
+    let m = bag.metadata("touch_locator").ok_or_else(|| match &bag.truncated {
+        Some(why) => {
+            BagError::Format(format!("truncated before its `touch_locator` metadata ({why}): nothing to replay"))
         }
-        if finished {
-            self.session = None;
+        None => BagError::Format("no `touch_locator` metadata: not a touch_locator bag".into()),
+    })?;
+    if let Some(d) = bag.metadata("touch_locator_result").and_then(|r| r.get("dropped_messages")) {
+        if d != "0" {
+            return Err(BagError::Format(format!("the recorder dropped {d} messages: this bag cannot replay exactly")));
         }
     }
+    let epoch_ns: u64 = meta(m, "epoch_ns")?.parse().map_err(|e| BagError::Format(format!("epoch_ns: {e}")))?;
+    let map = LoadedMap::parse(recorded_map(bag)?).map_err(|e| BagError::Format(format!("recorded map: {e}")))?;
+    let urdf = meta(m, "urdf")?.to_string();
+    let kinematics =
+        Fr3Model::from_urdf_str(&urdf).map_err(|e| BagError::Format(format!("recorded URDF: {e}")))?;
+    let params = NodeParams::from_yaml(meta(m, "params")?).map_err(|e| BagError::Format(e.to_string()))?;
+    let table: BTreeMap<String, String> = serde_json::from_str(meta(m, "topics")?)
+        .map_err(|e| BagError::Format(format!("topic table: {e}")))?;
+    let topics = Topics(Role::ALL.iter().filter_map(|r| Some((*r, table.get(r.key())?.clone()))).collect());
+    let first_seed = meta(m, "seed")?.parse().map_err(|e| BagError::Format(format!("seed: {e}")))?;
+    let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed, params };
+    Ok((Driver::new(config, Box::new(FixedMap(map))), epoch_ns))
 }
 
 /// Recorded outputs as fields.
@@ -212,50 +167,27 @@ fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
 
 /// Replays a bag read by [`super::read::read_bag`].
 pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
-    let m = bag.metadata("touch_locator").ok_or_else(|| match &bag.truncated {
-        Some(why) => {
-            BagError::Format(format!("truncated before its `touch_locator` metadata ({why}): nothing to replay"))
-        }
-        None => BagError::Format("no `touch_locator` metadata: not a touch_locator bag".into()),
-    })?;
-    if let Some(d) = bag.metadata("touch_locator_result").and_then(|r| r.get("dropped_messages")) {
-        if d != "0" {
-            return Err(BagError::Format(format!("the recorder dropped {d} messages: this bag cannot replay exactly")));
-        }
-    }
-    let epoch_ns: u64 = meta(m, "epoch_ns")?.parse().map_err(|e| BagError::Format(format!("epoch_ns: {e}")))?;
-    let map = Map::from_yaml(meta(m, "map_yaml")?, Path::new(meta(m, "map_path")?))
-        .map_err(|e| BagError::Format(format!("recorded map: {e}")))?;
-    let kin = Fr3Model::from_urdf_str(meta(m, "urdf")?).map_err(|e| BagError::Format(format!("recorded URDF: {e}")))?;
-    let mut r = Replayer {
-        map: Arc::new(map),
-        kin,
-        seed: meta(m, "seed")?.parse().map_err(|e| BagError::Format(format!("seed: {e}")))?,
-        params: params_from_yaml(meta(m, "params")?)?,
-        last_pose: None,
-        session: None,
-        gate: OutputGate::default(),
-        produced: Produced::new(),
-        result: None,
-    };
+    let (mut driver, epoch_ns) = driver_of(bag)?;
     let roles = bag.roles()?;
-    let mut expected = Produced::new();
+    let (mut expected, mut produced) = (Produced::new(), Produced::new());
+    let mut result = None;
     let mut inputs = 0;
     for msg in &bag.messages {
         let Some(&role) = roles.get(&msg.channel_id) else { continue };
         let t = now_s(epoch_ns, msg.log_ns);
         if OUTPUTS.contains(&role) {
             expected.entry(role).or_default().push((t, recorded(role, &msg.data)?));
-        } else {
+        } else if let Some(input) = input(role, &msg.data)? {
             inputs += 1;
-            r.step(role, &msg.data, t)?;
+            let now = Duration::from_nanos(msg.log_ns.saturating_sub(epoch_ns));
+            collect(driver.handle(input, now), t, &mut produced, &mut result);
         }
     }
     let topic = |role: Role| bag.channels.values().find(|c| c.type_name == role.type_name()).map(|c| c.topic.clone());
     let mut compared = BTreeMap::new();
     let mut first: Option<Mismatch> = None;
     for role in OUTPUTS {
-        let (exp, got) = (expected.remove(&role).unwrap_or_default(), r.produced.remove(&role).unwrap_or_default());
+        let (exp, got) = (expected.remove(&role).unwrap_or_default(), produced.remove(&role).unwrap_or_default());
         let mut found = None;
         for (index, ((te, e), (tg, g))) in exp.iter().zip(&got).enumerate() {
             let d = if te.to_bits() != tg.to_bits() {
@@ -281,5 +213,5 @@ pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
             }
         }
     }
-    Ok(ReplayReport { inputs, compared, mismatch: first, truncated: bag.truncated.clone(), result: r.result })
+    Ok(ReplayReport { inputs, compared, mismatch: first, truncated: bag.truncated.clone(), result })
 }

@@ -2,7 +2,7 @@
 //! role, messages in chunks, the `touch_locator` and `rosbag2` metadata records.
 
 use super::schema::schema_text;
-use super::{params_yaml, BagError, BagStart, Role};
+use super::{log_time_ns, BagError, BagStart, Role, MAP_IMAGE_KEY};
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 
@@ -60,13 +60,21 @@ impl<W: Write + Seek> BagWriter<W> {
             ("goal_id", start.goal_id.clone()),
             ("seed", start.seed.to_string()),
             ("epoch_ns", start.epoch_ns.to_string()),
-            ("params", params_yaml(&start.params)),
-            ("map_path", start.map_path.clone()),
-            ("map_yaml", start.map_yaml.clone()),
+            ("params", start.params.to_yaml()),
+            ("map_path", start.map.path.display().to_string()),
+            ("map_yaml", start.map.yaml.clone()),
             ("urdf", start.urdf.clone()),
             ("topics", serde_json::to_string(&topics).map_err(|e| BagError::Format(e.to_string()))?),
         ];
-        let metadata = fields.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+        let mut metadata: BTreeMap<String, String> = fields.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+        if let Some(image) = &start.map.image {
+            let name = "map_height_image.png".to_string();
+            metadata.insert(MAP_IMAGE_KEY.into(), name.clone());
+            let at = log_time_ns(start.epoch_ns, start.at);
+            let media_type = "image/png".to_string();
+            let data = std::borrow::Cow::Borrowed(image.as_slice());
+            out.attach(&mcap::Attachment { log_time: at, create_time: at, name, media_type, data })?;
+        }
         out.write_metadata(&mcap::records::Metadata { name: "touch_locator".into(), metadata })?;
         Ok(BagWriter { out, channels, sequence: 0, bounds: None, file_name: file_name.into() })
     }

@@ -64,13 +64,56 @@ struct RegionSpec {
 const DEFAULT_TOLERANCE_M: f64 = 0.001;
 const MAX_CELLS_PER_SIDE: usize = 4096;
 
-pub(super) fn load(path: &Path) -> Result<Map, MapError> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| MapError::Read { file: path.into(), reason: e.to_string() })?;
-    parse(&text, path)
+/// A map's source bytes: its YAML and the height image it names, if any. A bag carries these,
+/// so a recorded map is the one that was in use, whatever happens to the files later.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSources {
+    /// Where the YAML was read from (names the map in errors; anchors the image path).
+    pub path: PathBuf,
+    pub yaml: String,
+    /// The `height_image` file's bytes, when the YAML names one.
+    pub image: Option<Vec<u8>>,
 }
 
-pub(super) fn parse(text: &str, file: &Path) -> Result<Map, MapError> {
+/// Just the `height_image` key, to know which file to read with the YAML.
+#[derive(Deserialize)]
+struct ImageRef {
+    #[serde(default)]
+    height_image: Option<String>,
+}
+
+impl MapSources {
+    /// Reads the YAML at `path` and the height image it names (relative to the YAML).
+    pub fn read(path: &Path) -> Result<MapSources, MapError> {
+        let yaml =
+            std::fs::read_to_string(path).map_err(|e| MapError::Read { file: path.into(), reason: e.to_string() })?;
+        MapSources::with_image_from_disk(yaml, path)
+    }
+
+    /// `yaml` (as if read from `path`) with the height image it names read from disk.
+    pub fn with_image_from_disk(yaml: String, path: &Path) -> Result<MapSources, MapError> {
+        let image = match serde_yaml::from_str::<ImageRef>(&yaml).ok().and_then(|r| r.height_image) {
+            None => None,
+            Some(name) => {
+                let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
+                let bytes = std::fs::read(&image_path).map_err(|e| MapError::Field {
+                    file: path.into(),
+                    field: "height_image".into(),
+                    reason: format!("{}: cannot open image: {e}", image_path.display()),
+                })?;
+                Some(bytes)
+            }
+        };
+        Ok(MapSources { path: path.into(), yaml, image })
+    }
+}
+
+pub(super) fn load(path: &Path) -> Result<Map, MapError> {
+    parse(&MapSources::read(path)?)
+}
+
+pub(super) fn parse(sources: &MapSources) -> Result<Map, MapError> {
+    let (text, file) = (sources.yaml.as_str(), sources.path.as_path());
     let spec: MapFile =
         serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: e.to_string() })?;
     let err = |field: &str, reason: String| MapError::Field { file: file.into(), field: field.into(), reason };
@@ -107,7 +150,7 @@ pub(super) fn parse(text: &str, file: &Path) -> Result<Map, MapError> {
     let (w, h) = (cells[0], cells[1]);
     let painted = match &spec.height_image {
         None => paint_shapes(&spec, w, h, tolerance, &err)?,
-        Some(image) => levels_from_image(&spec, image, file, w, h, tolerance, &err)?,
+        Some(image) => levels_from_image(&spec, image, sources.image.as_deref(), file, w, h, tolerance, &err)?,
     };
     assemble(spec, painted, w, h, tolerance, base_from_map, file, &err)
 }
@@ -181,9 +224,11 @@ fn face_index(faces: &mut Vec<(String, f64)>, name: &str, height: f64, tolerance
     Ok(faces.len() - 1)
 }
 
+#[allow(clippy::too_many_arguments)]
 fn levels_from_image(
     spec: &MapFile,
     image: &str,
+    bytes: Option<&[u8]>,
     file: &Path,
     w: usize,
     h: usize,
@@ -197,8 +242,9 @@ fn levels_from_image(
         return Err(err("height_scale", format!("must be positive metres per grey level, got {scale}")));
     }
     let path = file.parent().unwrap_or(Path::new(".")).join(image);
+    let bytes = bytes.ok_or_else(|| err("height_image", format!("{}: the image's bytes were not given", path.display())))?;
     let grey =
-        read_grey_png(&path, w, h).map_err(|reason| err("height_image", format!("{}: {reason}", path.display())))?;
+        read_grey_png(bytes, w, h).map_err(|reason| err("height_image", format!("{}: {reason}", path.display())))?;
 
     // Distinct grey levels, grouped while within tolerance of the group's lowest level.
     let mut levels: Vec<u32> = grey.clone();
@@ -267,9 +313,8 @@ fn levels_from_image(
     Ok(Painted { faces, labels })
 }
 
-fn read_grey_png(path: &Path, w: usize, h: usize) -> Result<Vec<u32>, String> {
-    let f = std::fs::File::open(path).map_err(|e| format!("cannot open image: {e}"))?;
-    let mut decoder = png::Decoder::new(std::io::BufReader::new(f));
+fn read_grey_png(bytes: &[u8], w: usize, h: usize) -> Result<Vec<u32>, String> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::IDENTITY);
     let mut reader = decoder.read_info().map_err(|e| format!("not a readable PNG: {e}"))?;
     let mut buf = vec![0; reader.output_buffer_size()];

@@ -11,7 +11,7 @@ mod file;
 mod shape;
 
 pub use cellset::{Cell, CellSet};
-pub use file::MapError;
+pub use file::{MapError, MapSources};
 pub use shape::Shape;
 
 use nalgebra::{Rotation3, Vector2};
@@ -67,9 +67,15 @@ impl Map {
         file::load(path.as_ref())
     }
 
-    /// Parses a map from YAML text; `origin` names it in errors and anchors relative image paths.
+    /// Parses a map from YAML text; `origin` names it in errors. A `height_image` is read
+    /// from disk relative to `origin` (use [`Map::from_sources`] to give its bytes).
     pub fn from_yaml(text: &str, origin: &Path) -> Result<Map, MapError> {
-        file::parse(text, origin)
+        file::parse(&MapSources::with_image_from_disk(text.into(), origin)?)
+    }
+
+    /// Parses a map from its source bytes (no file is read).
+    pub fn from_sources(sources: &MapSources) -> Result<Map, MapError> {
+        file::parse(sources)
     }
 
     /// Resolves a goal's `map` field: a bundled map name (file stem in `maps_dir`) or a path.

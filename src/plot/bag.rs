@@ -12,7 +12,7 @@ use crate::bag::read::Bag;
 use crate::bag::Role;
 use crate::map::{Cell, CellSet, Map};
 use crate::registration::paper_point;
-use crate::ros::msgs::{from_cdr, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Point, Touch};
+use crate::msgs::{from_cdr, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Point, Touch};
 use anyhow::{anyhow, Context, Result};
 use nalgebra::{Point3, Rotation3};
 use std::path::{Path, PathBuf};
@@ -22,7 +22,7 @@ pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
     let m =
         bag.metadata("touch_locator").ok_or_else(|| anyhow!("no `touch_locator` metadata: not a touch_locator bag"))?;
     let field = |k: &str| m.get(k).map(String::as_str).ok_or_else(|| anyhow!("metadata `touch_locator` lacks `{k}`"));
-    let map = Map::from_yaml(field("map_yaml")?, Path::new(field("map_path")?))?;
+    let map = Map::from_sources(&crate::bag::recorded_map(bag)?)?;
     let goal: LocateHoleGoal = serde_json::from_str(field("goal")?).context("recorded goal")?;
     let r0: Rotation3<f64> = goal.map_orientation.to_unit()?.to_rotation_matrix();
     let guess: Point3<f64> = goal.initial_guess.into();

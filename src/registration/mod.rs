@@ -18,7 +18,7 @@ mod sweep;
 pub use belief::Belief;
 pub use hypotheses::{Hypotheses, Hypothesis};
 pub use informed::InformedParams;
-pub use params::{HeightProbes, PaperPoint, ParamError, SearchParams, SpiralParams, StrategyKind};
+pub use params::{tunable, HeightProbes, PaperPoint, ParamError, SearchParams, SpiralParams, StrategyKind};
 
 use crate::map::{Cell, CellSet, Map, RegionId};
 use crate::rng::Rng;

@@ -32,6 +32,9 @@ impl StrategyKind {
         StrategyKind::Combined,
     ];
 
+    /// Every strategy's name, in the order of [`StrategyKind::ALL`].
+    pub const NAMES: [&'static str; 6] = ["random", "paper", "probabilistic", "informed", "spiral", "combined"];
+
     pub fn as_str(self) -> &'static str {
         match self {
             StrategyKind::Paper => "paper",
@@ -137,47 +140,42 @@ impl Default for SearchParams {
     }
 }
 
-/// A parameter out of range: its name and why.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("parameter `{name}`: {reason}")]
-pub struct ParamError {
-    pub name: &'static str,
-    pub reason: String,
+pub use crate::tuning::ParamError;
+
+/// The operator-tunable fields: ROS name, unit and range, owned here once.
+pub mod tunable {
+    use super::StrategyKind;
+    use crate::tuning::{Range, Tunable};
+    const fn t(name: &'static str, unit: &'static str, range: Range) -> Tunable {
+        Tunable { name, unit, range }
+    }
+    pub const STRATEGY: Tunable = t("strategy", "", Range::OneOf(&StrategyKind::NAMES));
+    pub const MAX_TOUCHES: Tunable = t("max_touches", "", Range::Count { min: 1, max: 100_000 });
+    pub const SIGMA_D: Tunable = t("sigma_d", "of ‖d‖", Range::real(0.0, false, 1.0, false));
+    pub const N_D: Tunable = t("n_d", "", Range::Count { min: 1, max: 200 });
+    pub const DELTA_R: Tunable = t("delta_r", "m", Range::real(0.0, true, 0.001, false));
+    pub const GAMMA: Tunable = t("gamma", "turns per step", Range::real(0.0, true, 0.5, true));
+    pub const DELTA_MIN: Tunable = t("delta_min", "m", Range::real(0.0, true, 0.01, false));
+    pub const MAX_RADIUS: Tunable = t("max_radius", "m", Range::real(0.0, true, 1.0, false));
+    pub const RANDOM_GRID: Tunable = t("random_grid", "m", Range::real(0.0, true, 0.01, false));
 }
 
 impl SearchParams {
     /// Checks every range; the first violation is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let bad = |name, reason: String| Err(ParamError { name, reason });
-        let pos = |v: f64| v.is_finite() && v > 0.0;
-        if self.max_touches == 0 || self.max_touches > 100_000 {
-            return bad("max_touches", format!("must be 1..=100000, got {}", self.max_touches));
-        }
-        if !(self.sigma_d.is_finite() && (0.0..=1.0).contains(&self.sigma_d)) {
-            return bad("sigma_d", format!("must be in [0, 1] (fraction of ‖d‖), got {}", self.sigma_d));
-        }
-        if !(1..=200).contains(&self.n_d) {
-            return bad("n_d", format!("must be 1..=200, got {}", self.n_d));
-        }
+        use tunable::*;
+        MAX_TOUCHES.count(self.max_touches)?;
+        SIGMA_D.real(self.sigma_d)?;
+        N_D.count(self.n_d)?;
         if self.informed.candidates == 0 || !(self.informed.alpha.is_finite() && self.informed.alpha >= 0.0) {
-            return bad("informed", format!("need candidates ≥ 1 and alpha ≥ 0, got {:?}", self.informed));
+            let reason = format!("need candidates ≥ 1 and alpha ≥ 0, got {:?}", self.informed);
+            return Err(ParamError { name: "informed", reason });
         }
-        let s = &self.spiral;
-        if !pos(s.delta_r_m) {
-            return bad("delta_r", format!("must be a positive length (m), got {}", s.delta_r_m));
-        }
-        if !(s.gamma.is_finite() && s.gamma > 0.0 && s.gamma < 0.5) {
-            return bad("gamma", format!("must be in (0, 0.5) turns per step, got {}", s.gamma));
-        }
-        if !pos(s.delta_min_m) {
-            return bad("delta_min", format!("must be a positive length (m), got {}", s.delta_min_m));
-        }
-        if !pos(s.max_radius_m) {
-            return bad("max_radius", format!("must be a positive length (m), got {}", s.max_radius_m));
-        }
-        if !pos(self.random_grid_m) {
-            return bad("random_grid", format!("must be a positive length (m), got {}", self.random_grid_m));
-        }
+        DELTA_R.real(self.spiral.delta_r_m)?;
+        GAMMA.real(self.spiral.gamma)?;
+        DELTA_MIN.real(self.spiral.delta_min_m)?;
+        MAX_RADIUS.real(self.spiral.max_radius_m)?;
+        RANDOM_GRID.real(self.random_grid_m)?;
         Ok(())
     }
 }

@@ -1,13 +1,5 @@
-//! The ROS 2 edge: message mirrors and the node's parameters, adapted to ros2-client.
-//! `client`, `context`, `demo`, `latency` and `node` open DDS participants; the rest is pure.
+//! The ROS 2 edge: the node (a thin pump of [`crate::driver`] over DDS) and the ros2-client
+//! context, names and QoS it and the other participants use.
 
-pub mod client;
 pub mod context;
-pub mod demo;
-pub mod goal;
-pub mod latency;
-pub mod msgs;
 pub mod node;
-pub mod params;
-pub mod recording;
-pub mod route;

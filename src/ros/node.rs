@@ -1,31 +1,33 @@
-//! The `touch_locator` ROS 2 node: topics, the `locate_hole` action, parameters.
+//! The `touch_locator` ROS 2 node: a thin pump of the [`Driver`] over DDS.
 //!
-//! One driver loop pumps the pure [`Session`]: wrench samples and joint states go in as they
-//! arrive (a contact stop is published from the very wrench sample that crossed the
-//! threshold), a 1 ms tick advances the motion, setpoints go out on the equilibrium-pose and
-//! impedance-setpoint topics. Goals and cancels arrive through channels fed by their own
-//! tasks, results are sent by tasks of their own (ros2-client's `send_result_response`
-//! waits for the client to ask), so the loop never blocks on a client.
+//! One loop takes what arrives (wrench samples, joint states, goals, cancels, a 1 ms tick),
+//! stamps it with the node's clock, hands it to the driver and sends what the driver returns:
+//! setpoints on the equilibrium-pose and impedance-setpoint topics (a contact stop goes out
+//! from the very wrench sample that crossed), touches, search regions, feedback, results,
+//! and the bag records to the recorder thread. Parameter changes arrive through
+//! ros2-client's validator and set-action closures into a [`ParamStore`]; the loop hands a
+//! changed store to the driver before the next input. Results are sent by tasks of their own
+//! (ros2-client's `send_result_response` waits for the client to ask), so the loop never
+//! blocks on a client.
 
 use super::context::{action_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
-use super::goal::{feedback_msg, goal_spec, result_msg, search_region_msg, touch_msg, touch_params, MapCache};
-use super::msgs::{
-    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, PoseStamped,
-    Time, Touch, WrenchStamped,
-};
-use super::params::{load_params_file, NodeParams, RosArgs};
-use super::recording::{BagContext, GoalBag};
-use super::route::{setpoint_msgs, OutputGate, BASE_FRAME};
-use crate::bag::{log_time_ns, Role, Topics};
+use crate::bag::record::{BagEvent, BagSink};
+use crate::driver::maps::FileMaps;
+use crate::driver::record::Topics;
+use crate::driver::{Driver, DriverConfig, Input, Notice, Output};
 use crate::kinematics::Fr3Model;
-use crate::session::{GoalOutcome, GoalResult, Session, SessionEvent};
-use crate::touch::{PoseSample, Setpoint, WrenchSample};
+use crate::msgs::{
+    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Outcome,
+    PoseStamped, Touch, WrenchStamped,
+};
+use crate::params::{load_params_file, NodeParams, ParamsError, RosArgs};
 use anyhow::{Context as _, Result};
 use futures::StreamExt;
 use ros2_client::action::{self, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
 use ros2_client::qos::History;
 use ros2_client::{ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, ServiceMapping};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use tokio::sync::mpsc;
@@ -58,110 +60,152 @@ pub fn find_resource(path: &std::path::Path) -> PathBuf {
 }
 
 /// The parameters from the defaults, `--params-file`s and `-p` overrides, in that order.
-pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams> {
+pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsError> {
     let mut params = NodeParams::default();
     for file in &ros.params_files {
-        let values = load_params_file(file, node).map_err(anyhow::Error::msg)?;
-        params.apply(&file.display().to_string(), &values).map_err(anyhow::Error::msg)?;
+        let values = load_params_file(file, node)?;
+        params.apply(&file.display().to_string(), &values)?;
     }
-    let overrides = ros.param_overrides(node);
-    params.apply("--ros-args -p", &overrides).map_err(anyhow::Error::msg)?;
+    params.apply("--ros-args -p", &ros.param_overrides(node))?;
     Ok(params)
 }
 
+/// The parameters as `ros2 param set` changes them: validated there, picked up by the loop.
+pub struct ParamStore {
+    params: Mutex<NodeParams>,
+    version: AtomicU64,
+}
+
+impl ParamStore {
+    fn new(params: NodeParams) -> ParamStore {
+        ParamStore { params: Mutex::new(params), version: AtomicU64::new(0) }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, NodeParams> {
+        self.params.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    fn check(&self, name: &str, value: &ParameterValue) -> Result<(), String> {
+        self.lock().check(name, value).map_err(|e| e.to_string())
+    }
+
+    fn set(&self, name: &str, value: &ParameterValue) -> Result<(), String> {
+        self.lock().set(name, value).map_err(|e| e.to_string())?;
+        self.version.fetch_add(1, Ordering::Release);
+        Ok(())
+    }
+
+    /// The parameters, when they changed since `seen` (which is updated).
+    fn changed_since(&self, seen: &mut u64) -> Option<NodeParams> {
+        let now = self.version.load(Ordering::Acquire);
+        (now != *seen).then(|| {
+            *seen = now;
+            self.lock().clone()
+        })
+    }
+}
+
+/// The node's publishers and its action server.
 struct Outputs {
     equilibrium: Publisher<PoseStamped>,
     setpoint: Publisher<ImpedanceSetpoint>,
     touches: Publisher<Touch>,
     search_region: Publisher<OccupancyGrid>,
+    server: Arc<Server>,
 }
 
-impl Outputs {
-    fn publish_setpoint(&self, sp: &Setpoint) -> (PoseStamped, ImpedanceSetpoint) {
-        let (pose, setpoint) = setpoint_msgs(sp, Time::now());
-        if let Err(e) = self.equilibrium.publish(pose.clone()) {
-            warn!("equilibrium pose not published: {e:?}");
-        }
-        if let Err(e) = self.setpoint.publish(setpoint.clone()) {
-            warn!("impedance setpoint not published: {e:?}");
-        }
-        (pose, setpoint)
-    }
+/// Inputs as ros2-client gives them.
+struct Inputs {
+    wrench: ros2_client::Subscription<WrenchStamped>,
+    joints: ros2_client::Subscription<JointState>,
+    goals: mpsc::Receiver<NewGoalHandle<LocateHoleGoal>>,
+    cancels: mpsc::Receiver<action::CancelHandle>,
 }
 
-/// The goal being executed.
-struct Active {
+/// The goal the action server is executing, with its log spans.
+struct ActiveGoal {
     handle: Handle,
-    session: Session,
     span: tracing::Span,
-    /// The span of the touch in flight (a child of the goal's).
     touch_span: tracing::Span,
     /// Latency from receiving a crossing wrench sample to publishing its stop (s).
     stop_latency_s: Vec<f64>,
-    bag: GoalBag,
 }
 
 /// Runs the node until `stop` resolves.
 pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output = ()>) -> Result<()> {
     let name = cli.ros.node_name("touch_locator").to_string();
     let namespace = cli.ros.namespace(&name).to_string();
-    let params = Arc::new(Mutex::new(initial_params(&cli.ros, &name)?));
-    let kin = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
+    let params = initial_params(&cli.ros, &name)?;
+    let kinematics = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
     // Bags carry the model the poses were computed with.
     let urdf = std::fs::read_to_string(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
-
+    let store = Arc::new(ParamStore::new(params.clone()));
     let context = make_context(cli.force_loopback)?;
-    let snapshot = lock(&params).clone();
-    let (validator_params, setter_params) = (params.clone(), params.clone());
-    // ros2-client runs the set action for every declared value at creation: log only later sets.
-    let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
-    let ready_in_setter = ready.clone();
-    let options = snapshot
-        .declare_all(NodeOptions::new().enable_rosout(true))
-        .parameter_validator(Box::new(move |n, v| lock(&validator_params).check(n, v)))
-        .parameter_set_action(Box::new(move |n, v| {
-            let r = lock(&setter_params).set(n, v);
-            if r.is_ok() && ready_in_setter.load(std::sync::atomic::Ordering::Relaxed) {
-                info!("parameter {n} = {}", show(v));
-            }
-            r
-        }));
-    let mut node =
-        context.new_node(node_name(&namespace, &name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
-    ready.store(true, std::sync::atomic::Ordering::Relaxed);
+    let mut node = make_node(&context, &namespace, &name, &params, store.clone())?;
     let spinner = node.spinner().map_err(|e| anyhow::anyhow!("spinner: {e:?}"))?;
     tokio::spawn(async move {
         if let Err(e) = spinner.spin().await {
             warn!("spinner stopped: {e:?}");
         }
     });
+    let (inputs, outputs, topics) = open_io(&mut node, &cli.ros, &namespace, &name, &params)?;
+    let epoch_ns = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64);
+    let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed: 1, params };
+    let driver = Driver::new(config, Box::new(FileMaps::default()));
+    pump(driver, inputs, outputs, store, stop).await
+}
 
-    let topic = |node: &Node, param: &str, pkg: &str, ty: &str| -> Result<(rustdds::Topic, String)> {
-        let remapped = cli.ros.remap_name(&name, param);
-        let n = resolve(&remapped, &namespace, &name)?;
+/// The node, its parameters declared, validated and set through `store`.
+fn make_node(
+    context: &ros2_client::Context,
+    namespace: &str,
+    name: &str,
+    params: &NodeParams,
+    store: Arc<ParamStore>,
+) -> Result<Node> {
+    let (validator, setter) = (store.clone(), store);
+    // ros2-client runs the set action for every declared value at creation: log only later sets.
+    let ready = Arc::new(AtomicBool::new(false));
+    let ready_in_setter = ready.clone();
+    let options = params
+        .values()
+        .into_iter()
+        .fold(NodeOptions::new().enable_rosout(true), |o, (n, v)| o.declare_parameter(n, v))
+        .parameter_validator(Box::new(move |n, v| validator.check(n, v)))
+        .parameter_set_action(Box::new(move |n, v| {
+            let r = setter.set(n, v);
+            if r.is_ok() && ready_in_setter.load(Ordering::Relaxed) {
+                info!("parameter {n} = {}", show(v));
+            }
+            r
+        }));
+    let node = context.new_node(node_name(namespace, name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
+    ready.store(true, Ordering::Relaxed);
+    Ok(node)
+}
+
+/// Subscriptions, publishers and the action server, on the names the parameters and remaps give.
+fn open_io(
+    node: &mut Node,
+    ros: &RosArgs,
+    namespace: &str,
+    name: &str,
+    p: &NodeParams,
+) -> Result<(Inputs, Outputs, Topics)> {
+    let topic = |node: &mut Node, param: &str, pkg: &str, ty: &str| -> Result<(rustdds::Topic, String)> {
+        let n = resolve(&ros.remap_name(name, param), namespace, name)?;
         let t = node
             .create_topic(&n, MessageTypeName::new(pkg, ty), &reliable_qos(10))
             .map_err(|e| anyhow::anyhow!("topic {n}: {e:?}"))?;
         Ok((t, n.to_string()))
     };
-    let (wrench_topic, wrench_name) = topic(&node, &snapshot.wrench_topic, "geometry_msgs", "WrenchStamped")?;
-    let (joints_topic, joints_name) = topic(&node, &snapshot.joint_states_topic, "sensor_msgs", "JointState")?;
-    let (eq_topic, eq_name) = topic(&node, &snapshot.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
-    let (sp_topic, sp_name) = topic(&node, &snapshot.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
-    let (touches_topic, touches_name) = topic(&node, &snapshot.touches_topic, "touch_locator_msgs", "Touch")?;
-    let (region_topic, _) = topic(&node, "~/search_region", "nav_msgs", "OccupancyGrid")?;
-    let wrench_sub = node.create_subscription::<WrenchStamped>(&wrench_topic, Some(sensor_qos())).map_err(dds)?;
-    let joints_sub = node
-        .create_subscription::<JointState>(&joints_topic, Some(sensor_qos().history(History::KeepLast { depth: 10 })))
-        .map_err(dds)?;
-    let outputs = Outputs {
-        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
-        setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
-        touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
-        search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
-    };
-    let action_name = resolve(&cli.ros.remap_name(&name, "~/locate_hole"), &namespace, &name)?;
-    let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
+    let (wrench_topic, wrench_name) = topic(node, &p.wrench_topic, "geometry_msgs", "WrenchStamped")?;
+    let (joints_topic, joints_name) = topic(node, &p.joint_states_topic, "sensor_msgs", "JointState")?;
+    let (eq_topic, eq_name) = topic(node, &p.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
+    let (sp_topic, sp_name) = topic(node, &p.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
+    let (touches_topic, touches_name) = topic(node, &p.touches_topic, "touch_locator_msgs", "Touch")?;
+    let (region_topic, _) = topic(node, "~/search_region", "nav_msgs", "OccupancyGrid")?;
+    let action_name = resolve(&ros.remap_name(name, "~/locate_hole"), namespace, name)?;
     let server: Arc<Server> = Arc::new(AsyncActionServer::new(
         node.create_action_server(
             ServiceMapping::Enhanced,
@@ -171,328 +215,244 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
         )
         .map_err(dds)?,
     ));
-    info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
-
-    let (goal_tx, mut goal_rx) = mpsc::channel::<NewGoalHandle<LocateHoleGoal>>(8);
-    let (cancel_tx, mut cancel_rx) = mpsc::channel(8);
+    let (goal_tx, goals) = mpsc::channel(8);
+    let (cancel_tx, cancels) = mpsc::channel(8);
     spawn_receivers(server.clone(), goal_tx, cancel_tx);
+    let joints_qos = sensor_qos().history(History::KeepLast { depth: 10 });
+    let inputs = Inputs {
+        wrench: node.create_subscription(&wrench_topic, Some(sensor_qos())).map_err(dds)?,
+        joints: node.create_subscription(&joints_topic, Some(joints_qos)).map_err(dds)?,
+        goals,
+        cancels,
+    };
+    let outputs = Outputs {
+        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
+        setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
+        touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
+        search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
+        server,
+    };
+    info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
+    let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
+    Ok((inputs, outputs, topics))
+}
 
-    // The session's clock: seconds since `start`, from whole nanoseconds (bags record those).
+/// What arrived, and what the pump must answer on the action server for it.
+enum Arrival {
+    Input(Input),
+    Goal(NewGoalHandle<LocateHoleGoal>, LocateHoleGoal),
+    Nothing,
+}
+
+/// The loop: DDS in → driver → DDS out and recorder, until `stop`.
+async fn pump(
+    mut driver: Driver,
+    mut inputs: Inputs,
+    outputs: Outputs,
+    store: Arc<ParamStore>,
+    stop: impl std::future::Future<Output = ()>,
+) -> Result<()> {
     let start = Instant::now();
-    let epoch_ns = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| log_time_ns(0, d));
     let clock = || start.elapsed();
-    let wrenches = wrench_sub.async_stream();
-    let joints = joints_sub.async_stream();
-    tokio::pin!(wrenches, joints);
+    let wrenches = inputs.wrench.async_stream();
+    let joints = inputs.joints.async_stream();
+    tokio::pin!(wrenches, joints, stop);
     let mut tick = tokio::time::interval(Duration::from_millis(1));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
-    let mut maps = MapCache::default();
-    let mut last_pose: Option<PoseSample> = None;
-    let mut last_joints: Option<(JointState, Duration)> = None;
-    let mut active: Option<Active> = None;
-    let mut goals_started: u64 = 0;
-    let mut gate = OutputGate::default();
-    // Why the newest joint state gave no pose, if it did not (warned once per reason).
-    let mut joint_problem: Option<String> = None;
-    tokio::pin!(stop);
+    let (mut sink, mut active, mut params_seen) = (BagSink::default(), None::<ActiveGoal>, 0);
     loop {
-        // Every branch says when it happened: the `now` fed to the session.
-        let (at, events, from_wrench): (Duration, Vec<SessionEvent>, bool) = tokio::select! {
+        let arrival = tokio::select! {
             _ = &mut stop => break,
             Some(w) = wrenches.next() => match w {
-                Ok((msg, _)) => {
-                    let at = clock();
-                    let t = at.as_secs_f64();
-                    let (force, torque) = msg.wrench.to_vectors();
-                    // Staleness is judged by arrival time: robot and host clocks may differ.
-                    let sample = WrenchSample { stamp_s: t, force, torque };
-                    match &mut active {
-                        Some(a) => {
-                            a.bag.record(Role::Wrench, at, Some(msg.header.stamp), &msg);
-                            (at, a.session.on_wrench(sample, t), true)
-                        }
-                        None => (at, Vec::new(), false),
-                    }
-                }
-                Err(e) => { warn!("wrench sample unreadable: {e:?}"); (clock(), Vec::new(), false) }
+                Ok((msg, _)) => Arrival::Input(Input::Wrench(msg)),
+                Err(e) => { warn!("wrench sample unreadable: {e:?}"); Arrival::Nothing }
             },
             Some(j) = joints.next() => match j {
-                Ok((msg, _)) => {
-                    let at = clock();
-                    let t = at.as_secs_f64();
-                    if let Some(a) = &mut active {
-                        a.bag.record(Role::JointStates, at, Some(msg.header.stamp), &msg);
-                    }
-                    match kin.joints_from_state(&msg.name, &msg.position) {
-                        Ok(q) => {
-                            if joint_problem.take().is_some() {
-                                info!("joint states on {} usable again", joints_name);
-                            }
-                            let tcp = kin.forward(&q);
-                            let sample = PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation };
-                            last_pose = Some(sample);
-                            last_joints = Some((msg, at));
-                            (at, active.as_mut().map_or_else(Vec::new, |a| a.session.on_pose(sample, t)), false)
-                        }
-                        Err(e) => {
-                            let why = e.to_string();
-                            if joint_problem.as_deref() != Some(why.as_str()) {
-                                warn!("joint state on {} unusable: {why}; the TCP pose is not updated", joints_name);
-                                joint_problem = Some(why.clone());
-                            }
-                            if let Some(a) = &mut active {
-                                a.session.on_pose_unusable(why);
-                            }
-                            (at, Vec::new(), false)
-                        }
-                    }
-                }
-                Err(e) => { warn!("joint state unreadable: {e:?}"); (clock(), Vec::new(), false) }
+                Ok((msg, _)) => Arrival::Input(Input::JointState(msg)),
+                Err(e) => { warn!("joint state unreadable: {e:?}"); Arrival::Nothing }
             },
-            _ = tick.tick() => {
-                let at = clock();
-                if let Some(a) = &mut active {
-                    // Retune between touches: σ_d, N_d and thresholds apply from the next touch.
-                    // Read under the lock, not cloned: this runs every 1 ms.
-                    let p = lock(&params);
-                    a.bag.tick(at, &p);
-                    a.session.retune(p.search_params(), touch_params(&p));
-                    drop(p);
-                    (at, a.session.tick(at.as_secs_f64()), false)
-                } else { (at, Vec::new(), false) }
+            _ = tick.tick() => Arrival::Input(Input::Tick),
+            Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {
+                Some(goal) => Arrival::Goal(g, goal),
+                None => { warn!("goal vanished before it was read"); Arrival::Nothing }
             },
-            Some(g) = goal_rx.recv() => {
-                let at = clock();
-                if active.is_some() {
-                    info!(goal = ?g.goal_id(), "second goal rejected: one goal at a time");
-                    if let Err(e) = server.reject_goal(g).await { warn!("reject failed: {e:?}"); }
-                    (at, Vec::new(), false)
-                } else {
-                    if last_pose.is_none() {
-                        // A goal right after start-up: give the joint states a moment to arrive.
-                        let deadline = tokio::time::Instant::now() + Duration::from_secs(2);
-                        while last_pose.is_none() {
-                            match tokio::time::timeout_at(deadline, joints.next()).await {
-                                Ok(Some(Ok((msg, _)))) => {
-                                    let jat = clock();
-                                    match kin.joints_from_state(&msg.name, &msg.position) {
-                                        Ok(q) => {
-                                            let tcp = kin.forward(&q);
-                                            let position = tcp.translation.vector.into();
-                                            last_pose = Some(PoseSample { stamp_s: jat.as_secs_f64(), position, orientation: tcp.rotation });
-                                            last_joints = Some((msg, jat));
-                                            joint_problem = None;
-                                        }
-                                        Err(e) => joint_problem = Some(e.to_string()),
-                                    }
-                                }
-                                Ok(Some(Err(_))) => {}
-                                Ok(None) | Err(_) => break,
-                            }
-                        }
-                    }
-                    let at = clock();
-                    goals_started += 1;
-                    let p = lock(&params).clone();
-                    // The newest joint state decides: an unusable one means the pose is not known now.
-                    let pose = match (&joint_problem, last_pose) {
-                        (Some(why), _) => Err(format!("joint states on {joints_name} arrive but are unusable: {why}")),
-                        (None, Some(pose)) => Ok(pose),
-                        (None, None) => Err(format!("no joint states on {joints_name} within 2 s of the goal: the TCP pose is unknown (is joint_states_topic right?)")),
-                    };
-                    match start_goal(&server, g, &p, &mut maps, pose, at.as_secs_f64(), goals_started).await {
-                        Ok(Some((mut a, ev, goal))) => {
-                            let ctx = BagContext { epoch_ns, urdf: &urdf, topics: &topics, last_joints: last_joints.as_ref() };
-                            let id = format!("{:?}", a.handle.goal_id());
-                            a.bag = GoalBag::start(&ctx, &goal, id, goals_started, &p, a.session.search().map(), at);
-                            gate = OutputGate::default();
-                            active = Some(a);
-                            (at, ev, false)
-                        }
-                        Ok(None) => (at, Vec::new(), false),
-                        Err(e) => { warn!("goal not started: {e}"); (at, Vec::new(), false) }
-                    }
-                }
-            },
-            Some(c) = cancel_rx.recv() => {
-                let c: action::CancelHandle = c;
-                match &mut active {
-                    Some(a) if c.contains_goal(&a.handle.goal_id()) => {
-                        info!(parent: &a.span, "cancel requested: retracting");
-                        if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(a.handle.goal_id())).await {
-                            warn!("cancel response failed: {e:?}");
-                        }
-                        let at = clock();
-                        a.bag.cancel(at);
-                        (at, a.session.cancel(at.as_secs_f64()), false)
-                    }
-                    _ => {
-                        if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::empty()).await {
-                            warn!("cancel response failed: {e:?}");
-                        }
-                        (clock(), Vec::new(), false)
-                    }
-                }
-            },
+            Some(c) = inputs.cancels.recv() => cancel_arrival(&outputs.server, c, active.as_ref()).await,
         };
-        let routed = gate.route(events, at.as_secs_f64(), from_wrench);
-        let Some(a) = &mut active else { continue };
-        if let Some(r) = send_outputs(&server, &outputs, a, routed, at, from_wrench, clock).await {
-            if let Some(mut a) = active.take() {
-                let msg = result_msg(&r);
-                std::mem::replace(&mut a.bag, GoalBag::off()).finish(Some(&msg), at);
-                finish_goal(&server, a, r);
-            }
+        let at = clock();
+        if let Some(p) = store.changed_since(&mut params_seen) {
+            let out = driver.handle(Input::Params(p), at);
+            send(&outputs, &mut sink, &mut active, out, None, at, &clock).await;
         }
+        let (input, new_goal) = match arrival {
+            Arrival::Input(i) => (i, None),
+            Arrival::Goal(g, goal) => (Input::Goal { goal, id: format!("{:?}", g.goal_id()) }, Some(g)),
+            Arrival::Nothing => continue,
+        };
+        let out = driver.handle(input, at);
+        send(&outputs, &mut sink, &mut active, out, new_goal, at, &clock).await;
     }
-    if let Some(a) = active.take() {
-        a.bag.finish(None, clock());
+    for out in driver.shutdown(clock()) {
+        if let Output::Record(r) = out {
+            log_bag(sink.apply(r));
+        }
     }
     info!("touch_locator stopping");
     Ok(())
 }
 
-/// Publishes and records a step's routed events; returns the result when the goal ended.
-async fn send_outputs(
-    server: &Arc<Server>,
+/// Answers a cancel request: accepted for the goal in progress (the driver retracts), else none.
+async fn cancel_arrival(server: &Arc<Server>, c: action::CancelHandle, active: Option<&ActiveGoal>) -> Arrival {
+    match active {
+        Some(a) if c.contains_goal(&a.handle.goal_id()) => {
+            info!(parent: &a.span, "cancel requested: retracting");
+            if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(a.handle.goal_id())).await {
+                warn!("cancel response failed: {e:?}");
+            }
+            Arrival::Input(Input::Cancel)
+        }
+        _ => {
+            if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::empty()).await {
+                warn!("cancel response failed: {e:?}");
+            }
+            Arrival::Nothing
+        }
+    }
+}
+
+/// Sends the driver's outputs of one input that arrived `at`.
+async fn send(
     outputs: &Outputs,
-    a: &mut Active,
-    events: Vec<SessionEvent>,
+    sink: &mut BagSink,
+    active: &mut Option<ActiveGoal>,
+    out: Vec<Output>,
+    mut new_goal: Option<NewGoalHandle<LocateHoleGoal>>,
     at: Duration,
-    from_wrench: bool,
-    clock: impl Fn() -> Duration,
-) -> Option<GoalResult> {
-    let stop = from_wrench
-        && matches!(events.first(), Some(SessionEvent::Setpoint(_)))
-        && events.iter().any(|e| matches!(e, SessionEvent::ContactDetected { .. }));
-    let mut finished = None;
-    for ev in events {
-        match ev {
-            SessionEvent::Setpoint(sp) => {
-                let (pose, setpoint) = outputs.publish_setpoint(&sp);
-                if stop && from_wrench {
+    clock: &impl Fn() -> Duration,
+) {
+    for o in out {
+        match o {
+            Output::Accepted => {
+                let Some(g) = new_goal.take() else { continue };
+                *active = accept(&outputs.server, g).await;
+            }
+            Output::Rejected { reason } => {
+                let Some(g) = new_goal.take() else { continue };
+                info!(goal = ?g.goal_id(), "second goal rejected: {reason}");
+                if let Err(e) = outputs.server.reject_goal(g).await {
+                    warn!("reject failed: {e:?}");
+                }
+            }
+            Output::Setpoint { pose, setpoint, contact_stop } => {
+                publish(&outputs.equilibrium, pose, "equilibrium pose");
+                publish(&outputs.setpoint, setpoint, "impedance setpoint");
+                if let (true, Some(a)) = (contact_stop, active.as_mut()) {
                     a.stop_latency_s.push((clock() - at).as_secs_f64());
                 }
-                a.bag.record(Role::EquilibriumPose, at, Some(pose.header.stamp), &pose);
-                a.bag.record(Role::ImpedanceSetpoint, at, Some(setpoint.header.stamp), &setpoint);
             }
-            SessionEvent::Touch(rec) => {
-                info!(parent: &a.touch_span, touch = rec.index, region = %rec.region_name, phase = rec.phase.as_str(),
-                    "touch {}: contact {:?} on `{}`, {:.1} mm² left", rec.index, rec.contact.map(|c| [c.x, c.y, c.z]), rec.region_name, rec.candidate_area_m2 * 1e6);
-                a.touch_span = info_span!(parent: &a.span, "touch", n = rec.index + 1);
-                let msg = touch_msg(&rec, Time::now(), BASE_FRAME);
-                if let Err(e) = outputs.touches.publish(msg.clone()) {
-                    warn!("touch not published: {e:?}");
+            Output::Touch(msg) => {
+                if let Some(a) = active.as_mut() {
+                    a.touch_span = info_span!(parent: &a.span, "touch", n = msg.index + 1);
                 }
-                a.bag.record(Role::Touches, at, Some(msg.header.stamp), &msg);
-                let grid = search_region_msg(a.session.search(), Time::now());
-                if let Err(e) = outputs.search_region.publish(grid.clone()) {
-                    warn!("search region not published: {e:?}");
-                }
-                a.bag.record(Role::SearchRegion, at, Some(grid.header.stamp), &grid);
-                a.bag.flush();
+                publish(&outputs.touches, msg, "touch");
             }
-            SessionEvent::Feedback(p) => {
-                let msg = feedback_msg(&p);
-                a.bag.record(Role::Feedback, at, None, &msg);
-                if let Err(e) = server.publish_feedback(a.handle.clone(), msg).await {
+            Output::SearchRegion(grid) => publish(&outputs.search_region, grid, "search region"),
+            Output::Feedback(msg) => {
+                let Some(a) = active.as_ref() else { continue };
+                if let Err(e) = outputs.server.publish_feedback(a.handle.clone(), msg).await {
                     warn!("feedback not published: {e:?}");
                 }
             }
-            SessionEvent::Finished(r) => finished = Some(r),
-            SessionEvent::ContactDetected { normal_force_n, .. } => {
-                debug!(parent: &a.touch_span, "contact at {normal_force_n:.2} N")
+            Output::Result(msg) => {
+                if let Some(a) = active.take() {
+                    finish_goal(&outputs.server, a, msg);
+                }
             }
+            Output::Record(r) => log_bag(sink.apply(r)),
+            Output::Notice(n) => log_notice(&n, active.as_ref()),
         }
     }
-    finished
 }
 
-/// Validates and accepts a goal; an invalid one is accepted and ended INVALID_GOAL at once.
-async fn start_goal(
-    server: &Arc<Server>,
-    g: NewGoalHandle<LocateHoleGoal>,
-    p: &NodeParams,
-    maps: &mut MapCache,
-    pose: Result<PoseSample, String>,
-    now_s: f64,
-    seed: u64,
-) -> Result<Option<(Active, Vec<SessionEvent>, LocateHoleGoal)>, String> {
+fn publish<T: serde::Serialize + std::fmt::Debug>(publisher: &Publisher<T>, msg: T, what: &str) {
+    if let Err(e) = publisher.publish(msg) {
+        warn!("{what} not published: {e:?}");
+    }
+}
+
+/// Accepts and starts executing a goal on the action server.
+async fn accept(server: &Arc<Server>, g: NewGoalHandle<LocateHoleGoal>) -> Option<ActiveGoal> {
     let id = g.goal_id();
-    let goal = server.get_new_goal(g.clone()).ok_or("goal vanished before it was read")?;
-    let span = info_span!("goal", id = %format!("{id:?}"), map = %goal.map);
-    let accepted = server.accept_goal(g).await.map_err(|e| format!("accept: {e:?}"))?;
-    let handle = server.start_executing_goal(accepted).await.map_err(|e| format!("execute: {e:?}"))?;
-    let spec = goal_spec(&goal, p, maps, seed);
-    let fail = |outcome: GoalOutcome, message: String| GoalResult {
-        outcome,
-        message,
-        hole_position: None,
-        touches: 0,
-        elapsed_s: 0.0,
-        base_height_m: None,
-    };
-    let started = match (spec, pose) {
-        (Err(e), _) => Err(fail(GoalOutcome::InvalidGoal, e)),
-        (Ok(_), Err(why)) => Err(fail(GoalOutcome::SensorFault, why)),
-        (Ok(spec), Ok(pose)) => {
-            let strategy = spec.search.strategy;
-            match Session::start(spec, pose, now_s) {
-                Ok((session, events)) => {
-                    info!(parent: &span, strategy = %strategy, "goal accepted: {} from ({:.3}, {:.3}, {:.3})", goal.map, goal.initial_guess.x, goal.initial_guess.y, goal.initial_guess.z);
-                    Ok((session, events))
-                }
-                Err(e) => {
-                    let outcome = if e.0.contains("TCP pose") || e.0.contains("pose is") {
-                        GoalOutcome::SensorFault
-                    } else {
-                        GoalOutcome::InvalidGoal
-                    };
-                    Err(fail(outcome, e.0))
-                }
-            }
+    let accepted = match server.accept_goal(g).await {
+        Ok(a) => a,
+        Err(e) => {
+            warn!("accept failed: {e:?}");
+            return None;
         }
     };
-    match started {
-        Ok((session, events)) => {
+    match server.start_executing_goal(accepted).await {
+        Ok(handle) => {
+            let span = info_span!("goal", id = %format!("{id:?}"));
             let touch_span = info_span!(parent: &span, "touch", n = 1);
-            let a = Active { handle, session, span, touch_span, stop_latency_s: Vec::new(), bag: GoalBag::off() };
-            Ok(Some((a, events, goal)))
+            Some(ActiveGoal { handle, span, touch_span, stop_latency_s: Vec::new() })
         }
-        Err(r) => {
-            warn!(parent: &span, "goal refused: {}", r.message);
-            spawn_result(server.clone(), handle, r);
-            Ok(None)
+        Err(e) => {
+            warn!("execute failed: {e:?}");
+            None
         }
     }
 }
 
-fn finish_goal(server: &Arc<Server>, a: Active, r: GoalResult) {
+fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
+    let span = active.map_or_else(tracing::Span::current, |a| a.span.clone());
+    let touch_span = active.map_or_else(tracing::Span::current, |a| a.touch_span.clone());
+    match n {
+        Notice::GoalStarted { map, strategy, initial_guess: g } => {
+            info!(parent: &span, strategy = %strategy, "goal accepted: {map} from ({:.3}, {:.3}, {:.3})", g[0], g[1], g[2])
+        }
+        Notice::GoalRefused { outcome, message } => warn!(parent: &span, "goal refused ({outcome:?}): {message}"),
+        Notice::GoalWaitingForPose { topic } => info!(parent: &span, "goal waits for the first joint state on {topic}"),
+        Notice::GoalEnded { .. } | Notice::CancelRequested => {}
+        Notice::ContactDetected { normal_force_n } => debug!(parent: &touch_span, "contact at {normal_force_n:.2} N"),
+        Notice::JointStatesUnusable { topic, why } => {
+            warn!("joint state on {topic} unusable: {why}; the TCP pose is not updated")
+        }
+        Notice::JointStatesUsable { topic } => info!("joint states on {topic} usable again"),
+    }
+}
+
+fn log_bag(event: Option<BagEvent>) {
+    match event {
+        Some(BagEvent::Recording(path)) => info!("recording this goal to {}", path.display()),
+        Some(BagEvent::Written(path)) => info!("bag written: {}", path.display()),
+        Some(BagEvent::NotRecording(e)) => warn!("not recording: {e}"),
+        Some(BagEvent::NotClosed(e)) => warn!("bag not closed cleanly: {e}"),
+        None => {}
+    }
+}
+
+fn finish_goal(server: &Arc<Server>, a: ActiveGoal, r: LocateHoleResult) {
     let mut lat = a.stop_latency_s.clone();
     lat.sort_by(f64::total_cmp);
     let p99 = lat.get(((lat.len() as f64 * 0.99) as usize).min(lat.len().saturating_sub(1))).copied();
-    info!(parent: &a.span, outcome = ?r.outcome, touches = r.touches, elapsed_s = r.elapsed_s,
-        "goal ended {:?}: {} (contact-stop latency p99 {:?} µs over {} stops)", r.outcome, r.message, p99.map(|v| (v * 1e6).round()), lat.len());
-    spawn_result(server.clone(), a.handle, r);
-}
-
-fn spawn_result(server: Arc<Server>, handle: Handle, r: GoalResult) {
-    let status = match r.outcome {
-        GoalOutcome::Succeeded => GoalEndStatus::Succeeded,
-        GoalOutcome::Canceled => GoalEndStatus::Canceled,
+    let outcome = r.outcome();
+    info!(parent: &a.span, outcome = ?outcome, touches = r.touches, elapsed_s = r.elapsed_s,
+        "goal ended {:?}: {} (contact-stop latency p99 {:?} µs over {} stops)", outcome, r.message, p99.map(|v| (v * 1e6).round()), lat.len());
+    let status = match outcome {
+        Some(Outcome::Succeeded) => GoalEndStatus::Succeeded,
+        Some(Outcome::Canceled) => GoalEndStatus::Canceled,
         _ => GoalEndStatus::Aborted,
     };
-    let msg = result_msg(&r);
+    let server = server.clone();
     tokio::spawn(
         async move {
-            match tokio::time::timeout(Duration::from_secs(60), server.send_result_response(handle, status, msg)).await
+            match tokio::time::timeout(Duration::from_secs(60), server.send_result_response(a.handle, status, r)).await
             {
                 Ok(Ok(())) => {}
                 Ok(Err(e)) => warn!("result not sent: {e:?}"),
                 Err(_) => warn!("result not sent: the client did not ask for it within 60 s"),
             }
         }
-        .in_current_span(),
+        .instrument(a.span),
     );
 }
 
@@ -526,10 +486,6 @@ fn spawn_receivers(
             }
         }
     });
-}
-
-fn lock(p: &Mutex<NodeParams>) -> std::sync::MutexGuard<'_, NodeParams> {
-    p.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 fn dds<E: std::fmt::Debug>(e: E) -> anyhow::Error {

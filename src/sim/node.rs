@@ -32,10 +32,10 @@ use crate::kinematics::{Fr3Model, KinematicsError};
 use crate::map::{Map, MapError};
 use crate::rng::Rng;
 use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
-use crate::ros::msgs::{
+use crate::msgs::{
     message_type_name, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
 };
-use crate::ros::params::RosArgs;
+use crate::params::RosArgs;
 use crate::sim::{Placement, Plant, PlantConfig, PlantError};
 use nalgebra::{Point3, Rotation3, Vector3};
 use ros2_client::{Node, NodeOptions, Publisher, QosProfile, Subscription};

@@ -20,7 +20,7 @@ mod params;
 
 pub use machine::TouchMachine;
 pub use motion::{Pose, Setpoint};
-pub use params::{ParamError, TouchParams, Workspace};
+pub use params::{tunable, ParamError, TouchParams, Workspace};
 
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 

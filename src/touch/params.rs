@@ -1,5 +1,6 @@
 //! The tuning of a guarded touch, validated once.
 
+pub use crate::tuning::ParamError;
 use nalgebra::Point3;
 
 /// An axis-aligned box in the robot base frame (m) that every setpoint is clamped into.
@@ -9,10 +10,15 @@ pub struct Workspace {
     pub max: Point3<f64>,
 }
 
+impl Workspace {
+    /// A conservative box in front of an FR3 (reach 0.855 m), above its mounting plane.
+    pub const DEFAULT_MIN_M: [f64; 3] = [0.2, -0.6, 0.0];
+    pub const DEFAULT_MAX_M: [f64; 3] = [0.8, 0.6, 0.8];
+}
+
 impl Default for Workspace {
     fn default() -> Self {
-        // A conservative box in front of an FR3 (reach 0.855 m), above its mounting plane.
-        Workspace { min: Point3::new(0.2, -0.6, 0.02), max: Point3::new(0.85, 0.6, 0.9) }
+        Workspace { min: Point3::from(Workspace::DEFAULT_MIN_M), max: Point3::from(Workspace::DEFAULT_MAX_M) }
     }
 }
 
@@ -74,94 +80,120 @@ pub struct TouchParams {
     pub force_sign: f64,
 }
 
+/// The operator-tunable fields: ROS name, unit and range, owned here once.
+pub mod tunable {
+    use crate::tuning::{Range, Tunable};
+    const fn t(name: &'static str, unit: &'static str, range: Range) -> Tunable {
+        Tunable { name, unit, range }
+    }
+    pub const FORCE_THRESHOLD: Tunable = t("force_threshold", "N", Range::real(0.0, true, 50.0, false));
+    pub const MAX_FORCE: Tunable = t("max_force", "N", Range::real(0.0, true, 100.0, false));
+    pub const APPROACH_SPEED: Tunable = t("approach_speed", "m/s", Range::real(0.0, true, 0.05, false));
+    pub const TRAVEL_SPEED: Tunable = t("travel_speed", "m/s", Range::real(0.0, true, 0.25, false));
+    pub const NORMAL_STIFFNESS: Tunable = t("normal_stiffness", "N/m", Range::real(10.0, false, 3000.0, false));
+    pub const LATERAL_STIFFNESS: Tunable = t("lateral_stiffness", "N/m", Range::real(10.0, false, 5000.0, false));
+    pub const WRENCH_TIMEOUT: Tunable = t("wrench_timeout", "s", Range::real(0.001, true, 1.0, false));
+    pub const WORKSPACE_MIN: Tunable = t("workspace_min", "m", Range::Box3 { limit: 1.5 });
+    pub const WORKSPACE_MAX: Tunable = t("workspace_max", "m", Range::Box3 { limit: 1.5 });
+    pub const FORCE_SIGN: Tunable = t("force_sign", "", Range::Sign);
+    // Not ROS parameters (yet); ranges checked all the same.
+    pub const ROTATION_SPEED: Tunable = t("rotation_speed", "rad/s", Range::real(0.0, true, 2.5, false));
+    pub const ROTATIONAL_STIFFNESS: Tunable =
+        t("rotational_stiffness", "N·m/rad", Range::real(0.0, true, 300.0, false));
+    pub const DAMPING_RATIO: Tunable = t("damping_ratio", "", Range::real(0.0, true, 2.0, false));
+    pub const NO_CONTACT_MARGIN: Tunable = t("no_contact_margin", "m", Range::real(0.0, false, 0.1, false));
+    pub const SETTLE: Tunable = t("settle", "s", Range::real(0.0, false, 5.0, false));
+    pub const TARE: Tunable = t("tare", "s", Range::real(0.0, true, 5.0, false));
+    pub const TARE_MIN_SAMPLES: Tunable = t("tare_min_samples", "", Range::Count { min: 1, max: 10_000 });
+    pub const RELEASE: Tunable = t("release", "s", Range::real(0.0, false, 5.0, false));
+    pub const BACKOFF: Tunable = t("backoff", "m", Range::real(0.0, false, 0.05, false));
+    pub const ARRIVAL_TIMEOUT: Tunable = t("arrival_timeout", "s", Range::real(0.0, true, 10.0, false));
+    pub const ARRIVAL_TOLERANCE: Tunable = t("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
+}
+
+impl TouchParams {
+    /// The defaults, as a constant (the node's parameter table reads them from here).
+    pub const DEFAULT: TouchParams = TouchParams {
+        force_threshold_n: 3.0,
+        max_force_n: 15.0,
+        approach_speed_mps: 0.025,
+        travel_speed_mps: 0.1,
+        rotation_speed_radps: 1.5,
+        normal_stiffness_n_per_m: 1500.0,
+        lateral_stiffness_n_per_m: 2000.0,
+        rotational_stiffness_nm_per_rad: 50.0,
+        damping_ratio: 1.0,
+        wrench_timeout_s: 0.05,
+        no_contact_margin_m: 0.01,
+        settle_s: 0.05,
+        tare_s: 0.02,
+        tare_min_samples: 5,
+        release_s: 0.1,
+        backoff_m: 0.005,
+        arrival_timeout_s: 0.5,
+        arrival_tolerance_m: 0.001,
+        workspace: Workspace {
+            min: Point3::new(Workspace::DEFAULT_MIN_M[0], Workspace::DEFAULT_MIN_M[1], Workspace::DEFAULT_MIN_M[2]),
+            max: Point3::new(Workspace::DEFAULT_MAX_M[0], Workspace::DEFAULT_MAX_M[1], Workspace::DEFAULT_MAX_M[2]),
+        },
+        force_sign: 1.0,
+    };
+}
+
 impl Default for TouchParams {
     fn default() -> Self {
-        TouchParams {
-            force_threshold_n: 3.0,
-            max_force_n: 15.0,
-            approach_speed_mps: 0.025,
-            travel_speed_mps: 0.1,
-            rotation_speed_radps: 1.5,
-            normal_stiffness_n_per_m: 1500.0,
-            lateral_stiffness_n_per_m: 2000.0,
-            rotational_stiffness_nm_per_rad: 50.0,
-            damping_ratio: 1.0,
-            wrench_timeout_s: 0.05,
-            no_contact_margin_m: 0.01,
-            settle_s: 0.05,
-            tare_s: 0.02,
-            tare_min_samples: 5,
-            release_s: 0.1,
-            backoff_m: 0.005,
-            arrival_timeout_s: 0.5,
-            arrival_tolerance_m: 0.001,
-            workspace: Workspace::default(),
-            force_sign: 1.0,
-        }
+        TouchParams::DEFAULT
     }
-}
-
-/// A parameter out of range: its name and why.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("parameter `{name}`: {reason}")]
-pub struct ParamError {
-    pub name: &'static str,
-    pub reason: String,
-}
-
-/// `v` must be finite and in `(lo, hi]` (`open_low`) or `[lo, hi]`.
-fn range(name: &'static str, v: f64, lo: f64, hi: f64, open_low: bool, unit: &str) -> Result<(), ParamError> {
-    let low_ok = if open_low { v > lo } else { v >= lo };
-    if v.is_finite() && low_ok && v <= hi {
-        return Ok(());
-    }
-    let open = if open_low { "(" } else { "[" };
-    Err(ParamError { name, reason: format!("must be in {open}{lo}, {hi}] {unit}, got {v}") })
 }
 
 impl TouchParams {
     /// Checks every range; the first violation is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        range("force_threshold", self.force_threshold_n, 0.0, 50.0, true, "N")?;
-        range("max_force", self.max_force_n, 0.0, 100.0, true, "N")?;
+        use tunable::*;
+        FORCE_THRESHOLD.real(self.force_threshold_n)?;
+        MAX_FORCE.real(self.max_force_n)?;
         if self.max_force_n <= self.force_threshold_n {
-            let reason =
-                format!("must exceed force_threshold ({} N), got {}", self.force_threshold_n, self.max_force_n);
-            return Err(ParamError { name: "max_force", reason });
+            let reason = format!(
+                "max_force ({} N) must exceed force_threshold ({} N)",
+                self.max_force_n, self.force_threshold_n
+            );
+            return Err(ParamError { name: MAX_FORCE.name, reason });
         }
-        range("approach_speed", self.approach_speed_mps, 0.0, 0.1, true, "m/s")?;
-        range("travel_speed", self.travel_speed_mps, 0.0, 0.5, true, "m/s")?;
-        range("rotation_speed", self.rotation_speed_radps, 0.0, 2.5, true, "rad/s")?;
-        range("normal_stiffness", self.normal_stiffness_n_per_m, 0.0, 5000.0, true, "N/m")?;
-        range("lateral_stiffness", self.lateral_stiffness_n_per_m, 0.0, 5000.0, true, "N/m")?;
-        range("rotational_stiffness", self.rotational_stiffness_nm_per_rad, 0.0, 300.0, true, "N·m/rad")?;
-        range("damping_ratio", self.damping_ratio, 0.0, 2.0, true, "")?;
-        range("wrench_timeout", self.wrench_timeout_s, 0.0, 1.0, true, "s")?;
-        range("no_contact_margin", self.no_contact_margin_m, 0.0, 0.1, false, "m")?;
-        range("settle", self.settle_s, 0.0, 5.0, false, "s")?;
-        range("tare", self.tare_s, 0.0, 5.0, true, "s")?;
-        if !(1..=10_000).contains(&self.tare_min_samples) {
-            let reason = format!("must be 1..=10000, got {}", self.tare_min_samples);
-            return Err(ParamError { name: "tare_min_samples", reason });
-        }
-        range("release", self.release_s, 0.0, 5.0, false, "s")?;
-        range("backoff", self.backoff_m, 0.0, 0.05, false, "m")?;
-        range("arrival_timeout", self.arrival_timeout_s, 0.0, 10.0, true, "s")?;
-        range("arrival_tolerance", self.arrival_tolerance_m, 0.0, 0.05, true, "m")?;
+        APPROACH_SPEED.real(self.approach_speed_mps)?;
+        TRAVEL_SPEED.real(self.travel_speed_mps)?;
+        ROTATION_SPEED.real(self.rotation_speed_radps)?;
+        NORMAL_STIFFNESS.real(self.normal_stiffness_n_per_m)?;
+        LATERAL_STIFFNESS.real(self.lateral_stiffness_n_per_m)?;
+        ROTATIONAL_STIFFNESS.real(self.rotational_stiffness_nm_per_rad)?;
+        DAMPING_RATIO.real(self.damping_ratio)?;
+        WRENCH_TIMEOUT.real(self.wrench_timeout_s)?;
+        NO_CONTACT_MARGIN.real(self.no_contact_margin_m)?;
+        SETTLE.real(self.settle_s)?;
+        TARE.real(self.tare_s)?;
+        TARE_MIN_SAMPLES.count(self.tare_min_samples)?;
+        RELEASE.real(self.release_s)?;
+        BACKOFF.real(self.backoff_m)?;
+        ARRIVAL_TIMEOUT.real(self.arrival_timeout_s)?;
+        ARRIVAL_TOLERANCE.real(self.arrival_tolerance_m)?;
         self.validate_workspace()?;
-        if self.force_sign != 1.0 && self.force_sign != -1.0 {
-            let reason = format!("must be 1 or -1, got {}", self.force_sign);
-            return Err(ParamError { name: "force_sign", reason });
-        }
+        FORCE_SIGN.real(self.force_sign)?;
         Ok(())
     }
 
     fn validate_workspace(&self) -> Result<(), ParamError> {
         let w = &self.workspace;
-        let finite = w.min.iter().chain(w.max.iter()).all(|v| v.is_finite());
-        if !finite || (0..3).any(|i| w.min[i] >= w.max[i]) {
-            let reason = format!("need finite min < max on every axis, got min {:?} max {:?}", w.min, w.max);
-            return Err(ParamError { name: "workspace", reason });
+        for (t, corner) in [(tunable::WORKSPACE_MIN, &w.min), (tunable::WORKSPACE_MAX, &w.max)] {
+            if !corner.iter().all(|&v| t.range.contains_real(v)) {
+                return Err(t.out_of_range(format!("{:?}", [corner.x, corner.y, corner.z])));
+            }
+        }
+        if (0..3).any(|i| w.min[i] >= w.max[i]) {
+            let reason = format!(
+                "workspace_min {:?} must be below workspace_max {:?} on every axis",
+                [w.min.x, w.min.y, w.min.z],
+                [w.max.x, w.max.y, w.max.z]
+            );
+            return Err(ParamError { name: tunable::WORKSPACE_MIN.name, reason });
         }
         Ok(())
     }

@@ -5,7 +5,7 @@
 use super::clock::TICK_S;
 use super::fault::{ApproachCounter, Fault, SPIKE_DURATION_S};
 use crate::kinematics::{Fr3Model, KinematicsError, JOINT_NAMES};
-use crate::ros::msgs::{Header, JointState, PointStamped, PoseStamped, Time, Vector3, Wrench, WrenchStamped};
+use crate::msgs::{Header, JointState, PointStamped, PoseStamped, Time, Vector3, Wrench, WrenchStamped};
 use crate::sim::{Plant, PlantError};
 use nalgebra::{Isometry3, UnitQuaternion};
 

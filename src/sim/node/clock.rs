@@ -1,6 +1,6 @@
 //! Simulated time against wall time: how many 1 ms ticks are due, and the header stamps.
 
-use crate::ros::msgs::Time;
+use crate::msgs::Time;
 
 /// The plant's integration step and the publishing period, simulated time (s).
 pub const TICK_S: f64 = 0.001;

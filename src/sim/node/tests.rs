@@ -1,6 +1,6 @@
 use super::*;
 use crate::kinematics::JOINT_NAMES;
-use crate::ros::params::parse_ros_args;
+use crate::params::parse_ros_args;
 use nalgebra::Isometry3;
 use ros2_client::qos::{History, Reliability};
 

@@ -7,8 +7,8 @@
 //! itself when started as root outside one) and every participant is bound to loopback.
 
 use super::client::{self, Children, ClientNode};
-use super::context::{latched_qos, make_context, reliable_qos};
-use super::msgs::{LocateHoleResult, Point, PointStamped, Touch};
+use crate::ros::context::{latched_qos, make_context, reliable_qos};
+use crate::msgs::{LocateHoleResult, Point, PointStamped, Touch};
 use crate::map::Map;
 use crate::sim::node::base_from_map;
 use anyhow::{bail, Context as _, Result};
@@ -171,7 +171,7 @@ fn newest_bag(dir: &std::path::Path, since: Instant) -> Option<PathBuf> {
 
 /// Prints the report the way an operator reads it.
 pub fn print_report(r: &DemoReport) {
-    let outcome = super::msgs::Outcome::from_code(r.result.outcome).map_or("?".to_string(), |o| format!("{o:?}"));
+    let outcome = crate::msgs::Outcome::from_code(r.result.outcome).map_or("?".to_string(), |o| format!("{o:?}"));
     println!("demo: result {} ({}): {}", outcome, r.result.outcome, r.result.message);
     let h: &Point = &r.result.hole_position;
     println!(

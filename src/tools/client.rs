@@ -3,8 +3,8 @@
 //! and `touch_locator bench-latency`. Everything here that opens DDS belongs inside a
 //! private network namespace.
 
-use super::context::{reliable_qos, resolve};
-use super::msgs::{
+use crate::ros::context::{reliable_qos, resolve};
+use crate::msgs::{
     message_type_name, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Quaternion, RosType, Touch,
 };
 use crate::kinematics::Fr3Model;
@@ -136,7 +136,7 @@ pub type LocateHoleClient = ActionClient<LocateHoleGoal, LocateHoleResult, Locat
 
 /// The node's action QoS, seen from a client: volatile services and feedback, latched status.
 pub fn action_client_qos() -> ActionClientQosPolicies {
-    let service = super::context::action_service_qos();
+    let service = crate::ros::context::action_service_qos();
     ActionClientQosPolicies {
         goal_service: service.clone(),
         result_service: service.clone(),
@@ -158,7 +158,7 @@ pub struct ClientNode {
 impl ClientNode {
     pub fn new(context: &Context, name: &str) -> Result<ClientNode> {
         let mut node = context
-            .new_node(super::context::node_name("/", name)?, NodeOptions::new().enable_rosout(true))
+            .new_node(crate::ros::context::node_name("/", name)?, NodeOptions::new().enable_rosout(true))
             .map_err(dds("node"))?;
         let spinner = node.spinner().map_err(dds("spinner"))?;
         tokio::spawn(async move {

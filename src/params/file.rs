@@ -13,7 +13,7 @@
 //! Keys without a leading `/` are taken from the root namespace. Sections for other nodes
 //! are skipped; in a matching section every parameter must be one of this node's.
 
-use super::{spec, yaml_to_value, BUILTIN_PARAMETERS};
+use super::{spec, yaml_to_value, ParamsError, BUILTIN_PARAMETERS};
 use ros2_client::ParameterValue;
 use serde_yaml::{Mapping, Value};
 use std::path::Path;
@@ -25,9 +25,17 @@ const MAX_DEPTH: usize = 32;
 /// The parameters `path` sets for node `node_name` (a bare name is in the root namespace,
 /// or give the fully qualified `/ns/name`), in file order; later entries win. Errors name
 /// the file and the parameter or key.
-pub fn load_params_file(path: impl AsRef<Path>, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
+pub fn load_params_file(path: impl AsRef<Path>, node_name: &str) -> Result<Vec<(String, ParameterValue)>, ParamsError> {
     let path = path.as_ref();
     let file = path.display().to_string();
+    load(path, &file, node_name).map_err(|reason| {
+        let reason = reason.strip_prefix(&format!("{file}: ")).map_or(reason.clone(), str::to_string);
+        ParamsError::File { file: file.clone(), reason }
+    })
+}
+
+fn load(path: &Path, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
+    let file = file.to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
     let root: Value = serde_yaml::from_str(&text).map_err(|e| format!("{file}: not YAML: {e}"))?;
     let Value::Mapping(root) = root else {

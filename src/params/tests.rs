@@ -113,10 +113,10 @@ fn refusals_give_a_reason_and_keep_the_old_value() {
     ];
     for (name, value, reason) in table {
         let mut p = NodeParams::default();
-        let err = p.set(name, value).unwrap_err();
+        let err = p.set(name, value).unwrap_err().to_string();
         assert!(err.contains(&format!("`{name}`")) && err.contains(reason), "{name} = {value:?}: {err}");
         assert_eq!(p, NodeParams::default(), "{name}: old value kept");
-        assert_eq!(NodeParams::default().check(name, value), Err(err));
+        assert_eq!(NodeParams::default().check(name, value).map_err(|e| e.to_string()), Err(err));
     }
 }
 
@@ -129,10 +129,10 @@ fn apply_checks_relations_after_all_overrides() {
 
     let mut q = NodeParams::default();
     let bad = [("sigma_d".to_string(), Double(0.5)), ("max_force".to_string(), Double(2.0))];
-    let err = q.apply("f.yaml", &bad).unwrap_err();
+    let err = q.apply("f.yaml", &bad).unwrap_err().to_string();
     assert!(err.starts_with("f.yaml: ") && err.contains("must exceed"), "{err}");
     assert_eq!(q, NodeParams::default(), "nothing applied");
-    let err = q.apply("cli", &[("sigmad".to_string(), Double(0.5))]).unwrap_err();
+    let err = q.apply("cli", &[("sigmad".to_string(), Double(0.5))]).unwrap_err().to_string();
     assert!(err.contains("cli: parameter `sigmad`"), "{err}");
 
     let builtin = [("use_sim_time".to_string(), Boolean(true))];
@@ -232,7 +232,7 @@ fn ros_args_errors() {
         (&["--ros-args", "--params-file"], "needs a value"),
         (&["--ros-args", "--frobnicate"], "unknown ROS argument `--frobnicate`"),
     ] {
-        let err = parse_ros_args(&args(list)).unwrap_err();
+        let err = parse_ros_args(&args(list)).unwrap_err().to_string();
         assert!(err.contains(reason), "{list:?}: {err}");
     }
 }
@@ -284,7 +284,7 @@ fn params_file_namespaces_and_wildcards() {
 fn params_file_errors_name_the_file_and_the_parameter() {
     let f = yaml_file("touch_locator:\n  ros__parameters:\n    sigma_d: 0.2\n    sigmad: 0.3\n");
     let file = f.path().display().to_string();
-    let err = load_params_file(f.path(), "touch_locator").unwrap_err();
+    let err = load_params_file(f.path(), "touch_locator").unwrap_err().to_string();
     assert_eq!(err, format!("{file}: parameter `sigmad`: not a parameter of node /touch_locator"));
     assert!(load_params_file(f.path(), "elsewhere").unwrap().is_empty(), "other nodes' sections are skipped");
 
@@ -298,16 +298,16 @@ fn params_file_errors_name_the_file_and_the_parameter() {
         ("a: [\n", "not YAML"),
     ] {
         let f = yaml_file(text);
-        let err = load_params_file(f.path(), "touch_locator").unwrap_err();
+        let err = load_params_file(f.path(), "touch_locator").unwrap_err().to_string();
         assert!(err.starts_with(&f.path().display().to_string()) && err.contains(reason), "{text:?}: {err}");
     }
-    let err = load_params_file("/nonexistent/p.yaml", "touch_locator").unwrap_err();
+    let err = load_params_file("/nonexistent/p.yaml", "touch_locator").unwrap_err().to_string();
     assert!(err.starts_with("/nonexistent/p.yaml: "), "{err}");
 
     // Values are checked when applied, naming the file.
     let f = yaml_file("touch_locator:\n  ros__parameters:\n    sigma_d: high\n");
     let loaded = load_params_file(f.path(), "touch_locator").unwrap();
-    let err = NodeParams::default().apply(&f.path().display().to_string(), &loaded).unwrap_err();
+    let err = NodeParams::default().apply(&f.path().display().to_string(), &loaded).unwrap_err().to_string();
     assert!(err.contains("parameter `sigma_d`: expects a double, got string \"high\""), "{err}");
 }
 

@@ -8,7 +8,6 @@
 //! stream period of the previous setpoint would otherwise leave the probe below the safe
 //! height while the result says it was retracted).
 
-use super::msgs::{Header, ImpedanceSetpoint, Pose, PoseStamped, Time};
 use crate::session::SessionEvent;
 use crate::touch::Setpoint;
 
@@ -58,18 +57,6 @@ impl OutputGate {
         }
         out
     }
-}
-
-/// Frame of the setpoints: the FR3's base.
-pub const BASE_FRAME: &str = "fr3_link0";
-
-/// The equilibrium pose and impedance setpoint messages of a setpoint.
-pub fn setpoint_msgs(sp: &Setpoint, stamp: Time) -> (PoseStamped, ImpedanceSetpoint) {
-    let header = Header::new(stamp, BASE_FRAME);
-    let pose = Pose { position: sp.position.into(), orientation: sp.orientation.into() };
-    let setpoint =
-        ImpedanceSetpoint { header: header.clone(), pose, stiffness: sp.stiffness, damping_ratio: sp.damping_ratio };
-    (PoseStamped { header, pose }, setpoint)
 }
 
 #[cfg(test)]

@@ -88,7 +88,11 @@ const IGNORED_FLAGS: &[&str] = &[
 /// `-r/--remap [node:]from:=to` (including `__ns:=/ns`, `__node:=name`), `--log-level`,
 /// `-e/--enclave` and the rcl logging flags. A bare `__ns:=`/`__node:=` (the old syntax) is
 /// accepted anywhere.
-pub fn parse_ros_args(args: &[String]) -> Result<RosArgs, String> {
+pub fn parse_ros_args(args: &[String]) -> Result<RosArgs, super::ParamsError> {
+    parse_ros_args_text(args).map_err(|reason| super::ParamsError::Args { reason })
+}
+
+fn parse_ros_args_text(args: &[String]) -> Result<RosArgs, String> {
     let mut out = RosArgs::default();
     let mut in_section = false;
     let mut iter = args.iter();

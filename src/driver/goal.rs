@@ -1,0 +1,218 @@
+//! Goal admission: a `LocateHole` goal and the parameters in force become a validated
+//! [`GoalSpec`], or a typed refusal whose outcome follows from its type.
+
+use crate::map::{Map, MapError};
+use crate::msgs::LocateHoleGoal;
+use crate::params::NodeParams;
+use crate::registration::{ParamError, SearchParams, Setup, StrategyKind};
+use crate::session::{GoalOutcome, GoalSpec, StartError};
+use nalgebra::{Point3, Rotation3, UnitQuaternion, Vector3};
+use std::sync::Arc;
+
+/// A goal field that cannot be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("goal field `{field}` {detail}")]
+pub struct FieldError {
+    pub field: &'static str,
+    pub detail: String,
+}
+
+fn field(field: &'static str, detail: String) -> GoalError {
+    GoalError::Field(FieldError { field, detail })
+}
+
+/// Why a goal did not start.
+#[derive(Debug, thiserror::Error)]
+pub enum GoalError {
+    #[error("goal field `map` is empty: give a bundled map name or a path to a map YAML")]
+    EmptyMap,
+    #[error("goal field `map`: {0}")]
+    Map(#[from] MapError),
+    #[error(transparent)]
+    Field(FieldError),
+    /// The goal's own tuning (its `max_touches`) is out of range.
+    #[error(transparent)]
+    Tuning(#[from] ParamError),
+    /// The TCP pose is not known now: joint states missing or unusable.
+    #[error("{0}")]
+    Pose(PoseError),
+    #[error(transparent)]
+    Start(#[from] StartError),
+}
+
+impl GoalError {
+    /// The outcome the goal ends with.
+    pub fn outcome(&self) -> GoalOutcome {
+        match self {
+            GoalError::Pose(_) => GoalOutcome::SensorFault,
+            GoalError::Start(e) => e.outcome(),
+            GoalError::EmptyMap | GoalError::Map(_) | GoalError::Field(_) | GoalError::Tuning(_) => {
+                GoalOutcome::InvalidGoal
+            }
+        }
+    }
+}
+
+/// Why the TCP pose is not known when a goal needs it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoseError {
+    #[error("joint states on {topic} arrive but are unusable: {why}")]
+    Unusable { topic: String, why: String },
+    #[error("no joint states on {topic} within {wait_s} s of the goal: the TCP pose is unknown (is joint_states_topic right?)")]
+    Missing { topic: String, wait_s: f64 },
+}
+
+/// The goal's own choices, which hold for the whole goal whatever the parameters do later.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GoalChoices {
+    pub strategy: Option<StrategyKind>,
+    pub max_touches: Option<u32>,
+}
+
+impl GoalChoices {
+    pub fn of(goal: &LocateHoleGoal) -> Result<GoalChoices, GoalError> {
+        let strategy = match goal.strategy.as_str() {
+            "" => None,
+            s => Some(s.parse::<StrategyKind>().map_err(|e| field("strategy", format!(": {e}")))?),
+        };
+        Ok(GoalChoices { strategy, max_touches: (goal.max_touches > 0).then_some(goal.max_touches) })
+    }
+
+    /// The search tuning of the parameters in force, with the goal's own choices kept.
+    pub fn search_params(&self, p: &NodeParams) -> SearchParams {
+        let mut search = p.search_params();
+        if let Some(s) = self.strategy {
+            search.strategy = s;
+        }
+        if let Some(n) = self.max_touches {
+            search.max_touches = n;
+        }
+        search
+    }
+}
+
+/// Validates a goal against the parameters in force, with its map already loaded.
+pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64) -> Result<GoalSpec, GoalError> {
+    let q = goal.map_orientation;
+    let orientation = goal.map_orientation.to_unit().map_err(|e| field("map_orientation", format!("{q:?}: {e}")))?;
+    let base_from_map: Rotation3<f64> = orientation.to_rotation_matrix();
+    let guess: Point3<f64> = goal.initial_guess.into();
+    if !guess.coords.iter().all(|v| v.is_finite()) {
+        return Err(field("initial_guess", format!("{:?} is not finite", goal.initial_guess)));
+    }
+    if !p.workspace().contains(&guess) {
+        return Err(field(
+            "initial_guess",
+            format!(
+                "({:.3}, {:.3}, {:.3}) is outside the workspace {:?}..{:?}",
+                guess.x, guess.y, guess.z, p.workspace_min_m, p.workspace_max_m
+            ),
+        ));
+    }
+    if goal.base_height_known && !goal.base_height.is_finite() {
+        return Err(field("base_height", format!("{} is not finite", goal.base_height)));
+    }
+    let search = GoalChoices::of(goal)?.search_params(p);
+    search.validate()?;
+    let normal = base_from_map * Vector3::z();
+    if goal.base_height_known {
+        let top = goal.base_height + map.top_height_m();
+        if normal.dot(&guess.coords) < top {
+            return Err(field(
+                "initial_guess",
+                format!(
+                    "lies {:.4} m below the top face of `{}` (base height {} + {} m): raise it along the normal",
+                    top - normal.dot(&guess.coords),
+                    map.name,
+                    goal.base_height,
+                    map.top_height_m()
+                ),
+            ));
+        }
+    }
+    // The probe points along −n: the TCP frame is the map frame turned half a turn about x.
+    let tcp = UnitQuaternion::from_rotation_matrix(&base_from_map)
+        * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    Ok(GoalSpec {
+        map,
+        setup: Setup {
+            base_from_map,
+            initial_guess: guess,
+            base_height_m: goal.base_height_known.then_some(goal.base_height),
+        },
+        search,
+        touch: p.touch_params(),
+        orientation: tcp,
+        clearance_m: p.clearance_m,
+        seed,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::driver::maps::{FileMaps, MapSource};
+    use crate::msgs::{Point, Quaternion};
+
+    fn goal() -> LocateHoleGoal {
+        LocateHoleGoal {
+            map: "audio_socket".into(),
+            initial_guess: Point { x: 0.45, y: 0.0, z: 0.1 },
+            map_orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 0.0 },
+            base_height_known: true,
+            base_height: 0.05,
+            strategy: String::new(),
+            max_touches: 0,
+        }
+    }
+
+    fn params() -> NodeParams {
+        NodeParams { maps_dir: concat!(env!("CARGO_MANIFEST_DIR"), "/maps").into(), ..NodeParams::default() }
+    }
+
+    fn spec_of(g: &LocateHoleGoal, p: &NodeParams, maps: &mut FileMaps) -> Result<GoalSpec, GoalError> {
+        if g.map.is_empty() {
+            return Err(GoalError::EmptyMap);
+        }
+        let map = maps.load(&g.map, &p.maps_dir)?.map;
+        goal_spec(g, p, map, 1)
+    }
+
+    #[test]
+    fn a_good_goal_becomes_a_spec_with_the_parameters_in_force() {
+        let spec = spec_of(&goal(), &params(), &mut FileMaps::default()).unwrap();
+        assert_eq!(spec.search.strategy, StrategyKind::Informed);
+        assert_eq!(spec.setup.base_height_m, Some(0.05));
+        // Identity orientation: the probe points down.
+        let down = spec.orientation * Vector3::z();
+        assert!((down + Vector3::z()).norm() < 1e-12);
+    }
+
+    #[test]
+    fn invalid_goals_are_refused_with_the_field_named() {
+        let p = params();
+        let mut maps = FileMaps::default();
+        let mut check = |g: LocateHoleGoal, field: &str| {
+            let e = spec_of(&g, &p, &mut maps).err().expect("refused");
+            assert_eq!(e.outcome(), GoalOutcome::InvalidGoal, "{e}");
+            let e = e.to_string();
+            assert!(e.contains(field), "expected `{field}` in: {e}");
+        };
+        check(LocateHoleGoal { map: "no_such_map".into(), ..goal() }, "no_such_map");
+        check(LocateHoleGoal { map: String::new(), ..goal() }, "`map`");
+        check(
+            LocateHoleGoal { map_orientation: Quaternion { x: 1.0, y: 1.0, z: 0.0, w: 0.0 }, ..goal() },
+            "map_orientation",
+        );
+        check(
+            LocateHoleGoal { map_orientation: Quaternion { x: f64::NAN, y: 0.0, z: 0.0, w: 1.0 }, ..goal() },
+            "map_orientation",
+        );
+        check(LocateHoleGoal { initial_guess: Point { x: 3.0, y: 0.0, z: 0.1 }, ..goal() }, "workspace");
+        check(LocateHoleGoal { initial_guess: Point { x: f64::NAN, y: 0.0, z: 0.1 }, ..goal() }, "initial_guess");
+        check(LocateHoleGoal { strategy: "psychic".into(), ..goal() }, "strategy");
+        check(LocateHoleGoal { base_height: 0.095, ..goal() }, "below the top face");
+        check(LocateHoleGoal { base_height: f64::INFINITY, ..goal() }, "base_height");
+        check(LocateHoleGoal { max_touches: 1_000_000, ..goal() }, "max_touches");
+    }
+}

@@ -1,0 +1,442 @@
+//! The one driver of a `locate_hole` node (sans-IO, as quinn-proto's `Connection` is for quinn).
+//!
+//! Everything between the wire and the [`Session`] lives here: decoding wrench and
+//! joint-state messages (forward kinematics included), goal admission (the map, validation,
+//! waiting for the first pose), the parameters in force and their live retune, cancel, the
+//! setpoint rate gate ([`gate`]) and what the goal's bag records ([`record`]). [`Driver::handle`]
+//! takes one typed [`Input`] with `now` (time since the node started) and returns the
+//! [`Output`]s to send, in order. No I/O and no clock: the ROS node pumps it from DDS
+//! (`crate::ros::node`), replay from a bag (`crate::bag::replay`), the tests from a simulated
+//! arm (`crate::sim::pair`).
+//!
+//! The retune rule: parameter changes apply from the next touch of the goal in progress, but
+//! never override the goal's own fields (`strategy`, `max_touches`), which hold for that goal.
+
+pub mod gate;
+pub mod goal;
+pub mod maps;
+pub mod outputs;
+pub mod pose;
+pub mod record;
+#[cfg(test)]
+mod tests;
+
+use crate::kinematics::Fr3Model;
+use crate::msgs::{
+    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, PoseStamped,
+    StringMsg, Touch, WrenchStamped,
+};
+use crate::params::NodeParams;
+use crate::registration::StrategyKind;
+use crate::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
+use crate::touch::{PoseSample, WrenchSample};
+use gate::OutputGate;
+use goal::{goal_spec, GoalChoices, GoalError, PoseError};
+use maps::{LoadedMap, MapSource};
+use outputs::{feedback_msg, refusal, result_msg, search_region_msg, setpoint_msgs, touch_msg, BASE_FRAME};
+use pose::{Decoded, PoseTracker};
+use record::{stamp, BagStart, Record, Role, Topics};
+use std::time::Duration;
+
+/// How long a goal that arrives before the first joint state waits for one (s).
+pub const FIRST_POSE_WAIT_S: f64 = 2.0;
+
+/// What the driver is made with.
+pub struct DriverConfig {
+    pub kinematics: Fr3Model,
+    /// The robot model's text (bags carry it).
+    pub urdf: String,
+    /// The node's resolved topic names (bags name their channels after them).
+    pub topics: Topics,
+    /// The node's start, wall clock, ns since the Unix epoch: header stamps and bag times.
+    pub epoch_ns: u64,
+    /// The seed of the first goal; goals are numbered from it.
+    pub first_seed: u64,
+    /// The parameters in force at the start.
+    pub params: NodeParams,
+}
+
+/// One input, as it arrived.
+#[derive(Debug, Clone)]
+pub enum Input {
+    Wrench(WrenchStamped),
+    JointState(JointState),
+    /// The 1 ms tick: motion, timeouts.
+    Tick,
+    /// A new goal (`id` names it in logs and bags).
+    Goal { goal: LocateHoleGoal, id: String },
+    /// Cancel the goal in progress.
+    Cancel,
+    /// The parameters in force changed (validated by [`NodeParams::set`]).
+    Params(NodeParams),
+}
+
+/// What an operator wants to see in the log; the pump logs them.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Notice {
+    GoalStarted { map: String, strategy: StrategyKind, initial_guess: [f64; 3] },
+    /// The goal ended before its first touch (invalid, no pose ...).
+    GoalRefused { outcome: GoalOutcome, message: String },
+    GoalWaitingForPose { topic: String },
+    GoalEnded { outcome: GoalOutcome, message: String, touches: u32, elapsed_s: f64 },
+    CancelRequested,
+    ContactDetected { normal_force_n: f64 },
+    JointStatesUnusable { topic: String, why: String },
+    JointStatesUsable { topic: String },
+}
+
+/// One thing to send or do, in order.
+#[derive(Debug, Clone)]
+pub enum Output {
+    /// The goal was accepted: the pump accepts it on the action server.
+    Accepted,
+    /// The goal was rejected (another one runs).
+    Rejected { reason: String },
+    /// The new equilibrium: on the equilibrium-pose and impedance-setpoint topics.
+    /// `contact_stop`: the stop of a contact, sent from the wrench sample that crossed.
+    Setpoint { pose: PoseStamped, setpoint: ImpedanceSetpoint, contact_stop: bool },
+    Touch(Touch),
+    SearchRegion(OccupancyGrid),
+    Feedback(LocateHoleFeedback),
+    /// The goal's result: the goal is over.
+    Result(LocateHoleResult),
+    Record(Record),
+    Notice(Notice),
+}
+
+/// A goal that waits for its first pose.
+struct Waiting {
+    spec: GoalSpec,
+    goal: LocateHoleGoal,
+    id: String,
+    map: LoadedMap,
+    deadline_s: f64,
+}
+
+/// The goal in progress.
+struct Running {
+    session: Session,
+    choices: GoalChoices,
+    recording: bool,
+}
+
+enum State {
+    Idle,
+    Waiting(Box<Waiting>),
+    Running(Box<Running>),
+}
+
+/// The driver: one per node.
+pub struct Driver {
+    config: DriverConfig,
+    maps: Box<dyn MapSource>,
+    pose: PoseTracker,
+    state: State,
+    gate: OutputGate,
+    next_seed: u64,
+    out: Vec<Output>,
+}
+
+impl Driver {
+    pub fn new(config: DriverConfig, maps: Box<dyn MapSource>) -> Driver {
+        let pose = PoseTracker::new(config.kinematics.clone());
+        let next_seed = config.first_seed;
+        Driver { config, maps, pose, state: State::Idle, gate: OutputGate::default(), next_seed, out: Vec::new() }
+    }
+
+    /// The parameters in force.
+    pub fn params(&self) -> &NodeParams {
+        &self.config.params
+    }
+
+    /// Whether a goal is in progress (waiting for its pose, or touching).
+    pub fn busy(&self) -> bool {
+        !matches!(self.state, State::Idle)
+    }
+
+    /// The session of the goal in progress.
+    pub fn session(&self) -> Option<&Session> {
+        match &self.state {
+            State::Running(r) => Some(&r.session),
+            _ => None,
+        }
+    }
+
+    /// Handles one input that arrived `now` after the node started.
+    pub fn handle(&mut self, input: Input, now: Duration) -> Vec<Output> {
+        match input {
+            Input::Wrench(msg) => self.on_wrench(msg, now),
+            Input::JointState(msg) => self.on_joint_state(msg, now),
+            Input::Tick => self.on_tick(now),
+            Input::Goal { goal, id } => self.on_goal(goal, id, now),
+            Input::Cancel => self.on_cancel(now),
+            Input::Params(p) => self.on_params(p, now),
+        }
+        std::mem::take(&mut self.out)
+    }
+
+    /// The node is stopping: the bag of a goal in progress is closed without a result.
+    pub fn shutdown(&mut self, now: Duration) -> Vec<Output> {
+        if let State::Running(r) = &self.state {
+            if r.recording {
+                self.out.push(Output::Record(Record::Finish { result: None, at: now }));
+            }
+        }
+        self.state = State::Idle;
+        std::mem::take(&mut self.out)
+    }
+
+    fn record<T: serde::Serialize>(&mut self, role: Role, at: Duration, msg: &T, with_stamp: Option<crate::msgs::Time>) {
+        if matches!(&self.state, State::Running(r) if r.recording) {
+            self.out.push(Output::Record(Record::message(role, at, with_stamp, msg)));
+        }
+    }
+
+    fn on_wrench(&mut self, msg: WrenchStamped, now: Duration) {
+        self.record(Role::Wrench, now, &msg, Some(msg.header.stamp));
+        let State::Running(r) = &mut self.state else { return };
+        let t = now.as_secs_f64();
+        let (force, torque) = msg.wrench.to_vectors();
+        // Staleness is judged by arrival time: robot and host clocks may differ.
+        let events = r.session.on_wrench(WrenchSample { stamp_s: t, force, torque }, t);
+        self.emit(events, now, true);
+    }
+
+    fn on_joint_state(&mut self, msg: JointState, now: Duration) {
+        self.record(Role::JointStates, now, &msg, Some(msg.header.stamp));
+        let had_problem = self.pose.problem.clone();
+        let topic = self.joint_topic();
+        match self.pose.on_joint_state(msg, now) {
+            Decoded::Pose(sample) => {
+                if had_problem.is_some() {
+                    self.out.push(Output::Notice(Notice::JointStatesUsable { topic }));
+                }
+                match &mut self.state {
+                    State::Running(r) => {
+                        let events = r.session.on_pose(sample, now.as_secs_f64());
+                        self.emit(events, now, false);
+                    }
+                    State::Waiting(_) => {
+                        let State::Waiting(w) = std::mem::replace(&mut self.state, State::Idle) else { return };
+                        self.start(*w, sample, now);
+                    }
+                    State::Idle => {}
+                }
+            }
+            Decoded::Unusable(why) => {
+                if had_problem.as_deref() != Some(why.as_str()) {
+                    self.out.push(Output::Notice(Notice::JointStatesUnusable { topic, why: why.clone() }));
+                }
+                if let State::Running(r) = &mut self.state {
+                    r.session.on_pose_unusable(why);
+                }
+            }
+        }
+    }
+
+    fn on_tick(&mut self, now: Duration) {
+        let t = now.as_secs_f64();
+        match &mut self.state {
+            State::Running(r) => {
+                let tick = stamp(self.config.epoch_ns, now);
+                if r.recording {
+                    self.out.push(Output::Record(Record::message(Role::Tick, now, None, &tick)));
+                }
+                let events = r.session.tick(t);
+                self.emit(events, now, false);
+            }
+            State::Waiting(w) if t >= w.deadline_s => {
+                let topic = self.joint_topic();
+                let error = match self.pose.problem.clone() {
+                    Some(why) => PoseError::Unusable { topic, why },
+                    None => PoseError::Missing { topic, wait_s: FIRST_POSE_WAIT_S },
+                };
+                self.state = State::Idle;
+                self.refuse(GoalError::Pose(error));
+            }
+            _ => {}
+        }
+    }
+
+    fn on_params(&mut self, params: NodeParams, now: Duration) {
+        if params == self.config.params {
+            return;
+        }
+        self.config.params = params;
+        if let State::Running(r) = &mut self.state {
+            let search = r.choices.search_params(&self.config.params);
+            r.session.retune(search, self.config.params.touch_params());
+        }
+        let yaml = StringMsg { data: self.config.params.to_yaml() };
+        self.record(Role::Params, now, &yaml, None);
+    }
+
+    fn on_cancel(&mut self, now: Duration) {
+        match &mut self.state {
+            State::Running(r) => {
+                let at = stamp(self.config.epoch_ns, now);
+                if r.recording {
+                    self.out.push(Output::Record(Record::message(Role::Cancel, now, None, &at)));
+                }
+                self.out.push(Output::Notice(Notice::CancelRequested));
+                let events = r.session.cancel(now.as_secs_f64());
+                self.emit(events, now, false);
+            }
+            State::Waiting(_) => {
+                self.state = State::Idle;
+                let r = refusal(GoalOutcome::Canceled, "canceled before the first touch".into());
+                self.out.push(Output::Result(result_msg(&r)));
+            }
+            State::Idle => {}
+        }
+    }
+
+    fn joint_topic(&self) -> String {
+        self.config.topics.name(Role::JointStates).unwrap_or(&self.config.params.joint_states_topic).to_string()
+    }
+
+    /// A goal: rejected while another runs; else accepted, then refused (INVALID_GOAL,
+    /// SENSOR_FAULT) or started, at once or when the first pose arrives.
+    fn on_goal(&mut self, goal: LocateHoleGoal, id: String, now: Duration) {
+        if self.busy() {
+            self.out.push(Output::Rejected { reason: "one goal at a time: another goal is in progress".into() });
+            return;
+        }
+        self.out.push(Output::Accepted);
+        let seed = self.next_seed;
+        self.next_seed += 1;
+        let admitted = self.admit(&goal, seed);
+        let (spec, map) = match admitted {
+            Ok(v) => v,
+            Err(e) => return self.refuse(e),
+        };
+        let waiting = Waiting { spec, goal, id, map, deadline_s: now.as_secs_f64() + FIRST_POSE_WAIT_S };
+        match (&self.pose.problem, self.pose.last_pose) {
+            // The newest joint state decides: an unusable one means the pose is not known now.
+            (Some(why), _) => {
+                let error = PoseError::Unusable { topic: self.joint_topic(), why: why.clone() };
+                self.refuse(GoalError::Pose(error))
+            }
+            (None, Some(pose)) => self.start(waiting, pose, now),
+            (None, None) => {
+                self.out.push(Output::Notice(Notice::GoalWaitingForPose { topic: self.joint_topic() }));
+                self.state = State::Waiting(Box::new(waiting));
+            }
+        }
+    }
+
+    fn admit(&mut self, goal: &LocateHoleGoal, seed: u64) -> Result<(GoalSpec, LoadedMap), GoalError> {
+        if goal.map.trim().is_empty() {
+            return Err(GoalError::EmptyMap);
+        }
+        let map = self.maps.load(&goal.map, &self.config.params.maps_dir)?;
+        let spec = goal_spec(goal, &self.config.params, map.map.clone(), seed)?;
+        Ok((spec, map))
+    }
+
+    fn refuse(&mut self, e: GoalError) {
+        let r = refusal(e.outcome(), e.to_string());
+        self.out.push(Output::Notice(Notice::GoalRefused { outcome: r.outcome, message: r.message.clone() }));
+        self.out.push(Output::Result(result_msg(&r)));
+    }
+
+    fn start(&mut self, w: Waiting, pose: PoseSample, now: Duration) {
+        let strategy = w.spec.search.strategy;
+        let seed = w.spec.seed;
+        let choices = GoalChoices::of(&w.goal).unwrap_or_default();
+        let (session, events) = match Session::start(w.spec.clone(), pose, now.as_secs_f64()) {
+            Ok(v) => v,
+            Err(e) => return self.refuse(GoalError::Start(e)),
+        };
+        let g = &w.goal.initial_guess;
+        let started = Notice::GoalStarted { map: w.goal.map.clone(), strategy, initial_guess: [g.x, g.y, g.z] };
+        self.out.push(Output::Notice(started));
+        let recording = !self.config.params.record_dir.is_empty();
+        self.state = State::Running(Box::new(Running { session, choices, recording }));
+        self.gate = OutputGate::default();
+        if recording {
+            self.start_bag(&w, seed, now);
+        }
+        self.emit(events, now, false);
+    }
+
+    fn start_bag(&mut self, w: &Waiting, seed: u64, now: Duration) {
+        let start = BagStart {
+            goal: w.goal.clone(),
+            goal_id: w.id.clone(),
+            seed,
+            params: self.config.params.clone(),
+            map: w.map.sources.clone(),
+            urdf: self.config.urdf.clone(),
+            epoch_ns: self.config.epoch_ns,
+            topics: self.config.topics.clone(),
+            at: now,
+        };
+        self.out.push(Output::Record(Record::Start(Box::new(start))));
+        if let Some((msg, when)) = &self.pose.last_joints {
+            let rec = Record::message(Role::JointStates, *when, Some(msg.header.stamp), msg);
+            self.out.push(Output::Record(rec));
+        }
+        self.out.push(Output::Record(Record::message(Role::Goal, now, None, &w.goal)));
+    }
+
+    /// Sends a step's session events through the rate gate, as messages and records.
+    fn emit(&mut self, events: Vec<SessionEvent>, now: Duration, from_wrench: bool) {
+        let routed = self.gate.route(events, now.as_secs_f64(), from_wrench);
+        let contact_stop = from_wrench
+            && matches!(routed.first(), Some(SessionEvent::Setpoint(_)))
+            && routed.iter().any(|e| matches!(e, SessionEvent::ContactDetected { .. }));
+        let at = stamp(self.config.epoch_ns, now);
+        for ev in routed {
+            match ev {
+                SessionEvent::Setpoint(sp) => {
+                    let (pose, setpoint) = setpoint_msgs(&sp, at);
+                    self.record(Role::EquilibriumPose, now, &pose, Some(at));
+                    self.record(Role::ImpedanceSetpoint, now, &setpoint, Some(at));
+                    self.out.push(Output::Setpoint { pose, setpoint, contact_stop });
+                }
+                SessionEvent::Touch(rec) => self.touched(&rec, now),
+                SessionEvent::Feedback(p) => {
+                    let msg = feedback_msg(&p);
+                    self.record(Role::Feedback, now, &msg, None);
+                    self.out.push(Output::Feedback(msg));
+                }
+                SessionEvent::Finished(r) => self.finished(&r, now),
+                SessionEvent::ContactDetected { normal_force_n, .. } => {
+                    self.out.push(Output::Notice(Notice::ContactDetected { normal_force_n }))
+                }
+            }
+        }
+    }
+
+    fn touched(&mut self, rec: &crate::session::TouchRecord, now: Duration) {
+        let at = stamp(self.config.epoch_ns, now);
+        let msg = touch_msg(rec, at, BASE_FRAME);
+        let Some(session) = self.session() else { return };
+        let grid = search_region_msg(session.search(), at);
+        self.record(Role::Touches, now, &msg, Some(at));
+        self.record(Role::SearchRegion, now, &grid, Some(at));
+        if matches!(&self.state, State::Running(r) if r.recording) {
+            self.out.push(Output::Record(Record::Flush));
+        }
+        self.out.push(Output::Touch(msg));
+        self.out.push(Output::SearchRegion(grid));
+    }
+
+    fn finished(&mut self, r: &GoalResult, now: Duration) {
+        let msg = result_msg(r);
+        self.record(Role::Result, now, &msg, None);
+        if matches!(&self.state, State::Running(run) if run.recording) {
+            self.out.push(Output::Record(Record::Finish { result: Some(msg.clone()), at: now }));
+        }
+        let ended = Notice::GoalEnded {
+            outcome: r.outcome,
+            message: r.message.clone(),
+            touches: r.touches,
+            elapsed_s: r.elapsed_s,
+        };
+        self.out.push(Output::Notice(ended));
+        self.out.push(Output::Result(msg));
+        self.state = State::Idle;
+    }
+}

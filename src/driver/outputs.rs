@@ -1,0 +1,106 @@
+//! The driver's outputs as the messages the node sends: result, feedback, touch, search
+//! region, setpoint (pure; replay builds the same).
+
+use crate::msgs::{
+    Header, ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, MapMetaData, OccupancyGrid, Point, Pose,
+    PoseStamped, Quaternion, Time, Touch,
+};
+use crate::map::Cell;
+use crate::registration::{Progress, Search};
+use crate::session::{GoalOutcome, GoalResult, TouchRecord};
+use crate::touch::Setpoint;
+use nalgebra::Point3;
+
+/// Frame of the setpoints: the FR3's base.
+pub const BASE_FRAME: &str = "fr3_link0";
+
+/// The equilibrium pose and impedance setpoint messages of a setpoint.
+pub fn setpoint_msgs(sp: &Setpoint, stamp: Time) -> (PoseStamped, ImpedanceSetpoint) {
+    let header = Header::new(stamp, BASE_FRAME);
+    let pose = Pose { position: sp.position.into(), orientation: sp.orientation.into() };
+    let setpoint =
+        ImpedanceSetpoint { header: header.clone(), pose, stiffness: sp.stiffness, damping_ratio: sp.damping_ratio };
+    (PoseStamped { header, pose }, setpoint)
+}
+
+/// The result of a goal that ended before its first touch.
+pub fn refusal(outcome: GoalOutcome, message: String) -> GoalResult {
+    GoalResult { outcome, message, hole_position: None, touches: 0, elapsed_s: 0.0, base_height_m: None }
+}
+
+fn point(p: Option<Point3<f64>>) -> Point {
+    p.map_or_else(Point::default, Point::from)
+}
+
+pub fn result_msg(r: &GoalResult) -> LocateHoleResult {
+    LocateHoleResult {
+        outcome: r.outcome.code(),
+        message: r.message.clone(),
+        hole_position: point(r.hole_position),
+        touches: r.touches,
+        elapsed_s: r.elapsed_s,
+        base_height: r.base_height_m.unwrap_or(f64::NAN),
+    }
+}
+
+pub fn feedback_msg(p: &Progress) -> LocateHoleFeedback {
+    LocateHoleFeedback {
+        touch: p.touches,
+        phase: p.phase.as_str().to_string(),
+        contact: point(p.last_contact),
+        region: p.last_region.map_or(-1, |r| r as i32),
+        candidate_area: p.candidate_area_m2,
+        estimate: point(p.estimate),
+    }
+}
+
+pub fn touch_msg(t: &TouchRecord, stamp: Time, frame_id: &str) -> Touch {
+    Touch {
+        header: Header::new(stamp, frame_id),
+        index: t.index,
+        target: t.target.into(),
+        contact: point(t.contact),
+        contact_found: t.contact.is_some(),
+        region: t.region.map_or(-1, |r| r as i32),
+        region_name: t.region_name.clone(),
+        force_n: t.force_n,
+        candidate_area: t.candidate_area_m2,
+        phase: t.phase.as_str().to_string(),
+    }
+}
+
+/// Frame of `~/search_region`: the map frame (x, y in the map plane, origin at its corner).
+pub const SEARCH_REGION_FRAME: &str = "touch_locator_map";
+
+/// The candidate region as an occupancy grid in the map frame: in the deterministic modes the
+/// cells where the first touch may have landed (100), in `probabilistic` the belief over the
+/// probe's current cell (0..100, relative to its maximum). Empty before the first touch.
+pub fn search_region_msg(search: &Search, stamp: Time) -> OccupancyGrid {
+    let map = search.map();
+    let r = map.resolution_m;
+    let (origin, w, h, data): (Cell, usize, usize, Vec<i8>) = match (search.belief(), search.candidates()) {
+        (Some(b), _) => {
+            let ((x0, y0), w, h) = b.window();
+            let cells: Vec<f32> = (0..h * w).map(|i| b.prob((x0 + (i % w) as i32, y0 + (i / w) as i32))).collect();
+            let max = cells.iter().cloned().fold(0.0f32, f32::max);
+            let scale = if max > 0.0 { 100.0 / max } else { 0.0 };
+            ((x0, y0), w, h, cells.iter().map(|&v| (v * scale).round() as i8).collect())
+        }
+        (None, Some(hyps)) => {
+            let (w, h) = (map.width, map.height);
+            let inside = |i: usize| hyps.list.iter().any(|hy| hy.cells.contains(((i % w) as i32, (i / w) as i32)));
+            ((0, 0), w, h, (0..w * h).map(|i| if inside(i) { 100 } else { 0 }).collect())
+        }
+        (None, None) => ((0, 0), 0, 0, Vec::new()),
+    };
+    let origin = Pose {
+        position: Point { x: origin.0 as f64 * r, y: origin.1 as f64 * r, z: 0.0 },
+        orientation: Quaternion::default(),
+    };
+    OccupancyGrid {
+        header: Header::new(stamp, SEARCH_REGION_FRAME),
+        info: MapMetaData { map_load_time: stamp, resolution: r as f32, width: w as u32, height: h as u32, origin },
+        data,
+    }
+}
+

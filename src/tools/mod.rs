@@ -1,0 +1,6 @@
+//! Tools above the node and the sim: the demo (a whole simulated search), the action client
+//! the demo and the tests use, and the contact-stop latency bench. They open DDS participants.
+
+pub mod client;
+pub mod demo;
+pub mod latency;
