@@ -1,38 +1,61 @@
 # Parameters of the touch_locator node, ROS 2 params-file format:
-#   touch_locator --ros-args --params-file config/touch_locator.yaml
+#   touch_locator node --ros-args --params-file config/touch_locator.yaml
 # The key is the node's fully qualified name; for a node started with __ns:=/robot write
 # `/robot/touch_locator:` (or `/**/touch_locator:` for any namespace).
-# Every value below is the built-in default; ranges are checked on load and on `ros2 param set`.
+# Every value below is the built-in default, generated from the parameter table
+# (`touch_locator params > config/touch_locator.yaml`); ranges are checked on load and
+# on `ros2 param set`.
 touch_locator:
   ros__parameters:
-    # registration (Nemec et al. 2025)
-    sigma_d: 0.2            # [0, 1] relative spread of ‖d‖ (the paper's "20" is 0.20)
-    n_d: 20                 # 1..=200 displacement lengths sampled
-    strategy: informed      # paper | informed | probabilistic | random | spiral | combined
-    max_touches: 60         # 1..=10000 touch budget of a goal (goal field 0 = this)
-    # guarded touch
-    force_threshold: 3.0    # (0, 50] N along the normal that counts as contact
-    max_force: 15.0         # (force_threshold, 100] N: abort FORCE_LIMIT
-    approach_speed: 0.025   # (0, 0.05] m/s descent
-    travel_speed: 0.1       # (0, 0.25] m/s free moves
-    clearance: 0.005        # [0.002, 0.1] m above the highest face
-    normal_stiffness: 1500.0    # [10, 3000] N/m along the approach
-    lateral_stiffness: 2000.0   # [10, 5000] N/m across it
-    wrench_timeout: 0.05    # (0.001, 1] s: older wrench = SENSOR_FAULT
-    workspace_min: [0.2, -0.6, 0.0]   # m, robot base frame, below workspace_max
+    # Relative spread of the displacement length, fraction of ‖d‖ (the paper's "20" is 0.20). Range: [0, 1] of ‖d‖.
+    sigma_d: 0.2
+    # Number of displacement lengths sampled, N_d. Range: integer 1..=200.
+    n_d: 20
+    # Default probe-choice strategy of a goal (a goal's `strategy` field overrides it). Range: one of random, paper, probabilistic, informed, spiral, combined.
+    strategy: informed
+    # Default touch budget of a goal (a goal's `max_touches` field overrides it). Range: integer 1..=100000.
+    max_touches: 60
+    # Force along the normal that counts as contact. Range: (0, 50] N.
+    force_threshold: 3.0
+    # Force that aborts the goal FORCE_LIMIT; must exceed force_threshold. Range: (0, 100] N.
+    max_force: 15.0
+    # Descent speed while probing. Range: (0, 0.05] m/s.
+    approach_speed: 0.025
+    # Speed of free moves above the object. Range: (0, 0.25] m/s.
+    travel_speed: 0.1
+    # Safe height above the highest face of the map. Range: [0.002, 0.1] m.
+    clearance: 0.005
+    # Impedance stiffness along the approach direction. Range: [10, 3000] N/m.
+    normal_stiffness: 1500.0
+    # Impedance stiffness across the approach direction. Range: [10, 5000] N/m.
+    lateral_stiffness: 2000.0
+    # Age after which the wrench or pose counts as stale: SENSOR_FAULT. Range: (0.001, 1] s.
+    wrench_timeout: 0.05
+    # Lower corner of the allowed TCP box, robot base frame [x, y, z]. Range: 3 reals within ±1.5 m.
+    workspace_min: [0.2, -0.6, 0.0]
+    # Upper corner of the allowed TCP box, robot base frame [x, y, z]; above workspace_min. Range: 3 reals within ±1.5 m.
     workspace_max: [0.8, 0.6, 0.8]
-    # spiral search (Eqs. 11-12)
-    delta_r: 3.0e-5         # (0, 0.001] m radial step
-    gamma: 0.01             # (0, 0.5) turns per step
-    delta_min: 5.0e-4       # (0, 0.01] m between registration updates
-    # files
-    maps_dir: maps          # bundled maps
-    record_dir: ""          # one MCAP bag per goal here; "" = off
-    # sensor and topics (defaults follow franka_ros2)
-    force_sign: 1.0         # -1.0 for sensors reporting the reaction force
+    # Spiral radial increment per step δr, Eq. 11. Range: (0, 0.001] m.
+    delta_r: 0.00003
+    # Spiral turns per step γ, Eq. 11. Range: (0, 0.5) turns per step.
+    gamma: 0.01
+    # Registration update spacing along the spiral δ_min, Eq. 12. Range: (0, 0.01] m.
+    delta_min: 0.0005
+    # Directory of the bundled maps, resolved against the working directory. Range: a path.
+    maps_dir: maps
+    # Directory for one MCAP bag per goal; "" = no recording. Range: a path, "" = off.
+    record_dir: ''
+    # Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force. Range: 1.0 or -1.0.
+    force_sign: 1.0
+    # Input: external wrench on the end effector, base frame (geometry_msgs/WrenchStamped). Range: a ROS name.
     wrench_topic: /franka_robot_state_broadcaster/external_wrench_in_base_frame
+    # Input: joint states (sensor_msgs/JointState). Range: a ROS name.
     joint_states_topic: /joint_states
+    # Output: equilibrium pose of the impedance controller (geometry_msgs/PoseStamped). Range: a ROS name.
     equilibrium_pose_topic: /cartesian_impedance_example_controller/equilibrium_pose
+    # Output: pose with stiffness (touch_locator_msgs/ImpedanceSetpoint). Range: a ROS name.
     setpoint_topic: ~/impedance_setpoint
+    # Output: one touch_locator_msgs/Touch per completed touch. Range: a ROS name.
     touches_topic: ~/touches
-    stiffness_service: ""   # franka_msgs/srv/SetCartesianStiffness service; "" = off
+    # franka_msgs/srv/SetCartesianStiffness service to call; "" = off. Range: a ROS name, "" = off.
+    stiffness_service: ''

@@ -34,6 +34,8 @@ enum Command {
     Bag(BagCommand),
     /// Replay a bag through the node's logic (no DDS) and compare every output; exit 1 on a mismatch.
     Replay { file: PathBuf },
+    /// Print the node's parameters at their defaults as a ROS 2 params file (config/touch_locator.yaml).
+    Params,
     /// PNG figures: one per touch of a re-run bench trial (Figs. 3/6), or convergence curves from `bench --json` (Figs. 8-13).
     Plot(PlotArgs),
 }
@@ -257,6 +259,10 @@ fn main() -> Result<()> {
             Ok(())
         }
         Command::Replay { file } => run_replay(&file),
+        Command::Params => {
+            print!("{}", touch_locator::params::params_file_text());
+            Ok(())
+        }
         Command::Plot(args) => run_plot(args),
     }
 }

@@ -1,203 +1,144 @@
-//! The simulated pair (STYLE.md): the node's logic (`Session`: the registration core and
-//! the guarded touch) against the simulated arm's physics (`Plant`) on a fake clock, no DDS.
+//! The simulated pair (STYLE.md): the node's own driver against the simulated arm (plant
+//! physics, IK joint states, faults) on a fake clock, no DDS (`touch_locator::sim::pair`).
 //! Checks what a user sees of a search: it succeeds inside the true hole on every bundled
-//! map, contact forces stay under force_threshold + 1 N, and the motion is quick.
+//! map, contact forces stay under force_threshold + 1 N, the motion is quick, cancels leave
+//! the probe at the safe height, and a goal's own fields hold against a live retune.
 
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use std::path::Path;
-use std::sync::Arc;
-use touch_locator::kinematics::Fr3Model;
+use nalgebra::{Point3, Vector3};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+use touch_locator::driver::Input;
 use touch_locator::map::Map;
-use touch_locator::registration::{SearchParams, Setup, StrategyKind};
-use touch_locator::rng::Rng;
-use touch_locator::driver::gate::OutputGate;
-use touch_locator::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
-use touch_locator::sim::node::{default_base_height_m, default_initial_guess};
-use touch_locator::sim::plant::{Placement, Plant, PlantConfig};
-use touch_locator::touch::{PoseSample, TouchParams, WrenchSample};
+use touch_locator::msgs::{LocateHoleGoal, LocateHoleResult, Outcome};
+use touch_locator::params::NodeParams;
+use touch_locator::sim::node::{base_from_map, sim_goal, SimOptions};
+use touch_locator::sim::pair::Pair;
+use touch_locator::touch::TouchParams;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn map_path(name: &str) -> PathBuf {
+    root().join("maps").join(format!("{name}.yaml"))
+}
+
+fn params() -> NodeParams {
+    NodeParams { maps_dir: root().join("maps").display().to_string(), ..NodeParams::default() }
+}
+
+/// A pair on `map` with the sim's seed, and the sim's default goal for it.
+fn pair(map: &str, seed: u64, known: bool, params: NodeParams) -> (Pair, LocateHoleGoal, Map) {
+    let sim = SimOptions { seed, ..SimOptions::for_map(map_path(map)).unwrap() };
+    let loaded = Map::load(map_path(map)).unwrap();
+    let (goal, _) = sim_goal(&loaded, map, known).unwrap();
+    (Pair::new(&sim, params).unwrap(), goal, loaded)
+}
 
 struct Run {
-    result: GoalResult,
-    /// Height along the normal of the last setpoint sent (through the node's rate limit).
+    result: LocateHoleResult,
+    /// Height along the normal of the last setpoint sent.
     last_setpoint_m: f64,
-    /// The height the session retracts to between touches.
+    /// The height the node retracts to between touches.
     safe_m: f64,
-    /// Height of the TCP (as measured) when the goal was canceled.
+    /// Height of the TCP (true) when the goal was canceled.
     tcp_at_cancel_m: Option<f64>,
     peak_contact_n: f64,
     sim_s: f64,
-    true_hole: Point3<f64>,
-    hole_radius_m: f64,
-    normal: Vector3<f64>,
+    inside_true_hole: bool,
 }
 
-fn run(map_name: &str, strategy: StrategyKind, known: bool, seed: u64, touch: TouchParams) -> Run {
-    run_with(map_name, strategy, known, seed, touch, None, false)
-}
-
-/// The pair, with the session's events routed through the node's `OutputGate` as the node
-/// sends them; `cancel_at_s` cancels the goal at that sim time.
-fn run_with(
-    map_name: &str,
-    strategy: StrategyKind,
-    known: bool,
-    seed: u64,
-    touch: TouchParams,
-    cancel_at_s: Option<f64>,
-    controller_stops_at_cancel: bool,
-) -> Run {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let map = Arc::new(Map::load(root.join("maps").join(format!("{map_name}.yaml"))).unwrap());
-    let model = Fr3Model::load(root.join("config/fr3.urdf")).unwrap();
-    let r0 = map.base_from_map.unwrap_or_else(nalgebra::Rotation3::identity);
-    let z0 = default_base_height_m(&map, &model);
-    let guess = default_initial_guess(&map, &model, z0);
-    let mut rng = Rng::new(seed);
-    let placement = Placement::draw(&map, r0, guess, z0, 0.0, &mut rng);
-    let tcp0 = model.forward(&Fr3Model::ready_pose());
-    let mut plant = Plant::new(map.clone(), placement, PlantConfig { seed, ..PlantConfig::default() }, tcp0).unwrap();
-    plant.set_displacement_origin(guess);
-    let truth = plant.truth();
-    let tcp_rot = UnitQuaternion::from_rotation_matrix(&r0)
-        * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
-    let spec = GoalSpec {
-        map: map.clone(),
-        setup: Setup { base_from_map: r0, initial_guess: guess, base_height_m: known.then_some(z0) },
-        search: SearchParams { strategy, ..SearchParams::default() },
-        touch,
-        orientation: tcp_rot,
-        clearance_m: 0.005,
-        seed,
-    };
-    let pose = |p: &Plant, t: f64| {
-        let tcp = p.tcp();
-        PoseSample { stamp_s: t, position: tcp.translation.vector.into(), orientation: tcp.rotation }
-    };
-    let (mut session, events) = Session::start(spec, pose(&plant, 0.0), 0.0).unwrap();
-    let mut gate = OutputGate::default();
-    let mut events = gate.route(events, 0.0, false);
-    let mut cancel_at_s = cancel_at_s;
-    let mut last_setpoint_m = f64::NAN;
-    let mut tcp_at_cancel_m = None;
-    let n = r0 * Vector3::z();
-    let safe_m = z0 + map.top_height_m() + 0.005;
-    let dt = 0.001;
-    let mut t = 0.0;
-    let mut peak: f64 = 0.0;
-    let mut phase_s: std::collections::BTreeMap<String, f64> = Default::default();
-    loop {
-        for ev in events.drain(..) {
-            match ev {
-                SessionEvent::Setpoint(_) if controller_stops_at_cancel && cancel_at_s.is_none() => {}
-                SessionEvent::Setpoint(sp) => {
-                    let iso = Isometry3::from_parts(Translation3::from(sp.position.coords), sp.orientation);
-                    plant.set_equilibrium(iso, sp.stiffness).unwrap();
-                    last_setpoint_m = n.dot(&sp.position.coords);
-                }
-                SessionEvent::Finished(result) => {
-                    if std::env::var_os("PAIR_PHASES").is_some() {
-                        eprintln!("{map_name} seed {seed} phase times: {phase_s:?}");
-                    }
-                    let hole_radius_m =
-                        (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
-                    return Run {
-                        result,
-                        last_setpoint_m,
-                        safe_m,
-                        tcp_at_cancel_m,
-                        peak_contact_n: peak,
-                        sim_s: t,
-                        true_hole: truth.hole_center,
-                        hole_radius_m,
-                        normal: n,
-                    };
-                }
-                _ => {}
-            }
-        }
-        assert!(t < 300.0, "{map_name} seed {seed}: no result after {t} s of sim time");
-        plant.step(dt);
-        t += dt;
-        *phase_s.entry(format!("{:?}", session.touch_phase())).or_default() += dt;
-        peak = peak.max(plant.contact_force_n().dot(&n));
-        let w = plant.wrench().unwrap();
-        let from_wrench = session.on_wrench(WrenchSample { stamp_s: t, force: w.force_n, torque: w.torque_nm }, t);
-        events.extend(gate.route(from_wrench, t, true));
-        events.extend(gate.route(session.on_pose(pose(&plant, t), t), t, false));
-        events.extend(gate.route(session.tick(t), t, false));
-        if cancel_at_s.is_some_and(|c| t >= c) {
+/// Runs a goal; `cancel_at_s` cancels it then, and `controller_stops_at_cancel` makes the
+/// controller ignore every setpoint from the cancel on.
+fn run(map: &str, strategy: &str, known: bool, seed: u64, cancel_at_s: Option<f64>, stops: bool) -> Run {
+    let (mut p, mut goal, m) = pair(map, seed, known, params());
+    goal.strategy = strategy.into();
+    let n = base_from_map(&m) * Vector3::z();
+    let z0 = p.arm.plant().truth().placement.base_height_m();
+    let safe_m = z0 + m.top_height_m() + 0.005;
+    p.step();
+    p.send(Input::Goal { goal, id: "pair".into() });
+    let (mut peak, mut tcp_at_cancel_m, mut cancel_at_s) = (0.0f64, None, cancel_at_s);
+    while p.result.is_none() {
+        assert!(p.now < Duration::from_secs(300), "{map} seed {seed}: no result after 300 s of sim time");
+        p.step();
+        peak = peak.max(p.arm.plant().contact_force_n().dot(&n));
+        if cancel_at_s.is_some_and(|c| p.now.as_secs_f64() >= c) && p.result.is_none() {
             cancel_at_s = None;
-            tcp_at_cancel_m = Some(n.dot(&plant.tcp().translation.vector));
-            events.extend(gate.route(session.cancel(t), t, false));
+            tcp_at_cancel_m = Some(n.dot(&p.arm.plant().true_tcp().translation.vector));
+            p.controller_follows = !stops;
+            p.send(Input::Cancel);
         }
     }
-}
-
-fn inside(r: &Run) -> bool {
-    let Some(h) = r.result.hole_position else { return false };
-    let d = h - r.true_hole;
-    (d - r.normal * r.normal.dot(&d)).norm() <= r.hole_radius_m
+    let last = p.outputs.iter().rev().find_map(|(_, o)| match o {
+        touch_locator::driver::Output::Setpoint { pose, .. } => Some(pose.pose.position),
+        _ => None,
+    });
+    let last_setpoint_m = last.map_or(f64::NAN, |q| n.dot(&Vector3::new(q.x, q.y, q.z)));
+    let result = p.result.clone().unwrap();
+    let truth = p.arm.plant().truth();
+    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
+    let h = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
+    let d = h - truth.hole_center;
+    let inside_true_hole = result.outcome == Outcome::Succeeded.code() && (d - n * n.dot(&d)).norm() <= radius;
+    Run {
+        result,
+        last_setpoint_m,
+        safe_m,
+        tcp_at_cancel_m,
+        peak_contact_n: peak,
+        sim_s: p.now.as_secs_f64(),
+        inside_true_hole,
+    }
 }
 
 #[test]
 fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
     let touch = TouchParams::default();
-    let mut per_touch = Vec::new();
+    let mut audio = Vec::new();
     for map in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
         for seed in 1..=3 {
-            let r = run(map, StrategyKind::Informed, true, seed, touch.clone());
-            assert_eq!(r.result.outcome, GoalOutcome::Succeeded, "{map} seed {seed}: {}", r.result.message);
-            assert!(
-                inside(&r),
-                "{map} seed {seed}: hole_position {:?} not in the true hole {:?}",
-                r.result.hole_position,
-                r.true_hole
-            );
+            let r = run(map, "informed", true, seed, None, false);
+            assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{map} seed {seed}: {}", r.result.message);
+            assert!(r.inside_true_hole, "{map} seed {seed}: hole_position {:?} not in the true hole", r.result.hole_position);
             assert!(
                 r.peak_contact_n <= touch.force_threshold_n + 1.0,
                 "{map} seed {seed}: contact force peaked at {:.2} N",
                 r.peak_contact_n
             );
-            per_touch.push((map, r.sim_s / r.result.touches as f64));
-            eprintln!(
-                "{map} seed {seed}: {} touches, {:.2} s sim, {:.2} s/touch, peak {:.2} N",
-                r.result.touches,
-                r.sim_s,
-                r.sim_s / r.result.touches as f64,
-                r.peak_contact_n
-            );
+            let per_touch = r.sim_s / f64::from(r.result.touches);
+            eprintln!("{map} seed {seed}: {} touches, {:.2} s sim, {per_touch:.2} s/touch, peak {:.2} N", r.result.touches, r.sim_s, r.peak_contact_n);
+            if map == "audio_socket" {
+                audio.push(per_touch);
+            }
         }
     }
     // Simulated time (deterministic), not wall clock: the motion defaults keep a touch short.
-    let audio: Vec<f64> = per_touch.iter().filter(|(m, _)| *m == "audio_socket").map(|(_, s)| *s).collect();
     let mean = audio.iter().sum::<f64>() / audio.len() as f64;
-    eprintln!("audio_socket: {mean:.2} s of simulated time per touch");
     assert!(mean <= 1.0, "audio_socket: {mean:.2} s per touch at the default motion parameters");
 }
 
 #[test]
 fn unknown_base_height_is_estimated_in_the_loop() {
     for map in ["audio_socket", "taskboard_probe"] {
-        let r = run(map, StrategyKind::Informed, false, 4, TouchParams::default());
-        assert_eq!(r.result.outcome, GoalOutcome::Succeeded, "{map}: {}", r.result.message);
-        assert!(inside(&r), "{map}");
+        let r = run(map, "informed", false, 4, None, false);
+        assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{map}: {}", r.result.message);
+        assert!(r.inside_true_hole, "{map}");
     }
 }
 
 /// Cancel at every 3 ms of the first touch (rise, travel, tare, quick approach, descent,
 /// release, retract): CANCELED every time, and the last setpoint sent — the equilibrium the
-/// controller is left holding — is at or above the safe height. Routed through the node's
-/// rate limit: a retract shorter than one stream period once left the last sent setpoint
-/// below the safe height (seen in CI as e2e t07).
+/// controller is left holding — is at or above the safe height (the rate gate once held back
+/// the last setpoint of a retract shorter than one stream period: CI's e2e t07).
 #[test]
 fn a_cancel_anywhere_in_a_touch_leaves_the_probe_at_the_safe_height() {
-    let full = run("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default());
-    let first_touch_s = full.sim_s / full.result.touches as f64;
-    let mut cancels = 0;
-    let mut c = 0.002;
+    let full = run("audio_socket", "informed", true, 5, None, false);
+    let first_touch_s = full.sim_s / f64::from(full.result.touches);
+    let (mut cancels, mut c) = (0, 0.003);
     while c < first_touch_s {
-        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, TouchParams::default(), Some(c), false);
-        assert_eq!(r.result.outcome, GoalOutcome::Canceled, "cancel at {c:.3} s: {}", r.result.message);
+        let r = run("audio_socket", "informed", true, 5, Some(c), false);
+        assert_eq!(r.result.outcome, Outcome::Canceled.code(), "cancel at {c:.3} s: {}", r.result.message);
         assert!(
             r.last_setpoint_m >= r.safe_m - 1e-9,
             "cancel at {c:.3} s: last setpoint at {:.5} m, below the safe height {:.5} m",
@@ -215,30 +156,48 @@ fn a_cancel_anywhere_in_a_touch_leaves_the_probe_at_the_safe_height() {
 /// it ends SENSOR_FAULT saying how far short the probe stayed. Cancels every 20 ms of a touch.
 #[test]
 fn a_retract_the_arm_does_not_follow_ends_in_a_sensor_fault_not_canceled() {
-    let touch = TouchParams::default();
-    let full = run("audio_socket", StrategyKind::Informed, true, 5, touch.clone());
+    let tol = TouchParams::default().arrival_tolerance_m;
+    let full = run("audio_socket", "informed", true, 5, None, false);
     let (mut faults, mut c) = (0, 0.01);
-    while c < full.sim_s / full.result.touches as f64 {
-        let r = run_with("audio_socket", StrategyKind::Informed, true, 5, touch.clone(), Some(c), true);
+    while c < full.sim_s / f64::from(full.result.touches) {
+        let r = run("audio_socket", "informed", true, 5, Some(c), true);
         let short_m = r.safe_m - r.tcp_at_cancel_m.unwrap();
-        if short_m > touch.arrival_tolerance_m + 1e-4 {
-            assert_eq!(
-                r.result.outcome,
-                GoalOutcome::SensorFault,
-                "cancel at {c:.2} s, {short_m:.4} m short: {}",
-                r.result.message
-            );
+        let code = r.result.outcome;
+        if short_m > tol + 1e-4 {
+            assert_eq!(code, Outcome::SensorFault.code(), "cancel at {c:.2} s, {short_m:.4} m short: {}", r.result.message);
             assert!(r.result.message.contains("short of the safe height"), "{}", r.result.message);
             faults += 1;
-        } else if short_m < touch.arrival_tolerance_m - 1e-4 {
-            assert_eq!(
-                r.result.outcome,
-                GoalOutcome::Canceled,
-                "cancel at {c:.2} s, {short_m:.4} m short: {}",
-                r.result.message
-            );
+        } else if short_m < tol - 1e-4 {
+            assert_eq!(code, Outcome::Canceled.code(), "cancel at {c:.2} s, {short_m:.4} m short: {}", r.result.message);
         }
         c += 0.02;
     }
     assert!(faults >= 5, "only {faults} cancels with the probe low");
+}
+
+/// The retune rule: a live parameter change applies from the next touch, but a goal's own
+/// `max_touches` and `strategy` hold for that goal (the node used to overwrite the budget
+/// with the parameter every tick: a goal of 2 touches ran 9).
+#[test]
+fn a_goals_own_budget_and_strategy_hold_against_a_live_retune() {
+    let (mut p, mut goal, _) = pair("audio_socket", 1, true, params());
+    goal.max_touches = 2;
+    goal.strategy = "paper".into();
+    p.step();
+    p.send(Input::Goal { goal, id: "budget".into() });
+    p.run_for(0.2);
+    let retuned = NodeParams { max_touches: 60, strategy: "informed".parse().unwrap(), sigma_d: 0.3, ..params() };
+    p.send(Input::Params(retuned.clone()));
+    let r = p.run_until_result(300.0).expect("a result");
+    assert_eq!(r.outcome, Outcome::NotFound.code(), "{}", r.message);
+    assert_eq!(r.touches, 2, "{}", r.message);
+    assert_eq!(p.touches(), 2);
+    assert_eq!(p.driver.params(), &retuned, "the node's parameters did change");
+    // Without a goal budget the parameter's is used (and a retune to 3 applies mid-goal).
+    let (mut p, goal, _) = pair("audio_socket", 1, true, params());
+    p.step();
+    p.send(Input::Goal { goal, id: "param budget".into() });
+    p.send(Input::Params(NodeParams { max_touches: 3, ..params() }));
+    let r = p.run_until_result(300.0).expect("a result");
+    assert!(r.touches <= 3, "{} touches: {}", r.touches, r.message);
 }

@@ -1,0 +1,150 @@
+//! The driver on its own: goal admission and each error class → its outcome, by type.
+
+use super::*;
+use crate::kinematics::JOINT_NAMES;
+use crate::msgs::{Header, Outcome, Time};
+use crate::session::StartError;
+use crate::touch::TouchError;
+use maps::FileMaps;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn driver() -> Driver {
+    let urdf = std::fs::read_to_string(format!("{ROOT}/config/fr3.urdf")).unwrap();
+    let params = NodeParams { maps_dir: format!("{ROOT}/maps"), ..NodeParams::default() };
+    let config = DriverConfig {
+        kinematics: Fr3Model::from_urdf_str(&urdf).unwrap(),
+        urdf,
+        topics: Topics::defaults(&params),
+        epoch_ns: 0,
+        first_seed: 1,
+        params,
+    };
+    Driver::new(config, Box::new(FileMaps::default()))
+}
+
+fn joints(names: &[&str]) -> JointState {
+    let q = Fr3Model::ready_pose();
+    let keep: Vec<usize> = (0..7).filter(|&i| names.contains(&JOINT_NAMES[i])).collect();
+    JointState {
+        header: Header::new(Time::ZERO, "fr3_link0"),
+        name: keep.iter().map(|&i| JOINT_NAMES[i].to_string()).collect(),
+        position: keep.iter().map(|&i| q[i]).collect(),
+        velocity: Vec::new(),
+        effort: Vec::new(),
+    }
+}
+
+/// A valid goal for the ready pose: audio_socket below the TCP.
+fn goal(d: &Driver) -> LocateHoleGoal {
+    let tcp = d.pose.last_pose.map_or([0.307, 0.0, 0.487], |p| [p.position.x, p.position.y, p.position.z]);
+    LocateHoleGoal {
+        map: "audio_socket".into(),
+        initial_guess: crate::msgs::Point { x: tcp[0], y: tcp[1], z: tcp[2] - 0.02 },
+        base_height_known: true,
+        base_height: tcp[2] - 0.08,
+        ..LocateHoleGoal::default()
+    }
+}
+
+fn ms(n: u64) -> Duration {
+    Duration::from_millis(n)
+}
+
+fn result_of(out: &[Output]) -> Option<&LocateHoleResult> {
+    out.iter().find_map(|o| if let Output::Result(r) = o { Some(r) } else { None })
+}
+
+/// Sends `g` after one usable joint state; the result it ends with at once, if any.
+fn refused(edit: impl Fn(&mut LocateHoleGoal)) -> (u8, String) {
+    let mut d = driver();
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    let mut g = goal(&d);
+    edit(&mut g);
+    let out = d.handle(Input::Goal { goal: g, id: "t".into() }, ms(2));
+    assert!(matches!(out.first(), Some(Output::Accepted)), "{out:?}");
+    let r = result_of(&out).expect("ended at once");
+    assert!(!d.busy());
+    (r.outcome, r.message.clone())
+}
+
+#[test]
+fn a_valid_goal_starts_with_a_setpoint() {
+    let mut d = driver();
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    let out = d.handle(Input::Goal { goal: goal(&d), id: "t".into() }, ms(2));
+    assert!(result_of(&out).is_none(), "{out:?}");
+    assert!(out.iter().any(|o| matches!(o, Output::Setpoint { .. })));
+    assert!(d.busy());
+    // One goal at a time.
+    let again = d.handle(Input::Goal { goal: goal(&d), id: "u".into() }, ms(3));
+    assert!(matches!(again.as_slice(), [Output::Rejected { .. }]), "{again:?}");
+}
+
+#[test]
+fn each_goal_error_class_ends_with_its_outcome() {
+    let invalid = Outcome::InvalidGoal.code();
+    let cases: Vec<(&str, Box<dyn Fn(&mut LocateHoleGoal)>, u8, &str)> = vec![
+        ("empty map", Box::new(|g| g.map.clear()), invalid, "`map` is empty"),
+        ("unknown map", Box::new(|g| g.map = "no_such_map".into()), invalid, "no_such_map"),
+        ("bad field", Box::new(|g| g.initial_guess.x = f64::NAN), invalid, "`initial_guess`"),
+        ("bad budget", Box::new(|g| g.max_touches = 1_000_000), invalid, "max_touches"),
+        ("bad strategy", Box::new(|g| g.strategy = "psychic".into()), invalid, "strategy"),
+        ("sliding", Box::new(|g| g.strategy = "spiral".into()), invalid, "slides in contact"),
+    ];
+    for (what, edit, outcome, text) in cases {
+        let (code, message) = refused(edit);
+        assert_eq!(code, outcome, "{what}: {message}");
+        assert!(message.contains(text), "{what}: {message}");
+    }
+}
+
+#[test]
+fn unusable_or_missing_joint_states_end_a_goal_sensor_fault() {
+    // The newest joint state lacks a joint: refused at once, naming the joint and the topic.
+    let mut d = driver();
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    let g = goal(&d);
+    let out = d.handle(Input::JointState(joints(&JOINT_NAMES[..6])), ms(2));
+    assert!(out.iter().any(|o| matches!(o, Output::Notice(Notice::JointStatesUnusable { .. }))));
+    let out = d.handle(Input::Goal { goal: g.clone(), id: "t".into() }, ms(3));
+    let r = result_of(&out).expect("refused");
+    assert_eq!(r.outcome, Outcome::SensorFault.code());
+    assert!(r.message.contains("fr3_joint7") && r.message.contains("/joint_states"), "{}", r.message);
+    // No joint state at all: the goal waits, then ends SENSOR_FAULT after the wait.
+    let mut d = driver();
+    let out = d.handle(Input::Goal { goal: g.clone(), id: "t".into() }, ms(0));
+    assert!(result_of(&out).is_none() && d.busy());
+    assert!(result_of(&d.handle(Input::Tick, ms(1999))).is_none());
+    let out = d.handle(Input::Tick, ms(2000));
+    let r = result_of(&out).expect("gave up waiting");
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(r.message.contains("no joint states on /joint_states within 2 s"), "{}", r.message);
+    // A joint state within the wait starts it; a cancel while waiting ends it CANCELED.
+    let mut d = driver();
+    d.handle(Input::Goal { goal: g.clone(), id: "t".into() }, ms(0));
+    let out = d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(500));
+    assert!(out.iter().any(|o| matches!(o, Output::Setpoint { .. })), "{out:?}");
+    let mut d = driver();
+    d.handle(Input::Goal { goal: g, id: "t".into() }, ms(0));
+    let r = result_of(&d.handle(Input::Cancel, ms(10))).cloned().expect("canceled");
+    assert_eq!(r.outcome, Outcome::Canceled.code());
+}
+
+#[test]
+fn start_errors_take_their_outcome_from_the_touch_error_type() {
+    let touch = |source| StartError::Touch { index: 1, source };
+    assert_eq!(touch(TouchError::NoPose).outcome(), GoalOutcome::SensorFault);
+    assert_eq!(touch(TouchError::StalePose { age_s: 1.0 }).outcome(), GoalOutcome::SensorFault);
+    assert_eq!(touch(TouchError::OutsideWorkspace([0.0; 3])).outcome(), GoalOutcome::InvalidGoal);
+    assert_eq!(StartError::Sliding(StrategyKind::Spiral).outcome(), GoalOutcome::InvalidGoal);
+    let pose = GoalError::Pose(PoseError::Missing { topic: "/j".into(), wait_s: 2.0 });
+    assert_eq!(pose.outcome(), GoalOutcome::SensorFault);
+}
+
+#[test]
+fn a_goal_outside_the_workspace_is_the_goals_fault() {
+    let (code, message) = refused(|g| g.initial_guess.x = 3.0);
+    assert_eq!(code, Outcome::InvalidGoal.code(), "{message}");
+    assert!(message.contains("workspace"), "{message}");
+}

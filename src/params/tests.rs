@@ -320,3 +320,24 @@ fn ros_names() {
         assert!(!is_ros_name(bad), "{bad}");
     }
 }
+
+/// `config/touch_locator.yaml` is the table's own rendering: a default, range or description
+/// changed in the core without regenerating it (`touch_locator params > config/touch_locator.yaml`)
+/// fails here.
+#[test]
+fn the_bundled_config_is_the_table_rendered() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/config/touch_locator.yaml");
+    let committed = std::fs::read_to_string(path).unwrap();
+    assert_eq!(committed, params_file_text(), "{path} drifted from the parameter table: regenerate it with `touch_locator params`");
+    // And it loads back to exactly the defaults.
+    let values = load_params_file(path, "touch_locator").unwrap();
+    let mut p = NodeParams { sigma_d: 0.9, ..NodeParams::default() };
+    p.apply(path, &values).unwrap();
+    assert_eq!(p, NodeParams::default());
+}
+
+#[test]
+fn bag_params_round_trip_through_yaml() {
+    let p = NodeParams { sigma_d: 0.1 + 0.2, max_touches: 17, record_dir: "/tmp/x".into(), ..NodeParams::default() };
+    assert_eq!(NodeParams::from_yaml(&p.to_yaml()).unwrap(), p);
+}

@@ -33,11 +33,11 @@ use crate::map::{Map, MapError};
 use crate::rng::Rng;
 use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
 use crate::msgs::{
-    message_type_name, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
+    message_type_name, LocateHoleGoal, Quaternion, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
 };
 use crate::params::RosArgs;
 use crate::sim::{Placement, Plant, PlantConfig, PlantError};
-use nalgebra::{Point3, Rotation3, Vector3};
+use nalgebra::{Point3, Rotation3, UnitQuaternion, Vector3};
 use ros2_client::{Node, NodeOptions, Publisher, QosProfile, Subscription};
 use std::future::Future;
 use std::path::{Path, PathBuf};
@@ -163,6 +163,32 @@ pub fn default_initial_guess(map: &Map, model: &Fr3Model, base_height_m: f64) ->
     let height = base_height_m + map.top_height_m() + GUESS_ABOVE_TOP_M;
     tcp + n * (height - n.dot(&tcp.coords))
 }
+
+/// The goal for the sim's defaults on `map` (named `map_name` in the goal): the sim's
+/// initial guess and base height, the map's orientation (zeros for the identity), the
+/// node's default strategy and budget. Returns the goal and the base height z₀ it assumes.
+pub fn sim_goal(map: &Map, map_name: &str, base_height_known: bool) -> Result<(LocateHoleGoal, f64), SimError> {
+    let model = Fr3Model::load(default_urdf_path())?;
+    let z0 = default_base_height_m(map, &model);
+    let guess = default_initial_guess(map, &model, z0);
+    let r0 = base_from_map(map);
+    let q = if r0 == Rotation3::identity() {
+        Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }
+    } else {
+        UnitQuaternion::from_rotation_matrix(&r0).into()
+    };
+    let goal = LocateHoleGoal {
+        map: map_name.to_string(),
+        initial_guess: guess.into(),
+        map_orientation: q,
+        base_height_known,
+        base_height: if base_height_known { z0 } else { 0.0 },
+        strategy: String::new(),
+        max_touches: 0,
+    };
+    Ok((goal, z0))
+}
+
 
 /// The simulated arm of `opts`, at the ready pose: loads the map and the URDF, draws the
 /// placement from the seed. Deterministic: the same options give the same arm.

@@ -5,14 +5,10 @@
 
 use crate::ros::context::{reliable_qos, resolve};
 use crate::msgs::{
-    message_type_name, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, Quaternion, RosType, Touch,
+    message_type_name, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, RosType, Touch,
 };
-use crate::kinematics::Fr3Model;
-use crate::map::Map;
-use crate::sim::node::{base_from_map, default_base_height_m, default_initial_guess, default_urdf_path};
 use anyhow::{anyhow, bail, Context as _, Result};
 use futures::StreamExt;
-use nalgebra::{Rotation3, UnitQuaternion};
 use ros2_client::action::{ActionClient, ActionClientQosPolicies, GoalId, SendGoalResponse};
 use ros2_client::action_msgs::GoalStatusEnum;
 use ros2_client::qos::Durability;
@@ -106,30 +102,7 @@ pub fn node_args(maps_dir: &Path, params: &[String]) -> Vec<String> {
     args
 }
 
-/// The goal for the sim's defaults on `map` (named `map_name` in the goal): the sim's
-/// initial guess and base height, the map's orientation (zeros for the identity), the
-/// node's default strategy and budget. Returns the goal and the base height z₀ it assumes.
-pub fn sim_goal(map: &Map, map_name: &str, base_height_known: bool) -> Result<(LocateHoleGoal, f64)> {
-    let model = Fr3Model::load(default_urdf_path())?;
-    let z0 = default_base_height_m(map, &model);
-    let guess = default_initial_guess(map, &model, z0);
-    let r0 = base_from_map(map);
-    let q = if r0 == Rotation3::identity() {
-        Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 0.0 }
-    } else {
-        UnitQuaternion::from_rotation_matrix(&r0).into()
-    };
-    let goal = LocateHoleGoal {
-        map: map_name.to_string(),
-        initial_guess: guess.into(),
-        map_orientation: q,
-        base_height_known,
-        base_height: if base_height_known { z0 } else { 0.0 },
-        strategy: String::new(),
-        max_touches: 0,
-    };
-    Ok((goal, z0))
-}
+pub use crate::sim::node::sim_goal;
 
 /// The `locate_hole` action client.
 pub type LocateHoleClient = ActionClient<LocateHoleGoal, LocateHoleResult, LocateHoleFeedback>;

@@ -132,7 +132,7 @@ fn touch_params_validation_refusals() {
         (|p| p.tare_s = 0.0, "tare"),
         (|p| p.tare_min_samples = 0, "tare_min_samples"),
         (|p| p.backoff_m = 0.5, "backoff"),
-        (|p| p.workspace.min.x = 0.9, "workspace"),
+        (|p| p.workspace.min.x = 0.9, "workspace_min"),
         (|p| p.force_sign = 0.5, "force_sign"),
     ];
     for (edit, name) in cases {

@@ -1,0 +1,130 @@
+//! The simulated pair (quinn's `Pair`): the node's [`Driver`] against the simulated arm
+//! ([`SimArm`]: plant physics, inverse kinematics to joint states, fault injection) on a fake
+//! clock, stepped 1 ms at a time, no DDS. The messages between them are the ones the node and
+//! the sim exchange over DDS: wrench and joint states in, equilibrium poses and impedance
+//! setpoints out. The pair, fault, cancel and recording tests all drive this one harness.
+
+use super::node::{simulated_arm, SimArm, SimError, SimOptions, TICK_S};
+use crate::driver::maps::{FileMaps, MapSource};
+use crate::driver::record::{Record, Topics};
+use crate::driver::{Driver, DriverConfig, Input, Output};
+use crate::kinematics::Fr3Model;
+use crate::msgs::{LocateHoleResult, Time};
+use crate::params::NodeParams;
+use std::time::Duration;
+
+/// A node epoch for the pair's stamps (2026-01-01 UTC): fixed, so runs are reproducible.
+pub const PAIR_EPOCH_NS: u64 = 1_767_225_600_000_000_000;
+
+/// The driver and the arm on one fake clock.
+pub struct Pair {
+    pub driver: Driver,
+    pub arm: SimArm,
+    /// Time since the node started.
+    pub now: Duration,
+    /// Joint states are sent every this many ticks (1: 1 kHz; 33: franka's 30 Hz merge).
+    pub joint_state_every: u32,
+    /// While false the controller ignores setpoints (switched off, or the probe caught).
+    pub controller_follows: bool,
+    /// Every output the driver produced, with its time.
+    pub outputs: Vec<(Duration, Output)>,
+    /// The result, once the goal ended.
+    pub result: Option<LocateHoleResult>,
+    ticks: u64,
+}
+
+impl Pair {
+    /// The sim of `sim` and a driver with `params` (maps from files, no bag unless
+    /// `params.record_dir` is set: then the records are kept in [`Pair::outputs`]).
+    pub fn new(sim: &SimOptions, params: NodeParams) -> Result<Pair, SimError> {
+        Pair::with_maps(sim, params, Box::new(FileMaps::default()))
+    }
+
+    pub fn with_maps(sim: &SimOptions, params: NodeParams, maps: Box<dyn MapSource>) -> Result<Pair, SimError> {
+        let arm = simulated_arm(sim)?;
+        let urdf_path = sim.urdf.clone().unwrap_or_else(super::node::default_urdf_path);
+        let urdf = std::fs::read_to_string(&urdf_path).map_err(|e| SimError::Option {
+            field: "urdf",
+            reason: format!("{}: {e}", urdf_path.display()),
+        })?;
+        let kinematics = Fr3Model::from_urdf_str(&urdf)?;
+        let topics = Topics::defaults(&params);
+        let config = DriverConfig { kinematics, urdf, topics, epoch_ns: PAIR_EPOCH_NS, first_seed: 1, params };
+        let driver = Driver::new(config, maps);
+        Ok(Pair {
+            driver,
+            arm,
+            now: Duration::ZERO,
+            joint_state_every: 1,
+            controller_follows: true,
+            outputs: Vec::new(),
+            result: None,
+            ticks: 0,
+        })
+    }
+
+    /// Hands `input` to the driver now and applies what comes out to the arm.
+    pub fn send(&mut self, input: Input) -> Vec<Output> {
+        let out = self.driver.handle(input, self.now);
+        for o in &out {
+            match o {
+                Output::Setpoint { pose, setpoint, .. } if self.controller_follows => {
+                    if let Ok(iso) = pose.pose.to_isometry() {
+                        // As the sim node: the stiffness topic first, then the equilibrium.
+                        let _ = self.arm.set_stiffness(setpoint.stiffness);
+                        let _ = self.arm.set_equilibrium_pose(iso);
+                    }
+                }
+                Output::Result(r) => self.result = Some(r.clone()),
+                _ => {}
+            }
+        }
+        self.outputs.extend(out.iter().cloned().map(|o| (self.now, o)));
+        out
+    }
+
+    /// One 1 ms step: the arm moves, its wrench and (every `joint_state_every` ticks) its
+    /// joint states go to the driver, then the driver's tick.
+    pub fn step(&mut self) {
+        self.arm.tick();
+        self.ticks += 1;
+        self.now = Duration::from_nanos(self.ticks * (TICK_S * 1e9).round() as u64);
+        let stamp = Time::from_nanos((PAIR_EPOCH_NS + self.now.as_nanos() as u64) as i64);
+        if let Some(w) = self.arm.wrench_message(stamp) {
+            self.send(Input::Wrench(w));
+        }
+        if self.ticks % u64::from(self.joint_state_every.max(1)) == 0 {
+            let _ = self.arm.update_joints();
+            let js = self.arm.joint_state_message(stamp);
+            self.send(Input::JointState(js));
+        }
+        self.send(Input::Tick);
+    }
+
+    /// Steps until the goal ends or `limit_s` of simulated time passed since now.
+    pub fn run_until_result(&mut self, limit_s: f64) -> Option<LocateHoleResult> {
+        let until = self.now + Duration::from_secs_f64(limit_s);
+        while self.result.is_none() && self.now < until {
+            self.step();
+        }
+        self.result.clone()
+    }
+
+    /// Steps for `s` of simulated time (or until the goal ends, when `until_result`).
+    pub fn run_for(&mut self, s: f64) {
+        let until = self.now + Duration::from_secs_f64(s);
+        while self.now < until {
+            self.step();
+        }
+    }
+
+    /// The records the driver produced (for a bag), in order.
+    pub fn records(&self) -> impl Iterator<Item = &Record> {
+        self.outputs.iter().filter_map(|(_, o)| if let Output::Record(r) = o { Some(r) } else { None })
+    }
+
+    /// How many touches the driver reported so far.
+    pub fn touches(&self) -> usize {
+        self.outputs.iter().filter(|(_, o)| matches!(o, Output::Touch(_))).count()
+    }
+}
