@@ -99,3 +99,78 @@ fn a_bag_replayed_with_other_tuning_reports_the_first_mismatch() {
     let m = report.mismatch.expect("a different stiffness must not reproduce");
     assert!(m.topic.contains("equilibrium_pose") || m.topic.contains("impedance_setpoint"), "{m}");
 }
+
+fn write_png16(path: &std::path::Path, w: u32, h: u32, grey: &[u16]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(f), w, h);
+    enc.set_color(png::ColorType::Grayscale);
+    enc.set_depth(png::BitDepth::Sixteen);
+    let mut wr = enc.write_header().unwrap();
+    let bytes: Vec<u8> = grey.iter().flat_map(|g| g.to_be_bytes()).collect();
+    wr.write_image_data(&bytes).unwrap();
+}
+
+/// A goal on a scanned map (a 16-bit height image) recorded by the node's driver against the
+/// simulated arm: the bag carries the map's YAML and image, so it replays exactly and plots
+/// after the map files were edited and then deleted (the bag holds the map that was in use).
+#[test]
+fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
+    use touch_locator::bag::record::{BagEvent, BagSink};
+    use touch_locator::driver::Input;
+    use touch_locator::params::NodeParams;
+    use touch_locator::sim::node::{sim_goal, SimOptions};
+    use touch_locator::sim::pair::Pair;
+    let dir = tempfile::tempdir().unwrap();
+    let maps = dir.path().join("maps");
+    std::fs::create_dir_all(&maps).unwrap();
+    // 40 × 40 mm at 0.1 mm: a Ø20 mm housing 10 mm high with a Ø3.5 mm hole 5 mm deep.
+    let grey: Vec<u16> = (0..400 * 400)
+        .map(|i| {
+            let (x, y) = ((i % 400) as f64 * 1e-4 + 5e-5 - 0.02, (i / 400) as f64 * 1e-4 + 5e-5 - 0.02);
+            let r = (x * x + y * y).sqrt();
+            if r <= 0.00175 { 500 } else if r <= 0.01 { 1000 } else { 0 }
+        })
+        .collect();
+    write_png16(&maps.join("socket.png"), 400, 400, &grey);
+    let yaml = "name: scanned_socket\nresolution: 0.0001\nsize: [0.04, 0.04]\ngoal: hole\nbase_name: table\n\
+                height_image: socket.png\nheight_scale: 1.0e-5\nregions:\n  - {name: hole, height: 0.005}\n  - {name: housing, height: 0.01}\n";
+    let yaml_path = maps.join("scanned_socket.yaml");
+    std::fs::write(&yaml_path, yaml).unwrap();
+    let map = touch_locator::map::Map::load(&yaml_path).unwrap();
+    let sim = SimOptions { seed: 2, ..SimOptions::for_map(&yaml_path).unwrap() };
+    let bags = dir.path().join("bags");
+    let params = NodeParams {
+        maps_dir: maps.display().to_string(),
+        record_dir: bags.display().to_string(),
+        ..NodeParams::default()
+    };
+    let mut pair = Pair::new(&sim, params).unwrap();
+    let (goal, _) = sim_goal(&map, "scanned_socket", true).unwrap();
+    pair.step();
+    pair.send(Input::Goal { goal, id: "scanned".into() });
+    pair.run_for(0.05);
+    // Edited while the goal runs: the bag keeps the map in use, not the file's new text.
+    std::fs::write(maps.join("socket.png"), b"not an image any more").unwrap();
+    std::fs::write(&yaml_path, "name: edited\n").unwrap();
+    let result = pair.run_until_result(300.0).expect("a result");
+    assert_eq!(result.outcome, 0, "{}", result.message);
+    let mut sink = BagSink::default();
+    let mut written = None;
+    for r in pair.records().cloned().collect::<Vec<_>>() {
+        if let Some(BagEvent::Written(path)) = sink.apply(r) {
+            written = Some(path);
+        }
+    }
+    let path = written.expect("the bag was written");
+    std::fs::remove_dir_all(&maps).unwrap();
+    let bag = read_bag(&std::fs::read(&path).unwrap()).unwrap();
+    assert!(bag.truncated.is_none(), "{:?}", bag.truncated);
+    assert_eq!(bag.attachments.len(), 1, "the height image is attached");
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+    assert!(report.compared.values().sum::<usize>() > 100, "{}", report.summary());
+    assert_eq!(report.result.map(|r| r.touches), Some(result.touches));
+    std::fs::create_dir_all(dir.path().join("plots")).unwrap();
+    let pictures = touch_locator::plot::bag::plot_bag(&bag, &dir.path().join("plots")).unwrap();
+    assert_eq!(pictures.iter().filter(|p| p.extension().is_some_and(|x| x == "png")).count(), result.touches as usize);
+}
