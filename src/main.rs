@@ -6,8 +6,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use touch_locator::bench::{self, BenchPlan};
 use touch_locator::map::Map;
-use touch_locator::registration::{SearchParams, StrategyKind};
 use touch_locator::params::parse_ros_args;
+use touch_locator::registration::{SearchParams, StrategyKind};
 use touch_locator::sim::node::{run_sim, Fault, SimOptions};
 
 #[derive(Parser)]
@@ -133,6 +133,10 @@ struct DemoArgs {
     /// Cancel the goal after this many touches.
     #[arg(long)]
     cancel_after: Option<u32>,
+    /// Show the node's and the sim's logs here instead of in a log file beside the bag
+    /// (so does setting RUST_LOG).
+    #[arg(short, long)]
+    verbose: bool,
 }
 
 #[derive(clap::Args)]
@@ -359,8 +363,14 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         sim_args: args.fault.map(|f| vec!["--fault".to_string(), f]).unwrap_or_default(),
         node_params: args.params,
         max_touches: args.max_touches,
-        record_dir: (!args.no_record).then_some(args.record_dir),
         cancel_after: args.cancel_after,
+        log_file: (!args.verbose && std::env::var_os("RUST_LOG").is_none()).then(|| {
+            let stamp = touch_locator::bag::record::utc_stamp(
+                std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64),
+            );
+            args.record_dir.join(format!("{stamp}_demo_{}.log", args.seed))
+        }),
+        record_dir: (!args.no_record).then_some(args.record_dir),
     };
     let expect_hole = opts.cancel_after.is_none() && opts.sim_args.is_empty();
     let report = runtime()?.block_on(demo::run_demo(opts))?;

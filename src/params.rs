@@ -28,8 +28,8 @@ pub use file::load_params_file;
 use crate::registration::{tunable as search, SearchParams, SpiralParams, StrategyKind};
 use crate::touch::{tunable as touch, TouchParams, Workspace};
 pub use crate::tuning::{ParamError, Range, Tunable};
-use ros2_client::ParameterValue;
 use nalgebra::Point3;
+use ros2_client::ParameterValue;
 
 /// Parameters every ros2-client node has; accepted in params files and on the command line,
 /// handled by ros2-client itself.

@@ -315,38 +315,7 @@ impl Session {
                     events,
                 ),
                 Event::Tripped(trip) => {
-                    let (outcome, msg) = match trip {
-                        Trip::Force { measured_n, limit_n } => (
-                            GoalOutcome::ForceLimit,
-                            format!("force {measured_n:.1} N above max_force {limit_n:.1} N; backed off along the normal"),
-                        ),
-                        Trip::Stale { what, age_s } => (
-                            GoalOutcome::SensorFault,
-                            match (&self.pose_unusable, what) {
-                                (Some(why), Signal::Pose) => format!(
-                                    "Pose input stale ({:.0} ms old) while moving: joint states arrive but are unusable ({why}); holding position",
-                                    age_s * 1000.0
-                                ),
-                                _ => format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
-                            },
-                        ),
-                        Trip::Invalid { what } => {
-                            (GoalOutcome::SensorFault, format!("{what:?} input had NaN or infinite values; holding position"))
-                        }
-                        Trip::Blocked { height_m, normal_force_n } => (
-                            GoalOutcome::SensorFault,
-                            format!("descent blocked at {height_m:.4} m with {normal_force_n:.2} N along n: check force_sign and the workspace bounds"),
-                        ),
-                        Trip::RetractShort { height_m, short_m } => (
-                            GoalOutcome::SensorFault,
-                            format!(
-                                "retract: the TCP stayed {:.1} mm short of the safe height (at {height_m:.4} m) after arrival_timeout: \
-                                 the arm does not follow the equilibrium (controller not running, or the probe caught); \
-                                 the equilibrium stays at the safe height",
-                                short_m * 1000.0
-                            ),
-                        ),
-                    };
+                    let (outcome, msg) = trip_result(trip, self.pose_unusable.as_deref());
                     self.finish(outcome, msg, now_s, events);
                 }
                 Event::Contact(c) => events
@@ -420,5 +389,42 @@ impl Session {
         };
         self.finished = Some(r.clone());
         events.push(SessionEvent::Finished(r));
+    }
+}
+
+/// The outcome and message of a tripped touch; `pose_unusable` says why the joint states gave
+/// no pose, when they did not.
+fn trip_result(trip: Trip, pose_unusable: Option<&str>) -> (GoalOutcome, String) {
+    match trip {
+                Trip::Force { measured_n, limit_n } => (
+                    GoalOutcome::ForceLimit,
+                    format!("force {measured_n:.1} N above max_force {limit_n:.1} N; backed off along the normal"),
+                ),
+                Trip::Stale { what, age_s } => (
+                    GoalOutcome::SensorFault,
+                    match (pose_unusable, what) {
+                        (Some(why), Signal::Pose) => format!(
+                            "Pose input stale ({:.0} ms old) while moving: joint states arrive but are unusable ({why}); holding position",
+                            age_s * 1000.0
+                        ),
+                        _ => format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
+                    },
+                ),
+                Trip::Invalid { what } => {
+                    (GoalOutcome::SensorFault, format!("{what:?} input had NaN or infinite values; holding position"))
+                }
+                Trip::Blocked { height_m, normal_force_n } => (
+                    GoalOutcome::SensorFault,
+                    format!("descent blocked at {height_m:.4} m with {normal_force_n:.2} N along n: check force_sign and the workspace bounds"),
+                ),
+                Trip::RetractShort { height_m, short_m } => (
+                    GoalOutcome::SensorFault,
+                    format!(
+                        "retract: the TCP stayed {:.1} mm short of the safe height (at {height_m:.4} m) after arrival_timeout: \
+                         the arm does not follow the equilibrium (controller not running, or the probe caught); \
+                         the equilibrium stays at the safe height",
+                        short_m * 1000.0
+                    ),
+                ),
     }
 }

@@ -128,7 +128,13 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
         .map(|i| {
             let (x, y) = ((i % 400) as f64 * 1e-4 + 5e-5 - 0.02, (i / 400) as f64 * 1e-4 + 5e-5 - 0.02);
             let r = (x * x + y * y).sqrt();
-            if r <= 0.00175 { 500 } else if r <= 0.01 { 1000 } else { 0 }
+            if r <= 0.00175 {
+                500
+            } else if r <= 0.01 {
+                1000
+            } else {
+                0
+            }
         })
         .collect();
     write_png16(&maps.join("socket.png"), 400, 400, &grey);

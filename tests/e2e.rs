@@ -16,12 +16,10 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use touch_locator::map::Map;
-use touch_locator::tools::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
+use touch_locator::msgs::{JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch};
 use touch_locator::ros::context::{latched_qos, make_context_on, reliable_qos, sensor_qos};
-use touch_locator::msgs::{
-    JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch,
-};
 use touch_locator::sim::node::{base_from_map, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC};
+use touch_locator::tools::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
 
 /// The binary cargo built for these tests. The target folder may be shared with other
 /// checkouts of this crate that write the same path: [`exe`] runs a private copy, taken once.

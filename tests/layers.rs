@@ -47,7 +47,10 @@ fn module_of(rel: &Path) -> String {
 
 /// The file's text without its test code (a `tests.rs`, or what follows `#[cfg(test)]`).
 fn non_test_text(path: &Path) -> String {
-    if path.file_name().is_some_and(|n| n == "tests.rs" || n == "sim.rs" && path.parent().is_some_and(|d| d.ends_with("touch"))) {
+    if path
+        .file_name()
+        .is_some_and(|n| n == "tests.rs" || n == "sim.rs" && path.parent().is_some_and(|d| d.ends_with("touch")))
+    {
         return String::new();
     }
     let text = std::fs::read_to_string(path).unwrap();
@@ -90,7 +93,8 @@ fn no_module_uses_a_module_of_its_own_or_a_higher_layer() {
             continue;
         }
         let Some(own) = layer(&module) else {
-            violations.push(format!("{}: module `{module}` is in no layer (add it to LAYERS and the README)", rel.display()));
+            violations
+                .push(format!("{}: module `{module}` is in no layer (add it to LAYERS and the README)", rel.display()));
             continue;
         };
         let text = non_test_text(path);
@@ -100,10 +104,8 @@ fn no_module_uses_a_module_of_its_own_or_a_higher_layer() {
             }
             match layer(&used) {
                 Some(l) if l < own => {}
-                Some(l) => violations.push(format!(
-                    "{}: `{module}` (layer {own}) uses `crate::{used}` (layer {l})",
-                    rel.display()
-                )),
+                Some(l) => violations
+                    .push(format!("{}: `{module}` (layer {own}) uses `crate::{used}` (layer {l})", rel.display())),
                 None => violations.push(format!("{}: uses `crate::{used}`, which is in no layer", rel.display())),
             }
         }

@@ -100,14 +100,21 @@ fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
         for seed in 1..=3 {
             let r = run(map, "informed", true, seed, None, false);
             assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{map} seed {seed}: {}", r.result.message);
-            assert!(r.inside_true_hole, "{map} seed {seed}: hole_position {:?} not in the true hole", r.result.hole_position);
+            assert!(
+                r.inside_true_hole,
+                "{map} seed {seed}: hole_position {:?} not in the true hole",
+                r.result.hole_position
+            );
             assert!(
                 r.peak_contact_n <= touch.force_threshold_n + 1.0,
                 "{map} seed {seed}: contact force peaked at {:.2} N",
                 r.peak_contact_n
             );
             let per_touch = r.sim_s / f64::from(r.result.touches);
-            eprintln!("{map} seed {seed}: {} touches, {:.2} s sim, {per_touch:.2} s/touch, peak {:.2} N", r.result.touches, r.sim_s, r.peak_contact_n);
+            eprintln!(
+                "{map} seed {seed}: {} touches, {:.2} s sim, {per_touch:.2} s/touch, peak {:.2} N",
+                r.result.touches, r.sim_s, r.peak_contact_n
+            );
             if map == "audio_socket" {
                 audio.push(per_touch);
             }
@@ -164,11 +171,21 @@ fn a_retract_the_arm_does_not_follow_ends_in_a_sensor_fault_not_canceled() {
         let short_m = r.safe_m - r.tcp_at_cancel_m.unwrap();
         let code = r.result.outcome;
         if short_m > tol + 1e-4 {
-            assert_eq!(code, Outcome::SensorFault.code(), "cancel at {c:.2} s, {short_m:.4} m short: {}", r.result.message);
+            assert_eq!(
+                code,
+                Outcome::SensorFault.code(),
+                "cancel at {c:.2} s, {short_m:.4} m short: {}",
+                r.result.message
+            );
             assert!(r.result.message.contains("short of the safe height"), "{}", r.result.message);
             faults += 1;
         } else if short_m < tol - 1e-4 {
-            assert_eq!(code, Outcome::Canceled.code(), "cancel at {c:.2} s, {short_m:.4} m short: {}", r.result.message);
+            assert_eq!(
+                code,
+                Outcome::Canceled.code(),
+                "cancel at {c:.2} s, {short_m:.4} m short: {}",
+                r.result.message
+            );
         }
         c += 0.02;
     }

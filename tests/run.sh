@@ -14,6 +14,10 @@ step "build (fetches crates; nothing is fetched inside the namespace)"
 cargo build --release --locked --all-targets
 cargo test --release --locked --no-run
 
+step "lint: cargo fmt --check, cargo clippy -D warnings"
+cargo fmt --check
+cargo clippy --release --locked --all-targets -- -D warnings
+
 step "tests, inside a private network namespace with loopback only"
 if [ "$(id -u)" != 0 ]; then
   echo "tests/run.sh: needs root for the private network namespace (unshare -n)" >&2

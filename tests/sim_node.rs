@@ -8,11 +8,11 @@ use std::path::Path;
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 use touch_locator::kinematics::{Fr3Model, JOINT_NAMES};
-use touch_locator::ros::context::{latched_qos, make_context, node_name, reliable_qos, sensor_qos};
 use touch_locator::msgs::{
     message_type_name, Header, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
 };
 use touch_locator::params::RosArgs;
+use touch_locator::ros::context::{latched_qos, make_context, node_name, reliable_qos, sensor_qos};
 use touch_locator::sim::node::{
     default_urdf_path, run_sim, simulated_arm, SimOptions, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC, SETPOINT_TOPIC,
     WRENCH_TOPIC,

@@ -57,4 +57,3 @@ pub fn recorded_map(bag: &read::Bag) -> Result<crate::map::MapSources, BagError>
 
 /// The `touch_locator` metadata key naming the attachment that holds the map's height image.
 pub const MAP_IMAGE_KEY: &str = "map_image";
-

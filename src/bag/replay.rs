@@ -142,11 +142,10 @@ fn driver_of(bag: &Bag) -> Result<(Driver, u64), BagError> {
     let epoch_ns: u64 = meta(m, "epoch_ns")?.parse().map_err(|e| BagError::Format(format!("epoch_ns: {e}")))?;
     let map = LoadedMap::parse(recorded_map(bag)?).map_err(|e| BagError::Format(format!("recorded map: {e}")))?;
     let urdf = meta(m, "urdf")?.to_string();
-    let kinematics =
-        Fr3Model::from_urdf_str(&urdf).map_err(|e| BagError::Format(format!("recorded URDF: {e}")))?;
+    let kinematics = Fr3Model::from_urdf_str(&urdf).map_err(|e| BagError::Format(format!("recorded URDF: {e}")))?;
     let params = NodeParams::from_yaml(meta(m, "params")?).map_err(|e| BagError::Format(e.to_string()))?;
-    let table: BTreeMap<String, String> = serde_json::from_str(meta(m, "topics")?)
-        .map_err(|e| BagError::Format(format!("topic table: {e}")))?;
+    let table: BTreeMap<String, String> =
+        serde_json::from_str(meta(m, "topics")?).map_err(|e| BagError::Format(format!("topic table: {e}")))?;
     let topics = Topics(Role::ALL.iter().filter_map(|r| Some((*r, table.get(r.key())?.clone()))).collect());
     let first_seed = meta(m, "seed")?.parse().map_err(|e| BagError::Format(format!("seed: {e}")))?;
     let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed, params };

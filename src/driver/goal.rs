@@ -193,7 +193,7 @@ mod tests {
         let p = params();
         let mut maps = FileMaps::default();
         let mut check = |g: LocateHoleGoal, field: &str| {
-            let e = spec_of(&g, &p, &mut maps).err().expect("refused");
+            let e = spec_of(&g, &p, &mut maps).expect_err("refused");
             assert_eq!(e.outcome(), GoalOutcome::InvalidGoal, "{e}");
             let e = e.to_string();
             assert!(e.contains(field), "expected `{field}` in: {e}");

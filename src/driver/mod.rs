@@ -57,6 +57,8 @@ pub struct DriverConfig {
 }
 
 /// One input, as it arrived.
+// A goal is rare and each input is moved once into `handle`: boxing would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Input {
     Wrench(WrenchStamped),
@@ -64,7 +66,10 @@ pub enum Input {
     /// The 1 ms tick: motion, timeouts.
     Tick,
     /// A new goal (`id` names it in logs and bags).
-    Goal { goal: LocateHoleGoal, id: String },
+    Goal {
+        goal: LocateHoleGoal,
+        id: String,
+    },
     /// Cancel the goal in progress.
     Cancel,
     /// The parameters in force changed (validated by [`NodeParams::set`]).
@@ -74,15 +79,36 @@ pub enum Input {
 /// What an operator wants to see in the log; the pump logs them.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Notice {
-    GoalStarted { map: String, strategy: StrategyKind, initial_guess: [f64; 3] },
+    GoalStarted {
+        map: String,
+        strategy: StrategyKind,
+        initial_guess: [f64; 3],
+    },
     /// The goal ended before its first touch (invalid, no pose ...).
-    GoalRefused { outcome: GoalOutcome, message: String },
-    GoalWaitingForPose { topic: String },
-    GoalEnded { outcome: GoalOutcome, message: String, touches: u32, elapsed_s: f64 },
+    GoalRefused {
+        outcome: GoalOutcome,
+        message: String,
+    },
+    GoalWaitingForPose {
+        topic: String,
+    },
+    GoalEnded {
+        outcome: GoalOutcome,
+        message: String,
+        touches: u32,
+        elapsed_s: f64,
+    },
     CancelRequested,
-    ContactDetected { normal_force_n: f64 },
-    JointStatesUnusable { topic: String, why: String },
-    JointStatesUsable { topic: String },
+    ContactDetected {
+        normal_force_n: f64,
+    },
+    JointStatesUnusable {
+        topic: String,
+        why: String,
+    },
+    JointStatesUsable {
+        topic: String,
+    },
 }
 
 /// One thing to send or do, in order.
@@ -91,10 +117,16 @@ pub enum Output {
     /// The goal was accepted: the pump accepts it on the action server.
     Accepted,
     /// The goal was rejected (another one runs).
-    Rejected { reason: String },
+    Rejected {
+        reason: String,
+    },
     /// The new equilibrium: on the equilibrium-pose and impedance-setpoint topics.
     /// `contact_stop`: the stop of a contact, sent from the wrench sample that crossed.
-    Setpoint { pose: PoseStamped, setpoint: ImpedanceSetpoint, contact_stop: bool },
+    Setpoint {
+        pose: PoseStamped,
+        setpoint: ImpedanceSetpoint,
+        contact_stop: bool,
+    },
     Touch(Touch),
     SearchRegion(OccupancyGrid),
     Feedback(LocateHoleFeedback),
@@ -186,7 +218,13 @@ impl Driver {
         std::mem::take(&mut self.out)
     }
 
-    fn record<T: serde::Serialize>(&mut self, role: Role, at: Duration, msg: &T, with_stamp: Option<crate::msgs::Time>) {
+    fn record<T: serde::Serialize>(
+        &mut self,
+        role: Role,
+        at: Duration,
+        msg: &T,
+        with_stamp: Option<crate::msgs::Time>,
+    ) {
         if matches!(&self.state, State::Running(r) if r.recording) {
             self.out.push(Output::Record(Record::message(role, at, with_stamp, msg)));
         }

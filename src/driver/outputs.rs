@@ -1,11 +1,11 @@
 //! The driver's outputs as the messages the node sends: result, feedback, touch, search
 //! region, setpoint (pure; replay builds the same).
 
+use crate::map::Cell;
 use crate::msgs::{
     Header, ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, MapMetaData, OccupancyGrid, Point, Pose,
     PoseStamped, Quaternion, Time, Touch,
 };
-use crate::map::Cell;
 use crate::registration::{Progress, Search};
 use crate::session::{GoalOutcome, GoalResult, TouchRecord};
 use crate::touch::Setpoint;
@@ -103,4 +103,3 @@ pub fn search_region_msg(search: &Search, stamp: Time) -> OccupancyGrid {
         data,
     }
 }
-

@@ -55,8 +55,14 @@ impl Role {
     ];
 
     /// The outputs of the node (what replay compares).
-    pub const OUTPUTS: [Role; 6] =
-        [Role::EquilibriumPose, Role::ImpedanceSetpoint, Role::Touches, Role::SearchRegion, Role::Feedback, Role::Result];
+    pub const OUTPUTS: [Role; 6] = [
+        Role::EquilibriumPose,
+        Role::ImpedanceSetpoint,
+        Role::Touches,
+        Role::SearchRegion,
+        Role::Feedback,
+        Role::Result,
+    ];
 
     /// The ROS type of its messages.
     pub fn type_name(self) -> &'static str {

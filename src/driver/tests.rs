@@ -84,7 +84,8 @@ fn a_valid_goal_starts_with_a_setpoint() {
 #[test]
 fn each_goal_error_class_ends_with_its_outcome() {
     let invalid = Outcome::InvalidGoal.code();
-    let cases: Vec<(&str, Box<dyn Fn(&mut LocateHoleGoal)>, u8, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut LocateHoleGoal)>;
+    let cases: Vec<(&str, Edit, u8, &str)> = vec![
         ("empty map", Box::new(|g| g.map.clear()), invalid, "`map` is empty"),
         ("unknown map", Box::new(|g| g.map = "no_such_map".into()), invalid, "no_such_map"),
         ("bad field", Box::new(|g| g.initial_guess.x = f64::NAN), invalid, "`initial_guess`"),

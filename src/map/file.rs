@@ -242,7 +242,8 @@ fn levels_from_image(
         return Err(err("height_scale", format!("must be positive metres per grey level, got {scale}")));
     }
     let path = file.parent().unwrap_or(Path::new(".")).join(image);
-    let bytes = bytes.ok_or_else(|| err("height_image", format!("{}: the image's bytes were not given", path.display())))?;
+    let bytes =
+        bytes.ok_or_else(|| err("height_image", format!("{}: the image's bytes were not given", path.display())))?;
     let grey =
         read_grey_png(bytes, w, h).map_err(|reason| err("height_image", format!("{}: {reason}", path.display())))?;
 

@@ -328,7 +328,11 @@ fn ros_names() {
 fn the_bundled_config_is_the_table_rendered() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/config/touch_locator.yaml");
     let committed = std::fs::read_to_string(path).unwrap();
-    assert_eq!(committed, params_file_text(), "{path} drifted from the parameter table: regenerate it with `touch_locator params`");
+    assert_eq!(
+        committed,
+        params_file_text(),
+        "{path} drifted from the parameter table: regenerate it with `touch_locator params`"
+    );
     // And it loads back to exactly the defaults.
     let values = load_params_file(path, "touch_locator").unwrap();
     let mut p = NodeParams { sigma_d: 0.9, ..NodeParams::default() };

@@ -10,12 +10,15 @@
 //! height along the map normal `n = R₀ e_z` (Eq. 4). Whole cells keep the elimination exact.
 
 mod belief;
+mod choice;
 mod hypotheses;
 pub mod informed;
 mod params;
 mod sweep;
 
 pub use belief::Belief;
+pub use choice::paper_point;
+use choice::{choose, promote_belief, Mode, Next};
 pub use hypotheses::{Hypotheses, Hypothesis};
 pub use informed::InformedParams;
 pub use params::{tunable, HeightProbes, PaperPoint, ParamError, SearchParams, SpiralParams, StrategyKind};
@@ -120,28 +123,6 @@ pub enum SearchError {
     NotWaiting,
     #[error("contact point has a non-finite coordinate: {0:?}")]
     NonFinite([f64; 3]),
-}
-
-enum Mode {
-    /// paper, informed: exact elimination.
-    Discrete {
-        hyps: Option<Hypotheses>,
-    },
-    /// Alg. 2 (when needed), then the belief.
-    Probabilistic {
-        hyps: Option<Hypotheses>,
-        belief: Option<Belief>,
-    },
-    /// Shuffled grid offsets; `hyps` only to tell the base height, when unknown.
-    Random {
-        order: Vec<Cell>,
-        next: usize,
-        hyps: Option<Hypotheses>,
-    },
-    Sweep {
-        sweep: sweep::Sweep,
-        hyps: Option<Hypotheses>,
-    },
 }
 
 /// One search for the goal region.
@@ -546,129 +527,6 @@ impl Search {
         let z_goal = self.base_height()? + self.map.goal_region().height_m;
         Some(t + self.normal * (z_goal - self.normal.dot(&t.coords)))
     }
-}
-
-enum Next {
-    Touch(Cell, Phase),
-    Slide(Cell),
-    Stop(Outcome, &'static str),
-}
-
-const NO_HYPOTHESIS: &str = "no hypothesis left to choose a probe from";
-
-/// The strategy's choice of the next move.
-fn choose(mode: &mut Mode, rng: &mut Rng, map: &Map, params: &SearchParams, at: Cell) -> Next {
-    let goal = map.goal_cell;
-    let aim = |p: Cell| (goal.0 - p.0, goal.1 - p.1);
-    let inconsistent = Next::Stop(Outcome::Inconsistent, NO_HYPOTHESIS);
-    match mode {
-        Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
-        Mode::Discrete { hyps: Some(hyps) } => {
-            let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
-            if params.strategy == StrategyKind::Informed {
-                match informed::choose(map, hyps, rng, &params.informed) {
-                    Some(s) => Next::Touch(s.delta, phase),
-                    None => inconsistent,
-                }
-            } else if !hyps.is_resolved() {
-                Next::Touch(height_probe(map, hyps, rng, params.height_probes, &params.informed), phase)
-            } else {
-                match get_point(&hyps.list[0].cells, params.paper_point, rng) {
-                    Some(p) => Next::Touch(aim(p), phase),
-                    None => inconsistent,
-                }
-            }
-        }
-        Mode::Probabilistic { belief: Some(b), .. } => match b.estimate() {
-            // p_e is the current cell; the goal is `goal − p_e` away from here.
-            Some(pe) => Next::Touch((at.0 + goal.0 - pe.0, at.1 + goal.1 - pe.1), Phase::Registration),
-            None => inconsistent,
-        },
-        Mode::Probabilistic { hyps: Some(hyps), belief: None } => {
-            Next::Touch(height_probe(map, hyps, rng, params.height_probes, &params.informed), Phase::HeightEstimation)
-        }
-        Mode::Random { order, next, .. } => {
-            if order.is_empty() {
-                *order = random_order(map, params.random_grid_m, rng);
-            }
-            while let Some(&d) = order.get(*next) {
-                *next += 1;
-                if d != (0, 0) {
-                    return Next::Touch(d, Phase::Registration);
-                }
-            }
-            Next::Stop(Outcome::NotFound, "every grid point of the search area was touched")
-        }
-        Mode::Sweep { sweep, hyps } => {
-            let jump = sweep.wants_jump(hyps.as_ref(), map);
-            match sweep.next(jump, hyps.as_ref(), map, rng) {
-                sweep::Step::Slide(d) => Next::Slide(d),
-                sweep::Step::Touch(d) => Next::Touch(d, Phase::Moving),
-                sweep::Step::GiveUp(why) => Next::Stop(Outcome::NotFound, why),
-            }
-        }
-    }
-}
-
-/// After Alg. 2 (or at once with a known base height) the belief takes over.
-fn promote_belief(hyps: &mut Option<Hypotheses>, belief: &mut Option<Belief>, at: Cell) {
-    if let Some(h) = hyps {
-        if h.is_resolved() {
-            *belief = Belief::uniform(&h.list[0].cells, at);
-        }
-    }
-}
-
-/// GetPoint of Algorithm 1: the centroid when it is in the set, else the closest cell.
-pub fn paper_point(cells: &CellSet) -> Option<Cell> {
-    let c = cells.centroid()?;
-    let rc = (c.0.round() as i32, c.1.round() as i32);
-    if cells.contains(rc) {
-        Some(rc)
-    } else {
-        cells.closest_to(c)
-    }
-}
-
-fn get_point(cells: &CellSet, mode: PaperPoint, rng: &mut Rng) -> Option<Cell> {
-    match mode {
-        PaperPoint::Closest => paper_point(cells),
-        PaperPoint::Random => {
-            let c = cells.centroid()?;
-            let rc = (c.0.round() as i32, c.1.round() as i32);
-            if cells.contains(rc) {
-                Some(rc)
-            } else {
-                cells.nth(rng.below(cells.count()))
-            }
-        }
-    }
-}
-
-/// A probe while the base height is unknown.
-fn height_probe(map: &Map, hyps: &Hypotheses, rng: &mut Rng, mode: HeightProbes, informed: &InformedParams) -> Cell {
-    match mode {
-        HeightProbes::Informed => informed::choose(map, hyps, rng, informed).map_or((0, 0), |s| s.delta),
-        HeightProbes::Random => {
-            let (hw, hh) = (map.width as f64 / 2.0, map.height as f64 / 2.0);
-            (rng.range(-hw, hw).round() as i32, rng.range(-hh, hh).round() as i32)
-        }
-    }
-}
-
-/// The random baseline's grid over the search area, shuffled: every offset `p_g − c` for a
-/// grid cell c of the map, which is where the goal can be from a first touch anywhere.
-fn random_order(map: &Map, grid_m: f64, rng: &mut Rng) -> Vec<Cell> {
-    let step = (grid_m / map.resolution_m).round().max(1.0) as usize;
-    let g = map.goal_cell;
-    let mut order: Vec<Cell> = (0..map.height)
-        .step_by(step)
-        .flat_map(|y| (0..map.width).step_by(step).map(move |x| (g.0 - x as i32, g.1 - y as i32)))
-        .collect();
-    for i in (1..order.len()).rev() {
-        order.swap(i, rng.below(i + 1));
-    }
-    order
 }
 
 #[cfg(test)]

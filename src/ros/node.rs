@@ -10,7 +10,8 @@
 //! (ros2-client's `send_result_response` waits for the client to ask), so the loop never
 //! blocks on a client.
 
-use super::context::{action_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
+use super::context::{action_qos, make_context, reliable_qos, resolve, sensor_qos, RosError};
+use super::params::{make_node, ParamStore};
 use crate::bag::record::{BagEvent, BagSink};
 use crate::driver::maps::FileMaps;
 use crate::driver::record::Topics;
@@ -20,15 +21,14 @@ use crate::msgs::{
     ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Outcome,
     PoseStamped, Touch, WrenchStamped,
 };
-use crate::params::{load_params_file, NodeParams, ParamsError, RosArgs};
+use crate::params::{NodeParams, RosArgs};
 use anyhow::{Context as _, Result};
 use futures::StreamExt;
 use ros2_client::action::{self, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
 use ros2_client::qos::History;
-use ros2_client::{ActionTypeName, MessageTypeName, Node, NodeOptions, ParameterValue, Publisher, ServiceMapping};
+use ros2_client::{ActionTypeName, MessageTypeName, Node, Publisher, ServiceMapping};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use tokio::sync::mpsc;
 use tracing::{debug, info, info_span, warn, Instrument};
@@ -56,52 +56,6 @@ pub fn find_resource(path: &std::path::Path) -> PathBuf {
         bundled
     } else {
         path.to_path_buf()
-    }
-}
-
-/// The parameters from the defaults, `--params-file`s and `-p` overrides, in that order.
-pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsError> {
-    let mut params = NodeParams::default();
-    for file in &ros.params_files {
-        let values = load_params_file(file, node)?;
-        params.apply(&file.display().to_string(), &values)?;
-    }
-    params.apply("--ros-args -p", &ros.param_overrides(node))?;
-    Ok(params)
-}
-
-/// The parameters as `ros2 param set` changes them: validated there, picked up by the loop.
-pub struct ParamStore {
-    params: Mutex<NodeParams>,
-    version: AtomicU64,
-}
-
-impl ParamStore {
-    fn new(params: NodeParams) -> ParamStore {
-        ParamStore { params: Mutex::new(params), version: AtomicU64::new(0) }
-    }
-
-    fn lock(&self) -> std::sync::MutexGuard<'_, NodeParams> {
-        self.params.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
-    }
-
-    fn check(&self, name: &str, value: &ParameterValue) -> Result<(), String> {
-        self.lock().check(name, value).map_err(|e| e.to_string())
-    }
-
-    fn set(&self, name: &str, value: &ParameterValue) -> Result<(), String> {
-        self.lock().set(name, value).map_err(|e| e.to_string())?;
-        self.version.fetch_add(1, Ordering::Release);
-        Ok(())
-    }
-
-    /// The parameters, when they changed since `seen` (which is updated).
-    fn changed_since(&self, seen: &mut u64) -> Option<NodeParams> {
-        let now = self.version.load(Ordering::Acquire);
-        (now != *seen).then(|| {
-            *seen = now;
-            self.lock().clone()
-        })
     }
 }
 
@@ -135,7 +89,7 @@ struct ActiveGoal {
 pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output = ()>) -> Result<()> {
     let name = cli.ros.node_name("touch_locator").to_string();
     let namespace = cli.ros.namespace(&name).to_string();
-    let params = initial_params(&cli.ros, &name)?;
+    let params = super::params::initial_params(&cli.ros, &name)?;
     let kinematics = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
     // Bags carry the model the poses were computed with.
     let urdf = std::fs::read_to_string(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
@@ -153,35 +107,6 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed: 1, params };
     let driver = Driver::new(config, Box::new(FileMaps::default()));
     pump(driver, inputs, outputs, store, stop).await
-}
-
-/// The node, its parameters declared, validated and set through `store`.
-fn make_node(
-    context: &ros2_client::Context,
-    namespace: &str,
-    name: &str,
-    params: &NodeParams,
-    store: Arc<ParamStore>,
-) -> Result<Node> {
-    let (validator, setter) = (store.clone(), store);
-    // ros2-client runs the set action for every declared value at creation: log only later sets.
-    let ready = Arc::new(AtomicBool::new(false));
-    let ready_in_setter = ready.clone();
-    let options = params
-        .values()
-        .into_iter()
-        .fold(NodeOptions::new().enable_rosout(true), |o, (n, v)| o.declare_parameter(n, v))
-        .parameter_validator(Box::new(move |n, v| validator.check(n, v)))
-        .parameter_set_action(Box::new(move |n, v| {
-            let r = setter.set(n, v);
-            if r.is_ok() && ready_in_setter.load(Ordering::Relaxed) {
-                info!("parameter {n} = {}", show(v));
-            }
-            r
-        }));
-    let node = context.new_node(node_name(namespace, name)?, options).map_err(|e| anyhow::anyhow!("node: {e:?}"))?;
-    ready.store(true, Ordering::Relaxed);
-    Ok(node)
 }
 
 /// Subscriptions, publishers and the action server, on the names the parameters and remaps give.
@@ -351,6 +276,10 @@ async fn send(
             }
             Output::Touch(msg) => {
                 if let Some(a) = active.as_mut() {
+                    let c = &msg.contact;
+                    info!(parent: &a.touch_span, touch = msg.index, region = %msg.region_name, phase = %msg.phase,
+                        "touch {}: contact ({:.4}, {:.4}, {:.4}) on `{}`, {:.1} mm² left",
+                        msg.index, c.x, c.y, c.z, msg.region_name, msg.candidate_area * 1e6);
                     a.touch_span = info_span!(parent: &a.span, "touch", n = msg.index + 1);
                 }
                 publish(&outputs.touches, msg, "touch");
@@ -490,14 +419,4 @@ fn spawn_receivers(
 
 fn dds<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow::Error::new(RosError::Dds(format!("{e:?}")))
-}
-
-fn show(v: &ParameterValue) -> String {
-    match v {
-        ParameterValue::Double(d) => d.to_string(),
-        ParameterValue::Integer(i) => i.to_string(),
-        ParameterValue::String(s) => format!("{s:?}"),
-        ParameterValue::Boolean(b) => b.to_string(),
-        other => format!("{other:?}"),
-    }
 }

@@ -30,12 +30,13 @@ pub use fault::{ApproachCounter, Fault, APPROACH_SPEED_MPS, APPROACH_ZONE_M, SPI
 
 use crate::kinematics::{Fr3Model, KinematicsError};
 use crate::map::{Map, MapError};
-use crate::rng::Rng;
-use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
 use crate::msgs::{
-    message_type_name, LocateHoleGoal, Quaternion, ImpedanceSetpoint, JointState, PointStamped, PoseStamped, RosType, Time, WrenchStamped,
+    message_type_name, ImpedanceSetpoint, JointState, LocateHoleGoal, PointStamped, PoseStamped, Quaternion, RosType,
+    Time, WrenchStamped,
 };
 use crate::params::RosArgs;
+use crate::rng::Rng;
+use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
 use crate::sim::{Placement, Plant, PlantConfig, PlantError};
 use nalgebra::{Point3, Rotation3, UnitQuaternion, Vector3};
 use ros2_client::{Node, NodeOptions, Publisher, QosProfile, Subscription};
@@ -188,7 +189,6 @@ pub fn sim_goal(map: &Map, map_name: &str, base_height_known: bool) -> Result<(L
     };
     Ok((goal, z0))
 }
-
 
 /// The simulated arm of `opts`, at the ready pose: loads the map and the URDF, draws the
 /// placement from the seed. Deterministic: the same options give the same arm.

@@ -43,10 +43,8 @@ impl Pair {
     pub fn with_maps(sim: &SimOptions, params: NodeParams, maps: Box<dyn MapSource>) -> Result<Pair, SimError> {
         let arm = simulated_arm(sim)?;
         let urdf_path = sim.urdf.clone().unwrap_or_else(super::node::default_urdf_path);
-        let urdf = std::fs::read_to_string(&urdf_path).map_err(|e| SimError::Option {
-            field: "urdf",
-            reason: format!("{}: {e}", urdf_path.display()),
-        })?;
+        let urdf = std::fs::read_to_string(&urdf_path)
+            .map_err(|e| SimError::Option { field: "urdf", reason: format!("{}: {e}", urdf_path.display()) })?;
         let kinematics = Fr3Model::from_urdf_str(&urdf)?;
         let topics = Topics::defaults(&params);
         let config = DriverConfig { kinematics, urdf, topics, epoch_ns: PAIR_EPOCH_NS, first_seed: 1, params };
@@ -93,7 +91,7 @@ impl Pair {
         if let Some(w) = self.arm.wrench_message(stamp) {
             self.send(Input::Wrench(w));
         }
-        if self.ticks % u64::from(self.joint_state_every.max(1)) == 0 {
+        if self.ticks.is_multiple_of(u64::from(self.joint_state_every.max(1))) {
             let _ = self.arm.update_joints();
             let js = self.arm.joint_state_message(stamp);
             self.send(Input::JointState(js));

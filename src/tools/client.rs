@@ -3,10 +3,8 @@
 //! and `touch_locator bench-latency`. Everything here that opens DDS belongs inside a
 //! private network namespace.
 
+use crate::msgs::{message_type_name, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, RosType, Touch};
 use crate::ros::context::{reliable_qos, resolve};
-use crate::msgs::{
-    message_type_name, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, RosType, Touch,
-};
 use anyhow::{anyhow, bail, Context as _, Result};
 use futures::StreamExt;
 use ros2_client::action::{ActionClient, ActionClientQosPolicies, GoalId, SendGoalResponse};
@@ -27,8 +25,24 @@ pub struct Children(Vec<(String, Child)>);
 impl Children {
     /// Starts `exe args…` with `env` added to this process's environment.
     pub fn spawn(&mut self, name: &str, exe: &Path, args: &[String], env: &[(&str, String)]) -> Result<()> {
+        self.spawn_logged(name, exe, args, env, None)
+    }
+
+    /// [`Children::spawn`] with the child's stdout and stderr appended to `log` (the terminal
+    /// when `None`).
+    pub fn spawn_logged(
+        &mut self,
+        name: &str,
+        exe: &Path,
+        args: &[String],
+        env: &[(&str, String)],
+        log: Option<&std::fs::File>,
+    ) -> Result<()> {
         let mut cmd = Command::new(exe);
         cmd.args(args).stdin(Stdio::null());
+        if let Some(f) = log {
+            cmd.stdout(f.try_clone().context("log file")?).stderr(f.try_clone().context("log file")?);
+        }
         for (k, v) in env {
             cmd.env(k, v);
         }

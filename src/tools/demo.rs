@@ -7,9 +7,9 @@
 //! itself when started as root outside one) and every participant is bound to loopback.
 
 use super::client::{self, Children, ClientNode};
-use crate::ros::context::{latched_qos, make_context, reliable_qos};
-use crate::msgs::{LocateHoleResult, Point, PointStamped, Touch};
 use crate::map::Map;
+use crate::msgs::{LocateHoleResult, Point, PointStamped, Touch};
+use crate::ros::context::{latched_qos, make_context, reliable_qos};
 use crate::sim::node::base_from_map;
 use anyhow::{bail, Context as _, Result};
 use nalgebra::Point3;
@@ -35,6 +35,8 @@ pub struct DemoOptions {
     pub record_dir: Option<PathBuf>,
     /// Cancel the goal after this many touches.
     pub cancel_after: Option<u32>,
+    /// Where the node's and the sim's logs go (`None`: the terminal).
+    pub log_file: Option<PathBuf>,
 }
 
 /// How the demo went, for the caller to judge.
@@ -48,6 +50,8 @@ pub struct DemoReport {
     pub wall_s: f64,
     /// The goal's bag, when recording.
     pub bag: Option<PathBuf>,
+    /// The node's and the sim's log, when not on the terminal.
+    pub log_file: Option<PathBuf>,
 }
 
 /// Whether this process sees only the loopback interface (a private network namespace).
@@ -83,25 +87,12 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let (mut goal, z0) = client::sim_goal(&map, &opts.map, !opts.unknown_height)?;
     goal.strategy = opts.strategy.clone();
     goal.max_touches = opts.max_touches;
-    let exe = std::env::current_exe().context("cannot find this executable")?;
-    let sim_args = client::sim_args(&map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
-    let mut node_params = opts.node_params.clone();
-    if let Some(dir) = &opts.record_dir {
-        std::fs::create_dir_all(dir).with_context(|| format!("bag folder {}", dir.display()))?;
-        let dir = dir.canonicalize().unwrap_or_else(|_| dir.clone());
-        node_params.insert(0, format!("record_dir:={}", dir.display()));
-    }
-    let node_args = client::node_args(&opts.maps_dir, &node_params);
-    let mut children = Children::default();
-    children.spawn("simulated FR3", &exe, &sim_args, &[])?;
-    children.spawn("node", &exe, &node_args, &[])?;
-
+    let _children = start_children(&opts, &map_path, z0)?;
     let context = make_context(true)?;
     let mut node = ClientNode::new(&context, "touch_locator_demo")?;
     let truth_sub = node.subscribe::<PointStamped>("/touch_locator_sim/true_hole", latched_qos())?;
     let touches_sub = node.subscribe::<Touch>("/touch_locator/touches", reliable_qos(100))?;
     let action = node.locate_hole_client("/touch_locator/locate_hole")?;
-
     println!(
         "demo: map `{}`, strategy `{}`, seed {}, base height {}",
         map.name,
@@ -124,36 +115,72 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
                 eprintln!("demo: cancel not sent: {e:?}");
             }
         }
-        let c = &t.contact;
-        println!(
-            "  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
-            t.index,
-            c.x,
-            c.y,
-            c.z,
-            t.region_name,
-            t.phase,
-            t.force_n,
-            t.candidate_area * 1e6
-        );
+        print_touch(t);
     })
     .await?;
-    let result = run.result;
     // The truth is latched (and republished every second).
     let true_hole = client::next_message(&truth_sub, Duration::from_secs(5))
         .await
         .map(|p| Point3::new(p.point.x, p.point.y, p.point.z));
     let wall_s = started.elapsed().as_secs_f64();
-    let n = base_from_map(&map) * nalgebra::Vector3::z();
+    let (error_m, inside_true_hole) = judge(&map, &run.result, true_hole);
+    let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
+    Ok(DemoReport { result: run.result, true_hole, error_m, inside_true_hole, wall_s, bag, log_file: opts.log_file })
+}
+
+/// Starts the simulated FR3 and the node, their logs into the demo's log file if it has one.
+fn start_children(opts: &DemoOptions, map_path: &std::path::Path, z0: f64) -> Result<Children> {
+    let exe = std::env::current_exe().context("cannot find this executable")?;
+    let sim_args = client::sim_args(map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
+    let mut node_params = opts.node_params.clone();
+    if let Some(dir) = &opts.record_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("bag folder {}", dir.display()))?;
+        let dir = dir.canonicalize().unwrap_or_else(|_| dir.clone());
+        node_params.insert(0, format!("record_dir:={}", dir.display()));
+    }
+    let node_args = client::node_args(&opts.maps_dir, &node_params);
+    let log = match &opts.log_file {
+        Some(path) => {
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).with_context(|| format!("log folder {}", dir.display()))?;
+            }
+            println!("demo: the node's and the sim's logs go to {} (-v shows them here)", path.display());
+            Some(std::fs::File::create(path).with_context(|| format!("log file {}", path.display()))?)
+        }
+        None => None,
+    };
+    let mut children = Children::default();
+    children.spawn_logged("simulated FR3", &exe, &sim_args, &[], log.as_ref())?;
+    children.spawn_logged("node", &exe, &node_args, &[], log.as_ref())?;
+    Ok(children)
+}
+
+fn print_touch(t: &Touch) {
+    let c = &t.contact;
+    println!(
+        "  touch {:>2}: contact ({:.4}, {:.4}, {:.4}) on `{}`  [{}]  {:.1} N, {:.2} mm² left",
+        t.index,
+        c.x,
+        c.y,
+        c.z,
+        t.region_name,
+        t.phase,
+        t.force_n,
+        t.candidate_area * 1e6
+    );
+}
+
+/// How far `hole_position` lies from the true hole centre in the map plane, and whether it
+/// is inside the true hole.
+fn judge(map: &Map, result: &LocateHoleResult, true_hole: Option<Point3<f64>>) -> (Option<f64>, bool) {
+    let n = base_from_map(map) * nalgebra::Vector3::z();
     let hole = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
     let error_m = true_hole.map(|t| {
         let d = hole - t;
         (d - n * n.dot(&d)).norm()
     });
     let radius = (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
-    let inside = result.outcome == LocateHoleResult::SUCCEEDED && error_m.is_some_and(|e| e <= radius);
-    let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
-    Ok(DemoReport { result, true_hole, error_m, inside_true_hole: inside, wall_s, bag })
+    (error_m, result.outcome == LocateHoleResult::SUCCEEDED && error_m.is_some_and(|e| e <= radius))
 }
 
 /// The bag the node wrote in `dir` since `since` (it is closed before the result is sent).
@@ -194,5 +221,8 @@ pub fn print_report(r: &DemoReport) {
     }
     if let Some(b) = &r.bag {
         println!("demo: bag {}", b.display());
+    }
+    if let Some(l) = &r.log_file {
+        println!("demo: log {}", l.display());
     }
 }

@@ -11,10 +11,10 @@
 //! the search goes on; goals are sent again until enough contacts are measured.
 
 use super::client::{self, Children, ClientNode};
-use crate::ros::context::{make_context, reliable_qos, sensor_qos};
-use crate::msgs::{Header, JointState, PoseStamped, Time, Vector3 as MsgVector3, Wrench, WrenchStamped};
 use crate::kinematics::{Fr3Model, JOINT_NAMES};
 use crate::map::Map;
+use crate::msgs::{Header, JointState, PoseStamped, Time, Vector3 as MsgVector3, Wrench, WrenchStamped};
+use crate::ros::context::{make_context, reliable_qos, sensor_qos};
 use crate::sim::node::{base_from_map, default_urdf_path, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC, WRENCH_TOPIC};
 use anyhow::{bail, Context as _, Result};
 use futures::StreamExt;

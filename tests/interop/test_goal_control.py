@@ -163,3 +163,29 @@ def test_parameters_through_the_parameter_services(sim_and_node):
     assert "parameter sigma_d = 0.3" in log
     assert "parameter n_d =" not in log
     assert 'parameter sigma_d = "abc"' not in log
+
+
+def test_a_goals_own_budget_holds_while_the_parameter_changes(sim_and_node):
+    """A goal with `max_touches: 2` ends after at most 2 touches, even when an operator sets
+    the node's `max_touches` parameter while it runs (the parameter is for goals that leave
+    the field 0; the node once overwrote the goal's budget with it every tick)."""
+    from rclpy.parameter import Parameter
+    from rclpy.parameter_client import AsyncParameterClient
+    from touch_locator_msgs.action import LocateHole
+
+    peer, _, _ = sim_and_node
+    peers.wait_for_node(peer)
+    params = AsyncParameterClient(peer.node, "/touch_locator")
+    peer.spin_until(params.services_are_ready, 30, "the parameter services of /touch_locator")
+    feedback = []
+    client = peers.action_client(peer)
+    handle = peers.send_goal(peer, client, peers.make_goal(strategy="paper", max_touches=2), feedback=feedback.append)
+    assert handle.accepted
+    peer.spin_until(lambda: feedback, 60, "the first touch's feedback")
+    results = peer.wait(params.set_parameters([Parameter("max_touches", value=50)]), 10, "set max_touches").results
+    assert results[0].successful, results[0].reason
+    response = peer.wait(handle.get_result_async(), 120, "the result of the 2-touch goal")
+    r = response.result
+    assert r.touches <= 2, f"{r.touches} touches: {r.message}"
+    assert r.outcome in (LocateHole.Result.NOT_FOUND, LocateHole.Result.SUCCEEDED), r.message
+    assert max(f.feedback.touch for f in feedback) <= 2
