@@ -76,6 +76,10 @@ pub struct Tunable {
 }
 
 impl Tunable {
+    pub const fn new(name: &'static str, unit: &'static str, range: Range) -> Tunable {
+        Tunable { name, unit, range }
+    }
+
     /// The range with its unit, as refusals show it: `(0, 50] N`.
     pub fn range_text(&self) -> String {
         if self.unit.is_empty() {

@@ -146,18 +146,15 @@ pub use crate::tuning::ParamError;
 pub mod tunable {
     use super::StrategyKind;
     use crate::tuning::{Range, Tunable};
-    const fn t(name: &'static str, unit: &'static str, range: Range) -> Tunable {
-        Tunable { name, unit, range }
-    }
-    pub const STRATEGY: Tunable = t("strategy", "", Range::OneOf(&StrategyKind::NAMES));
-    pub const MAX_TOUCHES: Tunable = t("max_touches", "", Range::Count { min: 1, max: 100_000 });
-    pub const SIGMA_D: Tunable = t("sigma_d", "of ‖d‖", Range::real(0.0, false, 1.0, false));
-    pub const N_D: Tunable = t("n_d", "", Range::Count { min: 1, max: 200 });
-    pub const DELTA_R: Tunable = t("delta_r", "m", Range::real(0.0, true, 0.001, false));
-    pub const GAMMA: Tunable = t("gamma", "turns per step", Range::real(0.0, true, 0.5, true));
-    pub const DELTA_MIN: Tunable = t("delta_min", "m", Range::real(0.0, true, 0.01, false));
-    pub const MAX_RADIUS: Tunable = t("max_radius", "m", Range::real(0.0, true, 1.0, false));
-    pub const RANDOM_GRID: Tunable = t("random_grid", "m", Range::real(0.0, true, 0.01, false));
+    pub const STRATEGY: Tunable = Tunable::new("strategy", "", Range::OneOf(&StrategyKind::NAMES));
+    pub const MAX_TOUCHES: Tunable = Tunable::new("max_touches", "", Range::Count { min: 1, max: 100_000 });
+    pub const SIGMA_D: Tunable = Tunable::new("sigma_d", "of ‖d‖", Range::real(0.0, false, 1.0, false));
+    pub const N_D: Tunable = Tunable::new("n_d", "", Range::Count { min: 1, max: 200 });
+    pub const DELTA_R: Tunable = Tunable::new("delta_r", "m", Range::real(0.0, true, 0.001, false));
+    pub const GAMMA: Tunable = Tunable::new("gamma", "turns per step", Range::real(0.0, true, 0.5, true));
+    pub const DELTA_MIN: Tunable = Tunable::new("delta_min", "m", Range::real(0.0, true, 0.01, false));
+    pub const MAX_RADIUS: Tunable = Tunable::new("max_radius", "m", Range::real(0.0, true, 1.0, false));
+    pub const RANDOM_GRID: Tunable = Tunable::new("random_grid", "m", Range::real(0.0, true, 0.01, false));
 }
 
 impl SearchParams {

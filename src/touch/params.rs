@@ -83,32 +83,31 @@ pub struct TouchParams {
 /// The operator-tunable fields: ROS name, unit and range, owned here once.
 pub mod tunable {
     use crate::tuning::{Range, Tunable};
-    const fn t(name: &'static str, unit: &'static str, range: Range) -> Tunable {
-        Tunable { name, unit, range }
-    }
-    pub const FORCE_THRESHOLD: Tunable = t("force_threshold", "N", Range::real(0.0, true, 50.0, false));
-    pub const MAX_FORCE: Tunable = t("max_force", "N", Range::real(0.0, true, 100.0, false));
-    pub const APPROACH_SPEED: Tunable = t("approach_speed", "m/s", Range::real(0.0, true, 0.05, false));
-    pub const TRAVEL_SPEED: Tunable = t("travel_speed", "m/s", Range::real(0.0, true, 0.25, false));
-    pub const NORMAL_STIFFNESS: Tunable = t("normal_stiffness", "N/m", Range::real(10.0, false, 3000.0, false));
-    pub const LATERAL_STIFFNESS: Tunable = t("lateral_stiffness", "N/m", Range::real(10.0, false, 5000.0, false));
-    pub const WRENCH_TIMEOUT: Tunable = t("wrench_timeout", "s", Range::real(0.001, true, 1.0, false));
-    pub const WORKSPACE_MIN: Tunable = t("workspace_min", "m", Range::Box3 { limit: 1.5 });
-    pub const WORKSPACE_MAX: Tunable = t("workspace_max", "m", Range::Box3 { limit: 1.5 });
-    pub const FORCE_SIGN: Tunable = t("force_sign", "", Range::Sign);
+    pub const FORCE_THRESHOLD: Tunable = Tunable::new("force_threshold", "N", Range::real(0.0, true, 50.0, false));
+    pub const MAX_FORCE: Tunable = Tunable::new("max_force", "N", Range::real(0.0, true, 100.0, false));
+    pub const APPROACH_SPEED: Tunable = Tunable::new("approach_speed", "m/s", Range::real(0.0, true, 0.05, false));
+    pub const TRAVEL_SPEED: Tunable = Tunable::new("travel_speed", "m/s", Range::real(0.0, true, 0.25, false));
+    pub const NORMAL_STIFFNESS: Tunable =
+        Tunable::new("normal_stiffness", "N/m", Range::real(10.0, false, 3000.0, false));
+    pub const LATERAL_STIFFNESS: Tunable =
+        Tunable::new("lateral_stiffness", "N/m", Range::real(10.0, false, 5000.0, false));
+    pub const WRENCH_TIMEOUT: Tunable = Tunable::new("wrench_timeout", "s", Range::real(0.001, true, 1.0, false));
+    pub const WORKSPACE_MIN: Tunable = Tunable::new("workspace_min", "m", Range::Box3 { limit: 1.5 });
+    pub const WORKSPACE_MAX: Tunable = Tunable::new("workspace_max", "m", Range::Box3 { limit: 1.5 });
+    pub const FORCE_SIGN: Tunable = Tunable::new("force_sign", "", Range::Sign);
     // Not ROS parameters (yet); ranges checked all the same.
-    pub const ROTATION_SPEED: Tunable = t("rotation_speed", "rad/s", Range::real(0.0, true, 2.5, false));
+    pub const ROTATION_SPEED: Tunable = Tunable::new("rotation_speed", "rad/s", Range::real(0.0, true, 2.5, false));
     pub const ROTATIONAL_STIFFNESS: Tunable =
-        t("rotational_stiffness", "N·m/rad", Range::real(0.0, true, 300.0, false));
-    pub const DAMPING_RATIO: Tunable = t("damping_ratio", "", Range::real(0.0, true, 2.0, false));
-    pub const NO_CONTACT_MARGIN: Tunable = t("no_contact_margin", "m", Range::real(0.0, false, 0.1, false));
-    pub const SETTLE: Tunable = t("settle", "s", Range::real(0.0, false, 5.0, false));
-    pub const TARE: Tunable = t("tare", "s", Range::real(0.0, true, 5.0, false));
-    pub const TARE_MIN_SAMPLES: Tunable = t("tare_min_samples", "", Range::Count { min: 1, max: 10_000 });
-    pub const RELEASE: Tunable = t("release", "s", Range::real(0.0, false, 5.0, false));
-    pub const BACKOFF: Tunable = t("backoff", "m", Range::real(0.0, false, 0.05, false));
-    pub const ARRIVAL_TIMEOUT: Tunable = t("arrival_timeout", "s", Range::real(0.0, true, 10.0, false));
-    pub const ARRIVAL_TOLERANCE: Tunable = t("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
+        Tunable::new("rotational_stiffness", "N·m/rad", Range::real(0.0, true, 300.0, false));
+    pub const DAMPING_RATIO: Tunable = Tunable::new("damping_ratio", "", Range::real(0.0, true, 2.0, false));
+    pub const NO_CONTACT_MARGIN: Tunable = Tunable::new("no_contact_margin", "m", Range::real(0.0, false, 0.1, false));
+    pub const SETTLE: Tunable = Tunable::new("settle", "s", Range::real(0.0, false, 5.0, false));
+    pub const TARE: Tunable = Tunable::new("tare", "s", Range::real(0.0, true, 5.0, false));
+    pub const TARE_MIN_SAMPLES: Tunable = Tunable::new("tare_min_samples", "", Range::Count { min: 1, max: 10_000 });
+    pub const RELEASE: Tunable = Tunable::new("release", "s", Range::real(0.0, false, 5.0, false));
+    pub const BACKOFF: Tunable = Tunable::new("backoff", "m", Range::real(0.0, false, 0.05, false));
+    pub const ARRIVAL_TIMEOUT: Tunable = Tunable::new("arrival_timeout", "s", Range::real(0.0, true, 10.0, false));
+    pub const ARRIVAL_TOLERANCE: Tunable = Tunable::new("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
 }
 
 impl TouchParams {
