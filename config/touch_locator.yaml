@@ -43,6 +43,8 @@ touch_locator:
     delta_min: 0.0005
     # Directory of the bundled maps, resolved against the working directory. Range: a path.
     maps_dir: maps
+    # Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir. Range: a list of one or more paths.
+    map_dirs: [maps]
     # Directory for one MCAP bag per goal; "" = no recording. Range: a path, "" = off.
     record_dir: ''
     # Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force. Range: 1.0 or -1.0.

@@ -155,6 +155,19 @@ impl ParamField for String {
     }
 }
 
+impl ParamField for Vec<String> {
+    fn to_value(&self) -> ParameterValue {
+        ParameterValue::StringArray(self.clone())
+    }
+    fn from_value(value: &ParameterValue, t: &Tunable) -> Result<Self, String> {
+        match value {
+            ParameterValue::StringArray(a) if !a.is_empty() && a.iter().all(|s| !s.is_empty()) => Ok(a.clone()),
+            ParameterValue::String(s) if !s.is_empty() => Ok(vec![s.clone()]),
+            _ => Err(format!("{} is not {}", shown(value), t.range_text())),
+        }
+    }
+}
+
 impl ParamField for StrategyKind {
     fn to_value(&self) -> ParameterValue {
         ParameterValue::String(self.as_str().to_string())
@@ -217,6 +230,7 @@ pub mod node_tunable {
         Tunable { name, unit: "", range: Range::Path { optional } }
     }
     pub const MAPS_DIR: Tunable = path("maps_dir", false);
+    pub const MAP_DIRS: Tunable = Tunable { name: "map_dirs", unit: "", range: Range::Paths };
     pub const RECORD_DIR: Tunable = path("record_dir", true);
     pub const WRENCH_TOPIC: Tunable = name("wrench_topic", false);
     pub const JOINT_STATES_TOPIC: Tunable = name("joint_states_topic", false);
@@ -265,6 +279,8 @@ node_params! {
     delta_min_m: f64 = SpiralParams::default().delta_min_m, search::DELTA_MIN;
     /// Directory of the bundled maps, resolved against the working directory.
     maps_dir: String = "maps".into(), node::MAPS_DIR;
+    /// Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir.
+    map_dirs: Vec<String> = vec!["maps".into()], node::MAP_DIRS;
     /// Directory for one MCAP bag per goal; "" = no recording.
     record_dir: String = String::new(), node::RECORD_DIR;
     /// Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force.
@@ -418,6 +434,7 @@ fn value_to_yaml(value: ParameterValue) -> serde_yaml::Value {
         ParameterValue::String(s) => Y::from(s),
         ParameterValue::Boolean(b) => Y::from(b),
         ParameterValue::DoubleArray(a) => Y::Sequence(a.into_iter().map(Y::from).collect()),
+        ParameterValue::StringArray(a) => Y::Sequence(a.into_iter().map(Y::from).collect()),
         other => Y::from(format!("{other:?}")),
     }
 }
@@ -461,6 +478,10 @@ pub fn params_file_text() -> String {
         let value = match value {
             ParameterValue::DoubleArray(a) => {
                 let items: Vec<String> = a.into_iter().map(|v| yaml_scalar(ParameterValue::Double(v))).collect();
+                format!("[{}]", items.join(", "))
+            }
+            ParameterValue::StringArray(a) => {
+                let items: Vec<String> = a.into_iter().map(|v| yaml_scalar(ParameterValue::String(v))).collect();
                 format!("[{}]", items.join(", "))
             }
             other => yaml_scalar(other),

@@ -22,6 +22,8 @@ pub enum Range {
     RosName { optional: bool },
     /// A file-system path; `optional` allows "".
     Path { optional: bool },
+    /// One or more non-empty file-system paths.
+    Paths,
 }
 
 impl Range {
@@ -63,6 +65,7 @@ impl fmt::Display for Range {
             Range::OneOf(names) => write!(f, "one of {}", names.join(", ")),
             Range::RosName { optional } => f.write_str(if optional { "a ROS name, \"\" = off" } else { "a ROS name" }),
             Range::Path { optional } => f.write_str(if optional { "a path, \"\" = off" } else { "a path" }),
+            Range::Paths => f.write_str("a list of one or more paths"),
         }
     }
 }

@@ -174,7 +174,7 @@ mod tests {
         if g.map.is_empty() {
             return Err(GoalError::EmptyMap);
         }
-        let map = maps.load(&g.map, &p.maps_dir)?.map;
+        let map = maps.load(&g.map, p)?.map;
         goal_spec(g, p, map, 1)
     }
 

@@ -3,6 +3,7 @@
 //! so the bag records the map that is in use.
 
 use crate::map::{Map, MapError, MapSources};
+use crate::params::NodeParams;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -24,23 +25,26 @@ impl LoadedMap {
 
 /// Gives the map a goal names: a bundled name (file stem in `maps_dir`) or a path.
 pub trait MapSource: Send {
-    fn load(&mut self, name: &str, maps_dir: &str) -> Result<LoadedMap, MapError>;
+    fn load(&mut self, name: &str, params: &NodeParams) -> Result<LoadedMap, MapError>;
 }
 
-/// Maps read from files, each parsed once per node (by resolved path).
+/// Maps read from files, each parsed once per node (by resolved path). A goal's `map` is
+/// untrusted: only regular files under `maps_dir` or a `map_dirs` entry, symlinks resolved,
+/// and of a map's size are read (see [`crate::map::MapSources::read`]).
 #[derive(Default)]
 pub struct FileMaps {
     loaded: HashMap<PathBuf, LoadedMap>,
 }
 
 impl MapSource for FileMaps {
-    fn load(&mut self, name: &str, maps_dir: &str) -> Result<LoadedMap, MapError> {
-        let path = Map::resolve(name, Path::new(maps_dir));
-        if let Some(m) = self.loaded.get(&path) {
+    fn load(&mut self, name: &str, params: &NodeParams) -> Result<LoadedMap, MapError> {
+        let path = Map::resolve(name, Path::new(&params.maps_dir));
+        let real = allowed_path(&path, params)?;
+        if let Some(m) = self.loaded.get(&real) {
             return Ok(m.clone());
         }
         let loaded = LoadedMap::parse(MapSources::read(&path)?)?;
-        self.loaded.insert(path, loaded.clone());
+        self.loaded.insert(real, loaded.clone());
         Ok(loaded)
     }
 }
@@ -49,7 +53,24 @@ impl MapSource for FileMaps {
 pub struct FixedMap(pub LoadedMap);
 
 impl MapSource for FixedMap {
-    fn load(&mut self, _name: &str, _maps_dir: &str) -> Result<LoadedMap, MapError> {
+    fn load(&mut self, _name: &str, _params: &NodeParams) -> Result<LoadedMap, MapError> {
         Ok(self.0.clone())
+    }
+}
+
+/// `path` with symlinks resolved, if it lies under `maps_dir` or a `map_dirs` entry.
+fn allowed_path(path: &Path, params: &NodeParams) -> Result<PathBuf, MapError> {
+    let real = path
+        .canonicalize()
+        .map_err(|e| MapError::Read { file: path.into(), reason: format!("cannot open map file: {e}") })?;
+    let dirs: Vec<PathBuf> = std::iter::once(&params.maps_dir)
+        .chain(&params.map_dirs)
+        .filter_map(|d| Path::new(d).canonicalize().ok())
+        .collect();
+    if dirs.iter().any(|d| real.starts_with(d)) {
+        Ok(real)
+    } else {
+        let shown: Vec<String> = dirs.iter().map(|d| d.display().to_string()).collect();
+        Err(MapError::NotAllowed { file: path.into(), dirs: format!("[{}]", shown.join(", ")) })
     }
 }

@@ -367,7 +367,7 @@ impl Driver {
         if goal.map.trim().is_empty() {
             return Err(GoalError::EmptyMap);
         }
-        let map = self.maps.load(&goal.map, &self.config.params.maps_dir)?;
+        let map = self.maps.load(&goal.map, &self.config.params)?;
         let spec = goal_spec(goal, &self.config.params, map.map.clone(), seed)?;
         Ok((spec, map))
     }

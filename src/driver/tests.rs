@@ -149,3 +149,111 @@ fn a_goal_outside_the_workspace_is_the_goals_fault() {
     assert_eq!(code, Outcome::InvalidGoal.code(), "{message}");
     assert!(message.contains("workspace"), "{message}");
 }
+
+/// A goal whose `map` names `path`, with `map_dirs` = `dirs` (and the bundled maps).
+fn goal_on(path: &std::path::Path, dirs: &[&std::path::Path]) -> (u8, String) {
+    let mut d = driver();
+    let mut p = d.params().clone();
+    p.map_dirs = dirs.iter().map(|d| d.display().to_string()).collect();
+    if p.map_dirs.is_empty() {
+        p.map_dirs = vec![p.maps_dir.clone()];
+    }
+    d.handle(Input::Params(p), ms(0));
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    let g = LocateHoleGoal { map: path.display().to_string(), ..goal(&d) };
+    let out = d.handle(Input::Goal { goal: g, id: "t".into() }, ms(2));
+    let r = result_of(&out).expect("refused at once");
+    (r.outcome, r.message.clone())
+}
+
+/// Any DDS peer can send a goal: its `map` must not make the node read a file outside the
+/// map directories, block on a FIFO, swallow `/dev/zero`, or quote a file's text back.
+#[test]
+fn a_goals_map_reads_only_map_files_in_the_map_directories_and_never_quotes_them() {
+    let invalid = Outcome::InvalidGoal.code();
+    let outside = tempfile::tempdir().unwrap();
+    let secret = outside.path().join("secret.yaml");
+    std::fs::write(&secret, "password: hunter2-SECRET\nline two SECRET\n").unwrap();
+    let (code, message) = goal_on(&secret, &[]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("not under the map directories") && !message.contains("SECRET"), "{message}");
+    // Allowed, but not a map: the YAML error says where, not what.
+    let (code, message) = goal_on(&secret, &[outside.path()]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("not a valid map file") && message.contains("line"), "{message}");
+    assert!(!message.contains("SECRET") && !message.contains("hunter2"), "{message}");
+    for text in ["resolution: SECRET\n", "- SECRET\n- more\n", "name: [SECRET\n", "{\"SECRET\": 1}\n"] {
+        std::fs::write(&secret, text).unwrap();
+        let (code, message) = goal_on(&secret, &[outside.path()]);
+        assert_eq!(code, invalid, "{message}");
+        assert!(!message.contains("SECRET"), "{text:?}: {message}");
+    }
+    // A symlink inside the map directory to a file outside it is outside.
+    let maps = tempfile::tempdir().unwrap();
+    let link = maps.path().join("zero.yaml");
+    std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+    let (code, message) = goal_on(&link, &[maps.path()]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("not under the map directories"), "{message}");
+    // A FIFO in the map directory: refused without opening it (opening would block).
+    let fifo = maps.path().join("fifo.yaml");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let (code, message) = goal_on(&fifo, &[maps.path()]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("not a regular file"), "{message}");
+    // Too large to be a map.
+    let big = maps.path().join("big.yaml");
+    std::fs::write(&big, vec![b'#'; (crate::map::MAX_YAML_BYTES + 1) as usize]).unwrap();
+    let (code, message) = goal_on(&big, &[maps.path()]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("bytes"), "{message}");
+}
+
+/// A PNG whose header says 22000×22000 is refused from its header, before any pixel buffer.
+#[test]
+fn a_height_image_of_the_wrong_size_is_refused_from_its_header() {
+    let dir = tempfile::tempdir().unwrap();
+    let png_bytes = png_header_only(22000, 22000);
+    std::fs::write(dir.path().join("h.png"), &png_bytes).unwrap();
+    let yaml = "name: img\nresolution: 0.001\nsize: [0.004, 0.003]\ngoal: hole\nbase_name: table\n\
+                height_image: h.png\nheight_scale: 0.0001\nregions:\n  - {name: hole, height: 0.002}\n";
+    let path = dir.path().join("img.yaml");
+    std::fs::write(&path, yaml).unwrap();
+    let e = crate::map::Map::load(&path).unwrap_err().to_string();
+    assert!(e.contains("22000x22000") && e.contains("4x3"), "{e}");
+    // A byte-order mark before the YAML is not a missing field.
+    std::fs::write(&path, format!("\u{feff}{yaml}")).unwrap();
+    let e = crate::map::Map::load(&path).unwrap_err().to_string();
+    assert!(!e.contains("missing field"), "{e}");
+}
+
+/// A PNG (16-bit grey) whose header says `w`×`h` with one tiny IDAT chunk: what a decoder
+/// sees before it would allocate the pixels.
+fn png_header_only(w: u32, h: u32) -> Vec<u8> {
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut c = 0xffff_ffffu32;
+        for &b in bytes {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 == 1 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+            }
+        }
+        !c
+    }
+    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
+        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
+        let mut body = kind.to_vec();
+        body.extend_from_slice(data);
+        out.extend_from_slice(&body);
+        out.extend_from_slice(&crc32(&body).to_be_bytes());
+    }
+    let mut out = vec![0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
+    let mut ihdr = Vec::new();
+    ihdr.extend_from_slice(&w.to_be_bytes());
+    ihdr.extend_from_slice(&h.to_be_bytes());
+    ihdr.extend_from_slice(&[16, 0, 0, 0, 0]); // 16-bit greyscale, deflate, no filter/interlace
+    chunk(&mut out, b"IHDR", &ihdr);
+    chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
+    chunk(&mut out, b"IEND", &[]);
+    out
+}

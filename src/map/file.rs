@@ -15,6 +15,11 @@ pub enum MapError {
     Syntax { file: PathBuf, reason: String },
     #[error("{file}: field `{field}`: {reason}")]
     Field { file: PathBuf, field: String, reason: String },
+    /// A path outside the directories maps may be read from.
+    #[error(
+        "{file}: not under the map directories {dirs}: the node reads maps only there (parameters maps_dir, map_dirs)"
+    )]
+    NotAllowed { file: PathBuf, dirs: String },
 }
 
 impl MapError {
@@ -75,6 +80,71 @@ pub struct MapSources {
     pub image: Option<Vec<u8>>,
 }
 
+/// Largest map YAML read (bytes): a map is a few kB; anything much larger is not one.
+pub const MAX_YAML_BYTES: u64 = 1 << 20;
+/// Largest height image read (bytes): a 4096² 16-bit PNG, uncompressed, is 32 MiB.
+pub const MAX_IMAGE_BYTES: u64 = 40 << 20;
+
+/// A YAML error as the operator may see it: where it is and what was expected, with every
+/// quoted piece of the file's text left out (a goal may name any file; its content must not
+/// come back in the answer).
+fn without_content(e: &serde_yaml::Error) -> String {
+    let text = e.to_string();
+    let location = e.location().map_or(String::new(), |l| format!(" at line {} column {}", l.line(), l.column()));
+    if text.contains("missing field `") {
+        // The name is the schema's (a field the file lacks), not the file's text.
+        let head = text.split(" at line ").next().unwrap_or("");
+        return format!("not a valid map file: {head}{location}");
+    }
+    let (found, expected) = match text.find(", expected") {
+        Some(i) => (&text[..i], &text[i..]),
+        None => (text.as_str(), ""),
+    };
+    let mut out = String::new();
+    let mut quote: Option<char> = None;
+    for c in found.chars() {
+        match quote {
+            Some(q) if c == q => {
+                out.push('…');
+                out.push(c);
+                quote = None;
+            }
+            Some(_) => {}
+            None if matches!(c, '`' | '"' | '\'') => {
+                out.push(c);
+                quote = Some(c);
+            }
+            None => out.push(c),
+        }
+    }
+    if quote.is_some() {
+        out.push('…');
+    }
+    // A location inside `expected` (serde_yaml appends it) stays; the schema's names are ours.
+    let expected = expected.split(" at line ").next().unwrap_or("");
+    let out = out.split(" at line ").next().unwrap_or("").to_string();
+    format!("not a valid map file: {out}{expected}{location}")
+}
+
+/// Reads at most `cap` bytes of a regular file: a FIFO, a device or anything larger than
+/// `cap` is refused before it is read (so a goal cannot block the node or fill its memory).
+pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, String> {
+    use std::io::Read as _;
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    if meta.len() > cap {
+        return Err(format!("{} bytes, more than the {cap} a map file may have", meta.len()));
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path).and_then(|f| f.take(cap + 1).read_to_end(&mut bytes)).map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > cap {
+        return Err(format!("more than the {cap} bytes a map file may have"));
+    }
+    Ok(bytes)
+}
+
 /// Just the `height_image` key, to know which file to read with the YAML.
 #[derive(Deserialize)]
 struct ImageRef {
@@ -85,8 +155,11 @@ struct ImageRef {
 impl MapSources {
     /// Reads the YAML at `path` and the height image it names (relative to the YAML).
     pub fn read(path: &Path) -> Result<MapSources, MapError> {
-        let yaml =
-            std::fs::read_to_string(path).map_err(|e| MapError::Read { file: path.into(), reason: e.to_string() })?;
+        let read_err = |reason: String| MapError::Read { file: path.into(), reason };
+        let bytes = read_capped(path, MAX_YAML_BYTES).map_err(read_err)?;
+        let yaml = String::from_utf8(bytes).map_err(|_| read_err("not UTF-8 text".into()))?;
+        // A byte-order mark is not YAML content; without this serde reports a missing field.
+        let yaml = yaml.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(yaml);
         MapSources::with_image_from_disk(yaml, path)
     }
 
@@ -96,7 +169,7 @@ impl MapSources {
             None => None,
             Some(name) => {
                 let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
-                let bytes = std::fs::read(&image_path).map_err(|e| MapError::Field {
+                let bytes = read_capped(&image_path, MAX_IMAGE_BYTES).map_err(|e| MapError::Field {
                     file: path.into(),
                     field: "height_image".into(),
                     reason: format!("{}: cannot open image: {e}", image_path.display()),
@@ -115,7 +188,7 @@ pub(super) fn load(path: &Path) -> Result<Map, MapError> {
 pub(super) fn parse(sources: &MapSources) -> Result<Map, MapError> {
     let (text, file) = (sources.yaml.as_str(), sources.path.as_path());
     let spec: MapFile =
-        serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: e.to_string() })?;
+        serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: without_content(&e) })?;
     let err = |field: &str, reason: String| MapError::Field { file: file.into(), field: field.into(), reason };
 
     if !(spec.resolution.is_finite() && spec.resolution > 0.0) {
@@ -318,6 +391,11 @@ fn read_grey_png(bytes: &[u8], w: usize, h: usize) -> Result<Vec<u32>, String> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::IDENTITY);
     let mut reader = decoder.read_info().map_err(|e| format!("not a readable PNG: {e}"))?;
+    // The header's size first: nothing is allocated for an image of the wrong size.
+    let (iw, ih) = (reader.info().width as usize, reader.info().height as usize);
+    if (iw, ih) != (w, h) {
+        return Err(format!("image is {iw}x{ih} pixels but size/resolution give {w}x{h} cells"));
+    }
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).map_err(|e| format!("not a readable PNG: {e}"))?;
     if info.color_type != png::ColorType::Grayscale {

@@ -11,7 +11,7 @@ mod file;
 mod shape;
 
 pub use cellset::{Cell, CellSet};
-pub use file::{MapError, MapSources};
+pub use file::{read_capped, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES};
 pub use shape::Shape;
 
 use nalgebra::{Rotation3, Vector2};

@@ -86,13 +86,18 @@ fn field_of(e: &MapError) -> String {
     }
 }
 
+/// An unknown key is an error that says where it is and which keys are allowed, but does not
+/// quote the file: a goal may name a file, and its text must not come back to the sender.
 #[test]
-fn unknown_key_is_an_error_naming_it() {
-    let e = parse(&GOOD.replace("goal: hole", "goal: hole\ncolour: red")).unwrap_err();
-    let text = e.to_string();
-    assert!(text.contains("/tmp/test_map.yaml") && text.contains("colour"), "{text}");
+fn unknown_key_is_an_error_saying_where_without_quoting_the_file() {
+    let yaml = GOOD.replace("goal: hole", "goal: hole\ncolour: red");
+    let line = yaml.lines().position(|l| l.starts_with("colour")).unwrap() + 1;
+    let text = parse(&yaml).unwrap_err().to_string();
+    assert!(text.contains("/tmp/test_map.yaml") && text.contains("unknown field"), "{text}");
+    assert!(text.contains(&format!("line {line} ")) && text.contains("`resolution`"), "{text}");
+    assert!(!text.contains("colour"), "{text}");
     let e = parse(&GOOD.replace("radius: 0.002", "radius: 0.002, radiu: 1")).unwrap_err();
-    assert!(e.to_string().contains("radiu"), "{e}");
+    assert!(e.to_string().contains("unknown field") && !e.to_string().contains("radiu`"), "{e}");
 }
 
 #[test]

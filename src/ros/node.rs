@@ -163,6 +163,8 @@ fn open_io(
 }
 
 /// What arrived, and what the pump must answer on the action server for it.
+// Made and consumed once per loop turn: boxing the input would buy nothing.
+#[allow(clippy::large_enum_variant)]
 enum Arrival {
     Input(Input),
     Goal(NewGoalHandle<LocateHoleGoal>, LocateHoleGoal),

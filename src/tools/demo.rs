@@ -133,6 +133,10 @@ fn start_children(opts: &DemoOptions, map_path: &std::path::Path, z0: f64) -> Re
     let exe = std::env::current_exe().context("cannot find this executable")?;
     let sim_args = client::sim_args(map_path, opts.seed, z0, opts.time_scale, &opts.sim_args);
     let mut node_params = opts.node_params.clone();
+    // The node reads maps only under maps_dir and map_dirs: a map given by path is allowed there.
+    if let Some(dir) = map_path.parent().and_then(|d| d.canonicalize().ok()) {
+        node_params.insert(0, format!("map_dirs:=[{:?}]", dir.display().to_string()));
+    }
     if let Some(dir) = &opts.record_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("bag folder {}", dir.display()))?;
         let dir = dir.canonicalize().unwrap_or_else(|_| dir.clone());

@@ -219,10 +219,20 @@ class Peer:
 
 
 def wait_for_node(peer, name="touch_locator", timeout_s=30.0):
-    """Waits until a node of that name is in the ROS graph. Service and action clients are
-    made after it, as `ros2 param` and `ros2 action` do: a Fast DDS service client made at the
-    same moment as its server can miss it for good (eProsima/Fast-DDS#2314)."""
-    peer.spin_until(lambda: name in peer.node.get_node_names(), timeout_s, f"node {name} in the ROS graph")
+    """Waits until a node of that name is up. Service and action clients are made after it,
+    as `ros2 param` and `ros2 action` do: a Fast DDS service client made at the same moment as
+    its server can miss it for good (eProsima/Fast-DDS#2314).
+
+    "Up" is its name in the ROS graph or, failing that, its own `~/touches` writer seen by
+    DDS discovery: node names travel on `ros_discovery_info`, which a late-joining Fast DDS
+    peer was once seen to miss for 30 s from a ros2-client node that was up and serving."""
+
+    def seen():
+        if name in peer.node.get_node_names():
+            return True
+        return any(t == f"/{name}/touches" for t, _ in peer.node.get_topic_names_and_types())
+
+    peer.spin_until(seen, timeout_s, f"node {name} in the ROS graph")
 
 
 def action_client(peer, name="/touch_locator/locate_hole"):
