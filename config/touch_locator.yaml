@@ -29,8 +29,12 @@ touch_locator:
     normal_stiffness: 1500.0
     # Impedance stiffness across the approach direction. Range: [10, 5000] N/m.
     lateral_stiffness: 2000.0
-    # Age after which the wrench or pose counts as stale: SENSOR_FAULT. Range: (0.001, 1] s.
+    # Age after which the wrench or pose counts as stale: the arm holds (then sensor_grace). Range: (0.001, 1] s.
     wrench_timeout: 0.05
+    # How long a stale or invalid input, or a retract the arm does not follow, may last before the goal ends SENSOR_FAULT; the arm holds, then the touch resumes from a safe state. 0: at once. Range: [0, 5] s.
+    sensor_grace: 0.5
+    # Sensor pauses a goal may ride through before it ends SENSOR_FAULT. Range: integer 0..=1000.
+    max_sensor_pauses: 10
     # Lower corner of the allowed TCP box, robot base frame [x, y, z]. Range: 3 reals within ±1.5 m.
     workspace_min: [0.2, -0.6, 0.0]
     # Upper corner of the allowed TCP box, robot base frame [x, y, z]; above workspace_min. Range: 3 reals within ±1.5 m.

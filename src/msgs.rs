@@ -296,6 +296,38 @@ ros_message! {
         "float64" candidate_area: f64,
         /// Current estimate of the goal point, robot frame.
         "geometry_msgs/Point" estimate: Point,
+        /// m slid in contact so far (0: the touch strategies do not slide).
+        "float64" path_length: f64,
+        /// Yaw hypotheses left (0: the yaw is known).
+        "uint32" yaw_hypotheses: u32,
+        /// Faults ridden through so far (stale or invalid input, a retract not followed).
+        "uint32" sensor_pauses: u32,
+    }
+}
+
+/// `LocateHole_Feedback` as bags recorded before `path_length`, `yaw_hypotheses` and
+/// `sensor_pauses` were added (read back as zeros).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LocateHoleFeedbackV1 {
+    pub touch: u32,
+    pub phase: String,
+    pub contact: Point,
+    pub region: i32,
+    pub candidate_area: f64,
+    pub estimate: Point,
+}
+
+impl From<LocateHoleFeedbackV1> for LocateHoleFeedback {
+    fn from(f: LocateHoleFeedbackV1) -> Self {
+        LocateHoleFeedback {
+            touch: f.touch,
+            phase: f.phase,
+            contact: f.contact,
+            region: f.region,
+            candidate_area: f.candidate_area,
+            estimate: f.estimate,
+            ..LocateHoleFeedback::default()
+        }
     }
 }
 

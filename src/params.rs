@@ -265,8 +265,13 @@ node_params! {
     normal_stiffness_npm: f64 = TouchParams::DEFAULT.normal_stiffness_n_per_m, touch::NORMAL_STIFFNESS;
     /// Impedance stiffness across the approach direction.
     lateral_stiffness_npm: f64 = TouchParams::DEFAULT.lateral_stiffness_n_per_m, touch::LATERAL_STIFFNESS;
-    /// Age after which the wrench or pose counts as stale: SENSOR_FAULT.
+    /// Age after which the wrench or pose counts as stale: the arm holds (then sensor_grace).
     wrench_timeout_s: f64 = TouchParams::DEFAULT.wrench_timeout_s, touch::WRENCH_TIMEOUT;
+    /// How long a stale or invalid input, or a retract the arm does not follow, may last before
+    /// the goal ends SENSOR_FAULT; the arm holds, then the touch resumes from a safe state. 0: at once.
+    sensor_grace_s: f64 = TouchParams::DEFAULT.sensor_grace_s, touch::SENSOR_GRACE;
+    /// Sensor pauses a goal may ride through before it ends SENSOR_FAULT.
+    max_sensor_pauses: u32 = crate::session::DEFAULT_MAX_SENSOR_PAUSES, crate::session::MAX_SENSOR_PAUSES;
     /// Lower corner of the allowed TCP box, robot base frame [x, y, z].
     workspace_min_m: [f64; 3] = Workspace::DEFAULT_MIN_M, touch::WORKSPACE_MIN;
     /// Upper corner of the allowed TCP box, robot base frame [x, y, z]; above workspace_min.
@@ -389,6 +394,7 @@ impl NodeParams {
             normal_stiffness_n_per_m: self.normal_stiffness_npm,
             lateral_stiffness_n_per_m: self.lateral_stiffness_npm,
             wrench_timeout_s: self.wrench_timeout_s,
+            sensor_grace_s: self.sensor_grace_s,
             workspace: Workspace { min: Point3::from(self.workspace_min_m), max: Point3::from(self.workspace_max_m) },
             force_sign: self.force_sign,
             ..TouchParams::DEFAULT

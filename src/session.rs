@@ -72,6 +72,15 @@ pub enum SessionEvent {
     },
     Touch(TouchRecord),
     Feedback(Progress),
+    /// A touch paused on a fault that may clear (`pauses` so far in this goal).
+    Paused {
+        cause: String,
+        pauses: u32,
+    },
+    /// Fresh inputs again after `paused_s`; the touch goes on from a safe state.
+    Resumed {
+        paused_s: f64,
+    },
     Finished(GoalResult),
 }
 
@@ -86,12 +95,18 @@ pub struct GoalSpec {
     pub orientation: UnitQuaternion<f64>,
     /// Clearance above the highest face for travelling (m).
     pub clearance_m: f64,
+    /// Sensor pauses (faults ridden through) allowed in the goal before it ends SENSOR_FAULT.
+    pub max_sensor_pauses: u32,
     pub seed: u64,
 }
 
 /// Safe height above the highest face of the map for travelling (m): default and range.
 pub const DEFAULT_CLEARANCE_M: f64 = 0.005;
 pub const CLEARANCE: Tunable = Tunable { name: "clearance", unit: "m", range: Range::real(0.002, false, 0.1, false) };
+
+/// Sensor pauses a goal may ride through: default and range.
+pub const DEFAULT_MAX_SENSOR_PAUSES: u32 = 10;
+pub const MAX_SENSOR_PAUSES: Tunable = Tunable::new("max_sensor_pauses", "", Range::Count { min: 0, max: 1000 });
 
 /// Why a goal cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -143,6 +158,9 @@ pub struct Session {
     last_pose: PoseSample,
     /// Why the newest joint state gave no pose (cleared by the next usable one).
     pose_unusable: Option<String>,
+    /// Sensor pauses so far, and how many the goal may have.
+    pauses: u32,
+    max_pauses: u32,
 }
 
 impl Session {
@@ -168,6 +186,8 @@ impl Session {
             first_touch: true,
             last_pose: pose,
             pose_unusable: None,
+            pauses: 0,
+            max_pauses: spec.max_sensor_pauses,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events)?;
@@ -191,6 +211,11 @@ impl Session {
         machine.on_pose(self.last_pose, now_s);
         self.touch = machine;
         Ok(())
+    }
+
+    /// Faults ridden through so far in this goal.
+    pub fn sensor_pauses(&self) -> u32 {
+        self.pauses
     }
 
     pub fn is_finished(&self) -> bool {
@@ -315,9 +340,27 @@ impl Session {
                     events,
                 ),
                 Event::Tripped(trip) => {
-                    let (outcome, msg) = trip_result(trip, self.pose_unusable.as_deref());
+                    let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_deref());
+                    let grace_s = self.tuning.1.sensor_grace_s;
+                    if grace_s > 0.0 && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. }) {
+                        msg += &format!(" (it did not clear within sensor_grace, {grace_s} s)");
+                    }
                     self.finish(outcome, msg, now_s, events);
                 }
+                Event::Paused(cause) => {
+                    self.pauses += 1;
+                    let (_, why) = trip_result(cause, self.pose_unusable.as_deref());
+                    if self.pauses > self.max_pauses {
+                        let msg = format!(
+                            "{why}; this was sensor pause {} of the goal, more than max_sensor_pauses ({})",
+                            self.pauses, self.max_pauses
+                        );
+                        self.finish(GoalOutcome::SensorFault, msg, now_s, events);
+                    } else {
+                        events.push(SessionEvent::Paused { cause: why, pauses: self.pauses });
+                    }
+                }
+                Event::Resumed { paused_s } => events.push(SessionEvent::Resumed { paused_s }),
                 Event::Contact(c) => events
                     .push(SessionEvent::ContactDetected { normal_force_n: c.normal_force_n, detected_s: c.detected_s }),
                 Event::Entered(_) => {}
@@ -366,9 +409,13 @@ impl Session {
             Outcome::NotFound => GoalOutcome::NotFound,
             Outcome::Inconsistent => GoalOutcome::Inconsistent,
         };
+        let mut message = f.message;
+        if self.pauses > 0 {
+            message += &format!(" ({} sensor pauses ridden through)", self.pauses);
+        }
         let r = GoalResult {
             outcome,
-            message: f.message,
+            message,
             hole_position: f.hole_position,
             touches: f.touches,
             elapsed_s: now_s - self.started_s,

@@ -218,3 +218,118 @@ fn a_goals_own_budget_and_strategy_hold_against_a_live_retune() {
     let r = p.run_until_result(300.0).expect("a result");
     assert!(r.touches <= 3, "{} touches: {}", r.touches, r.message);
 }
+
+/// Heights along n of the setpoints sent in `[from, to)`.
+fn setpoint_heights(p: &Pair, n: &Vector3<f64>, from: Duration, to: Duration) -> Vec<f64> {
+    p.outputs
+        .iter()
+        .filter(|(t, _)| *t >= from && *t < to)
+        .filter_map(|(_, o)| match o {
+            touch_locator::driver::Output::Setpoint { pose, .. } => {
+                let q = pose.pose.position;
+                Some(n.dot(&Vector3::new(q.x, q.y, q.z)))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// A gap of `gap_ms` in the wrench (or, `joints`, the joint states) from the moment `when`
+/// holds during touch 2 or later; the run's result, the TCP height when the gap opened and
+/// the lowest setpoint during it (heights along n).
+fn run_with_gap(
+    when: touch_locator::touch::PhaseKind,
+    gap_ms: u64,
+    joints: bool,
+    params: NodeParams,
+) -> (LocateHoleResult, f64, f64, bool, Pair) {
+    let (mut p, goal, m) = pair("audio_socket", 1, true, params);
+    let n = base_from_map(&m) * Vector3::z();
+    p.step();
+    p.send(Input::Goal { goal, id: "gap".into() });
+    assert!(p.run_until(60.0, |p| p.touches() >= 1 && p.touch_phase() == Some(when)), "never reached {when:?}");
+    p.run_for(0.02); // into the phase
+    let start = p.now;
+    let window = Some((start, start + Duration::from_millis(gap_ms)));
+    if joints {
+        p.joint_gap = window;
+    } else {
+        p.wrench_gap = window;
+    }
+    let tcp_at_gap_m = n.dot(&p.arm.plant().true_tcp().translation.vector);
+    p.run_for(gap_ms as f64 / 1000.0);
+    // From the pause on (a stale input is noticed wrench_timeout after its last sample), the
+    // arm holds: the lowest setpoint until the gap closes, against the first (the hold).
+    let paused_at = p.outputs.iter().find_map(|(t, o)| {
+        let paused = matches!(o, touch_locator::driver::Output::Notice(touch_locator::driver::Notice::Paused { .. }));
+        (*t >= start && paused).then_some(*t)
+    });
+    let lowest = match paused_at {
+        Some(at) => {
+            let held = setpoint_heights(&p, &n, at, p.now);
+            let hold_m = held.first().copied().unwrap_or(f64::NAN);
+            held.into_iter().fold(f64::INFINITY, f64::min) - hold_m + tcp_at_gap_m
+        }
+        None => f64::NAN, // no pause: the goal ended at the fault
+    };
+    let result = p.run_until_result(300.0).expect("a result");
+    let truth = p.arm.plant().truth();
+    let h = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
+    let d = h - truth.hole_center;
+    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
+    let inside = (d - n * n.dot(&d)).norm() <= radius;
+    (result, tcp_at_gap_m, lowest, inside, p)
+}
+
+/// Transient faults are ridden through: a 150 ms wrench gap mid-travel and mid-descent and a
+/// 200 ms joint-state gap mid-descent each end SUCCEEDED in the true hole; while the inputs
+/// are missing no setpoint goes below where the probe was (it holds); the feedback and the
+/// result count the pause.
+#[test]
+fn a_short_input_gap_is_ridden_through_and_the_search_succeeds() {
+    use touch_locator::touch::PhaseKind::{Descend, Travel};
+    for (when, gap_ms, joints) in [(Travel, 150, false), (Descend, 150, false), (Descend, 200, true)] {
+        let what = format!("{gap_ms} ms {} gap in {when:?}", if joints { "joint-state" } else { "wrench" });
+        let (r, tcp_m, lowest_m, inside, p) = run_with_gap(when, gap_ms, joints, params());
+        assert_eq!(r.outcome, Outcome::Succeeded.code(), "{what}: {}", r.message);
+        assert!(inside, "{what}: not in the true hole");
+        assert!(lowest_m >= tcp_m - 1e-9, "{what}: a setpoint {:.3} mm below the hold", (tcp_m - lowest_m) * 1e3);
+        assert!(r.message.contains("1 sensor pauses ridden through"), "{what}: {}", r.message);
+        let most = p
+            .outputs
+            .iter()
+            .filter_map(|(_, o)| match o {
+                touch_locator::driver::Output::Feedback(f) => Some(f.sensor_pauses),
+                _ => None,
+            })
+            .max();
+        assert_eq!(most, Some(1), "{what}: feedback counts the pause");
+    }
+}
+
+/// A gap that outlasts `sensor_grace` ends the goal SENSOR_FAULT, the probe held within 2 mm
+/// of where it was when the samples stopped; with sensor_grace 0 the first stale sample does.
+#[test]
+fn a_gap_past_the_grace_ends_sensor_fault_with_the_probe_held() {
+    use touch_locator::touch::PhaseKind::Descend;
+    let (r, tcp_m, _, _, p) = run_with_gap(Descend, 5_000, false, params());
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(r.message.contains("sensor_grace") && r.message.contains("stale"), "{}", r.message);
+    let m = Map::load(map_path("audio_socket")).unwrap();
+    let n = base_from_map(&m) * Vector3::z();
+    let now_m = n.dot(&p.arm.plant().true_tcp().translation.vector);
+    assert!(tcp_m - now_m <= 0.002, "descended {:.2} mm after the last fresh sample", (tcp_m - now_m) * 1e3);
+    assert!(r.elapsed_s > 0.0);
+    let (r, _, _, _, _) = run_with_gap(Descend, 5_000, false, NodeParams { sensor_grace_s: 0.0, ..params() });
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(!r.message.contains("sensor_grace"), "no grace, no pause: {}", r.message);
+}
+
+/// More pauses than `max_sensor_pauses` in one goal end it SENSOR_FAULT.
+#[test]
+fn more_pauses_than_allowed_end_the_goal() {
+    use touch_locator::touch::PhaseKind::Travel;
+    let (r, ..) = run_with_gap(Travel, 150, false, NodeParams { max_sensor_pauses: 0, ..params() });
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(r.message.contains("max_sensor_pauses (0)"), "{}", r.message);
+}

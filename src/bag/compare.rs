@@ -67,6 +67,11 @@ pub fn feedback(m: &LocateHoleFeedback) -> Fields {
     point(&mut f, ["contact.x", "contact.y", "contact.z"], &m.contact);
     f.extend([("region", num(m.region)), ("candidate_area", num(m.candidate_area))]);
     point(&mut f, ["estimate.x", "estimate.y", "estimate.z"], &m.estimate);
+    f.extend([
+        ("path_length", num(m.path_length)),
+        ("yaw_hypotheses", num(m.yaw_hypotheses)),
+        ("sensor_pauses", num(m.sensor_pauses)),
+    ]);
     f
 }
 

@@ -9,8 +9,8 @@ use crate::driver::maps::{FixedMap, LoadedMap};
 use crate::driver::{Driver, DriverConfig, Input, Output};
 use crate::kinematics::Fr3Model;
 use crate::msgs::{
-    from_cdr, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid,
-    PoseStamped, StringMsg, Touch, WrenchStamped,
+    from_cdr, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleFeedbackV1, LocateHoleGoal,
+    LocateHoleResult, OccupancyGrid, PoseStamped, StringMsg, Touch, WrenchStamped,
 };
 use crate::params::NodeParams;
 use serde::de::DeserializeOwned;
@@ -99,10 +99,20 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
         Role::Goal => Input::Goal { goal: decode::<LocateHoleGoal>(role, data)?, id: "replayed".into() },
         Role::Params => {
             let msg: StringMsg = decode(role, data)?;
-            Input::Params(NodeParams::from_yaml(&msg.data).map_err(|e| BagError::Format(e.to_string()))?)
+            Input::Params(recorded_params(&msg.data)?)
         }
         _ => return Ok(None),
     }))
+}
+
+/// The parameters a bag recorded. A bag from before a parameter existed ran with the
+/// behaviour the parameter's "off" value gives: `sensor_grace` 0 (every fault final at once).
+fn recorded_params(yaml: &str) -> Result<NodeParams, BagError> {
+    let mut p = NodeParams::from_yaml(yaml).map_err(|e| BagError::Format(e.to_string()))?;
+    if !yaml.lines().any(|l| l.starts_with("sensor_grace:")) {
+        p.sensor_grace_s = 0.0;
+    }
+    Ok(p)
 }
 
 /// Keeps the driver's outputs that a bag records, as fields.
@@ -143,7 +153,7 @@ fn driver_of(bag: &Bag) -> Result<(Driver, u64), BagError> {
     let map = LoadedMap::parse(recorded_map(bag)?).map_err(|e| BagError::Format(format!("recorded map: {e}")))?;
     let urdf = meta(m, "urdf")?.to_string();
     let kinematics = Fr3Model::from_urdf_str(&urdf).map_err(|e| BagError::Format(format!("recorded URDF: {e}")))?;
-    let params = NodeParams::from_yaml(meta(m, "params")?).map_err(|e| BagError::Format(e.to_string()))?;
+    let params = recorded_params(meta(m, "params")?)?;
     let table: BTreeMap<String, String> =
         serde_json::from_str(meta(m, "topics")?).map_err(|e| BagError::Format(format!("topic table: {e}")))?;
     let topics = Topics(Role::ALL.iter().filter_map(|r| Some((*r, table.get(r.key())?.clone()))).collect());
@@ -159,7 +169,11 @@ fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
         Role::ImpedanceSetpoint => compare::impedance_setpoint(&decode::<ImpedanceSetpoint>(role, data)?),
         Role::Touches => compare::touch(&decode::<Touch>(role, data)?),
         Role::SearchRegion => compare::grid(&decode::<OccupancyGrid>(role, data)?),
-        Role::Feedback => compare::feedback(&decode::<LocateHoleFeedback>(role, data)?),
+        // Bags recorded before the feedback had its last three fields hold the first six.
+        Role::Feedback => compare::feedback(&match decode::<LocateHoleFeedback>(role, data) {
+            Ok(f) => f,
+            Err(_) => decode::<LocateHoleFeedbackV1>(role, data)?.into(),
+        }),
         _ => compare::result(&decode::<LocateHoleResult>(role, data)?),
     })
 }

@@ -144,6 +144,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
         touch: p.touch_params(),
         orientation: tcp,
         clearance_m: p.clearance_m,
+        max_sensor_pauses: p.max_sensor_pauses,
         seed,
     })
 }

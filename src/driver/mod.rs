@@ -92,6 +92,15 @@ pub enum Notice {
     GoalWaitingForPose {
         topic: String,
     },
+    /// A fault the arm holds through (`pauses` so far in the goal).
+    Paused {
+        cause: String,
+        pauses: u32,
+    },
+    /// Fresh inputs again after `paused_s`: the touch resumed from a safe state.
+    Resumed {
+        paused_s: f64,
+    },
     GoalEnded {
         outcome: GoalOutcome,
         message: String,
@@ -434,17 +443,27 @@ impl Driver {
                     self.out.push(Output::Setpoint { pose, setpoint, contact_stop });
                 }
                 SessionEvent::Touch(rec) => self.touched(&rec, now),
-                SessionEvent::Feedback(p) => {
-                    let msg = feedback_msg(&p);
-                    self.record(Role::Feedback, now, &msg, None);
-                    self.out.push(Output::Feedback(msg));
+                SessionEvent::Feedback(p) => self.feedback(&p, now),
+                SessionEvent::Paused { cause, pauses } => {
+                    self.out.push(Output::Notice(Notice::Paused { cause, pauses }));
+                    if let Some(p) = self.session().map(|s| s.search().progress()) {
+                        self.feedback(&p, now);
+                    }
                 }
+                SessionEvent::Resumed { paused_s } => self.out.push(Output::Notice(Notice::Resumed { paused_s })),
                 SessionEvent::Finished(r) => self.finished(&r, now),
                 SessionEvent::ContactDetected { normal_force_n, .. } => {
                     self.out.push(Output::Notice(Notice::ContactDetected { normal_force_n }))
                 }
             }
         }
+    }
+
+    fn feedback(&mut self, p: &crate::registration::Progress, now: Duration) {
+        let pauses = self.session().map_or(0, Session::sensor_pauses);
+        let msg = feedback_msg(p, pauses);
+        self.record(Role::Feedback, now, &msg, None);
+        self.out.push(Output::Feedback(msg));
     }
 
     fn touched(&mut self, rec: &crate::session::TouchRecord, now: Duration) {

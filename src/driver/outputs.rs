@@ -43,7 +43,7 @@ pub fn result_msg(r: &GoalResult) -> LocateHoleResult {
     }
 }
 
-pub fn feedback_msg(p: &Progress) -> LocateHoleFeedback {
+pub fn feedback_msg(p: &Progress, sensor_pauses: u32) -> LocateHoleFeedback {
     LocateHoleFeedback {
         touch: p.touches,
         phase: p.phase.as_str().to_string(),
@@ -51,6 +51,8 @@ pub fn feedback_msg(p: &Progress) -> LocateHoleFeedback {
         region: p.last_region.map_or(-1, |r| r as i32),
         candidate_area: p.candidate_area_m2,
         estimate: point(p.estimate),
+        sensor_pauses,
+        ..LocateHoleFeedback::default()
     }
 }
 

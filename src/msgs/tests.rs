@@ -232,6 +232,9 @@ fn every_mirror_round_trips_through_cdr() {
         region: -1,
         candidate_area: 1.5e-4,
         estimate: p,
+        path_length: 0.25,
+        yaw_hypotheses: 3,
+        sensor_pauses: 2,
     });
     round_trip(ImpedanceSetpoint {
         header: header(),

@@ -348,6 +348,10 @@ fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
             warn!("joint state on {topic} unusable: {why}; the TCP pose is not updated")
         }
         Notice::JointStatesUsable { topic } => info!("joint states on {topic} usable again"),
+        Notice::Paused { cause, pauses } => warn!(parent: &touch_span, "holding (sensor pause {pauses}): {cause}"),
+        Notice::Resumed { paused_s } => {
+            info!(parent: &touch_span, "inputs fresh again after {:.0} ms: the touch resumes", paused_s * 1e3)
+        }
     }
 }
 

@@ -26,6 +26,10 @@ pub struct Pair {
     pub joint_state_every: u32,
     /// While false the controller ignores setpoints (switched off, or the probe caught).
     pub controller_follows: bool,
+    /// No wrench samples reach the driver while `now` is in this window (a DDS gap).
+    pub wrench_gap: Option<(Duration, Duration)>,
+    /// No joint states reach the driver while `now` is in this window.
+    pub joint_gap: Option<(Duration, Duration)>,
     /// Every output the driver produced, with its time.
     pub outputs: Vec<(Duration, Output)>,
     /// The result, once the goal ended.
@@ -55,6 +59,8 @@ impl Pair {
             now: Duration::ZERO,
             joint_state_every: 1,
             controller_follows: true,
+            wrench_gap: None,
+            joint_gap: None,
             outputs: Vec::new(),
             result: None,
             ticks: 0,
@@ -88,10 +94,13 @@ impl Pair {
         self.ticks += 1;
         self.now = Duration::from_nanos(self.ticks * (TICK_S * 1e9).round() as u64);
         let stamp = Time::from_nanos((PAIR_EPOCH_NS + self.now.as_nanos() as u64) as i64);
+        let in_gap = |gap: Option<(Duration, Duration)>, now: Duration| gap.is_some_and(|(a, b)| now >= a && now < b);
         if let Some(w) = self.arm.wrench_message(stamp) {
-            self.send(Input::Wrench(w));
+            if !in_gap(self.wrench_gap, self.now) {
+                self.send(Input::Wrench(w));
+            }
         }
-        if self.ticks.is_multiple_of(u64::from(self.joint_state_every.max(1))) {
+        if self.ticks.is_multiple_of(u64::from(self.joint_state_every.max(1))) && !in_gap(self.joint_gap, self.now) {
             let _ = self.arm.update_joints();
             let js = self.arm.joint_state_message(stamp);
             self.send(Input::JointState(js));
@@ -119,6 +128,23 @@ impl Pair {
     /// The records the driver produced (for a bag), in order.
     pub fn records(&self) -> impl Iterator<Item = &Record> {
         self.outputs.iter().filter_map(|(_, o)| if let Output::Record(r) = o { Some(r) } else { None })
+    }
+
+    /// The phase of the touch in flight.
+    pub fn touch_phase(&self) -> Option<crate::touch::PhaseKind> {
+        self.driver.session().map(|s| s.touch_phase())
+    }
+
+    /// Steps until `done` holds (true) or `limit_s` of simulated time passed (false).
+    pub fn run_until(&mut self, limit_s: f64, mut done: impl FnMut(&Pair) -> bool) -> bool {
+        let until = self.now + Duration::from_secs_f64(limit_s);
+        while self.now < until && self.result.is_none() {
+            if done(self) {
+                return true;
+            }
+            self.step();
+        }
+        done(self)
     }
 
     /// How many touches the driver reported so far.

@@ -49,6 +49,26 @@ enum Phase {
         trip: Trip,
         hold: Pose,
     },
+    /// A guard fired that may clear (an input stale or invalid, a retract not followed):
+    /// holding `hold` since `since_s`, for up to `sensor_grace_s`; then `resume`, or the trip.
+    Paused {
+        cause: Trip,
+        hold: Pose,
+        since_s: f64,
+        resume: Resume,
+    },
+}
+
+/// How a paused touch carries on once its inputs are fresh again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Resume {
+    /// From the start (rise to the safe height, travel, a new tare, descend): a touch cut
+    /// short is never counted.
+    Restart,
+    /// The contact stands (it was judged on fresh samples): retract, then this result.
+    Retract(TouchResult),
+    /// The retract's equilibrium is at the safe height: done once the TCP arrives there.
+    Arrive(TouchResult),
 }
 
 impl Phase {
@@ -63,6 +83,7 @@ impl Phase {
             Phase::Retract { .. } => PhaseKind::Retract,
             Phase::Done { .. } => PhaseKind::Done,
             Phase::Tripped { .. } => PhaseKind::Tripped,
+            Phase::Paused { .. } => PhaseKind::Paused,
         }
     }
 
@@ -79,7 +100,9 @@ impl Phase {
             }
             Phase::Tare { hold, .. } | Phase::Done { hold, .. } => Some((*hold, Compliance::Stiff)),
             Phase::Descend { seg } => Some((seg.at(now_s), Compliance::Compliant)),
-            Phase::Release { hold, .. } | Phase::Tripped { hold, .. } => Some((*hold, Compliance::Compliant)),
+            Phase::Release { hold, .. } | Phase::Tripped { hold, .. } | Phase::Paused { hold, .. } => {
+                Some((*hold, Compliance::Compliant))
+            }
         }
     }
 }
@@ -246,6 +269,11 @@ impl TouchMachine {
                 self.trip(Trip::Invalid { what: Signal::Clock }, now_s, &mut out);
                 return out;
             }
+            if let Phase::Paused { .. } = self.phase {
+                self.paused(now_s, &mut out);
+                self.emit(now_s, &mut out);
+                return out;
+            }
             if let Some(trip) = self.stale(now_s) {
                 self.trip(trip, now_s, &mut out);
                 return out;
@@ -316,7 +344,14 @@ impl TouchMachine {
                 } else if now_s < seg.end_s() + p.arrival_timeout_s {
                     return false;
                 } else {
-                    Phase::Tripped { trip: Trip::RetractShort { height_m: tcp_m, short_m }, hold: seg.to }
+                    let (then, hold) = (*then, seg.to);
+                    return self.pause_or_trip(
+                        Trip::RetractShort { height_m: tcp_m, short_m },
+                        hold,
+                        Resume::Arrive(then),
+                        now_s,
+                        out,
+                    );
                 }
             }
             _ => return false,
@@ -363,13 +398,101 @@ impl TouchMachine {
             Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
             Trip::RetractShort { .. } => self.active.map_or_else(|| self.measured(), |a| a.commanded),
         };
-        self.enter(Phase::Tripped { trip, hold }, out);
+        if matches!(trip, Trip::Stale { .. } | Trip::Invalid { .. }) {
+            let resume = match self.phase {
+                Phase::Release { contact, .. } => Resume::Retract(TouchResult::Contact(contact)),
+                Phase::Retract { then, .. } => Resume::Retract(then),
+                _ => Resume::Restart,
+            };
+            self.pause_or_trip(trip, hold, resume, now_s, out);
+        } else {
+            self.enter(Phase::Tripped { trip, hold }, out);
+        }
         self.emit(now_s, out);
+    }
+
+    /// Holds `hold` and waits up to `sensor_grace_s` for the cause to clear; with no grace
+    /// (0 s) the trip is final at once. Returns true (a transition happened).
+    fn pause_or_trip(&mut self, cause: Trip, hold: Pose, resume: Resume, now_s: f64, out: &mut Output) -> bool {
+        if self.params.sensor_grace_s > 0.0 {
+            debug!(?cause, "touch paused");
+            out.events.push(Event::Paused(cause));
+            self.enter(Phase::Paused { cause, hold, since_s: now_s, resume }, out);
+        } else {
+            self.enter(Phase::Tripped { trip: cause, hold }, out);
+        }
+        true
+    }
+
+    /// A paused touch: resumes once the cause cleared, trips when the grace is over.
+    fn paused(&mut self, now_s: f64, out: &mut Output) {
+        let Phase::Paused { cause, hold, since_s, resume } = self.phase else { return };
+        let Some(a) = self.active else { return };
+        let cleared = match resume {
+            Resume::Arrive(_) => {
+                let tcp_m = height(&self.measured().position, &a.req.normal);
+                self.fresh(since_s, now_s)
+                    && height(&hold.position, &a.req.normal) - tcp_m <= self.params.arrival_tolerance_m
+            }
+            _ => self.fresh(since_s, now_s),
+        };
+        if cleared {
+            out.events.push(Event::Resumed { paused_s: now_s - since_s });
+            debug!(paused_s = now_s - since_s, "touch resumed");
+            let next = match resume {
+                Resume::Restart => self.restart(now_s),
+                Resume::Retract(then) => self.retract(then, now_s),
+                Resume::Arrive(then) => Phase::Done { result: then, hold },
+            };
+            self.enter(next, out);
+        } else if now_s - since_s > self.params.sensor_grace_s {
+            let trip = match cause {
+                Trip::Stale { what, .. } => Trip::Stale { what, age_s: self.age(what, now_s) },
+                Trip::RetractShort { .. } => {
+                    let tcp_m = height(&self.measured().position, &a.req.normal);
+                    Trip::RetractShort { height_m: tcp_m, short_m: height(&hold.position, &a.req.normal) - tcp_m }
+                }
+                other => other,
+            };
+            self.enter(Phase::Tripped { trip, hold }, out);
+        }
+    }
+
+    /// Whether a valid wrench and pose sample each arrived after `since_s` and neither is stale.
+    fn fresh(&self, since_s: f64, now_s: f64) -> bool {
+        let newer = |stamp_s: Option<f64>| stamp_s.is_some_and(|t| t > since_s);
+        newer(self.wrench.map(|w| w.stamp_s))
+            && newer(self.pose.map(|p| p.stamp_s))
+            && self.age(Signal::Wrench, now_s) <= self.params.wrench_timeout_s
+            && self.age(Signal::Pose, now_s) <= self.params.wrench_timeout_s
+    }
+
+    /// Age of the newest sample of `what` (from the touch's start when none arrived).
+    fn age(&self, what: Signal, now_s: f64) -> f64 {
+        let started_s = self.active.map_or(now_s, |a| a.started_s);
+        match what {
+            Signal::Wrench => now_s - self.wrench.map_or(started_s, |w| w.stamp_s),
+            Signal::Pose => now_s - self.pose.map_or(started_s, |p| p.stamp_s),
+            Signal::Clock => 0.0,
+        }
+    }
+
+    /// The interrupted touch from the start: rise from the measured pose to the safe height,
+    /// travel, tare anew, descend.
+    fn restart(&mut self, now_s: f64) -> Phase {
+        let Some(a) = self.active else { return Phase::Idle };
+        let from = self.measured();
+        let to = Pose { position: at_height(&from.position, &a.req.normal, a.req.safe_height_m), ..from };
+        self.active = Some(Active { bias: Vector3::zeros(), commanded: from, ..a });
+        self.normal_force_n = 0.0;
+        Phase::Rise { seg: self.segment(from, to, now_s, self.params.travel_speed_mps) }
     }
 
     /// A non-finite sample: dropped, and a trip when a touch is running.
     fn reject(&mut self, what: Signal, now_s: f64, out: &mut Output) {
-        if self.phase.busy() {
+        if matches!(self.phase, Phase::Paused { .. }) {
+            debug!(?what, "non-finite sample dropped while paused");
+        } else if self.phase.busy() {
             self.trip(Trip::Invalid { what }, now_s, out);
         } else {
             debug!(?what, "non-finite sample dropped while idle");

@@ -125,6 +125,8 @@ pub enum PhaseKind {
     Retract,
     Done,
     Tripped,
+    /// Holding while a fault may clear (stale or invalid input, a retract not followed).
+    Paused,
 }
 
 /// Something that happened while handling an input.
@@ -137,6 +139,12 @@ pub enum Event {
     /// The touch ended (after the retract).
     Done(TouchResult),
     Tripped(Trip),
+    /// A guard fired that may clear: holding, waiting up to `sensor_grace_s`.
+    Paused(Trip),
+    /// Fresh inputs again after `paused_s`: the touch goes on (restarted from a safe state).
+    Resumed {
+        paused_s: f64,
+    },
 }
 
 /// What one input produced: the equilibrium to send now (if any) and events.

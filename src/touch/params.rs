@@ -74,6 +74,10 @@ pub struct TouchParams {
     pub arrival_timeout_s: f64,
     /// The TCP has arrived at the safe height when it is within this of it.
     pub arrival_tolerance_m: f64,
+    /// How long a stale or invalid input (or a retract the arm does not follow) may last
+    /// before the touch trips: the arm holds meanwhile, and the touch resumes from a safe
+    /// state when fresh samples return. 0: every such fault trips at once.
+    pub sensor_grace_s: f64,
     /// Every setpoint is clamped into this box.
     pub workspace: Workspace,
     /// +1 when the sensor reports the force on the end effector (pressing gives force·n > 0), −1 otherwise.
@@ -107,6 +111,7 @@ pub mod tunable {
     pub const RELEASE: Tunable = Tunable::new("release", "s", Range::real(0.0, false, 5.0, false));
     pub const BACKOFF: Tunable = Tunable::new("backoff", "m", Range::real(0.0, false, 0.05, false));
     pub const ARRIVAL_TIMEOUT: Tunable = Tunable::new("arrival_timeout", "s", Range::real(0.0, true, 10.0, false));
+    pub const SENSOR_GRACE: Tunable = Tunable::new("sensor_grace", "s", Range::real(0.0, false, 5.0, false));
     pub const ARRIVAL_TOLERANCE: Tunable = Tunable::new("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
 }
 
@@ -131,6 +136,7 @@ impl TouchParams {
         backoff_m: 0.005,
         arrival_timeout_s: 0.5,
         arrival_tolerance_m: 0.001,
+        sensor_grace_s: 0.5,
         workspace: Workspace {
             min: Point3::new(Workspace::DEFAULT_MIN_M[0], Workspace::DEFAULT_MIN_M[1], Workspace::DEFAULT_MIN_M[2]),
             max: Point3::new(Workspace::DEFAULT_MAX_M[0], Workspace::DEFAULT_MAX_M[1], Workspace::DEFAULT_MAX_M[2]),
@@ -174,6 +180,7 @@ impl TouchParams {
         BACKOFF.real(self.backoff_m)?;
         ARRIVAL_TIMEOUT.real(self.arrival_timeout_s)?;
         ARRIVAL_TOLERANCE.real(self.arrival_tolerance_m)?;
+        SENSOR_GRACE.real(self.sensor_grace_s)?;
         self.validate_workspace()?;
         FORCE_SIGN.real(self.force_sign)?;
         Ok(())

@@ -275,7 +275,7 @@ fn sim_touch_force_spike_trips_and_backs_off() {
 
 #[test]
 fn sim_touch_wrench_stops_mid_descent_trips_stale_and_holds() {
-    let mut pair = floor_pair(TouchParams::default(), 5);
+    let mut pair = floor_pair(TouchParams { sensor_grace_s: 0.0, ..TouchParams::default() }, 5);
     pair.start(request());
     pair.run_until(PhaseKind::Descend, 10.0);
     for _ in 0..200 {
@@ -297,9 +297,44 @@ fn sim_touch_wrench_stops_mid_descent_trips_stale_and_holds() {
     assert_eq!(pair.setpoints.last().map(|s| s.position), Some(hold), "hold kept");
 }
 
+/// With the default sensor_grace a gap in the wrench mid-descent pauses the touch: it holds
+/// (no setpoint below the hold), resumes from the start when samples return (a new rise,
+/// tare and descent) and ends with the contact; a gap past the grace trips as before.
+#[test]
+fn sim_touch_wrench_gap_mid_descent_pauses_then_resumes_or_trips_past_the_grace() {
+    for (gap_s, resumes) in [(0.15, true), (0.9, false)] {
+        let mut pair = floor_pair(TouchParams::default(), 9);
+        pair.start(request());
+        pair.run_until(PhaseKind::Descend, 10.0);
+        for _ in 0..100 {
+            pair.step();
+        }
+        pair.feed = Feed::Silent;
+        let silent_s = pair.now_s;
+        while pair.now_s < silent_s + gap_s {
+            pair.step();
+        }
+        let paused_s =
+            pair.events.iter().find(|(_, e)| matches!(e, Event::Paused(_))).map(|(t, _)| *t).expect("paused");
+        assert!(paused_s - silent_s < 0.052, "paused {:.3} s after the last sample", paused_s - silent_s);
+        let n = request().normal;
+        let held: Vec<f64> = pair.setpoints.iter().skip_while(|_| false).map(|s| n.dot(&s.position.coords)).collect();
+        let hold_m = n.dot(&pair.setpoints.last().expect("hold").position.coords);
+        assert!(held.iter().rev().take(50).all(|&h| h >= hold_m - 1e-12), "held still");
+        pair.feed = Feed::Normal;
+        pair.run(30.0);
+        if resumes {
+            assert!(pair.events.iter().any(|(_, e)| matches!(e, Event::Resumed { .. })), "resumed");
+            assert!(matches!(pair.done(), Some(TouchResult::Contact(_))), "{:?} {:?}", pair.done(), pair.trip());
+        } else {
+            assert!(matches!(pair.trip(), Some(Trip::Stale { what: Signal::Wrench, .. })), "{:?}", pair.trip());
+        }
+    }
+}
+
 #[test]
 fn sim_touch_nan_wrench_trips_invalid() {
-    let mut pair = floor_pair(TouchParams::default(), 6);
+    let mut pair = floor_pair(TouchParams { sensor_grace_s: 0.0, ..TouchParams::default() }, 6);
     pair.start(request());
     pair.run_until(PhaseKind::Descend, 10.0);
     pair.feed = Feed::NaN;

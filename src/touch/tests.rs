@@ -340,7 +340,7 @@ fn touch_guard_trips_table() {
         ),
     ];
     for (name, phase, inject, check) in cases {
-        let mut k = Kin::new(TouchParams::default());
+        let mut k = Kin::new(TouchParams { sensor_grace_s: 0.0, ..TouchParams::default() });
         k.start().expect("start");
         k.run_until(phase);
         let before = k.tcp;
