@@ -31,6 +31,8 @@ touch_locator:
     lateral_stiffness: 2000.0
     # Age after which the wrench or pose counts as stale: the arm holds (then sensor_grace). Range: (0.001, 1] s.
     wrench_timeout: 0.05
+    # Age after which the TCP pose (the joint states) counts as stale: the arm holds. Range: (0.001, 1] s.
+    pose_timeout: 0.1
     # How long a stale or invalid input, or a retract the arm does not follow, may last before the goal ends SENSOR_FAULT; the arm holds, then the touch resumes from a safe state. 0: at once. Range: [0, 5] s.
     sensor_grace: 0.5
     # Sensor pauses a goal may ride through before it ends SENSOR_FAULT. Range: integer 0..=1000.

@@ -267,6 +267,8 @@ node_params! {
     lateral_stiffness_npm: f64 = TouchParams::DEFAULT.lateral_stiffness_n_per_m, touch::LATERAL_STIFFNESS;
     /// Age after which the wrench or pose counts as stale: the arm holds (then sensor_grace).
     wrench_timeout_s: f64 = TouchParams::DEFAULT.wrench_timeout_s, touch::WRENCH_TIMEOUT;
+    /// Age after which the TCP pose (the joint states) counts as stale: the arm holds.
+    pose_timeout_s: f64 = TouchParams::DEFAULT.pose_timeout_s, touch::POSE_TIMEOUT;
     /// How long a stale or invalid input, or a retract the arm does not follow, may last before
     /// the goal ends SENSOR_FAULT; the arm holds, then the touch resumes from a safe state. 0: at once.
     sensor_grace_s: f64 = TouchParams::DEFAULT.sensor_grace_s, touch::SENSOR_GRACE;
@@ -394,6 +396,7 @@ impl NodeParams {
             normal_stiffness_n_per_m: self.normal_stiffness_npm,
             lateral_stiffness_n_per_m: self.lateral_stiffness_npm,
             wrench_timeout_s: self.wrench_timeout_s,
+            pose_timeout_s: self.pose_timeout_s,
             sensor_grace_s: self.sensor_grace_s,
             workspace: Workspace { min: Point3::from(self.workspace_min_m), max: Point3::from(self.workspace_max_m) },
             force_sign: self.force_sign,

@@ -448,6 +448,32 @@ fn t13_joint_states_missing_a_joint_are_a_sensor_fault_naming_it() {
     eprintln!("  {}", again.result.message);
 }
 
+/// A gap in the wrench (t14) or the joint states (t15) on the second approach, longer than
+/// the rigs' staleness limit but within sensor_grace: the arm holds, the touch resumes from a
+/// safe state and the search succeeds in the true hole; feedback and result count the pause.
+fn gap_is_ridden_through(domain: u16, fault: &str) {
+    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", fault], ..RigSpec::new(domain, "audio_socket") });
+    let run = rig.run(&rig.goal.clone());
+    rig.check_alive();
+    let r = &run.result;
+    assert_eq!(r.outcome, LocateHoleResult::SUCCEEDED, "{fault}: {}", r.message);
+    rig.assert_in_true_hole(r);
+    assert!(r.message.contains("sensor pauses ridden through"), "{fault}: {}", r.message);
+    let pauses = run.feedback.iter().map(|f| f.sensor_pauses).max().unwrap_or(0);
+    assert!(pauses >= 1, "{fault}: the feedback never counted a pause");
+    eprintln!("  {fault}: {} touches, {pauses} pause(s): {}", r.touches, r.message);
+}
+
+#[test]
+fn t14_a_wrench_gap_within_the_grace_is_ridden_through() {
+    gap_is_ridden_through(24, "dropout@2:400");
+}
+
+#[test]
+fn t15_a_joint_state_gap_within_the_grace_is_ridden_through() {
+    gap_is_ridden_through(25, "jointgap@2:400");
+}
+
 /// A force spike on the second approach: FORCE_LIMIT.
 #[test]
 fn t10_force_spike_is_a_force_limit() {

@@ -333,3 +333,27 @@ fn more_pauses_than_allowed_end_the_goal() {
     assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
     assert!(r.message.contains("max_sensor_pauses (0)"), "{}", r.message);
 }
+
+/// franka's `/joint_states` merge: 30 Hz, and one sample in 15 lost on the way. On default
+/// parameters the search succeeds in the true hole: a lost sample pauses the touch and the
+/// next one resumes it, and a contact whose crossing pose is older than 10 ms is measured
+/// from the first pose after the stop, so the contact heights are right.
+#[test]
+fn joint_states_at_30_hz_losing_one_in_15_still_find_the_hole() {
+    for seed in [1, 2] {
+        let (mut p, goal, m) = pair("audio_socket", seed, true, params());
+        p.joint_state_every = 33;
+        p.lose_every_nth_joint_state = 15;
+        p.run_for(0.1);
+        p.send(Input::Goal { goal, id: "30 Hz".into() });
+        let r = p.run_until_result(600.0).expect("a result");
+        assert_eq!(r.outcome, Outcome::Succeeded.code(), "seed {seed}: {}", r.message);
+        let n = base_from_map(&m) * Vector3::z();
+        let truth = p.arm.plant().truth();
+        let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
+        let d = h - truth.hole_center;
+        let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
+        assert!((d - n * n.dot(&d)).norm() <= radius, "seed {seed}: not in the true hole");
+        eprintln!("seed {seed}: {} touches, {:.1} s: {}", r.touches, p.now.as_secs_f64(), r.message);
+    }
+}

@@ -106,11 +106,16 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
 }
 
 /// The parameters a bag recorded. A bag from before a parameter existed ran with the
-/// behaviour the parameter's "off" value gives: `sensor_grace` 0 (every fault final at once).
+/// behaviour it had then: `sensor_grace` 0 (every fault final at once) and `pose_timeout`
+/// equal to `wrench_timeout` (one staleness limit for both inputs).
 fn recorded_params(yaml: &str) -> Result<NodeParams, BagError> {
     let mut p = NodeParams::from_yaml(yaml).map_err(|e| BagError::Format(e.to_string()))?;
-    if !yaml.lines().any(|l| l.starts_with("sensor_grace:")) {
+    let has = |key: &str| yaml.lines().any(|l| l.starts_with(key));
+    if !has("sensor_grace:") {
         p.sensor_grace_s = 0.0;
+    }
+    if !has("pose_timeout:") {
+        p.pose_timeout_s = p.wrench_timeout_s;
     }
     Ok(p)
 }

@@ -336,6 +336,9 @@ impl Endpoints {
             }
             _ => {}
         }
+        if arm.joint_states_paused() {
+            return;
+        }
         if let Err(e) = self.joint_states.publish(arm.joint_state_message(stamp)) {
             debug!("joint state publish: {e:?}");
         }

@@ -30,11 +30,14 @@ pub struct Pair {
     pub wrench_gap: Option<(Duration, Duration)>,
     /// No joint states reach the driver while `now` is in this window.
     pub joint_gap: Option<(Duration, Duration)>,
+    /// Every n-th joint state is lost on the way (0: none).
+    pub lose_every_nth_joint_state: u32,
     /// Every output the driver produced, with its time.
     pub outputs: Vec<(Duration, Output)>,
     /// The result, once the goal ended.
     pub result: Option<LocateHoleResult>,
     ticks: u64,
+    joint_states_sent: u64,
 }
 
 impl Pair {
@@ -61,9 +64,11 @@ impl Pair {
             controller_follows: true,
             wrench_gap: None,
             joint_gap: None,
+            lose_every_nth_joint_state: 0,
             outputs: Vec::new(),
             result: None,
             ticks: 0,
+            joint_states_sent: 0,
         })
     }
 
@@ -100,10 +105,17 @@ impl Pair {
                 self.send(Input::Wrench(w));
             }
         }
-        if self.ticks.is_multiple_of(u64::from(self.joint_state_every.max(1))) && !in_gap(self.joint_gap, self.now) {
+        if self.ticks.is_multiple_of(u64::from(self.joint_state_every.max(1)))
+            && !in_gap(self.joint_gap, self.now)
+            && !self.arm.joint_states_paused()
+        {
             let _ = self.arm.update_joints();
             let js = self.arm.joint_state_message(stamp);
-            self.send(Input::JointState(js));
+            self.joint_states_sent += 1;
+            let n = u64::from(self.lose_every_nth_joint_state);
+            if n == 0 || !self.joint_states_sent.is_multiple_of(n) {
+                self.send(Input::JointState(js));
+            }
         }
         self.send(Input::Tick);
     }

@@ -106,9 +106,12 @@ pub fn node_args(maps_dir: &Path, params: &[String]) -> Vec<String> {
     let mut args = vec!["node".to_string(), "--loopback".into(), "--ros-args".into(), "-p".into()];
     args.push(format!("maps_dir:={}", maps_dir.display()));
     // The simulated arm shares the host's cores with the node and is not real time: a 250 ms
-    // staleness guard (50 ms is the default, for a real FR3 streaming at 1 kHz). `params` win.
+    // staleness guard on both inputs (50 ms wrench, 100 ms pose are the defaults, for a real
+    // FR3). `params` win.
     args.push("-p".into());
     args.push("wrench_timeout:=0.25".into());
+    args.push("-p".into());
+    args.push("pose_timeout:=0.25".into());
     for p in params {
         args.push("-p".into());
         args.push(p.clone());

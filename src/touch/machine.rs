@@ -32,10 +32,13 @@ enum Phase {
     Descend {
         seg: Segment,
     },
+    /// Holding at the contact while the force decays. `measured`: the contact's position is
+    /// from a pose sample at most [`CONTACT_POSE_AGE_S`] old at the crossing, or taken after it.
     Release {
         hold: Pose,
         t0_s: f64,
         contact: Contact,
+        measured: bool,
     },
     Retract {
         seg: Segment,
@@ -107,6 +110,12 @@ impl Phase {
     }
 }
 
+/// A contact is measured from the pose sample of its crossing when that sample is at most
+/// this old; else (joint states at 30 Hz, or late) the probe holds at the contact estimated
+/// from the equilibrium and the spring's deflection, and the first pose sample taken after the
+/// crossing gives the height (s).
+pub const CONTACT_POSE_AGE_S: f64 = 0.01;
+
 /// The touch being made.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Active {
@@ -175,7 +184,7 @@ impl TouchMachine {
         check_request(&req)?;
         let pose = self.pose.ok_or(TouchError::NoPose)?;
         let age_s = now_s - pose.stamp_s;
-        if age_s > self.params.wrench_timeout_s {
+        if age_s > self.params.pose_timeout_s {
             return Err(TouchError::StalePose { age_s });
         }
         let above = at_height(&req.target, &req.normal, req.safe_height_m);
@@ -258,6 +267,15 @@ impl TouchMachine {
             return out;
         }
         self.pose = Some(sample);
+        let normal = self.active.map(|a| a.req.normal);
+        if let (Phase::Release { contact, measured, .. }, Some(n)) = (&mut self.phase, normal) {
+            if !*measured && sample.stamp_s > contact.detected_s {
+                contact.position = sample.position;
+                contact.height_m = height(&sample.position, &n);
+                *measured = true;
+                debug!(height_m = contact.height_m, "contact measured after the stop");
+            }
+        }
         out
     }
 
@@ -331,7 +349,7 @@ impl TouchMachine {
                     return false;
                 }
             }
-            Phase::Release { t0_s, contact, .. }
+            Phase::Release { t0_s, contact, measured: true, .. }
                 if self.normal_force_n <= 0.5 * p.force_threshold_n || now_s >= t0_s + p.release_s =>
             {
                 self.retract(TouchResult::Contact(*contact), now_s)
@@ -385,8 +403,16 @@ impl TouchMachine {
         };
         debug!(height_m = contact.height_m, force_n = contact.normal_force_n, "touch contact");
         out.events.push(Event::Contact(contact));
-        let hold = Pose { position: tcp.position, orientation: a.req.orientation };
-        self.enter(Phase::Release { hold, t0_s: now_s, contact }, out);
+        let measured = self.pose.is_some_and(|p| now_s - p.stamp_s <= CONTACT_POSE_AGE_S);
+        let position = if measured {
+            tcp.position
+        } else {
+            // The TCP presses the spring by force / stiffness above the equilibrium.
+            let deflection_m = self.normal_force_n / self.params.normal_stiffness_n_per_m;
+            a.commanded.position + a.req.normal.into_inner() * deflection_m
+        };
+        let hold = Pose { position, orientation: a.req.orientation };
+        self.enter(Phase::Release { hold, t0_s: now_s, contact, measured }, out);
         self.emit(now_s, out);
     }
 
@@ -400,7 +426,7 @@ impl TouchMachine {
         };
         if matches!(trip, Trip::Stale { .. } | Trip::Invalid { .. }) {
             let resume = match self.phase {
-                Phase::Release { contact, .. } => Resume::Retract(TouchResult::Contact(contact)),
+                Phase::Release { contact, measured: true, .. } => Resume::Retract(TouchResult::Contact(contact)),
                 Phase::Retract { then, .. } => Resume::Retract(then),
                 _ => Resume::Restart,
             };
@@ -464,7 +490,7 @@ impl TouchMachine {
         newer(self.wrench.map(|w| w.stamp_s))
             && newer(self.pose.map(|p| p.stamp_s))
             && self.age(Signal::Wrench, now_s) <= self.params.wrench_timeout_s
-            && self.age(Signal::Pose, now_s) <= self.params.wrench_timeout_s
+            && self.age(Signal::Pose, now_s) <= self.params.pose_timeout_s
     }
 
     /// Age of the newest sample of `what` (from the touch's start when none arrived).
@@ -506,7 +532,9 @@ impl TouchMachine {
             (Signal::Wrench, now_s - self.wrench.map_or(started_s, |w| w.stamp_s)),
             (Signal::Pose, now_s - self.pose.map_or(started_s, |p| p.stamp_s)),
         ];
-        let (what, age_s) = ages.into_iter().find(|(_, age_s)| *age_s > self.params.wrench_timeout_s)?;
+        let limit =
+            |what: Signal| if what == Signal::Pose { self.params.pose_timeout_s } else { self.params.wrench_timeout_s };
+        let (what, age_s) = ages.into_iter().find(|(what, age_s)| *age_s > limit(*what))?;
         Some(Trip::Stale { what, age_s })
     }
 

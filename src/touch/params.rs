@@ -57,6 +57,9 @@ pub struct TouchParams {
     pub damping_ratio: f64,
     /// A wrench or pose sample older than this (by its stamp) while busy trips the move.
     pub wrench_timeout_s: f64,
+    /// A pose sample older than this while busy counts as stale: the joint states' own limit
+    /// (franka's `/joint_states` merge comes at 30 Hz; 0.1 s rides through one lost sample).
+    pub pose_timeout_s: f64,
     /// Descending this far below the lowest face without contact ends with no contact.
     pub no_contact_margin_m: f64,
     /// Hold above the target before taring, so the arm settles after the travel.
@@ -111,6 +114,7 @@ pub mod tunable {
     pub const RELEASE: Tunable = Tunable::new("release", "s", Range::real(0.0, false, 5.0, false));
     pub const BACKOFF: Tunable = Tunable::new("backoff", "m", Range::real(0.0, false, 0.05, false));
     pub const ARRIVAL_TIMEOUT: Tunable = Tunable::new("arrival_timeout", "s", Range::real(0.0, true, 10.0, false));
+    pub const POSE_TIMEOUT: Tunable = Tunable::new("pose_timeout", "s", Range::real(0.001, true, 1.0, false));
     pub const SENSOR_GRACE: Tunable = Tunable::new("sensor_grace", "s", Range::real(0.0, false, 5.0, false));
     pub const ARRIVAL_TOLERANCE: Tunable = Tunable::new("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
 }
@@ -128,6 +132,7 @@ impl TouchParams {
         rotational_stiffness_nm_per_rad: 50.0,
         damping_ratio: 1.0,
         wrench_timeout_s: 0.05,
+        pose_timeout_s: 0.1,
         no_contact_margin_m: 0.01,
         settle_s: 0.05,
         tare_s: 0.02,
@@ -172,6 +177,7 @@ impl TouchParams {
         ROTATIONAL_STIFFNESS.real(self.rotational_stiffness_nm_per_rad)?;
         DAMPING_RATIO.real(self.damping_ratio)?;
         WRENCH_TIMEOUT.real(self.wrench_timeout_s)?;
+        POSE_TIMEOUT.real(self.pose_timeout_s)?;
         NO_CONTACT_MARGIN.real(self.no_contact_margin_m)?;
         SETTLE.real(self.settle_s)?;
         TARE.real(self.tare_s)?;

@@ -163,7 +163,7 @@ def make_goal(map_name="audio_socket", strategy="", max_touches=0, guess=None, b
 
 # The node runs at its default motion (travel 0.1 m/s, approach 0.025 m/s). The simulated arm shares two cores with the node and the tests and is not real time: give
 # the staleness guard 250 ms (50 ms is the default, for a real FR3 streaming at 1 kHz).
-SIM_PARAMS = ["wrench_timeout:=0.25"]
+SIM_PARAMS = ["wrench_timeout:=0.25", "pose_timeout:=0.25"]
 
 
 def node_args(binary, params=()):

@@ -45,6 +45,10 @@ pub struct SimArm {
     fault: Option<Fault>,
     /// Index (0-based) of a joint the joint states leave out, once a JointMissing fault fired.
     missing_joint: Option<usize>,
+    /// Plant time until which a wrench gap lasts.
+    wrench_gap_until_s: Option<f64>,
+    /// Plant time until which a joint-state gap lasts.
+    joint_gap_until_s: Option<f64>,
 }
 
 impl SimArm {
@@ -63,6 +67,8 @@ impl SimArm {
             approaches: ApproachCounter::default(),
             fault,
             missing_joint: None,
+            wrench_gap_until_s: None,
+            joint_gap_until_s: None,
         })
     }
 
@@ -88,6 +94,14 @@ impl SimArm {
     /// Advances one tick ([`TICK_S`]); returns the fault when this tick's approach fires it.
     pub fn tick(&mut self) -> Option<FaultTrigger> {
         self.plant.step(TICK_S);
+        let t = self.plant.time_s();
+        if self.wrench_gap_until_s.is_some_and(|until| t >= until) {
+            self.wrench_gap_until_s = None;
+            self.plant.set_wrench_dropout(false);
+        }
+        if self.joint_gap_until_s.is_some_and(|until| t >= until) {
+            self.joint_gap_until_s = None;
+        }
         let (clearance_m, speed_toward_mps) = self.clearance();
         let approach = self.approaches.observe(clearance_m, speed_toward_mps)?;
         let fault = self.fault.filter(|f| f.on_approach() == approach)?;
@@ -95,6 +109,11 @@ impl SimArm {
             Fault::WrenchDropout { .. } => self.plant.set_wrench_dropout(true),
             Fault::ForceSpike { magnitude_n, .. } => self.plant.inject_force_spike(magnitude_n, SPIKE_DURATION_S),
             Fault::JointMissing { joint, .. } => self.missing_joint = Some(usize::from(joint) - 1),
+            Fault::WrenchGap { duration_s, .. } => {
+                self.plant.set_wrench_dropout(true);
+                self.wrench_gap_until_s = Some(self.plant.time_s() + duration_s);
+            }
+            Fault::JointGap { duration_s, .. } => self.joint_gap_until_s = Some(self.plant.time_s() + duration_s),
         }
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }
@@ -116,6 +135,11 @@ impl SimArm {
 
     pub fn plant(&self) -> &Plant {
         &self.plant
+    }
+
+    /// Whether a joint-state gap is on (no joint states are published).
+    pub fn joint_states_paused(&self) -> bool {
+        self.joint_gap_until_s.is_some()
     }
 
     /// The wrench sample of now, `None` during a dropout.

@@ -20,6 +20,10 @@ pub enum Fault {
     ForceSpike { on_approach: u32, magnitude_n: f64 },
     /// From that approach on, the joint states leave out `fr3_joint{joint}` (1–7).
     JointMissing { on_approach: u32, joint: u8 },
+    /// At that approach no wrench sample is published for `duration_s`, then they return.
+    WrenchGap { on_approach: u32, duration_s: f64 },
+    /// At that approach no joint state is published for `duration_s`, then they return.
+    JointGap { on_approach: u32, duration_s: f64 },
 }
 
 impl Fault {
@@ -28,23 +32,35 @@ impl Fault {
         match *self {
             Fault::WrenchDropout { on_approach }
             | Fault::ForceSpike { on_approach, .. }
-            | Fault::JointMissing { on_approach, .. } => on_approach,
+            | Fault::JointMissing { on_approach, .. }
+            | Fault::WrenchGap { on_approach, .. }
+            | Fault::JointGap { on_approach, .. } => on_approach,
         }
     }
 }
 
-/// `dropout@K`, `spike@K:N` (K ≥ 1, N newtons, finite) or `nojoint@K:J` (J in 1–7).
+/// `dropout@K`, `dropout@K:MS` (a gap of MS ms), `jointgap@K:MS`, `spike@K:N` (K ≥ 1, N
+/// newtons, finite) or `nojoint@K:J` (J in 1–7).
 impl FromStr for Fault {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
         let usage = || {
-            format!("fault `{text}`: expected dropout@K, spike@K:N or nojoint@K:J (K ≥ 1, N in newtons, J a joint 1-7)")
+            format!("fault `{text}`: expected dropout@K, dropout@K:MS, jointgap@K:MS, spike@K:N or nojoint@K:J (K ≥ 1, MS milliseconds > 0, N in newtons, J a joint 1-7)")
         };
         let (kind, rest) = text.split_once('@').ok_or_else(usage)?;
         let approach = |k: &str| k.trim().parse::<u32>().ok().filter(|&k| k >= 1).ok_or_else(usage);
         match kind.trim() {
-            "dropout" => Ok(Fault::WrenchDropout { on_approach: approach(rest)? }),
+            "dropout" => match rest.split_once(':') {
+                None => Ok(Fault::WrenchDropout { on_approach: approach(rest)? }),
+                Some((k, ms)) => {
+                    Ok(Fault::WrenchGap { on_approach: approach(k)?, duration_s: millis(ms).ok_or_else(usage)? })
+                }
+            },
+            "jointgap" => {
+                let (k, ms) = rest.split_once(':').ok_or_else(usage)?;
+                Ok(Fault::JointGap { on_approach: approach(k)?, duration_s: millis(ms).ok_or_else(usage)? })
+            }
             "spike" => {
                 let (k, n) = rest.split_once(':').ok_or_else(usage)?;
                 let magnitude_n = n.trim().parse::<f64>().ok().filter(|n| n.is_finite()).ok_or_else(usage)?;
@@ -60,12 +76,19 @@ impl FromStr for Fault {
     }
 }
 
+/// A positive, finite number of milliseconds, in seconds.
+fn millis(text: &str) -> Option<f64> {
+    text.trim().parse::<f64>().ok().filter(|ms| ms.is_finite() && *ms > 0.0).map(|ms| ms / 1000.0)
+}
+
 impl fmt::Display for Fault {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Fault::WrenchDropout { on_approach } => write!(f, "dropout@{on_approach}"),
             Fault::ForceSpike { on_approach, magnitude_n } => write!(f, "spike@{on_approach}:{magnitude_n}"),
             Fault::JointMissing { on_approach, joint } => write!(f, "nojoint@{on_approach}:{joint}"),
+            Fault::WrenchGap { on_approach, duration_s } => write!(f, "dropout@{on_approach}:{}", duration_s * 1000.0),
+            Fault::JointGap { on_approach, duration_s } => write!(f, "jointgap@{on_approach}:{}", duration_s * 1000.0),
         }
     }
 }

@@ -56,6 +56,11 @@ fn faults_parse_and_print() {
         ("nojoint@2:0", None),
         ("nojoint@2:8", None),
         ("nojoint@2", None),
+        ("dropout@2:150", Some(Fault::WrenchGap { on_approach: 2, duration_s: 0.15 })),
+        ("jointgap@1:200", Some(Fault::JointGap { on_approach: 1, duration_s: 0.2 })),
+        ("dropout@2:0", None),
+        ("jointgap@2", None),
+        ("jointgap@2:-5", None),
     ];
     for (text, expected) in cases {
         let parsed = text.parse::<Fault>();
