@@ -180,3 +180,56 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
     let pictures = touch_locator::plot::bag::plot_bag(&bag, &dir.path().join("plots")).unwrap();
     assert_eq!(pictures.iter().filter(|p| p.extension().is_some_and(|x| x == "png")).count(), result.touches as usize);
 }
+
+/// A node stopped mid-search (SIGINT, SIGTERM) retracts to the safe height and ends the goal:
+/// the result says so, the bag is marked INTERRUPTED, and it replays (the shutdown is one of
+/// its recorded inputs).
+#[test]
+fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
+    use touch_locator::bag::record::{BagEvent, BagSink};
+    use touch_locator::driver::{Input, Output};
+    use touch_locator::params::NodeParams;
+    use touch_locator::sim::node::{sim_goal, SimOptions};
+    use touch_locator::sim::pair::Pair;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    let map_path = root.join("maps/audio_socket.yaml");
+    let map = touch_locator::map::Map::load(&map_path).unwrap();
+    let params = NodeParams {
+        maps_dir: root.join("maps").display().to_string(),
+        record_dir: dir.path().display().to_string(),
+        ..NodeParams::default()
+    };
+    let mut pair = Pair::new(&SimOptions { seed: 3, ..SimOptions::for_map(&map_path).unwrap() }, params).unwrap();
+    let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
+    let safe_m = z0 + map.top_height_m() + touch_locator::session::DEFAULT_CLEARANCE_M;
+    pair.step();
+    pair.send(Input::Goal { goal, id: "shutdown".into() });
+    assert!(
+        pair.run_until(60.0, |p| p.touches() >= 2 && p.touch_phase() == Some(touch_locator::touch::PhaseKind::Descend))
+    );
+    pair.run_for(0.05);
+    pair.send(Input::Shutdown);
+    let r = pair.run_until_result(5.0).expect("the goal ended");
+    assert_eq!(r.outcome, 5, "{}", r.message);
+    assert!(r.message.contains("shutting down"), "{}", r.message);
+    let last_z = pair
+        .outputs
+        .iter()
+        .rev()
+        .find_map(|(_, o)| if let Output::Setpoint { pose, .. } = o { Some(pose.pose.position.z) } else { None })
+        .unwrap();
+    assert!(last_z >= safe_m - 1e-9, "last setpoint {last_z:.5} m below the safe height {safe_m:.5} m");
+    let mut sink = BagSink::default();
+    let mut written = None;
+    for rec in pair.records().cloned().collect::<Vec<_>>() {
+        if let Some(BagEvent::Written(p)) = sink.apply(rec) {
+            written = Some(p);
+        }
+    }
+    let bag = read_bag(&std::fs::read(written.expect("a bag")).unwrap()).unwrap();
+    assert_eq!(bag.metadata("touch_locator_result").map(|m| m["outcome"].as_str()), Some("INTERRUPTED"));
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+    assert_eq!(report.result.map(|r| r.message), Some(r.message));
+}

@@ -397,6 +397,32 @@ fn t07_cancel_mid_descent_retracts() {
     assert!(last >= safe_m - 0.001, "last equilibrium {last:.4} m below the safe height {safe_m:.4} m");
 }
 
+/// SIGINT to the node mid-descent: it retracts to the safe height, ends the goal and exits
+/// 0 within about a second (SHUTDOWN_WAIT); the goal's result says why.
+#[test]
+fn t16_sigint_mid_descent_retracts_then_exits() {
+    let mut rig = Rig::start(RigSpec::new(26, "audio_socket"));
+    let safe_m = rig.z0 + rig.map.top_height_m() + clearance_m();
+    let sent = Instant::now();
+    let id = rig.send(&rig.goal.clone());
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while !rig.heights_since(sent).iter().any(|(_, h)| *h < safe_m - 0.002) {
+        assert!(Instant::now() < deadline, "the probe did not descend below the safe height within 20 s");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let signaled = Instant::now();
+    rig.children.interrupt("node");
+    let status = rig.children.wait_exit("node", Duration::from_secs(5)).expect("the node exited");
+    let took = signaled.elapsed();
+    assert!(status.success(), "node exit status {status}");
+    assert!(took < Duration::from_millis(2500), "the node took {took:?} to stop");
+    std::thread::sleep(Duration::from_millis(300));
+    let (_, last) = *rig.heights_since(sent).last().unwrap();
+    eprintln!("  stopped in {took:?}, last equilibrium {last:.4} m, safe {safe_m:.4} m");
+    assert!(last >= safe_m - 0.001, "last equilibrium {last:.4} m below the safe height {safe_m:.4} m");
+    let _ = id;
+}
+
 /// A second goal while one runs is rejected; the first goes on and succeeds.
 #[test]
 fn t08_concurrent_goal_rejected() {

@@ -175,17 +175,21 @@ impl BagSink {
                 }
                 None
             }
-            Record::Finish { result, .. } => self.finish(result.as_ref()),
+            Record::Finish { result, interrupted, .. } => self.finish(result.as_ref(), interrupted),
         }
     }
 
     /// Records the result (none when the node stopped first) and closes the bag.
-    fn finish(&mut self, result: Option<&LocateHoleResult>) -> Option<BagEvent> {
+    fn finish(&mut self, result: Option<&LocateHoleResult>, interrupted: bool) -> Option<BagEvent> {
         let r = self.recorder.take()?;
         let mut meta = BTreeMap::new();
         match result {
             Some(res) => {
-                let outcome = res.outcome().map_or_else(|| res.outcome.to_string(), |o| format!("{o:?}"));
+                let outcome = match res.outcome() {
+                    _ if interrupted => "INTERRUPTED".to_string(),
+                    Some(o) => format!("{o:?}"),
+                    None => res.outcome.to_string(),
+                };
                 meta.insert("outcome".to_string(), outcome);
                 meta.insert("result".to_string(), serde_json::to_string(res).unwrap_or_default());
             }

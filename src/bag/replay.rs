@@ -96,6 +96,7 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
         Role::JointStates => Input::JointState(decode::<JointState>(role, data)?),
         Role::Tick => Input::Tick,
         Role::Cancel => Input::Cancel,
+        Role::Shutdown => Input::Shutdown,
         Role::Goal => Input::Goal { goal: decode::<LocateHoleGoal>(role, data)?, id: "replayed".into() },
         Role::Params => {
             let msg: StringMsg = decode(role, data)?;

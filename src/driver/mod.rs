@@ -72,6 +72,9 @@ pub enum Input {
     },
     /// Cancel the goal in progress.
     Cancel,
+    /// The node is stopping (SIGINT, SIGTERM): retract the goal in progress to the safe height
+    /// if the inputs allow, then end it; its bag is marked INTERRUPTED.
+    Shutdown,
     /// The parameters in force changed (validated by [`NodeParams::set`]).
     Params(NodeParams),
 }
@@ -159,6 +162,8 @@ struct Running {
     session: Session,
     choices: GoalChoices,
     recording: bool,
+    /// The goal ends because the node is stopping.
+    shutting_down: bool,
 }
 
 enum State {
@@ -211,6 +216,7 @@ impl Driver {
             Input::Tick => self.on_tick(now),
             Input::Goal { goal, id } => self.on_goal(goal, id, now),
             Input::Cancel => self.on_cancel(now),
+            Input::Shutdown => self.on_shutdown(now),
             Input::Params(p) => self.on_params(p, now),
         }
         std::mem::take(&mut self.out)
@@ -220,7 +226,7 @@ impl Driver {
     pub fn shutdown(&mut self, now: Duration) -> Vec<Output> {
         if let State::Running(r) = &self.state {
             if r.recording {
-                self.out.push(Output::Record(Record::Finish { result: None, at: now }));
+                self.out.push(Output::Record(Record::Finish { result: None, at: now, interrupted: true }));
             }
         }
         self.state = State::Idle;
@@ -338,6 +344,26 @@ impl Driver {
         }
     }
 
+    fn on_shutdown(&mut self, now: Duration) {
+        match &mut self.state {
+            State::Running(r) => {
+                let at = stamp(self.config.epoch_ns, now);
+                if r.recording {
+                    self.out.push(Output::Record(Record::message(Role::Shutdown, now, None, &at)));
+                }
+                r.shutting_down = true;
+                let events = r.session.cancel(now.as_secs_f64());
+                self.emit(events, now, false);
+            }
+            State::Waiting(_) => {
+                self.state = State::Idle;
+                let r = refusal(GoalOutcome::Canceled, "the node is shutting down".into());
+                self.out.push(Output::Result(result_msg(&r)));
+            }
+            State::Idle => {}
+        }
+    }
+
     fn joint_topic(&self) -> String {
         self.config.topics.name(Role::JointStates).unwrap_or(&self.config.params.joint_states_topic).to_string()
     }
@@ -399,7 +425,7 @@ impl Driver {
         let started = Notice::GoalStarted { map: w.goal.map.clone(), strategy, initial_guess: [g.x, g.y, g.z] };
         self.out.push(Output::Notice(started));
         let recording = !self.config.params.record_dir.is_empty();
-        self.state = State::Running(Box::new(Running { session, choices, recording }));
+        self.state = State::Running(Box::new(Running { session, choices, recording, shutting_down: false }));
         self.gate = OutputGate::default();
         if recording {
             self.start_bag(&w, seed, now);
@@ -481,14 +507,19 @@ impl Driver {
     }
 
     fn finished(&mut self, r: &GoalResult, now: Duration) {
-        let msg = result_msg(r);
+        let shutting_down = matches!(&self.state, State::Running(run) if run.shutting_down);
+        let mut msg = result_msg(r);
+        if shutting_down && r.outcome == GoalOutcome::Canceled {
+            msg.message = "the node is shutting down; the probe was retracted to the safe height".into();
+        }
         self.record(Role::Result, now, &msg, None);
         if matches!(&self.state, State::Running(run) if run.recording) {
-            self.out.push(Output::Record(Record::Finish { result: Some(msg.clone()), at: now }));
+            let finish = Record::Finish { result: Some(msg.clone()), at: now, interrupted: shutting_down };
+            self.out.push(Output::Record(finish));
         }
         let ended = Notice::GoalEnded {
             outcome: r.outcome,
-            message: r.message.clone(),
+            message: msg.message.clone(),
             touches: r.touches,
             elapsed_s: r.elapsed_s,
         };

@@ -20,6 +20,8 @@ pub const TICK_TOPIC: &str = "/touch_locator/_replay/tick";
 pub const PARAMS_TOPIC: &str = "/touch_locator/_replay/params";
 /// Cancel requests the node acted on, `builtin_interfaces/msg/Time`.
 pub const CANCEL_TOPIC: &str = "/touch_locator/_replay/cancel";
+/// The node's shutdown (SIGINT, SIGTERM) while a goal ran, `builtin_interfaces/msg/Time`.
+pub const SHUTDOWN_TOPIC: &str = "/touch_locator/_replay/shutdown";
 
 /// What a channel carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -30,6 +32,7 @@ pub enum Role {
     Tick,
     Params,
     Cancel,
+    Shutdown,
     EquilibriumPose,
     ImpedanceSetpoint,
     Touches,
@@ -39,13 +42,14 @@ pub enum Role {
 }
 
 impl Role {
-    pub const ALL: [Role; 12] = [
+    pub const ALL: [Role; 13] = [
         Role::Wrench,
         Role::JointStates,
         Role::Goal,
         Role::Tick,
         Role::Params,
         Role::Cancel,
+        Role::Shutdown,
         Role::EquilibriumPose,
         Role::ImpedanceSetpoint,
         Role::Touches,
@@ -70,7 +74,7 @@ impl Role {
             Role::Wrench => "geometry_msgs/msg/WrenchStamped",
             Role::JointStates => "sensor_msgs/msg/JointState",
             Role::Goal => "touch_locator_msgs/action/LocateHole_Goal",
-            Role::Tick | Role::Cancel => "builtin_interfaces/msg/Time",
+            Role::Tick | Role::Cancel | Role::Shutdown => "builtin_interfaces/msg/Time",
             Role::Params => "std_msgs/msg/String",
             Role::EquilibriumPose => "geometry_msgs/msg/PoseStamped",
             Role::ImpedanceSetpoint => "touch_locator_msgs/msg/ImpedanceSetpoint",
@@ -90,6 +94,7 @@ impl Role {
             Role::Tick => "tick",
             Role::Params => "params",
             Role::Cancel => "cancel",
+            Role::Shutdown => "shutdown",
             Role::EquilibriumPose => "equilibrium_pose",
             Role::ImpedanceSetpoint => "impedance_setpoint",
             Role::Touches => "touches",
@@ -136,6 +141,7 @@ impl Topics {
             (Role::Tick, TICK_TOPIC.into()),
             (Role::Params, PARAMS_TOPIC.into()),
             (Role::Cancel, CANCEL_TOPIC.into()),
+            (Role::Shutdown, SHUTDOWN_TOPIC.into()),
             (Role::EquilibriumPose, equilibrium.into()),
             (Role::ImpedanceSetpoint, setpoint.into()),
             (Role::Touches, touches.into()),
@@ -178,8 +184,9 @@ pub enum Record {
     Message { role: Role, at: Duration, stamp: Option<Time>, cdr: Vec<u8> },
     /// End the chunk being written (after each touch: a crash keeps every finished touch).
     Flush,
-    /// Close the bag with the goal's result (`None`: the node stopped first).
-    Finish { result: Option<LocateHoleResult>, at: Duration },
+    /// Close the bag with the goal's result (`None`: the node stopped first);
+    /// `interrupted`: the goal ended because the node is shutting down.
+    Finish { result: Option<LocateHoleResult>, at: Duration, interrupted: bool },
 }
 
 impl Record {

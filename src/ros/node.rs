@@ -23,7 +23,8 @@ use crate::msgs::{
 };
 use crate::params::{NodeParams, RosArgs};
 use anyhow::{Context as _, Result};
-use futures::StreamExt;
+use futures::future::FusedFuture as _;
+use futures::{FutureExt as _, StreamExt};
 use ros2_client::action::{self, AsyncActionServer, ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
 use ros2_client::qos::History;
 use ros2_client::{ActionTypeName, MessageTypeName, Node, Publisher, ServiceMapping};
@@ -162,6 +163,26 @@ fn open_io(
     Ok((inputs, outputs, topics))
 }
 
+/// How long a shutdown waits for the goal in progress to retract.
+const SHUTDOWN_WAIT: Duration = Duration::from_secs(1);
+
+/// SIGINT or SIGTERM.
+async fn stop_signal() {
+    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).ok();
+    let term = async {
+        match term.as_mut() {
+            Some(t) => {
+                t.recv().await;
+            }
+            None => std::future::pending::<()>().await,
+        }
+    };
+    tokio::select! {
+        _ = tokio::signal::ctrl_c() => {}
+        _ = term => {}
+    }
+}
+
 /// What arrived, and what the pump must answer on the action server for it.
 // Made and consumed once per loop turn: boxing the input would buy nothing.
 #[allow(clippy::large_enum_variant)]
@@ -187,9 +208,29 @@ async fn pump(
     let mut tick = tokio::time::interval(Duration::from_millis(1));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let (mut sink, mut active, mut params_seen) = (BagSink::default(), None::<ActiveGoal>, 0);
+    // The first stop signal retracts a goal in progress (for up to SHUTDOWN_WAIT); a second
+    // one, or the wait running out, stops at once with the arm holding its last equilibrium.
+    let mut stopping: Option<tokio::time::Instant> = None;
+    // Made once stopping began: a signal handler made earlier would see the first signal too.
+    let mut second: futures::future::Fuse<futures::future::BoxFuture<'static, ()>> =
+        futures::future::Fuse::terminated();
     loop {
+        if stopping.is_some() && !driver.busy() {
+            break;
+        }
         let arrival = tokio::select! {
-            _ = &mut stop => break,
+            _ = &mut stop, if stopping.is_none() => {
+                stopping = Some(tokio::time::Instant::now() + SHUTDOWN_WAIT);
+                if !driver.busy() { break }
+                second = stop_signal().boxed().fuse();
+                info!("stopping: retracting the goal in progress first (a second signal stops at once)");
+                Arrival::Input(Input::Shutdown)
+            }
+            _ = &mut second, if !second.is_terminated() => { warn!("second stop signal: stopping now, the arm holds"); break }
+            _ = tokio::time::sleep_until(stopping.unwrap_or_else(tokio::time::Instant::now)), if stopping.is_some() => {
+                warn!("stopping: the retract did not end within {SHUTDOWN_WAIT:?}; the arm holds");
+                break
+            }
             Some(w) = wrenches.next() => match w {
                 Ok((msg, _)) => Arrival::Input(Input::Wrench(msg)),
                 Err(e) => { warn!("wrench sample unreadable: {e:?}"); Arrival::Nothing }

@@ -51,6 +51,30 @@ impl Children {
         Ok(())
     }
 
+    /// Sends SIGINT to the child called `name`.
+    pub fn interrupt(&mut self, name: &str) {
+        for (n, child) in &mut self.0 {
+            if n == name {
+                let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
+            }
+        }
+    }
+
+    /// Waits up to `timeout` for the child called `name` to exit; how it exited.
+    pub fn wait_exit(&mut self, name: &str, timeout: Duration) -> Option<ExitStatus> {
+        let deadline = Instant::now() + timeout;
+        let (_, child) = self.0.iter_mut().find(|(n, _)| n == name)?;
+        loop {
+            if let Ok(Some(status)) = child.try_wait() {
+                return Some(status);
+            }
+            if Instant::now() >= deadline {
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+
     /// The first child that has already exited, and how.
     pub fn exited(&mut self) -> Option<(String, ExitStatus)> {
         self.0.iter_mut().find_map(|(name, c)| c.try_wait().ok().flatten().map(|s| (name.clone(), s)))
