@@ -197,8 +197,8 @@ struct SimArgs {
 
 #[derive(clap::Args)]
 struct BenchArgs {
-    /// Trials per row.
-    #[arg(long, default_value_t = 100)]
+    /// Trials per row (1 to 1000000).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
     trials: u64,
     /// Seed of the true placements (same seed, same numbers).
     #[arg(long, default_value_t = 1)]

@@ -360,6 +360,12 @@ impl NodeParams {
 
     /// The rules that involve two parameters: the core structs' own validation.
     fn check_relations(&self) -> Result<(), String> {
+        if self.strategy.slides() {
+            return Err(format!(
+                "strategy `{}` slides in contact, which the node does not drive yet: every goal would be refused",
+                self.strategy
+            ));
+        }
         self.touch_params().validate().map_err(|e| e.reason)?;
         self.search_params().validate().map_err(|e| e.reason)
     }

@@ -68,6 +68,10 @@ struct RegionSpec {
 
 const DEFAULT_TOLERANCE_M: f64 = 0.001;
 const MAX_CELLS_PER_SIDE: usize = 4096;
+/// A map side longer than this is not an object on an FR3's table (m).
+const MAX_SIZE_M: f64 = 2.0;
+/// A face farther than this from the base plane is not either (m).
+const MAX_HEIGHT_M: f64 = 1.0;
 
 /// A map's source bytes: its YAML and the height image it names, if any. A bag carries these,
 /// so a recorded map is the one that was in use, whatever happens to the files later.
@@ -199,8 +203,11 @@ pub(super) fn parse(sources: &MapSources) -> Result<Map, MapError> {
     }
     let mut cells = [0usize; 2];
     for (i, &s) in spec.size.iter().enumerate() {
-        if !(s.is_finite() && s > 0.0) {
-            return Err(err(&format!("size[{i}]"), format!("must be a positive length in metres, got {s}")));
+        if !(s.is_finite() && s > 0.0 && s <= MAX_SIZE_M) {
+            return Err(err(
+                &format!("size[{i}]"),
+                format!("must be a positive length of at most {MAX_SIZE_M} m (an FR3 reaches 0.855 m), got {s}"),
+            ));
         }
         let n = (s / spec.resolution).round();
         if n < 1.0 || n > MAX_CELLS_PER_SIDE as f64 {
@@ -249,8 +256,11 @@ fn paint_shapes(
     let mut face_of_region = Vec::with_capacity(spec.regions.len());
     for (i, r) in spec.regions.iter().enumerate() {
         let field = |f: &str| format!("regions[{i}].{f}");
-        if !r.height.is_finite() {
-            return Err(err(&field("height"), format!("must be a finite height in metres, got {}", r.height)));
+        if !(r.height.is_finite() && r.height.abs() <= MAX_HEIGHT_M) {
+            return Err(err(
+                &field("height"),
+                format!("must be a finite height within ±{MAX_HEIGHT_M} m of the base plane, got {}", r.height),
+            ));
         }
         let shape = r
             .shape
@@ -340,6 +350,14 @@ fn levels_from_image(
         sums[k].1 += 1;
     }
     let mut faces: Vec<(String, f64)> = sums.iter().map(|&(s, n)| (String::new(), s / n as f64)).collect();
+    if let Some((_, h)) = faces.iter().find(|(_, h)| h.abs() > MAX_HEIGHT_M) {
+        return Err(err(
+            "height_scale",
+            format!(
+                "gives a face {h} m above the base plane; at most {MAX_HEIGHT_M} m (check the metres per grey level)"
+            ),
+        ));
+    }
     for (i, r) in spec.regions.iter().enumerate() {
         if r.shape.is_some() {
             return Err(err(

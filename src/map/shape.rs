@@ -104,8 +104,11 @@ impl Shape {
                 }
             }
             Shape::Polygon { points } => {
-                if points.len() < 3 || !points.iter().all(|p| finite(p)) {
-                    return Err(("polygon.points", format!("need at least 3 finite points, got {}", points.len())));
+                if points.len() < 3 {
+                    return Err(("polygon.points", format!("need at least 3 points, got {}", points.len())));
+                }
+                if let Some(i) = points.iter().position(|p| !finite(p)) {
+                    return Err(("polygon.points", format!("point {i} is not finite (NaN or infinite)")));
                 }
             }
         }

@@ -204,3 +204,19 @@ fn a_16_bit_height_image_becomes_regions_by_height() {
     .unwrap();
     assert_eq!(Map::load(&path).unwrap_err().field(), Some("regions[0].shape"));
 }
+
+/// Magnitudes no FR3 object has are refused with the field named; a NaN polygon point is
+/// named as such (it once read "need at least 3 finite points, got 3").
+#[test]
+fn magnitudes_beyond_an_fr3_cell_are_refused() {
+    let e = parse(&GOOD.replace("height: 0.004", "height: 1000000.0")).unwrap_err();
+    assert_eq!(e.field(), Some("regions[0].height"), "{e}");
+    let e = parse(&GOOD.replace("size: [0.02, 0.01]", "size: [5000.0, 0.01]")).unwrap_err();
+    assert_eq!(e.field(), Some("size[0]"), "{e}");
+    let poly = GOOD.replace(
+        "shape: {rect: {min: [0.0, 0.0], max: [0.01, 0.01]}}",
+        "shape: {polygon: {points: [[0.001, 0.001], [.nan, 0.002], [0.003, 0.001]]}}",
+    );
+    let e = parse(&poly).unwrap_err().to_string();
+    assert!(e.contains("point 1 is not finite"), "{e}");
+}

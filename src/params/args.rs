@@ -121,7 +121,15 @@ fn parse_ros_args_text(args: &[String]) -> Result<RosArgs, String> {
             }
             "-r" | "--remap" => out.remaps.push(parse_remap(&value_of(arg)?)?),
             "--params-file" => out.params_files.push(PathBuf::from(value_of(arg)?)),
-            "--log-level" => out.log_levels.push(value_of(arg)?),
+            "--log-level" => {
+                let level = value_of(arg)?;
+                let name = level.rsplit_once(":=").map_or(level.as_str(), |(_, l)| l);
+                const LEVELS: [&str; 6] = ["debug", "info", "warn", "error", "fatal", "unset"];
+                if !LEVELS.contains(&name.to_ascii_lowercase().as_str()) {
+                    return Err(format!("`--log-level {level}`: not a level; one of {}", LEVELS.join(", ")));
+                }
+                out.log_levels.push(level)
+            }
             "-e" | "--enclave" => out.enclave = Some(value_of(arg)?),
             flag if IGNORED_FLAGS.contains(&flag) => {}
             other => return Err(format!("unknown ROS argument `{other}` (after --ros-args)")),

@@ -46,7 +46,7 @@ fn values_in_range_are_taken() {
         ("sigma_d", Double(1.0)),
         ("n_d", Integer(1)),
         ("n_d", Integer(200)),
-        ("strategy", s("spiral")),
+        ("strategy", s("probabilistic")),
         ("max_touches", Integer(10_000)),
         ("max_force", Double(100.0)),
         ("clearance", Double(0.002)),
@@ -68,7 +68,7 @@ fn values_in_range_are_taken() {
         };
         assert_eq!(p.get(name), Some(expected), "{name}");
     }
-    assert_eq!(p.strategy, StrategyKind::Spiral);
+    assert_eq!(p.strategy, StrategyKind::Probabilistic);
     assert_eq!(p.normal_stiffness_npm, 300.0);
 }
 
@@ -344,4 +344,16 @@ fn the_bundled_config_is_the_table_rendered() {
 fn bag_params_round_trip_through_yaml() {
     let p = NodeParams { sigma_d: 0.1 + 0.2, max_touches: 17, record_dir: "/tmp/x".into(), ..NodeParams::default() };
     assert_eq!(NodeParams::from_yaml(&p.to_yaml()).unwrap(), p);
+}
+
+/// The node cannot drive a sliding strategy yet: as its default it would refuse every goal,
+/// so the parameter refuses it; a bogus `--log-level` is refused too.
+#[test]
+fn a_default_strategy_the_node_cannot_run_is_refused() {
+    let err = NodeParams::default().set("strategy", &s("spiral")).unwrap_err().to_string();
+    assert!(err.contains("slides in contact"), "{err}");
+    assert!(NodeParams::default().set("strategy", &s("paper")).is_ok());
+    let err = parse_ros_args(&args(&["--ros-args", "--log-level", "bogus"])).unwrap_err().to_string();
+    assert!(err.contains("not a level"), "{err}");
+    assert!(parse_ros_args(&args(&["--ros-args", "--log-level", "rcl:=DEBUG"])).is_ok());
 }
