@@ -36,6 +36,8 @@ enum Command {
     Replay { file: PathBuf },
     /// Print the node's parameters at their defaults as a ROS 2 params file (config/touch_locator.yaml).
     Params,
+    /// Many goals through the action against the sim with random faults, cancels and second goals.
+    Soak(SoakArgs),
     /// PNG figures: one per touch of a re-run bench trial (Figs. 3/6), or convergence curves from `bench --json` (Figs. 8-13).
     Plot(PlotArgs),
 }
@@ -137,6 +139,25 @@ struct DemoArgs {
     /// (so does setting RUST_LOG).
     #[arg(short, long)]
     verbose: bool,
+}
+
+#[derive(clap::Args)]
+struct SoakArgs {
+    /// Consecutive goals (1 to 10000).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    goals: u32,
+    /// Seed of the faults, cancels and second goals (same seed, same plan).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// A busy loop on the other core for the whole run.
+    #[arg(long)]
+    hog: bool,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// Where the bags and the log go.
+    #[arg(long, default_value = "out/soak")]
+    out: PathBuf,
 }
 
 #[derive(clap::Args)]
@@ -263,6 +284,7 @@ fn main() -> Result<()> {
             Ok(())
         }
         Command::Replay { file } => run_replay(&file),
+        Command::Soak(args) => run_soak(args),
         Command::Params => {
             print!("{}", touch_locator::params::params_file_text());
             Ok(())
@@ -377,6 +399,25 @@ fn run_demo(args: DemoArgs) -> Result<()> {
     demo::print_report(&report);
     if expect_hole && !report.inside_true_hole {
         bail!("the search did not end inside the true hole");
+    }
+    Ok(())
+}
+
+fn run_soak(args: SoakArgs) -> Result<()> {
+    use touch_locator::tools::soak;
+    ensure_private_netns("the soak run")?;
+    let opts = soak::SoakOptions {
+        goals: args.goals,
+        seed: args.seed,
+        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        out_dir: args.out,
+        hog: args.hog,
+    };
+    std::fs::create_dir_all(&opts.out_dir).with_context(|| format!("soak folder {}", opts.out_dir.display()))?;
+    let report = runtime()?.block_on(soak::run_soak(opts))?;
+    soak::print_report(&report, args.goals);
+    if !report.ok(args.goals) {
+        bail!("the soak run failed");
     }
     Ok(())
 }

@@ -233,3 +233,44 @@ fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
     assert!(report.matched(), "{}", report.summary());
     assert_eq!(report.result.map(|r| r.message), Some(r.message));
 }
+
+/// Parameters changed while a goal waits for its first joint state apply from its next touch
+/// (as a change during the goal does), and its bag records that so it replays.
+#[test]
+fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() {
+    use std::time::Duration;
+    use touch_locator::bag::record::{BagEvent, BagSink};
+    use touch_locator::driver::Input;
+    use touch_locator::params::NodeParams;
+    use touch_locator::sim::node::{sim_goal, SimOptions};
+    use touch_locator::sim::pair::Pair;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    let map_path = root.join("maps/audio_socket.yaml");
+    let map = touch_locator::map::Map::load(&map_path).unwrap();
+    let params = NodeParams {
+        maps_dir: root.join("maps").display().to_string(),
+        record_dir: dir.path().display().to_string(),
+        ..NodeParams::default()
+    };
+    let mut pair =
+        Pair::new(&SimOptions { seed: 4, ..SimOptions::for_map(&map_path).unwrap() }, params.clone()).unwrap();
+    pair.joint_gap = Some((Duration::ZERO, Duration::from_millis(400)));
+    let (goal, _) = sim_goal(&map, "audio_socket", true).unwrap();
+    pair.send(Input::Goal { goal, id: "waits".into() });
+    pair.run_for(0.1);
+    assert!(pair.driver.busy() && pair.driver.session().is_none(), "the goal waits for a pose");
+    pair.send(Input::Params(NodeParams { approach_speed_mps: 0.02, ..params }));
+    let r = pair.run_until_result(300.0).expect("a result");
+    assert_eq!(r.outcome, 0, "{}", r.message);
+    let mut sink = BagSink::default();
+    let mut written = None;
+    for rec in pair.records().cloned().collect::<Vec<_>>() {
+        if let Some(BagEvent::Written(p)) = sink.apply(rec) {
+            written = Some(p);
+        }
+    }
+    let bag = read_bag(&std::fs::read(written.expect("a bag")).unwrap()).unwrap();
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+}

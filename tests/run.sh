@@ -28,6 +28,8 @@ unshare -n bash -euo pipefail -c '
   ip link set lo multicast on
   ip route add 224.0.0.0/4 dev lo
   cargo test --release --locked --offline
+  echo "== soak: 6 goals through the action with random faults, cancels and second goals, a CPU hog on the other core (the full run: touch_locator soak --goals 200 --hog)"
+  "${CARGO_TARGET_DIR:-target}/release/touch_locator" soak --goals 6 --seed 1 --hog --out "${CARGO_TARGET_DIR:-target}/soak"
 '
 
 step "interop tests: rclpy peers against the node and the sim (tests/interop/run.sh)"

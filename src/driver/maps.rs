@@ -43,7 +43,8 @@ impl MapSource for FileMaps {
         if let Some(m) = self.loaded.get(&real) {
             return Ok(m.clone());
         }
-        let loaded = LoadedMap::parse(MapSources::read(&path)?)?;
+        // Read what was checked (the resolved path), not the name a link could be swapped behind.
+        let loaded = LoadedMap::parse(MapSources::read(&real)?)?;
         self.loaded.insert(real, loaded.clone());
         Ok(loaded)
     }
@@ -60,17 +61,16 @@ impl MapSource for FixedMap {
 
 /// `path` with symlinks resolved, if it lies under `maps_dir` or a `map_dirs` entry.
 fn allowed_path(path: &Path, params: &NodeParams) -> Result<PathBuf, MapError> {
-    let real = path
-        .canonicalize()
-        .map_err(|e| MapError::Read { file: path.into(), reason: format!("cannot open map file: {e}") })?;
     let dirs: Vec<PathBuf> = std::iter::once(&params.maps_dir)
         .chain(&params.map_dirs)
         .filter_map(|d| Path::new(d).canonicalize().ok())
         .collect();
-    if dirs.iter().any(|d| real.starts_with(d)) {
-        Ok(real)
-    } else {
-        let shown: Vec<String> = dirs.iter().map(|d| d.display().to_string()).collect();
-        Err(MapError::NotAllowed { file: path.into(), dirs: format!("[{}]", shown.join(", ")) })
+    // One answer for a missing file and a file outside: the reply must not tell which paths exist.
+    match path.canonicalize() {
+        Ok(real) if dirs.iter().any(|d| real.starts_with(d)) => Ok(real),
+        _ => {
+            let shown: Vec<String> = dirs.iter().map(|d| d.display().to_string()).collect();
+            Err(MapError::NotAllowed { file: path.into(), dirs: format!("[{}]", shown.join(", ")) })
+        }
     }
 }

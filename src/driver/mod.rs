@@ -151,6 +151,8 @@ pub enum Output {
 /// A goal that waits for its first pose.
 struct Waiting {
     spec: GoalSpec,
+    /// The parameters the goal was admitted with (its bag starts with them).
+    params: NodeParams,
     goal: LocateHoleGoal,
     id: String,
     map: LoadedMap,
@@ -223,13 +225,25 @@ impl Driver {
     }
 
     /// The node is stopping: the bag of a goal in progress is closed without a result.
+    /// The goal in progress (if any) ends CANCELED, saying the arm holds where it is.
     pub fn shutdown(&mut self, now: Duration) -> Vec<Output> {
-        if let State::Running(r) = &self.state {
-            if r.recording {
-                self.out.push(Output::Record(Record::Finish { result: None, at: now, interrupted: true }));
+        let message = "the node stopped before the goal ended; the arm holds its last equilibrium";
+        match std::mem::replace(&mut self.state, State::Idle) {
+            State::Running(r) => {
+                let mut result = refusal(GoalOutcome::Canceled, message.into());
+                result.touches = r.session.search().touches();
+                result.base_height_m = r.session.search().base_height();
+                let msg = result_msg(&result);
+                if r.recording {
+                    self.out.push(Output::Record(Record::Finish { result: None, at: now, interrupted: true }));
+                }
+                self.out.push(Output::Result(msg));
             }
+            State::Waiting(_) => {
+                self.out.push(Output::Result(result_msg(&refusal(GoalOutcome::Canceled, message.into()))))
+            }
+            State::Idle => {}
         }
-        self.state = State::Idle;
         std::mem::take(&mut self.out)
     }
 
@@ -383,7 +397,8 @@ impl Driver {
             Ok(v) => v,
             Err(e) => return self.refuse(e),
         };
-        let waiting = Waiting { spec, goal, id, map, deadline_s: now.as_secs_f64() + FIRST_POSE_WAIT_S };
+        let params = self.config.params.clone();
+        let waiting = Waiting { spec, params, goal, id, map, deadline_s: now.as_secs_f64() + FIRST_POSE_WAIT_S };
         match (&self.pose.problem, self.pose.last_pose) {
             // The newest joint state decides: an unusable one means the pose is not known now.
             (Some(why), _) => {
@@ -424,11 +439,17 @@ impl Driver {
         let g = &w.goal.initial_guess;
         let started = Notice::GoalStarted { map: w.goal.map.clone(), strategy, initial_guess: [g.x, g.y, g.z] };
         self.out.push(Output::Notice(started));
-        let recording = !self.config.params.record_dir.is_empty();
+        let recording = !w.params.record_dir.is_empty();
         self.state = State::Running(Box::new(Running { session, choices, recording, shutting_down: false }));
         self.gate = OutputGate::default();
         if recording {
             self.start_bag(&w, seed, now);
+        }
+        // Parameters set while the goal waited for its first pose apply from its next touch,
+        // as a change during the goal does (and the bag records the change the same way).
+        if self.config.params != w.params {
+            let current = std::mem::replace(&mut self.config.params, w.params.clone());
+            self.on_params(current, now);
         }
         self.emit(events, now, false);
     }
@@ -438,7 +459,7 @@ impl Driver {
             goal: w.goal.clone(),
             goal_id: w.id.clone(),
             seed,
-            params: self.config.params.clone(),
+            params: w.params.clone(),
             map: w.map.sources.clone(),
             urdf: self.config.urdf.clone(),
             epoch_ns: self.config.epoch_ns,

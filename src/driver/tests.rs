@@ -176,7 +176,7 @@ fn a_goals_map_reads_only_map_files_in_the_map_directories_and_never_quotes_them
     std::fs::write(&secret, "password: hunter2-SECRET\nline two SECRET\n").unwrap();
     let (code, message) = goal_on(&secret, &[]);
     assert_eq!(code, invalid, "{message}");
-    assert!(message.contains("not under the map directories") && !message.contains("SECRET"), "{message}");
+    assert!(message.contains("no such map file under the map directories") && !message.contains("SECRET"), "{message}");
     // Allowed, but not a map: the YAML error says where, not what.
     let (code, message) = goal_on(&secret, &[outside.path()]);
     assert_eq!(code, invalid, "{message}");
@@ -188,13 +188,28 @@ fn a_goals_map_reads_only_map_files_in_the_map_directories_and_never_quotes_them
         assert_eq!(code, invalid, "{message}");
         assert!(!message.contains("SECRET"), "{text:?}: {message}");
     }
+    // A missing file and one outside get the same answer (no probing which paths exist).
+    let (_, missing) = goal_on(&outside.path().join("nothing.yaml"), &[]);
+    let (_, present) = goal_on(&secret, &[]);
+    let strip = |m: &str, p: &std::path::Path| m.replace(&p.display().to_string(), "PATH");
+    assert_eq!(strip(&missing, &outside.path().join("nothing.yaml")), strip(&present, &secret));
+    // A height image outside the map's folder is refused (a map file cannot reach elsewhere).
+    std::fs::write(
+        &secret,
+        "name: x\nresolution: 0.001\nsize: [0.004, 0.003]\ngoal: hole\nbase_name: table\n\
+         height_image: /etc/hostname\nheight_scale: 0.0001\nregions:\n  - {name: hole, height: 0.002}\n",
+    )
+    .unwrap();
+    let (code, message) = goal_on(&secret, &[outside.path()]);
+    assert_eq!(code, invalid, "{message}");
+    assert!(message.contains("height_image") && message.contains("map's folder"), "{message}");
     // A symlink inside the map directory to a file outside it is outside.
     let maps = tempfile::tempdir().unwrap();
     let link = maps.path().join("zero.yaml");
     std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
     let (code, message) = goal_on(&link, &[maps.path()]);
     assert_eq!(code, invalid, "{message}");
-    assert!(message.contains("not under the map directories"), "{message}");
+    assert!(message.contains("no such map file under the map directories"), "{message}");
     // A FIFO in the map directory: refused without opening it (opening would block).
     let fifo = maps.path().join("fifo.yaml");
     assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());

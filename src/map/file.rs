@@ -17,7 +17,7 @@ pub enum MapError {
     Field { file: PathBuf, field: String, reason: String },
     /// A path outside the directories maps may be read from.
     #[error(
-        "{file}: not under the map directories {dirs}: the node reads maps only there (parameters maps_dir, map_dirs)"
+        "{file}: no such map file under the map directories {dirs} (the node reads maps only there: parameters maps_dir, map_dirs)"
     )]
     NotAllowed { file: PathBuf, dirs: String },
 }
@@ -134,6 +134,7 @@ fn without_content(e: &serde_yaml::Error) -> String {
 /// `cap` is refused before it is read (so a goal cannot block the node or fill its memory).
 pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, String> {
     use std::io::Read as _;
+    use std::os::unix::fs::OpenOptionsExt as _;
     let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
     if !meta.is_file() {
         return Err("not a regular file".into());
@@ -141,8 +142,15 @@ pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, String> {
     if meta.len() > cap {
         return Err(format!("{} bytes, more than the {cap} a map file may have", meta.len()));
     }
+    // Opened without blocking (O_NONBLOCK), and the opened file checked again: a FIFO swapped
+    // in after the check above cannot block the node.
+    const O_NONBLOCK: i32 = 0o4000;
+    let file = std::fs::OpenOptions::new().read(true).custom_flags(O_NONBLOCK).open(path).map_err(|e| e.to_string())?;
+    if !file.metadata().map_err(|e| e.to_string())?.is_file() {
+        return Err("not a regular file".into());
+    }
     let mut bytes = Vec::new();
-    std::fs::File::open(path).and_then(|f| f.take(cap + 1).read_to_end(&mut bytes)).map_err(|e| e.to_string())?;
+    file.take(cap + 1).read_to_end(&mut bytes).map_err(|e| e.to_string())?;
     if bytes.len() as u64 > cap {
         return Err(format!("more than the {cap} bytes a map file may have"));
     }
@@ -172,12 +180,22 @@ impl MapSources {
         let image = match serde_yaml::from_str::<ImageRef>(&yaml).ok().and_then(|r| r.height_image) {
             None => None,
             Some(name) => {
-                let image_path = path.parent().unwrap_or(Path::new(".")).join(&name);
-                let bytes = read_capped(&image_path, MAX_IMAGE_BYTES).map_err(|e| MapError::Field {
-                    file: path.into(),
-                    field: "height_image".into(),
-                    reason: format!("{}: cannot open image: {e}", image_path.display()),
-                })?;
+                let dir = path.parent().unwrap_or(Path::new("."));
+                let image_path = dir.join(&name);
+                let field_err =
+                    |reason: String| MapError::Field { file: path.into(), field: "height_image".into(), reason };
+                // The image lies beside the YAML or below it: a map file cannot reach elsewhere.
+                let inside = match (image_path.canonicalize(), dir.canonicalize()) {
+                    (Ok(img), Ok(d)) => img.starts_with(d),
+                    _ => false,
+                };
+                if !inside {
+                    return Err(field_err(format!(
+                        "`{name}`: not a readable file in the map's folder or below it (the image must lie there)"
+                    )));
+                }
+                let bytes = read_capped(&image_path, MAX_IMAGE_BYTES)
+                    .map_err(|e| field_err(format!("{}: cannot open image: {e}", image_path.display())))?;
                 Some(bytes)
             }
         };

@@ -67,6 +67,8 @@ struct Outputs {
     touches: Publisher<Touch>,
     search_region: Publisher<OccupancyGrid>,
     server: Arc<Server>,
+    /// Results being sent (each waits for its client to ask); awaited briefly at shutdown.
+    results: std::sync::Mutex<Vec<tokio::task::JoinHandle<()>>>,
 }
 
 /// Inputs as ros2-client gives them.
@@ -157,6 +159,7 @@ fn open_io(
         touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
         search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
         server,
+        results: std::sync::Mutex::new(Vec::new()),
     };
     info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
     let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
@@ -258,12 +261,18 @@ async fn pump(
         };
         let out = driver.handle(input, at);
         send(&outputs, &mut sink, &mut active, out, new_goal, at, &clock).await;
-    }
-    for out in driver.shutdown(clock()) {
-        if let Output::Record(r) = out {
-            log_bag(sink.apply(r));
+        if active.is_none() && driver.busy() {
+            // The action server did not take the goal (accept failed): stop it, retracting.
+            warn!("the goal in progress has no action handle: canceling it");
+            let out = driver.handle(Input::Cancel, clock());
+            send(&outputs, &mut sink, &mut active, out, None, clock(), &clock).await;
         }
     }
+    let out = driver.shutdown(clock());
+    send(&outputs, &mut sink, &mut active, out, None, clock(), &clock).await;
+    // Let the results in flight reach their clients (they asked already, as clients do).
+    let pending: Vec<_> = std::mem::take(&mut *outputs.results.lock().unwrap_or_else(|p| p.into_inner()));
+    let _ = tokio::time::timeout(Duration::from_millis(500), futures::future::join_all(pending)).await;
     info!("touch_locator stopping");
     Ok(())
 }
@@ -336,7 +345,10 @@ async fn send(
             }
             Output::Result(msg) => {
                 if let Some(a) = active.take() {
-                    finish_goal(&outputs.server, a, msg);
+                    let task = finish_goal(&outputs.server, a, msg);
+                    let mut results = outputs.results.lock().unwrap_or_else(|p| p.into_inner());
+                    results.retain(|t| !t.is_finished());
+                    results.push(task);
                 }
             }
             Output::Record(r) => log_bag(sink.apply(r)),
@@ -406,7 +418,7 @@ fn log_bag(event: Option<BagEvent>) {
     }
 }
 
-fn finish_goal(server: &Arc<Server>, a: ActiveGoal, r: LocateHoleResult) {
+fn finish_goal(server: &Arc<Server>, a: ActiveGoal, r: LocateHoleResult) -> tokio::task::JoinHandle<()> {
     let mut lat = a.stop_latency_s.clone();
     lat.sort_by(f64::total_cmp);
     let p99 = lat.get(((lat.len() as f64 * 0.99) as usize).min(lat.len().saturating_sub(1))).copied();
@@ -429,7 +441,7 @@ fn finish_goal(server: &Arc<Server>, a: ActiveGoal, r: LocateHoleResult) {
             }
         }
         .instrument(a.span),
-    );
+    )
 }
 
 fn spawn_receivers(

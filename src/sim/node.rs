@@ -55,6 +55,9 @@ pub const WRENCH_TOPIC: &str = "/franka_robot_state_broadcaster/external_wrench_
 pub const JOINT_STATES_TOPIC: &str = "/joint_states";
 pub const TRUE_HOLE_TOPIC: &str = "~/true_hole";
 pub const TRUE_MAP_POSE_TOPIC: &str = "~/true_map_pose";
+/// In: a fault to inject now (`std_msgs/String` in the `--fault` syntax; its approach number
+/// is ignored): `dropout@1:150`, `jointgap@1:200`, `spike@1:40` ... (the soak run's faults).
+pub const INJECT_TOPIC: &str = "~/inject";
 /// The default initial guess is this far above the map's top face (m).
 pub const GUESS_ABOVE_TOP_M: f64 = 0.03;
 /// The default base height puts the ready TCP this far above the top face (m).
@@ -230,6 +233,7 @@ struct TopicNames {
     joint_states: ros2_client::Name,
     true_hole: ros2_client::Name,
     true_map_pose: ros2_client::Name,
+    inject: ros2_client::Name,
 }
 
 impl TopicNames {
@@ -242,6 +246,7 @@ impl TopicNames {
             joint_states: name(JOINT_STATES_TOPIC)?,
             true_hole: name(TRUE_HOLE_TOPIC)?,
             true_map_pose: name(TRUE_MAP_POSE_TOPIC)?,
+            inject: name(INJECT_TOPIC)?,
         })
     }
 }
@@ -254,6 +259,7 @@ struct Endpoints {
     joint_states: Publisher<JointState>,
     true_hole: Publisher<PointStamped>,
     true_map_pose: Publisher<PoseStamped>,
+    inject: Subscription<crate::msgs::StringMsg>,
 }
 
 fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
@@ -287,11 +293,21 @@ impl Endpoints {
             joint_states: publisher(node, &names.joint_states, reliable_qos(10))?,
             true_hole: publisher(node, &names.true_hole, latched_qos())?,
             true_map_pose: publisher(node, &names.true_map_pose, latched_qos())?,
+            inject: subscription(node, &names.inject, reliable_qos(10))?,
         })
     }
 
     /// Applies every command received since the last call.
     fn take_commands(&self, arm: &mut SimArm) {
+        while let Ok(Some((msg, _))) = self.inject.take() {
+            match msg.data.parse::<Fault>() {
+                Ok(fault) => {
+                    info!(fault = %fault, time_s = arm.plant().time_s(), "fault injected on request");
+                    arm.apply(fault);
+                }
+                Err(e) => warn!("inject refused: {e}"),
+            }
+        }
         loop {
             match self.equilibrium.take() {
                 Ok(Some((msg, _))) => match msg.pose.to_isometry() {

@@ -51,6 +51,11 @@ impl Children {
         Ok(())
     }
 
+    /// The process id of the child called `name`.
+    pub fn pid(&self, name: &str) -> Option<u32> {
+        self.0.iter().find(|(n, _)| n == name).map(|(_, c)| c.id())
+    }
+
     /// Sends SIGINT to the child called `name`.
     pub fn interrupt(&mut self, name: &str) {
         for (n, child) in &mut self.0 {

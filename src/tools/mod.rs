@@ -1,6 +1,7 @@
 //! Tools above the node and the sim: the demo (a whole simulated search), the action client
-//! the demo and the tests use, and the contact-stop latency bench. They open DDS participants.
+//! the demo and the tests use, the contact-stop latency bench and the soak run. They open DDS participants.
 
 pub mod client;
 pub mod demo;
 pub mod latency;
+pub mod soak;

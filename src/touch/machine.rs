@@ -407,8 +407,13 @@ impl TouchMachine {
         let position = if measured {
             tcp.position
         } else {
-            // The TCP presses the spring by force / stiffness above the equilibrium.
-            let deflection_m = self.normal_force_n / self.params.normal_stiffness_n_per_m;
+            // The TCP presses the spring by force / stiffness above the equilibrium; the quick
+            // approach is stiff along n (the lateral stiffness), the descent compliant.
+            let k_n = match self.phase {
+                Phase::Approach { .. } => self.params.lateral_stiffness_n_per_m,
+                _ => self.params.normal_stiffness_n_per_m,
+            };
+            let deflection_m = self.normal_force_n / k_n;
             a.commanded.position + a.req.normal.into_inner() * deflection_m
         };
         let hold = Pose { position, orientation: a.req.orientation };
@@ -424,7 +429,9 @@ impl TouchMachine {
             Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
             Trip::RetractShort { .. } => self.active.map_or_else(|| self.measured(), |a| a.commanded),
         };
-        if matches!(trip, Trip::Stale { .. } | Trip::Invalid { .. }) {
+        // A broken clock is not a fault that clears: it trips at once (a pause needs time).
+        let clears = matches!(trip, Trip::Stale { .. } | Trip::Invalid { what: Signal::Wrench | Signal::Pose });
+        if clears && now_s.is_finite() {
             let resume = match self.phase {
                 Phase::Release { contact, measured: true, .. } => Resume::Retract(TouchResult::Contact(contact)),
                 Phase::Retract { then, .. } => Resume::Retract(then),

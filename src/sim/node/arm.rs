@@ -105,16 +105,7 @@ impl SimArm {
         let (clearance_m, speed_toward_mps) = self.clearance();
         let approach = self.approaches.observe(clearance_m, speed_toward_mps)?;
         let fault = self.fault.filter(|f| f.on_approach() == approach)?;
-        match fault {
-            Fault::WrenchDropout { .. } => self.plant.set_wrench_dropout(true),
-            Fault::ForceSpike { magnitude_n, .. } => self.plant.inject_force_spike(magnitude_n, SPIKE_DURATION_S),
-            Fault::JointMissing { joint, .. } => self.missing_joint = Some(usize::from(joint) - 1),
-            Fault::WrenchGap { duration_s, .. } => {
-                self.plant.set_wrench_dropout(true);
-                self.wrench_gap_until_s = Some(self.plant.time_s() + duration_s);
-            }
-            Fault::JointGap { duration_s, .. } => self.joint_gap_until_s = Some(self.plant.time_s() + duration_s),
-        }
+        self.apply(fault);
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }
 
@@ -135,6 +126,20 @@ impl SimArm {
 
     pub fn plant(&self) -> &Plant {
         &self.plant
+    }
+
+    /// Applies `fault` now, whatever its approach number says (run-time injection, `~/inject`).
+    pub fn apply(&mut self, fault: Fault) {
+        match fault {
+            Fault::WrenchDropout { .. } => self.plant.set_wrench_dropout(true),
+            Fault::ForceSpike { magnitude_n, .. } => self.plant.inject_force_spike(magnitude_n, SPIKE_DURATION_S),
+            Fault::JointMissing { joint, .. } => self.missing_joint = Some(usize::from(joint) - 1),
+            Fault::WrenchGap { duration_s, .. } => {
+                self.plant.set_wrench_dropout(true);
+                self.wrench_gap_until_s = Some(self.plant.time_s() + duration_s);
+            }
+            Fault::JointGap { duration_s, .. } => self.joint_gap_until_s = Some(self.plant.time_s() + duration_s),
+        }
     }
 
     /// Whether a joint-state gap is on (no joint states are published).
