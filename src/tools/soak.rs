@@ -84,6 +84,8 @@ pub struct SoakReport {
     pub second_goals_rejected: u32,
     pub second_goals_accepted: u32,
     pub rss_start_kb: u64,
+    /// After the first goal: the node's caches and DDS buffers are warm.
+    pub rss_after_first_kb: u64,
     pub rss_end_kb: u64,
     pub bags: usize,
     pub bags_reproduced: usize,
@@ -155,6 +157,9 @@ pub async fn run_soak(opts: SoakOptions) -> Result<SoakReport> {
             report.unexplained.push(format!("goal {k}: {plan:?} ended {name}: {}", r.message));
         }
         println!("soak: goal {k:>3}/{}: {name:<12} {:>2} touches  {}", opts.goals, r.touches, describe(&plan));
+        if k == 1 {
+            report.rss_after_first_kb = children.pid("node").map_or(0, rss_kb);
+        }
         if let Some((who, status)) = children.exited() {
             bail!("the {who} exited during the soak: {status}");
         }
@@ -265,10 +270,11 @@ pub fn print_report(r: &SoakReport, goals: u32) {
         r.second_goals_rejected, r.second_goals_accepted
     );
     println!(
-        "  node RSS {} kB at start, {} kB at the end ({:+} kB)",
+        "  node RSS {} kB at start, {} kB after the first goal, {} kB at the end ({:+} kB since the first goal)",
         r.rss_start_kb,
+        r.rss_after_first_kb,
         r.rss_end_kb,
-        r.rss_end_kb as i64 - r.rss_start_kb as i64
+        r.rss_end_kb as i64 - r.rss_after_first_kb as i64
     );
     println!("  bags: {} written, {} reproduce", r.bags, r.bags_reproduced);
     for f in &r.bag_failures {
