@@ -13,6 +13,7 @@ use crate::msgs::{LocateHoleResult, Outcome, StringMsg, Touch};
 use crate::rng::Rng;
 use crate::ros::context::{make_context, reliable_qos};
 use anyhow::{bail, Context as _, Result};
+use ros2_client::rcl_interfaces::{SetParametersRequest, SetParametersResponse};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -42,6 +43,8 @@ struct Plan {
     cancel_after: Option<u32>,
     /// Send a second goal while this one runs (it must be rejected).
     second_goal: bool,
+    /// Set `approach_speed` (m/s) through the parameter service after this touch.
+    retune: Option<(f64, u32)>,
 }
 
 impl Plan {
@@ -60,6 +63,9 @@ impl Plan {
             p.cancel_after = Some(1 + (rng.uniform() * 4.0) as u32);
         }
         p.second_goal = rng.uniform() < 0.1;
+        if rng.uniform() < 0.15 {
+            p.retune = Some((0.02 + rng.uniform() * 0.01, 1 + (rng.uniform() * 3.0) as u32));
+        }
         p
     }
 
@@ -145,12 +151,26 @@ pub async fn run_soak(opts: SoakOptions) -> Result<SoakReport> {
     let inject = Arc::new(node.advertise::<StringMsg>("/touch_locator_sim/inject", reliable_qos(10))?);
     let action = node.locate_hole_client("/touch_locator/locate_hole")?;
     node.wait_for_action(&action, Duration::from_secs(60)).await?;
+    let qos = ros2_client::QosProfile::publisher_default().history(ros2_client::qos::History::KeepLast { depth: 1 });
+    let set_params = node
+        .node
+        .create_client::<SetParametersRequest, SetParametersResponse>(
+            ros2_client::ServiceMapping::Enhanced,
+            &ros2_client::Name::new("/touch_locator", "set_parameters").map_err(|e| anyhow::anyhow!("{e:?}"))?,
+            &ros2_client::ServiceTypeName::new("rcl_interfaces", "SetParameters"),
+            qos.clone(),
+            qos,
+        )
+        .map_err(|e| anyhow::anyhow!("set_parameters client: {e:?}"))?;
+    client::rearmed_wait(Duration::from_secs(30), || set_params.wait_for_service(&node.node))
+        .await
+        .map_err(|_| anyhow::anyhow!("no set_parameters service within 30 s"))?;
     let mut report = SoakReport { rss_start_kb: children.pid("node").map_or(0, rss_kb), ..SoakReport::default() };
     let mut rng = Rng::new(opts.seed);
     for k in 1..=opts.goals {
         let plan = Plan::draw(&mut rng);
         let sent = tokio::time::Instant::now();
-        let r = one_goal(&action, &goal, &touches, &inject, &plan, &mut report).await?;
+        let r = one_goal(&action, &goal, &touches, &inject, &set_params, &plan, &mut report).await?;
         let name = Outcome::from_code(r.outcome).map_or_else(|| r.outcome.to_string(), |o| format!("{o:?}"));
         *report.outcomes.entry(name.clone()).or_default() += 1;
         if !plan.explains(r.outcome, r.touches) {
@@ -192,6 +212,9 @@ fn describe(plan: &Plan) -> String {
     if plan.second_goal {
         parts.push("a second goal".into());
     }
+    if let Some((v, n)) = plan.retune {
+        parts.push(format!("approach_speed {v:.4} after touch {n}"));
+    }
     parts.join(", ")
 }
 
@@ -201,6 +224,7 @@ async fn one_goal(
     goal: &crate::msgs::LocateHoleGoal,
     touches: &ros2_client::Subscription<Touch>,
     inject: &Arc<ros2_client::Publisher<StringMsg>>,
+    set_params: &ros2_client::Client<SetParametersRequest, SetParametersResponse>,
     plan: &Plan,
     report: &mut SoakReport,
 ) -> Result<LocateHoleResult> {
@@ -231,6 +255,11 @@ async fn one_goal(
     let run = client::follow_goal(action, goal_id, Some(touches), Duration::from_secs(300), |t| {
         if plan.cancel_after.is_some_and(|n| t.index == n) {
             let _ = action.cancel_goal(goal_id);
+        }
+        if let Some((v, _)) = plan.retune.filter(|(_, n)| t.index == *n) {
+            let value = ros2_client::ParameterValue::Double(v);
+            let parameter = ros2_client::Parameter { name: "approach_speed".into(), value }.into();
+            let _ = set_params.send_request(SetParametersRequest { parameter: vec![parameter] });
         }
     })
     .await?;

@@ -235,12 +235,30 @@ def wait_for_node(peer, name="touch_locator", timeout_s=30.0):
     peer.spin_until(seen, timeout_s, f"node {name} in the ROS graph")
 
 
-def action_client(peer, name="/touch_locator/locate_hole"):
+def action_client(peer, name="/touch_locator/locate_hole", attempts=4, each_s=15.0):
+    """An rclpy action client whose server is ready. A client made while discovery is still
+    settling can miss the server for good (Fast DDS: eProsima/Fast-DDS#2314; seen here as the
+    first DDS test of a fresh venv waiting 30 s): one not ready within `each_s` is destroyed
+    and made anew, as a ros2-client wait is re-armed (touch_locator::tools::client::rearmed_wait)."""
     from rclpy.action import ActionClient
     from touch_locator_msgs.action import LocateHole
 
     wait_for_node(peer, name.strip("/").split("/")[0])
-    return ActionClient(peer.node, LocateHole, name)
+    for attempt in range(attempts):
+        client = ActionClient(peer.node, LocateHole, name)
+        deadline = time.monotonic() + each_s
+        while time.monotonic() < deadline:
+            if client.server_is_ready():
+                return client
+            rclpy_spin_once(peer)
+        if attempt + 1 < attempts:
+            print(f"action server {name} not ready after {each_s} s: making the client anew")
+            client.destroy()
+    raise AssertionError(f"the action server {name} was not ready after {attempts} clients of {each_s} s each")
+
+
+def rclpy_spin_once(peer):
+    peer.spin_for(0.05)
 
 
 def send_goal(peer, client, goal, feedback=None, timeout_s=30.0):
