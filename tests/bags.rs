@@ -115,7 +115,6 @@ fn write_png16(path: &std::path::Path, w: u32, h: u32, grey: &[u16]) {
 /// after the map files were edited and then deleted (the bag holds the map that was in use).
 #[test]
 fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
-    use touch_locator::bag::record::{BagEvent, BagSink};
     use touch_locator::driver::Input;
     use touch_locator::params::NodeParams;
     use touch_locator::sim::node::{sim_goal, SimOptions};
@@ -160,14 +159,7 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
     std::fs::write(&yaml_path, "name: edited\n").unwrap();
     let result = pair.run_until_result(300.0).expect("a result");
     assert_eq!(result.outcome, 0, "{}", result.message);
-    let mut sink = BagSink::default();
-    let mut written = None;
-    for r in pair.records().cloned().collect::<Vec<_>>() {
-        if let Some(BagEvent::Written(path)) = sink.apply(r) {
-            written = Some(path);
-        }
-    }
-    let path = written.expect("the bag was written");
+    let path = write_bag(&pair);
     std::fs::remove_dir_all(&maps).unwrap();
     let bag = read_bag(&std::fs::read(&path).unwrap()).unwrap();
     assert!(bag.truncated.is_none(), "{:?}", bag.truncated);
@@ -186,7 +178,6 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
 /// its recorded inputs).
 #[test]
 fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
-    use touch_locator::bag::record::{BagEvent, BagSink};
     use touch_locator::driver::{Input, Output};
     use touch_locator::params::NodeParams;
     use touch_locator::sim::node::{sim_goal, SimOptions};
@@ -220,14 +211,7 @@ fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
         .find_map(|(_, o)| if let Output::Setpoint { pose, .. } = o { Some(pose.pose.position.z) } else { None })
         .unwrap();
     assert!(last_z >= safe_m - 1e-9, "last setpoint {last_z:.5} m below the safe height {safe_m:.5} m");
-    let mut sink = BagSink::default();
-    let mut written = None;
-    for rec in pair.records().cloned().collect::<Vec<_>>() {
-        if let Some(BagEvent::Written(p)) = sink.apply(rec) {
-            written = Some(p);
-        }
-    }
-    let bag = read_bag(&std::fs::read(written.expect("a bag")).unwrap()).unwrap();
+    let bag = read_bag(&std::fs::read(write_bag(&pair)).unwrap()).unwrap();
     assert_eq!(bag.metadata("touch_locator_result").map(|m| m["outcome"].as_str()), Some("INTERRUPTED"));
     let report = replay(&bag).unwrap();
     assert!(report.matched(), "{}", report.summary());
@@ -239,7 +223,6 @@ fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
 #[test]
 fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() {
     use std::time::Duration;
-    use touch_locator::bag::record::{BagEvent, BagSink};
     use touch_locator::driver::Input;
     use touch_locator::params::NodeParams;
     use touch_locator::sim::node::{sim_goal, SimOptions};
@@ -263,14 +246,20 @@ fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() 
     pair.send(Input::Params(NodeParams { approach_speed_mps: 0.02, ..params }));
     let r = pair.run_until_result(300.0).expect("a result");
     assert_eq!(r.outcome, 0, "{}", r.message);
+    let bag = read_bag(&std::fs::read(write_bag(&pair)).unwrap()).unwrap();
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+}
+
+/// Writes the bag the pair's driver recorded (its `Record`s through the node's recorder).
+fn write_bag(pair: &touch_locator::sim::pair::Pair) -> PathBuf {
+    use touch_locator::bag::record::{BagEvent, BagSink};
     let mut sink = BagSink::default();
     let mut written = None;
     for rec in pair.records().cloned().collect::<Vec<_>>() {
-        if let Some(BagEvent::Written(p)) = sink.apply(rec) {
-            written = Some(p);
+        if let Some(BagEvent::Written(path)) = sink.apply(rec) {
+            written = Some(path);
         }
     }
-    let bag = read_bag(&std::fs::read(written.expect("a bag")).unwrap()).unwrap();
-    let report = replay(&bag).unwrap();
-    assert!(report.matched(), "{}", report.summary());
+    written.expect("the bag was written")
 }
