@@ -179,20 +179,8 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
 #[test]
 fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
     use touch_locator::driver::{Input, Output};
-    use touch_locator::params::NodeParams;
-    use touch_locator::sim::node::{sim_goal, SimOptions};
-    use touch_locator::sim::pair::Pair;
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let map_path = root.join("maps/audio_socket.yaml");
-    let map = touch_locator::map::Map::load(&map_path).unwrap();
-    let params = NodeParams {
-        maps_dir: root.join("maps").display().to_string(),
-        record_dir: dir.path().display().to_string(),
-        ..NodeParams::default()
-    };
-    let mut pair = Pair::new(&SimOptions { seed: 3, ..SimOptions::for_map(&map_path).unwrap() }, params).unwrap();
-    let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
+    let (mut pair, goal, z0, map, _) = recording_pair(3, dir.path());
     let safe_m = z0 + map.top_height_m() + touch_locator::session::DEFAULT_CLEARANCE_M;
     pair.step();
     pair.send(Input::Goal { goal, id: "shutdown".into() });
@@ -225,21 +213,9 @@ fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() 
     use std::time::Duration;
     use touch_locator::driver::Input;
     use touch_locator::params::NodeParams;
-    use touch_locator::sim::node::{sim_goal, SimOptions};
-    use touch_locator::sim::pair::Pair;
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let map_path = root.join("maps/audio_socket.yaml");
-    let map = touch_locator::map::Map::load(&map_path).unwrap();
-    let params = NodeParams {
-        maps_dir: root.join("maps").display().to_string(),
-        record_dir: dir.path().display().to_string(),
-        ..NodeParams::default()
-    };
-    let mut pair =
-        Pair::new(&SimOptions { seed: 4, ..SimOptions::for_map(&map_path).unwrap() }, params.clone()).unwrap();
+    let (mut pair, goal, _, _, params) = recording_pair(4, dir.path());
     pair.joint_gap = Some((Duration::ZERO, Duration::from_millis(400)));
-    let (goal, _) = sim_goal(&map, "audio_socket", true).unwrap();
     pair.send(Input::Goal { goal, id: "waits".into() });
     pair.run_for(0.1);
     assert!(pair.driver.busy() && pair.driver.session().is_none(), "the goal waits for a pose");
@@ -262,4 +238,31 @@ fn write_bag(pair: &touch_locator::sim::pair::Pair) -> PathBuf {
         }
     }
     written.expect("the bag was written")
+}
+
+/// A pair on audio_socket (sim seed `seed`) whose driver records into `dir`: the pair, the
+/// sim's goal, its base height, the map and the parameters.
+fn recording_pair(
+    seed: u64,
+    dir: &std::path::Path,
+) -> (
+    touch_locator::sim::pair::Pair,
+    touch_locator::msgs::LocateHoleGoal,
+    f64,
+    touch_locator::map::Map,
+    touch_locator::params::NodeParams,
+) {
+    use touch_locator::sim::node::{sim_goal, SimOptions};
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let map_path = root.join("maps/audio_socket.yaml");
+    let map = touch_locator::map::Map::load(&map_path).unwrap();
+    let params = touch_locator::params::NodeParams {
+        maps_dir: root.join("maps").display().to_string(),
+        record_dir: dir.display().to_string(),
+        ..touch_locator::params::NodeParams::default()
+    };
+    let sim = SimOptions { seed, ..SimOptions::for_map(&map_path).unwrap() };
+    let pair = touch_locator::sim::pair::Pair::new(&sim, params.clone()).unwrap();
+    let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
+    (pair, goal, z0, map, params)
 }

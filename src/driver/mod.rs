@@ -104,13 +104,6 @@ pub enum Notice {
     Resumed {
         paused_s: f64,
     },
-    GoalEnded {
-        outcome: GoalOutcome,
-        message: String,
-        touches: u32,
-        elapsed_s: f64,
-    },
-    CancelRequested,
     ContactDetected {
         normal_force_n: f64,
     },
@@ -224,8 +217,8 @@ impl Driver {
         std::mem::take(&mut self.out)
     }
 
-    /// The node is stopping: the bag of a goal in progress is closed without a result.
-    /// The goal in progress (if any) ends CANCELED, saying the arm holds where it is.
+    /// The node stops now: a goal in progress ends CANCELED, saying the arm holds where it is;
+    /// its bag is closed INTERRUPTED, without a result.
     pub fn shutdown(&mut self, now: Duration) -> Vec<Output> {
         let message = "the node stopped before the goal ended; the arm holds its last equilibrium";
         match std::mem::replace(&mut self.state, State::Idle) {
@@ -259,6 +252,12 @@ impl Driver {
         }
     }
 
+    /// Records an internal channel's message: the time of a tick, cancel or shutdown.
+    fn record_time(&mut self, role: Role, now: Duration) {
+        let at = stamp(self.config.epoch_ns, now);
+        self.record(role, now, &at, None);
+    }
+
     fn on_wrench(&mut self, msg: WrenchStamped, now: Duration) {
         self.record(Role::Wrench, now, &msg, Some(msg.header.stamp));
         let State::Running(r) = &mut self.state else { return };
@@ -271,12 +270,11 @@ impl Driver {
 
     fn on_joint_state(&mut self, msg: JointState, now: Duration) {
         self.record(Role::JointStates, now, &msg, Some(msg.header.stamp));
-        let had_problem = self.pose.problem.clone();
-        let topic = self.joint_topic();
+        let had_problem = self.pose.problem.take();
         match self.pose.on_joint_state(msg, now) {
             Decoded::Pose(sample) => {
                 if had_problem.is_some() {
-                    self.out.push(Output::Notice(Notice::JointStatesUsable { topic }));
+                    self.out.push(Output::Notice(Notice::JointStatesUsable { topic: self.joint_topic() }));
                 }
                 match &mut self.state {
                     State::Running(r) => {
@@ -292,6 +290,7 @@ impl Driver {
             }
             Decoded::Unusable(why) => {
                 if had_problem.as_deref() != Some(why.as_str()) {
+                    let topic = self.joint_topic();
                     self.out.push(Output::Notice(Notice::JointStatesUnusable { topic, why: why.clone() }));
                 }
                 if let State::Running(r) = &mut self.state {
@@ -303,12 +302,9 @@ impl Driver {
 
     fn on_tick(&mut self, now: Duration) {
         let t = now.as_secs_f64();
+        self.record_time(Role::Tick, now);
         match &mut self.state {
             State::Running(r) => {
-                let tick = stamp(self.config.epoch_ns, now);
-                if r.recording {
-                    self.out.push(Output::Record(Record::message(Role::Tick, now, None, &tick)));
-                }
                 let events = r.session.tick(t);
                 self.emit(events, now, false);
             }
@@ -339,39 +335,28 @@ impl Driver {
     }
 
     fn on_cancel(&mut self, now: Duration) {
-        match &mut self.state {
-            State::Running(r) => {
-                let at = stamp(self.config.epoch_ns, now);
-                if r.recording {
-                    self.out.push(Output::Record(Record::message(Role::Cancel, now, None, &at)));
-                }
-                self.out.push(Output::Notice(Notice::CancelRequested));
-                let events = r.session.cancel(now.as_secs_f64());
-                self.emit(events, now, false);
-            }
-            State::Waiting(_) => {
-                self.state = State::Idle;
-                let r = refusal(GoalOutcome::Canceled, "canceled before the first touch".into());
-                self.out.push(Output::Result(result_msg(&r)));
-            }
-            State::Idle => {}
-        }
+        self.stop_goal(Role::Cancel, now, "canceled before the first touch");
     }
 
     fn on_shutdown(&mut self, now: Duration) {
+        if let State::Running(r) = &mut self.state {
+            r.shutting_down = true;
+        }
+        self.stop_goal(Role::Shutdown, now, "the node is shutting down");
+    }
+
+    /// Cancel and shutdown: a goal in progress retracts (recorded as `role`); one that waits
+    /// for its first pose ends at once, CANCELED with `before_first_touch`.
+    fn stop_goal(&mut self, role: Role, now: Duration, before_first_touch: &str) {
+        self.record_time(role, now);
         match &mut self.state {
             State::Running(r) => {
-                let at = stamp(self.config.epoch_ns, now);
-                if r.recording {
-                    self.out.push(Output::Record(Record::message(Role::Shutdown, now, None, &at)));
-                }
-                r.shutting_down = true;
                 let events = r.session.cancel(now.as_secs_f64());
                 self.emit(events, now, false);
             }
             State::Waiting(_) => {
                 self.state = State::Idle;
-                let r = refusal(GoalOutcome::Canceled, "the node is shutting down".into());
+                let r = refusal(GoalOutcome::Canceled, before_first_touch.into());
                 self.out.push(Output::Result(result_msg(&r)));
             }
             State::Idle => {}
@@ -538,13 +523,6 @@ impl Driver {
             let finish = Record::Finish { result: Some(msg.clone()), at: now, interrupted: shutting_down };
             self.out.push(Output::Record(finish));
         }
-        let ended = Notice::GoalEnded {
-            outcome: r.outcome,
-            message: msg.message.clone(),
-            touches: r.touches,
-            elapsed_s: r.elapsed_s,
-        };
-        self.out.push(Output::Notice(ended));
         self.out.push(Output::Result(msg));
         self.state = State::Idle;
     }

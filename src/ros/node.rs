@@ -395,7 +395,6 @@ fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
         }
         Notice::GoalRefused { outcome, message } => warn!(parent: &span, "goal refused ({outcome:?}): {message}"),
         Notice::GoalWaitingForPose { topic } => info!(parent: &span, "goal waits for the first joint state on {topic}"),
-        Notice::GoalEnded { .. } | Notice::CancelRequested => {}
         Notice::ContactDetected { normal_force_n } => debug!(parent: &touch_span, "contact at {normal_force_n:.2} N"),
         Notice::JointStatesUnusable { topic, why } => {
             warn!("joint state on {topic} unusable: {why}; the TCP pose is not updated")

@@ -184,7 +184,7 @@ impl TouchMachine {
         check_request(&req)?;
         let pose = self.pose.ok_or(TouchError::NoPose)?;
         let age_s = now_s - pose.stamp_s;
-        if age_s > self.params.pose_timeout_s {
+        if age_s > self.timeout(Signal::Pose) {
             return Err(TouchError::StalePose { age_s });
         }
         let above = at_height(&req.target, &req.normal, req.safe_height_m);
@@ -496,8 +496,8 @@ impl TouchMachine {
         let newer = |stamp_s: Option<f64>| stamp_s.is_some_and(|t| t > since_s);
         newer(self.wrench.map(|w| w.stamp_s))
             && newer(self.pose.map(|p| p.stamp_s))
-            && self.age(Signal::Wrench, now_s) <= self.params.wrench_timeout_s
-            && self.age(Signal::Pose, now_s) <= self.params.pose_timeout_s
+            && self.age(Signal::Wrench, now_s) <= self.timeout(Signal::Wrench)
+            && self.age(Signal::Pose, now_s) <= self.timeout(Signal::Pose)
     }
 
     /// Age of the newest sample of `what` (from the touch's start when none arrived).
@@ -534,15 +534,20 @@ impl TouchMachine {
 
     /// The first signal whose newest sample is too old (a missing one counts from the start).
     fn stale(&self, now_s: f64) -> Option<Trip> {
-        let started_s = self.active?.started_s;
-        let ages = [
-            (Signal::Wrench, now_s - self.wrench.map_or(started_s, |w| w.stamp_s)),
-            (Signal::Pose, now_s - self.pose.map_or(started_s, |p| p.stamp_s)),
-        ];
-        let limit =
-            |what: Signal| if what == Signal::Pose { self.params.pose_timeout_s } else { self.params.wrench_timeout_s };
-        let (what, age_s) = ages.into_iter().find(|(what, age_s)| *age_s > limit(*what))?;
+        self.active?;
+        let (what, age_s) = [Signal::Wrench, Signal::Pose]
+            .into_iter()
+            .map(|what| (what, self.age(what, now_s)))
+            .find(|(what, age_s)| *age_s > self.timeout(*what))?;
         Some(Trip::Stale { what, age_s })
+    }
+
+    /// The staleness limit of an input's stream.
+    fn timeout(&self, what: Signal) -> f64 {
+        match what {
+            Signal::Pose => self.params.pose_timeout_s,
+            Signal::Wrench | Signal::Clock => self.params.wrench_timeout_s,
+        }
     }
 
     /// The newest measured TCP pose (the commanded one before any arrived).
