@@ -102,7 +102,7 @@ pub struct GoalSpec {
 
 /// Safe height above the highest face of the map for travelling (m): default and range.
 pub const DEFAULT_CLEARANCE_M: f64 = 0.005;
-pub const CLEARANCE: Tunable = Tunable { name: "clearance", unit: "m", range: Range::real(0.002, false, 0.1, false) };
+pub const CLEARANCE: Tunable = Tunable::new("clearance", "m", Range::real(0.002, false, 0.1, false));
 
 /// Sensor pauses a goal may ride through: default and range.
 pub const DEFAULT_MAX_SENSOR_PAUSES: u32 = 10;

@@ -17,9 +17,6 @@ use serde::de::DeserializeOwned;
 use std::collections::BTreeMap;
 use std::time::Duration;
 
-/// The outputs the replay compares.
-const OUTPUTS: [Role; 6] = Role::OUTPUTS;
-
 /// The first output that differs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mismatch {
@@ -194,7 +191,7 @@ pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
     for msg in &bag.messages {
         let Some(&role) = roles.get(&msg.channel_id) else { continue };
         let t = now_s(epoch_ns, msg.log_ns);
-        if OUTPUTS.contains(&role) {
+        if Role::OUTPUTS.contains(&role) {
             expected.entry(role).or_default().push((t, recorded(role, &msg.data)?));
         } else if let Some(input) = input(role, &msg.data)? {
             inputs += 1;
@@ -205,7 +202,7 @@ pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
     let topic = |role: Role| bag.channels.values().find(|c| c.type_name == role.type_name()).map(|c| c.topic.clone());
     let mut compared = BTreeMap::new();
     let mut first: Option<Mismatch> = None;
-    for role in OUTPUTS {
+    for role in Role::OUTPUTS {
         let (exp, got) = (expected.remove(&role).unwrap_or_default(), produced.remove(&role).unwrap_or_default());
         let mut found = None;
         for (index, ((te, e), (tg, g))) in exp.iter().zip(&got).enumerate() {

@@ -129,7 +129,7 @@ impl Pair {
         self.result.clone()
     }
 
-    /// Steps for `s` of simulated time (or until the goal ends, when `until_result`).
+    /// Steps for `s` of simulated time, whatever happens meanwhile.
     pub fn run_for(&mut self, s: f64) {
         let until = self.now + Duration::from_secs_f64(s);
         while self.now < until {

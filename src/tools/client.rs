@@ -58,10 +58,8 @@ impl Children {
 
     /// Sends SIGINT to the child called `name`.
     pub fn interrupt(&mut self, name: &str) {
-        for (n, child) in &mut self.0 {
-            if n == name {
-                let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
-            }
+        for (_, child) in self.0.iter().filter(|(n, _)| n == name) {
+            sigint(child);
         }
     }
 
@@ -89,7 +87,7 @@ impl Children {
     pub fn stop(&mut self) {
         for (_, child) in &mut self.0 {
             if let Ok(None) = child.try_wait() {
-                let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
+                sigint(child);
             }
         }
         let deadline = Instant::now() + STOP_GRACE;
@@ -105,6 +103,11 @@ impl Children {
         }
         self.0.clear();
     }
+}
+
+/// SIGINT, so the child shuts DDS down cleanly.
+fn sigint(child: &Child) {
+    let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
 }
 
 impl Drop for Children {

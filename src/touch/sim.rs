@@ -318,7 +318,7 @@ fn sim_touch_wrench_gap_mid_descent_pauses_then_resumes_or_trips_past_the_grace(
             pair.events.iter().find(|(_, e)| matches!(e, Event::Paused(_))).map(|(t, _)| *t).expect("paused");
         assert!(paused_s - silent_s < 0.052, "paused {:.3} s after the last sample", paused_s - silent_s);
         let n = request().normal;
-        let held: Vec<f64> = pair.setpoints.iter().skip_while(|_| false).map(|s| n.dot(&s.position.coords)).collect();
+        let held: Vec<f64> = pair.setpoints.iter().map(|s| n.dot(&s.position.coords)).collect();
         let hold_m = n.dot(&pair.setpoints.last().expect("hold").position.coords);
         assert!(held.iter().rev().take(50).all(|&h| h >= hold_m - 1e-12), "held still");
         pair.feed = Feed::Normal;
