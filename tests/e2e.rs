@@ -15,10 +15,13 @@ use ros2_client::{Name, Parameter, ParameterValue, QosProfile, ServiceMapping, S
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
+use touch_locator::kinematics::Fr3Model;
 use touch_locator::map::Map;
-use touch_locator::msgs::{JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch};
+use touch_locator::msgs::{
+    JointState, LocateHoleGoal, LocateHoleResult, PointStamped, PoseStamped, Quaternion, Touch, WrenchStamped,
+};
 use touch_locator::ros::context::{latched_qos, make_context_on, reliable_qos, sensor_qos};
-use touch_locator::sim::node::{base_from_map, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC};
+use touch_locator::sim::node::{base_from_map, default_urdf_path, EQUILIBRIUM_TOPIC, JOINT_STATES_TOPIC, WRENCH_TOPIC};
 use touch_locator::tools::client::{self, Children, ClientNode, GoalRun, LocateHoleClient};
 
 /// The binary cargo built for these tests. The target folder may be shared with other
@@ -50,8 +53,36 @@ fn maps_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("maps")
 }
 
-/// Every equilibrium pose the node published, with its arrival time.
-type PoseLog = Arc<Mutex<Vec<(Instant, Point3<f64>)>>>;
+/// Every sample of a stream, by arrival time, as a point: the equilibrium position, the
+/// force, the TCP position of a joint state.
+type SampleLog = Arc<Mutex<Vec<(Instant, Point3<f64>)>>>;
+
+/// The node's own staleness limits (a real FR3's: 50 ms wrench, 100 ms pose), for the tests
+/// that time gaps against them; the other rigs allow 250 ms (client::node_args).
+const DEFAULT_TIMEOUTS: &[&str] = &["wrench_timeout:=0.05", "pose_timeout:=0.1"];
+const WRENCH_TIMEOUT: Duration = Duration::from_millis(50);
+const POSE_TIMEOUT: Duration = Duration::from_millis(100);
+
+/// Logs every message of `sub` with its arrival time, as `f` makes it into a point.
+fn log_stream<M: 'static + Send + Sync + serde::de::DeserializeOwned>(
+    rt: &tokio::runtime::Runtime,
+    sub: Subscription<M>,
+    f: impl Fn(M) -> Option<Point3<f64>> + Send + 'static,
+) -> SampleLog {
+    let log = SampleLog::default();
+    let out = log.clone();
+    rt.spawn(async move {
+        use futures::StreamExt;
+        let stream = sub.async_stream();
+        futures::pin_mut!(stream);
+        while let Some(m) = stream.next().await {
+            if let Some(p) = m.ok().and_then(|(m, _)| f(m)) {
+                out.lock().unwrap().push((Instant::now(), p));
+            }
+        }
+    });
+    log
+}
 
 /// A sim and a node on a domain of their own, and a client.
 struct Rig {
@@ -63,7 +94,11 @@ struct Rig {
     true_hole: Subscription<PointStamped>,
     true_map_pose: Subscription<PoseStamped>,
     touches: Subscription<Touch>,
-    equilibrium: PoseLog,
+    equilibrium: SampleLog,
+    /// Wrench samples as they arrived (the point is the force).
+    wrenches: SampleLog,
+    /// Joint states as they arrived, as the TCP position (forward kinematics).
+    tcp: SampleLog,
     action: LocateHoleClient,
     node: ClientNode,
     context: ros2_client::Context,
@@ -81,11 +116,13 @@ struct RigSpec<'a> {
     seed: u64,
     sim: bool,
     sim_args: &'a [&'a str],
+    /// The node's `-p` parameters, after the rig's.
+    node_params: &'a [&'a str],
 }
 
 impl<'a> RigSpec<'a> {
     fn new(domain: u16, map: &'a str) -> Self {
-        RigSpec { domain, map, seed: 1, sim: true, sim_args: &[] }
+        RigSpec { domain, map, seed: 1, sim: true, sim_args: &[], node_params: &[] }
     }
 }
 
@@ -107,7 +144,8 @@ impl Rig {
             let args = client::sim_args(&map_path, spec.seed, z0, 1.0, &extra);
             children.spawn("sim", exe(), &args, &env).unwrap();
         }
-        children.spawn("node", exe(), &client::node_args(&maps_dir(), &[]), &env).unwrap();
+        let params: Vec<String> = spec.node_params.iter().map(|s| s.to_string()).collect();
+        children.spawn("node", exe(), &client::node_args(&maps_dir(), &params), &env).unwrap();
 
         let context = make_context_on(spec.domain, true).unwrap();
         let mut node = ClientNode::new(&context, "e2e_client").unwrap();
@@ -115,19 +153,17 @@ impl Rig {
         let true_map_pose = node.subscribe("/touch_locator_sim/true_map_pose", latched_qos()).unwrap();
         let touches = node.subscribe("/touch_locator/touches", reliable_qos(100)).unwrap();
         let eq_sub: Subscription<PoseStamped> = node.subscribe(EQUILIBRIUM_TOPIC, reliable_qos(100)).unwrap();
-        let equilibrium = PoseLog::default();
-        let log = equilibrium.clone();
-        rt.spawn(async move {
-            use futures::StreamExt;
-            let stream = eq_sub.async_stream();
-            futures::pin_mut!(stream);
-            while let Some(m) = stream.next().await {
-                if let Ok((p, _)) = m {
-                    let p: PoseStamped = p;
-                    let pos = p.pose.position;
-                    log.lock().unwrap().push((Instant::now(), Point3::new(pos.x, pos.y, pos.z)));
-                }
-            }
+        let equilibrium = log_stream(&rt, eq_sub, |p| {
+            let pos = p.pose.position;
+            Some(Point3::new(pos.x, pos.y, pos.z))
+        });
+        let wrench_sub = node.subscribe::<WrenchStamped>(WRENCH_TOPIC, sensor_qos()).unwrap();
+        let wrenches = log_stream(&rt, wrench_sub, |w| Some(Point3::from(Vector3::from(w.wrench.force))));
+        let model = Fr3Model::load(default_urdf_path()).unwrap();
+        let joint_sub = node.subscribe::<JointState>(JOINT_STATES_TOPIC, sensor_qos()).unwrap();
+        let tcp = log_stream(&rt, joint_sub, move |j| {
+            let q = model.joints_from_state(&j.name, &j.position).ok()?;
+            Some(Point3::from(model.forward(&q).translation.vector))
         });
         let action = node.locate_hole_client(ACTION).unwrap();
         let mut joint_states = node.subscribe::<JointState>(JOINT_STATES_TOPIC, sensor_qos()).unwrap();
@@ -140,6 +176,8 @@ impl Rig {
             true_map_pose,
             touches,
             equilibrium,
+            wrenches,
+            tcp,
             action,
             node,
             context,
@@ -236,6 +274,22 @@ impl Rig {
             .filter(|(t, _)| *t >= since)
             .map(|(t, p)| (*t, n.dot(&p.coords)))
             .collect()
+    }
+
+    /// The longest pause between two samples of `log`: (last sample before, first after).
+    fn longest_gap(log: &SampleLog) -> (Instant, Instant) {
+        let log = log.lock().unwrap();
+        log.windows(2).map(|w| (w[0].0, w[1].0)).max_by_key(|(a, b)| *b - *a).expect("samples")
+    }
+
+    /// The TCP's height along the normal at `t` (the newest joint state before it) and its
+    /// lowest height after it.
+    fn tcp_height_at_and_lowest_after(&self, t: Instant) -> (f64, f64) {
+        let n = self.normal();
+        let log = self.tcp.lock().unwrap();
+        let at = log.iter().rev().find(|(u, _)| *u <= t).map(|(_, p)| n.dot(&p.coords)).expect("a joint state before");
+        let lowest = log.iter().filter(|(u, _)| *u > t).map(|(_, p)| n.dot(&p.coords)).fold(at, f64::min);
+        (at, lowest)
     }
 
     fn poses(&self) -> Vec<(Instant, Point3<f64>)> {
@@ -442,10 +496,17 @@ fn t08_concurrent_goal_rejected() {
     rig.assert_in_true_hole(&run.result);
 }
 
-/// The wrench stops on the second approach: SENSOR_FAULT, and the equilibrium held.
+/// The wrench stops on the second approach, with the node's default staleness limits:
+/// SENSOR_FAULT once the grace is over, at most 2 mm of descent (the arm's, and the
+/// setpoints') after the last fresh sample, and the equilibrium held.
 #[test]
 fn t09_wrench_dropout_is_a_sensor_fault_and_holds() {
-    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", "dropout@2"], ..RigSpec::new(19, "audio_socket") });
+    let spec = RigSpec {
+        sim_args: &["--fault", "dropout@2"],
+        node_params: DEFAULT_TIMEOUTS,
+        ..RigSpec::new(19, "audio_socket")
+    };
+    let mut rig = Rig::start(spec);
     let run = rig.run(&rig.goal.clone());
     let ended = Instant::now();
     rig.check_alive();
@@ -453,6 +514,18 @@ fn t09_wrench_dropout_is_a_sensor_fault_and_holds() {
     assert!(run.result.message.to_lowercase().contains("stale"), "{}", run.result.message);
     assert_eq!(run.result.touches, 1, "the fault comes on the second approach");
     rig.assert_held_after(ended);
+    let last_fresh = rig.wrenches.lock().unwrap().last().expect("wrench samples").0;
+    let (at, lowest) = rig.tcp_height_at_and_lowest_after(last_fresh);
+    let heights = rig.heights_since(Instant::now() - Duration::from_secs(3600));
+    let set_at = heights.iter().rev().find(|(t, _)| *t <= last_fresh).expect("a setpoint before").1;
+    let set_lowest = heights.iter().filter(|(t, _)| *t > last_fresh).map(|(_, h)| *h).fold(set_at, f64::min);
+    eprintln!(
+        "  after the last fresh wrench sample: the arm descended {:.2} mm, the setpoints {:.2} mm",
+        (at - lowest) * 1e3,
+        (set_at - set_lowest) * 1e3
+    );
+    assert!(at - lowest <= 0.002, "the arm descended {:.2} mm after the last fresh sample", (at - lowest) * 1e3);
+    assert!(set_at - set_lowest <= 0.002, "setpoints {:.2} mm lower", (set_at - set_lowest) * 1e3);
 }
 
 /// The joint states lose fr3_joint3 on the second approach: SENSOR_FAULT naming the joint,
@@ -474,11 +547,24 @@ fn t13_joint_states_missing_a_joint_are_a_sensor_fault_naming_it() {
     eprintln!("  {}", again.result.message);
 }
 
-/// A gap in the wrench (t14) or the joint states (t15) on the second approach, longer than
-/// the rigs' staleness limit but within sensor_grace: the arm holds, the touch resumes from a
-/// safe state and the search succeeds in the true hole; feedback and result count the pause.
-fn gap_is_ridden_through(domain: u16, fault: &str) {
-    let mut rig = Rig::start(RigSpec { sim_args: &["--fault", fault], ..RigSpec::new(domain, "audio_socket") });
+/// Which stream a gap is in.
+#[derive(Clone, Copy)]
+enum Stream {
+    Wrench,
+    JointStates,
+}
+
+/// A gap in one stream, longer than the node's default staleness limit for it but within
+/// sensor_grace: the arm holds (no setpoint lower than the held one while the gap lasts), the
+/// touch resumes from a safe state and the search succeeds in the true hole; feedback and
+/// result count the pause.
+fn gap_is_ridden_through(domain: u16, fault: &str, stream: Stream, gap: Duration) {
+    let spec = RigSpec {
+        sim_args: &["--fault", fault],
+        node_params: DEFAULT_TIMEOUTS,
+        ..RigSpec::new(domain, "audio_socket")
+    };
+    let mut rig = Rig::start(spec);
     let run = rig.run(&rig.goal.clone());
     rig.check_alive();
     let r = &run.result;
@@ -487,17 +573,47 @@ fn gap_is_ridden_through(domain: u16, fault: &str) {
     assert!(r.message.contains("sensor pauses ridden through"), "{fault}: {}", r.message);
     let pauses = run.feedback.iter().map(|f| f.sensor_pauses).max().unwrap_or(0);
     assert!(pauses >= 1, "{fault}: the feedback never counted a pause");
-    eprintln!("  {fault}: {} touches, {pauses} pause(s): {}", r.touches, r.message);
+    let (log, timeout) = match stream {
+        Stream::Wrench => (&rig.wrenches, WRENCH_TIMEOUT),
+        Stream::JointStates => (&rig.tcp, POSE_TIMEOUT),
+    };
+    let (g0, g1) = Rig::longest_gap(log);
+    let seen = g1 - g0;
+    assert!(seen + Duration::from_millis(20) >= gap, "{fault}: the longest gap seen was {seen:?}");
+    // From the node's detection (a little after g0 + its limit) to the end of the gap.
+    let held: Vec<f64> = rig
+        .heights_since(g0 + timeout + Duration::from_millis(20))
+        .into_iter()
+        .filter(|(t, _)| *t < g1)
+        .map(|(_, h)| h)
+        .collect();
+    assert!(!held.is_empty(), "{fault}: no setpoint while the gap lasted ({seen:?})");
+    let lowest = held.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(lowest >= held[0] - 1e-4, "{fault}: a setpoint {:.2} mm below the held one", (held[0] - lowest) * 1e3);
+    eprintln!(
+        "  {fault}: gap {seen:?}, {} setpoints held during it; {} touches, {pauses} pause(s): {}",
+        held.len(),
+        r.touches,
+        r.message
+    );
 }
 
+/// 150 ms without wrench samples on the second approach (mid-descent).
 #[test]
-fn t14_a_wrench_gap_within_the_grace_is_ridden_through() {
-    gap_is_ridden_through(24, "dropout@2:400");
+fn t14_a_wrench_gap_mid_descent_is_ridden_through() {
+    gap_is_ridden_through(24, "dropout@2:150", Stream::Wrench, Duration::from_millis(150));
 }
 
+/// 200 ms without joint states on the second approach.
 #[test]
-fn t15_a_joint_state_gap_within_the_grace_is_ridden_through() {
-    gap_is_ridden_through(25, "jointgap@2:400");
+fn t15_a_joint_state_gap_is_ridden_through() {
+    gap_is_ridden_through(25, "jointgap@2:200", Stream::JointStates, Duration::from_millis(200));
+}
+
+/// 150 ms without wrench samples on the second travel (mid-travel, between two touches).
+#[test]
+fn t17_a_wrench_gap_mid_travel_is_ridden_through() {
+    gap_is_ridden_through(27, "dropout@t2:150", Stream::Wrench, Duration::from_millis(150));
 }
 
 /// A force spike on the second approach: FORCE_LIMIT.

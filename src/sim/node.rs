@@ -26,7 +26,10 @@ mod tests;
 
 pub use arm::{FaultTrigger, SimArm, BASE_FRAME, HELD_STIFFNESS};
 pub use clock::{SimClock, TimeScaleError, MAX_TICKS_PER_WAKE, TICK_S};
-pub use fault::{ApproachCounter, Fault, APPROACH_SPEED_MPS, APPROACH_ZONE_M, SPIKE_DURATION_S};
+pub use fault::{
+    ApproachCounter, Fault, TravelCounter, Trigger, APPROACH_SPEED_MPS, APPROACH_ZONE_M, SPIKE_DURATION_S,
+    TRAVEL_END_SPEED_MPS, TRAVEL_SPEED_MPS,
+};
 
 use crate::kinematics::{Fr3Model, KinematicsError};
 use crate::map::{Map, MapError};
@@ -55,8 +58,9 @@ pub const WRENCH_TOPIC: &str = "/franka_robot_state_broadcaster/external_wrench_
 pub const JOINT_STATES_TOPIC: &str = "/joint_states";
 pub const TRUE_HOLE_TOPIC: &str = "~/true_hole";
 pub const TRUE_MAP_POSE_TOPIC: &str = "~/true_map_pose";
-/// In: a fault to inject now (`std_msgs/String` in the `--fault` syntax; its approach number
-/// is ignored): `dropout@1:150`, `jointgap@1:200`, `spike@1:40` ... (the soak run's faults).
+/// In: a fault to inject now (`std_msgs/String` in the `--fault` syntax; its trigger is
+/// ignored): `dropout@1:150`, `jointgap@1:200`, `nojoint@1:3:200`, `spike@1:40` ... (the soak
+/// run's faults).
 pub const INJECT_TOPIC: &str = "~/inject";
 /// The default initial guess is this far above the map's top face (m).
 pub const GUESS_ABOVE_TOP_M: f64 = 0.03;

@@ -1,6 +1,6 @@
 //! `touch_locator soak`: one node, many consecutive goals through the action against the
-//! simulated FR3, with faults injected at random times (wrench and joint-state gaps of
-//! 20–400 ms, now and then one past the grace, force spikes), cancels at random touches and
+//! simulated FR3, with faults injected at random times (wrench and joint-state gaps and joint
+//! states missing a joint, 20–400 ms, now and then one past the grace; force spikes), cancels at random touches and
 //! second goals while one runs, optionally with a CPU hog on the other core. It reports goals
 //! by outcome, explains every fault-ending goal by a fault it injected, the node's RSS at
 //! start and end, and replays every bag the node wrote.
@@ -35,8 +35,9 @@ pub struct SoakOptions {
 /// What one goal had done to it.
 #[derive(Debug, Clone, Default)]
 struct Plan {
-    /// A gap (wrench or joint states, ms) injected after this delay (ms) from the goal's start.
-    gap: Option<(&'static str, u64, u64)>,
+    /// A gap (the fault's text up to its duration, its duration in ms) injected after this
+    /// delay (ms) from the goal's start.
+    gap: Option<(String, u64, u64)>,
     /// A force spike (N) after this delay (ms).
     spike: Option<(f64, u64)>,
     /// Cancel after this touch.
@@ -52,7 +53,11 @@ impl Plan {
         let mut p = Plan::default();
         let pick = rng.uniform();
         if pick < 0.45 {
-            let kind = if rng.uniform() < 0.5 { "dropout" } else { "jointgap" };
+            let kind = match rng.uniform() {
+                u if u < 0.4 => "dropout@1".to_string(),
+                u if u < 0.8 => "jointgap@1".to_string(),
+                _ => format!("nojoint@1:{}", 1 + (rng.uniform() * 7.0).min(6.0) as u32),
+            };
             // One gap in eight outlasts the node's grace (staleness 0.25 s + sensor_grace 0.5 s).
             let ms = if rng.uniform() < 0.125 { 1_500 } else { 20 + (rng.uniform() * 380.0) as u64 };
             p.gap = Some((kind, ms, 300 + (rng.uniform() * 4_000.0) as u64));
@@ -75,7 +80,7 @@ impl Plan {
             Some(Outcome::Succeeded) => true,
             Some(Outcome::Canceled) => self.cancel_after.is_some_and(|n| touches >= n.saturating_sub(1)),
             Some(Outcome::ForceLimit) => self.spike.is_some(),
-            Some(Outcome::SensorFault) => self.gap.is_some_and(|(_, ms, _)| ms >= 750),
+            Some(Outcome::SensorFault) => self.gap.as_ref().is_some_and(|(_, ms, _)| *ms >= 750),
             _ => false,
         }
     }
@@ -184,7 +189,8 @@ pub async fn run_soak(opts: SoakOptions) -> Result<SoakReport> {
             bail!("the {who} exited during the soak: {status}");
         }
         // Every injected fault is over before the next goal starts.
-        let quiet_ms = plan.gap.map_or(0, |(_, ms, at)| at + ms).max(plan.spike.map_or(0, |(_, at)| at + 50)) + 300;
+        let quiet_ms =
+            plan.gap.as_ref().map_or(0, |(_, ms, at)| at + ms).max(plan.spike.map_or(0, |(_, at)| at + 50)) + 300;
         tokio::time::sleep_until(sent + Duration::from_millis(quiet_ms)).await;
     }
     report.rss_end_kb = children.pid("node").map_or(0, rss_kb);
@@ -200,7 +206,7 @@ pub async fn run_soak(opts: SoakOptions) -> Result<SoakReport> {
 
 fn describe(plan: &Plan) -> String {
     let mut parts = Vec::new();
-    if let Some((kind, ms, at)) = plan.gap {
+    if let Some((kind, ms, at)) = &plan.gap {
         parts.push(format!("{kind} {ms} ms at +{at} ms"));
     }
     if let Some((n, at)) = plan.spike {
@@ -233,8 +239,8 @@ async fn one_goal(
         bail!("the node rejected a goal while idle");
     }
     let mut injections = Vec::new();
-    if let Some((kind, ms, at)) = plan.gap {
-        injections.push((at, format!("{kind}@1:{ms}")));
+    if let Some((kind, ms, at)) = &plan.gap {
+        injections.push((*at, format!("{kind}:{ms}")));
     }
     if let Some((n, at)) = plan.spike {
         injections.push((at, format!("spike@1:{n}")));

@@ -235,26 +235,58 @@ def wait_for_node(peer, name="touch_locator", timeout_s=30.0):
     peer.spin_until(seen, timeout_s, f"node {name} in the ROS graph")
 
 
+def _made_ready(peer, make, what, attempts, each_s):
+    """A client made by `make()` whose server is ready. A client made while discovery is still
+    settling can miss its server for good (Fast DDS: eProsima/Fast-DDS#2314; seen here as the
+    first DDS test of a fresh venv waiting 30 s, for an action server and for the parameter
+    services alike): one not ready within `each_s` is destroyed and made anew, as a ros2-client
+    wait is re-armed (touch_locator::tools::client::rearmed_wait)."""
+    for attempt in range(attempts):
+        client, ready, destroy = make()
+        deadline = time.monotonic() + each_s
+        while time.monotonic() < deadline:
+            if ready():
+                return client
+            rclpy_spin_once(peer)
+        if attempt + 1 < attempts:
+            print(f"{what} not ready after {each_s} s: making the client anew")
+            destroy()
+    raise AssertionError(f"{what} not ready after {attempts} clients of {each_s} s each")
+
+
 def action_client(peer, name="/touch_locator/locate_hole", attempts=4, each_s=15.0):
-    """An rclpy action client whose server is ready. A client made while discovery is still
-    settling can miss the server for good (Fast DDS: eProsima/Fast-DDS#2314; seen here as the
-    first DDS test of a fresh venv waiting 30 s): one not ready within `each_s` is destroyed
-    and made anew, as a ros2-client wait is re-armed (touch_locator::tools::client::rearmed_wait)."""
+    """An rclpy action client whose server is ready (see `_made_ready`)."""
     from rclpy.action import ActionClient
     from touch_locator_msgs.action import LocateHole
 
     wait_for_node(peer, name.strip("/").split("/")[0])
-    for attempt in range(attempts):
+
+    def make():
         client = ActionClient(peer.node, LocateHole, name)
-        deadline = time.monotonic() + each_s
-        while time.monotonic() < deadline:
-            if client.server_is_ready():
-                return client
-            rclpy_spin_once(peer)
-        if attempt + 1 < attempts:
-            print(f"action server {name} not ready after {each_s} s: making the client anew")
-            client.destroy()
-    raise AssertionError(f"the action server {name} was not ready after {attempts} clients of {each_s} s each")
+        return client, client.server_is_ready, client.destroy
+
+    return _made_ready(peer, make, f"the action server {name}", attempts, each_s)
+
+
+def parameter_client(peer, node="/touch_locator", attempts=4, each_s=15.0):
+    """An rclpy AsyncParameterClient whose services are ready (see `_made_ready`)."""
+    from rclpy.parameter_client import AsyncParameterClient
+
+    wait_for_node(peer, node.strip("/"))
+
+    def make():
+        client = AsyncParameterClient(peer.node, node)
+
+        def destroy():
+            # Its six service clients, whichever attribute names this rclpy gives them.
+            from rclpy.client import Client
+
+            for c in [v for v in vars(client).values() if isinstance(v, Client)]:
+                peer.node.destroy_client(c)
+
+        return client, client.services_are_ready, destroy
+
+    return _made_ready(peer, make, f"the parameter services of {node}", attempts, each_s)
 
 
 def rclpy_spin_once(peer):

@@ -109,13 +109,9 @@ def test_parameters_through_the_parameter_services(sim_and_node):
     from geometry_msgs.msg import PointStamped
     from rcl_interfaces.msg import ParameterType
     from rclpy.parameter import Parameter
-    from rclpy.parameter_client import AsyncParameterClient
 
     peer, _, node = sim_and_node
-    # Seen once in five loaded runs before the client waited for the node: 30 s without them.
-    peers.wait_for_node(peer)
-    params = AsyncParameterClient(peer.node, "/touch_locator")
-    peer.spin_until(params.services_are_ready, 30, "the parameter services of /touch_locator")
+    params = peers.parameter_client(peer)
 
     names = peer.wait(params.list_parameters(), 10, "list_parameters").result.names
     assert SPEC_PARAMETERS <= set(names), f"missing: {sorted(SPEC_PARAMETERS - set(names))}"
@@ -170,13 +166,10 @@ def test_a_goals_own_budget_holds_while_the_parameter_changes(sim_and_node):
     the node's `max_touches` parameter while it runs (the parameter is for goals that leave
     the field 0; the node once overwrote the goal's budget with it every tick)."""
     from rclpy.parameter import Parameter
-    from rclpy.parameter_client import AsyncParameterClient
     from touch_locator_msgs.action import LocateHole
 
     peer, _, _ = sim_and_node
-    peers.wait_for_node(peer)
-    params = AsyncParameterClient(peer.node, "/touch_locator")
-    peer.spin_until(params.services_are_ready, 30, "the parameter services of /touch_locator")
+    params = peers.parameter_client(peer)
     feedback = []
     client = peers.action_client(peer)
     handle = peers.send_goal(peer, client, peers.make_goal(strategy="paper", max_touches=2), feedback=feedback.append)

@@ -3,7 +3,7 @@
 //! Pure: the caller brings the stamps.
 
 use super::clock::TICK_S;
-use super::fault::{ApproachCounter, Fault, SPIKE_DURATION_S};
+use super::fault::{ApproachCounter, Fault, TravelCounter, Trigger, SPIKE_DURATION_S};
 use crate::kinematics::{Fr3Model, KinematicsError, JOINT_NAMES};
 use crate::msgs::{Header, JointState, PointStamped, PoseStamped, Time, Vector3, Wrench, WrenchStamped};
 use crate::sim::{Plant, PlantError};
@@ -42,9 +42,12 @@ pub struct SimArm {
     equilibrium: Isometry3<f64>,
     stiffness: [f64; 6],
     approaches: ApproachCounter,
+    travels: TravelCounter,
     fault: Option<Fault>,
     /// Index (0-based) of a joint the joint states leave out, once a JointMissing fault fired.
     missing_joint: Option<usize>,
+    /// Plant time until which a timed JointMissing fault lasts.
+    missing_joint_until_s: Option<f64>,
     /// Plant time until which a wrench gap lasts.
     wrench_gap_until_s: Option<f64>,
     /// Plant time until which a joint-state gap lasts.
@@ -65,8 +68,10 @@ impl SimArm {
             equilibrium,
             stiffness: HELD_STIFFNESS,
             approaches: ApproachCounter::default(),
+            travels: TravelCounter::default(),
             fault,
             missing_joint: None,
+            missing_joint_until_s: None,
             wrench_gap_until_s: None,
             joint_gap_until_s: None,
         })
@@ -91,7 +96,8 @@ impl SimArm {
         self.stiffness
     }
 
-    /// Advances one tick ([`TICK_S`]); returns the fault when this tick's approach fires it.
+    /// Advances one tick ([`TICK_S`]); returns the fault when this tick's approach or travel
+    /// fires it.
     pub fn tick(&mut self) -> Option<FaultTrigger> {
         self.plant.step(TICK_S);
         let t = self.plant.time_s();
@@ -102,9 +108,18 @@ impl SimArm {
         if self.joint_gap_until_s.is_some_and(|until| t >= until) {
             self.joint_gap_until_s = None;
         }
+        if self.missing_joint_until_s.is_some_and(|until| t >= until) {
+            self.missing_joint_until_s = None;
+            self.missing_joint = None;
+        }
         let (clearance_m, speed_toward_mps) = self.clearance();
-        let approach = self.approaches.observe(clearance_m, speed_toward_mps)?;
-        let fault = self.fault.filter(|f| f.on_approach() == approach)?;
+        let normal = self.plant.truth().placement.normal();
+        let v = self.plant.velocity_mps();
+        let lateral_mps = (v - normal * normal.dot(&v)).norm();
+        let approach = self.approaches.observe(clearance_m, speed_toward_mps).map(Trigger::Approach);
+        let travel = self.travels.observe(clearance_m, lateral_mps).map(Trigger::Travel);
+        let fired = [approach, travel].into_iter().flatten().find(|t| self.fault.is_some_and(|f| f.trigger() == *t))?;
+        let fault = self.fault.filter(|f| f.trigger() == fired)?;
         self.apply(fault);
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }
@@ -124,16 +139,24 @@ impl SimArm {
         self.approaches.count()
     }
 
+    /// Travels counted so far.
+    pub fn travels(&self) -> u32 {
+        self.travels.count()
+    }
+
     pub fn plant(&self) -> &Plant {
         &self.plant
     }
 
-    /// Applies `fault` now, whatever its approach number says (run-time injection, `~/inject`).
+    /// Applies `fault` now, whatever its trigger says (run-time injection, `~/inject`).
     pub fn apply(&mut self, fault: Fault) {
         match fault {
             Fault::WrenchDropout { .. } => self.plant.set_wrench_dropout(true),
             Fault::ForceSpike { magnitude_n, .. } => self.plant.inject_force_spike(magnitude_n, SPIKE_DURATION_S),
-            Fault::JointMissing { joint, .. } => self.missing_joint = Some(usize::from(joint) - 1),
+            Fault::JointMissing { joint, duration_s, .. } => {
+                self.missing_joint = Some(usize::from(joint) - 1);
+                self.missing_joint_until_s = duration_s.map(|d| self.plant.time_s() + d);
+            }
             Fault::WrenchGap { duration_s, .. } => {
                 self.plant.set_wrench_dropout(true);
                 self.wrench_gap_until_s = Some(self.plant.time_s() + duration_s);

@@ -43,24 +43,31 @@ fn force_along_n(arm: &mut SimArm) -> Option<f64> {
 #[test]
 fn faults_parse_and_print() {
     let cases = [
-        ("dropout@3", Some(Fault::WrenchDropout { on_approach: 3 })),
-        ("spike@2:40", Some(Fault::ForceSpike { on_approach: 2, magnitude_n: 40.0 })),
-        ("spike@1:-5.5", Some(Fault::ForceSpike { on_approach: 1, magnitude_n: -5.5 })),
+        ("dropout@3", Some(Fault::WrenchDropout { at: Trigger::Approach(3) })),
+        ("spike@2:40", Some(Fault::ForceSpike { at: Trigger::Approach(2), magnitude_n: 40.0 })),
+        ("spike@1:-5.5", Some(Fault::ForceSpike { at: Trigger::Approach(1), magnitude_n: -5.5 })),
         ("dropout@0", None),
         ("dropout", None),
         ("spike@2", None),
         ("spike@x:3", None),
         ("spike@1:nan", None),
         ("stall@1", None),
-        ("nojoint@2:3", Some(Fault::JointMissing { on_approach: 2, joint: 3 })),
+        ("nojoint@2:3", Some(Fault::JointMissing { at: Trigger::Approach(2), joint: 3, duration_s: None })),
         ("nojoint@2:0", None),
         ("nojoint@2:8", None),
         ("nojoint@2", None),
-        ("dropout@2:150", Some(Fault::WrenchGap { on_approach: 2, duration_s: 0.15 })),
-        ("jointgap@1:200", Some(Fault::JointGap { on_approach: 1, duration_s: 0.2 })),
+        ("dropout@2:150", Some(Fault::WrenchGap { at: Trigger::Approach(2), duration_s: 0.15 })),
+        ("jointgap@1:200", Some(Fault::JointGap { at: Trigger::Approach(1), duration_s: 0.2 })),
         ("dropout@2:0", None),
         ("jointgap@2", None),
         ("jointgap@2:-5", None),
+        ("dropout@t2:150", Some(Fault::WrenchGap { at: Trigger::Travel(2), duration_s: 0.15 })),
+        ("nojoint@t1:4:300", Some(Fault::JointMissing { at: Trigger::Travel(1), joint: 4, duration_s: Some(0.3) })),
+        ("nojoint@1:4:0", None),
+        ("nojoint@1:4:5:6", None),
+        ("dropout@t0:150", None),
+        ("dropout@tt1", None),
+        ("dropout@1:150:3", None),
     ];
     for (text, expected) in cases {
         let parsed = text.parse::<Fault>();
@@ -96,6 +103,48 @@ fn approaches_count_entries_into_the_zone_while_moving_towards_the_face() {
         assert_eq!(counter.observe(clearance, speed), expected, "step {i}");
     }
     assert_eq!(counter.count(), 3);
+}
+
+#[test]
+fn travels_count_fast_moves_across_the_plane_above_the_face() {
+    let mm = 1e-3;
+    // (clearance m, lateral speed m/s, expected travel number)
+    let steps: [(f64, f64, Option<u32>); 9] = [
+        (20.0 * mm, 0.0, None),     // held
+        (20.0 * mm, 0.01, None),    // accelerating, not yet a travel
+        (20.0 * mm, 0.05, Some(1)), // travel 1
+        (20.0 * mm, 0.1, None),     // the same travel
+        (20.0 * mm, 0.001, None),   // stopped: re-armed
+        (1.0 * mm, 0.05, None),     // sliding in contact is no travel
+        (1.0 * mm, 0.001, None),
+        (10.0 * mm, 0.03, Some(2)), // travel 2
+        (10.0 * mm, 0.01, None),    // slowing, not yet stopped
+    ];
+    let mut counter = TravelCounter::default();
+    for (i, (clearance, speed, expected)) in steps.into_iter().enumerate() {
+        assert_eq!(counter.observe(clearance, speed), expected, "step {i}");
+    }
+    assert_eq!(counter.count(), 2);
+}
+
+/// A timed missing joint fires on the first travel and ends after its duration; the joint
+/// states name all seven joints again.
+#[test]
+fn a_timed_missing_joint_fires_on_its_travel_and_ends() {
+    let mut opts = exact_options("audio_socket");
+    opts.fault = Some(Fault::JointMissing { at: Trigger::Travel(1), joint: 4, duration_s: Some(0.2) });
+    let mut arm = simulated_arm(&opts).unwrap();
+    assert!(run(&mut arm, 0.5).is_empty(), "held: no travel");
+    let tcp = arm.plant().tcp();
+    let side = nalgebra::Vector3::x() * 0.01;
+    arm.set_equilibrium_pose(Isometry3::from_parts((tcp.translation.vector + side).into(), tcp.rotation)).unwrap();
+    let triggers = run(&mut arm, 0.1);
+    assert_eq!(triggers.len(), 1, "{triggers:?}");
+    assert_eq!(arm.travels(), 1);
+    let names = |arm: &mut SimArm| arm.joint_state_message(Time::ZERO).name;
+    assert!(!names(&mut arm).contains(&"fr3_joint4".to_string()));
+    run(&mut arm, 0.25);
+    assert_eq!(names(&mut arm).len(), 7, "the joint is back after 0.2 s");
 }
 
 #[test]
@@ -185,12 +234,12 @@ fn pressing_with_a_low_stiffness_settles_at_stiffness_times_depth() {
 #[test]
 fn a_dropout_starts_on_its_approach_and_lasts() {
     let mut opts = exact_options("audio_socket");
-    opts.fault = Some(Fault::WrenchDropout { on_approach: 1 });
+    opts.fault = Some(Fault::WrenchDropout { at: Trigger::Approach(1) });
     let mut arm = simulated_arm(&opts).unwrap();
     press(&mut arm, 0.005);
     let triggers = run(&mut arm, 1.0);
     assert_eq!(triggers.len(), 1);
-    assert_eq!(triggers[0].fault, Fault::WrenchDropout { on_approach: 1 });
+    assert_eq!(triggers[0].fault, Fault::WrenchDropout { at: Trigger::Approach(1) });
     assert!(arm.wrench_message(Time::ZERO).is_none());
     run(&mut arm, 1.0);
     assert!(arm.wrench_message(Time::ZERO).is_none());
@@ -199,7 +248,7 @@ fn a_dropout_starts_on_its_approach_and_lasts() {
 #[test]
 fn a_spike_fires_on_the_second_approach_only() {
     let mut opts = exact_options("audio_socket");
-    opts.fault = Some(Fault::ForceSpike { on_approach: 2, magnitude_n: 40.0 });
+    opts.fault = Some(Fault::ForceSpike { at: Trigger::Approach(2), magnitude_n: 40.0 });
     let mut arm = simulated_arm(&opts).unwrap();
     let start = arm.plant().tcp();
     press(&mut arm, 0.005);
@@ -215,7 +264,7 @@ fn a_spike_fires_on_the_second_approach_only() {
         }
     }
     let (trigger, force) = spiked.expect("the second approach fires the spike");
-    assert_eq!(trigger.fault.on_approach(), 2);
+    assert_eq!(trigger.fault.trigger(), Trigger::Approach(2));
     assert!(force > 39.0, "spiked force·n {force}");
     run(&mut arm, SPIKE_DURATION_S + 0.5);
     let resting = force_along_n(&mut arm).unwrap();
