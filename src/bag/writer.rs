@@ -41,7 +41,11 @@ impl<W: Write + Seek> BagWriter<W> {
         let options = mcap::WriteOptions::new()
             .profile("ros2")
             .library(concat!("touch_locator ", env!("CARGO_PKG_VERSION")))
-            .chunk_size(Some(CHUNK_SIZE));
+            .chunk_size(Some(CHUNK_SIZE))
+            // One zstd context on the writer thread: a bag's chunks (256 KiB) are too small
+            // for zstd's worker threads to pay off, and a pool of them per bag is two more OS
+            // threads, and their buffers, made and freed for every goal.
+            .compression_threads(0);
         let mut out = options.create(w)?;
         let mut channels = Vec::new();
         for role in Role::ALL {

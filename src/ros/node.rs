@@ -350,6 +350,7 @@ async fn send(
                     results.retain(|t| !t.is_finished());
                     results.push(task);
                 }
+                give_back_freed_memory();
             }
             Output::Record(r) => log_bag(sink.apply(r)),
             Output::Notice(n) => log_notice(&n, active.as_ref()),
@@ -403,6 +404,25 @@ fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
         Notice::Paused { cause, pauses } => warn!(parent: &touch_span, "holding (sensor pause {pauses}): {cause}"),
         Notice::Resumed { paused_s } => {
             info!(parent: &touch_span, "inputs fresh again after {:.0} ms: the touch resumes", paused_s * 1e3)
+        }
+    }
+}
+
+/// Hands the heap's free pages back to the system once a goal is over (its bag closed, its
+/// map and candidate sets dropped). Without it glibc keeps the high-water mark of every
+/// goal's transient peaks (map loading, the bag's attachment) in its arenas, one per thread
+/// that allocated: measured over 40 soak goals, bytes in use stayed at 6–8 MB while the arenas
+/// grew from 11 to 20 MB and the RSS by 7 MB. A goal's end is the one moment a pause of a
+/// millisecond costs nothing: the arm is held.
+fn give_back_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        extern "C" {
+            fn malloc_trim(pad: usize) -> i32;
+        }
+        // SAFETY: malloc_trim only releases free memory; it takes a padding size, nothing else.
+        unsafe {
+            malloc_trim(0);
         }
     }
 }

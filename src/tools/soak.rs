@@ -98,6 +98,8 @@ pub struct SoakReport {
     /// After the first goal: the node's caches and DDS buffers are warm.
     pub rss_after_first_kb: u64,
     pub rss_end_kb: u64,
+    /// (goals done, node RSS kB) after every tenth of the run: the trend, not only the ends.
+    pub rss_trend_kb: Vec<(u32, u64)>,
     pub bags: usize,
     pub bags_reproduced: usize,
     pub bag_failures: Vec<String>,
@@ -184,6 +186,9 @@ pub async fn run_soak(opts: SoakOptions) -> Result<SoakReport> {
         println!("soak: goal {k:>3}/{}: {name:<12} {:>2} touches  {}", opts.goals, r.touches, describe(&plan));
         if k == 1 {
             report.rss_after_first_kb = children.pid("node").map_or(0, rss_kb);
+        }
+        if k % opts.goals.div_ceil(10) == 0 || k == opts.goals {
+            report.rss_trend_kb.push((k, children.pid("node").map_or(0, rss_kb)));
         }
         if let Some((who, status)) = children.exited() {
             bail!("the {who} exited during the soak: {status}");
@@ -311,6 +316,8 @@ pub fn print_report(r: &SoakReport, goals: u32) {
         r.rss_end_kb,
         r.rss_end_kb as i64 - r.rss_after_first_kb as i64
     );
+    let trend: Vec<String> = r.rss_trend_kb.iter().map(|(k, kb)| format!("{k}: {kb}")).collect();
+    println!("  node RSS after goal (kB): {}", trend.join(", "));
     println!("  bags: {} written, {} reproduce", r.bags, r.bags_reproduced);
     for f in &r.bag_failures {
         println!("  bag FAILED {f}");
