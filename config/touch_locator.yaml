@@ -54,7 +54,7 @@ touch_locator:
     # Directory for one MCAP bag per goal; "" = no recording. Range: a path, "" = off.
     record_dir: ''
     # Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force. Range: 1.0 or -1.0.
-    force_sign: 1.0
+    force_sign: -1.0
     # Input: external wrench on the end effector, base frame (geometry_msgs/WrenchStamped). Range: a ROS name.
     wrench_topic: /franka_robot_state_broadcaster/external_wrench_in_base_frame
     # Input: joint states (sensor_msgs/JointState). Range: a ROS name.

@@ -342,7 +342,7 @@ impl Session {
                 Event::Tripped(trip) => {
                     let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_deref());
                     let grace_s = self.tuning.1.sensor_grace_s;
-                    if grace_s > 0.0 && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. }) {
+                    if grace_s > 0.0 && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. }) {
                         msg += &format!(" (it did not clear within sensor_grace, {grace_s} s)");
                     }
                     self.finish(outcome, msg, now_s, events);
@@ -463,6 +463,14 @@ fn trip_result(trip: Trip, pose_unusable: Option<&str>) -> (GoalOutcome, String)
                 Trip::Blocked { height_m, normal_force_n } => (
                     GoalOutcome::SensorFault,
                     format!("descent blocked at {height_m:.4} m with {normal_force_n:.2} N along n: check force_sign and the workspace bounds"),
+                ),
+                Trip::SignInverted { normal_force_n, force_sign } => (
+                    GoalOutcome::SensorFault,
+                    format!(
+                        "the force along the normal went to {normal_force_n:.2} N while descending: the wrench sign looks \
+                         inverted (force_sign is {force_sign}; set force_sign:={}); backed off along the normal",
+                        -force_sign
+                    ),
                 ),
                 Trip::RetractShort { height_m, short_m } => (
                     GoalOutcome::SensorFault,

@@ -357,3 +357,28 @@ fn joint_states_at_30_hz_losing_one_in_15_still_find_the_hole() {
         eprintln!("seed {seed}: {} touches, {:.1} s: {}", r.touches, p.now.as_secs_f64(), r.message);
     }
 }
+
+/// A wrench whose sign is the opposite of `force_sign` (franka's convention with the sign
+/// left at the other one): the first descent ends SENSOR_FAULT saying the sign looks
+/// inverted, no touch counted, and the probe never pressed harder than the threshold + 1 N.
+#[test]
+fn an_inverted_wrench_sign_ends_the_first_descent_with_a_message() {
+    let defaults = params();
+    let threshold_n = defaults.force_threshold_n;
+    let flipped = NodeParams { force_sign: -defaults.force_sign, ..defaults };
+    let (mut p, goal, m) = pair("audio_socket", 3, true, flipped);
+    let n = base_from_map(&m) * Vector3::z();
+    p.run_for(0.1);
+    p.send(Input::Goal { goal, id: "inverted".into() });
+    let mut peak = 0.0f64;
+    while p.result.is_none() && p.now < Duration::from_secs(60) {
+        p.step();
+        peak = peak.max(p.arm.plant().contact_force_n().dot(&n));
+    }
+    let r = p.result.clone().expect("a result within 60 s");
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(r.message.contains("inverted") && r.message.contains("force_sign"), "{}", r.message);
+    assert_eq!(r.touches, 0);
+    assert!(peak < threshold_n + 1.0, "pressed {peak:.2} N");
+    eprintln!("peak {peak:.2} N: {}", r.message);
+}

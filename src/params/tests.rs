@@ -54,7 +54,7 @@ fn values_in_range_are_taken() {
         ("wrench_timeout", Double(1.0)),
         ("workspace_max", IntegerArray(vec![1, 1, 1])),
         ("gamma", Double(0.49)),
-        ("force_sign", Double(-1.0)),
+        ("force_sign", Double(1.0)),
         ("record_dir", s("/tmp/bags")),
         ("touches_topic", s("touches")),
         ("stiffness_service", s("/cartesian_impedance_example_controller/set_cartesian_stiffness")),

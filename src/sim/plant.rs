@@ -360,8 +360,9 @@ impl Plant {
         self.time_s
     }
 
-    /// A wrench sample as the sensor reports it: the external force on the end effector
-    /// (pressing down gives `force·n > 0`) plus bias, noise and any spike; torque is noise.
+    /// A wrench sample as franka's `external_wrench_in_base_frame` reports it: the force the
+    /// robot applies to the environment (pressing down gives `force·n < 0`; libfranka's
+    /// `O_F_ext_hat_K`), plus bias, noise and any spike (pressing harder); torque is noise.
     /// `None` during a dropout.
     pub fn wrench(&mut self) -> Option<Wrench> {
         if self.dropout {
@@ -372,7 +373,8 @@ impl Plant {
         let rng = &mut self.rng;
         let force_noise = Vector3::from_fn(|_, _| rng.normal() * sf);
         let torque_nm = Vector3::from_fn(|_, _| rng.normal() * st);
-        let force_n = self.contact_force_n() + self.placement.normal() * spike_n + self.cfg.wrench_bias_n + force_noise;
+        let pressing_n = self.contact_force_n() + self.placement.normal() * spike_n;
+        let force_n = -pressing_n + self.cfg.wrench_bias_n + force_noise;
         Some(Wrench { force_n, torque_nm })
     }
 

@@ -110,7 +110,8 @@ impl Plant {
 
     fn wrench(&self) -> WrenchStamped {
         let f = match self.contact {
-            Contact::Pressing { .. } => self.normal * self.force_n,
+            // franka's sign: the force the robot applies to the environment.
+            Contact::Pressing { .. } => -self.normal * self.force_n,
             _ => Vector3::zeros(),
         };
         let zero = MsgVector3 { x: 0.0, y: 0.0, z: 0.0 };
@@ -273,7 +274,7 @@ mod tests {
         assert_eq!(p.on_equilibrium(&at(&m, 0.41), t), (None, false));
         assert_eq!(p.on_equilibrium(&at(&m, 0.405), t), (None, false));
         assert_eq!(p.on_equilibrium(&at(&m, 0.3999), t), (None, true));
-        assert!(p.wrench().wrench.force.z > 9.0);
+        assert!(p.wrench().wrench.force.z < -9.0);
         // Still descending: in-flight streaming, not the stop.
         assert_eq!(p.on_equilibrium(&at(&m, 0.3998), t).0, None);
         let (latency, _) = p.on_equilibrium(&at(&m, 0.3998), Instant::now());

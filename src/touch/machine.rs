@@ -250,10 +250,13 @@ impl TouchMachine {
         let magnitude_n = force.norm();
         if magnitude_n > self.params.max_force_n {
             self.trip(Trip::Force { measured_n: magnitude_n, limit_n: self.params.max_force_n }, now_s, &mut out);
-        } else if matches!(self.phase, Phase::Descend { .. } | Phase::Approach { .. })
-            && self.normal_force_n >= self.params.force_threshold_n
-        {
-            self.contact(sample, now_s, &mut out);
+        } else if matches!(self.phase, Phase::Descend { .. } | Phase::Approach { .. }) {
+            if self.normal_force_n >= self.params.force_threshold_n {
+                self.contact(sample, now_s, &mut out);
+            } else if self.normal_force_n <= -self.params.force_threshold_n {
+                let trip = Trip::SignInverted { normal_force_n: self.normal_force_n, force_sign: self.params.force_sign };
+                self.trip(trip, now_s, &mut out);
+            }
         }
         out
     }
@@ -425,7 +428,7 @@ impl TouchMachine {
     /// after a sensor fault.
     fn trip(&mut self, trip: Trip, now_s: f64, out: &mut Output) {
         let hold = match trip {
-            Trip::Force { .. } | Trip::Blocked { .. } => self.backoff(),
+            Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. } => self.backoff(),
             Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
             Trip::RetractShort { .. } => self.active.map_or_else(|| self.measured(), |a| a.commanded),
         };

@@ -107,6 +107,11 @@ pub enum Trip {
     /// The equilibrium reached its lowest point and neither contact nor the bottom followed
     /// (a wrong `force_sign`, or the workspace box cutting the descent); backed off along +n.
     Blocked { height_m: f64, normal_force_n: f64 },
+    /// While descending, the tared force along the normal went the wrong way, to
+    /// `normal_force_n` ≤ −`force_threshold`: the sensor's sign is the opposite of
+    /// `force_sign` (pressing reads as pulling), so no contact would ever be seen; backed off
+    /// along +n before pressing harder.
+    SignInverted { normal_force_n: f64, force_sign: f64 },
     /// A retract ended `arrival_timeout` ago and the TCP is still `short_m` below the safe
     /// height (at `height_m`): the arm does not follow the equilibrium (controller not
     /// running, or the probe caught). The equilibrium stays at the safe height.

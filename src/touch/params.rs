@@ -83,7 +83,10 @@ pub struct TouchParams {
     pub sensor_grace_s: f64,
     /// Every setpoint is clamped into this box.
     pub workspace: Workspace,
-    /// +1 when the sensor reports the force on the end effector (pressing gives force·n > 0), −1 otherwise.
+    /// +1 when the sensor reports the force on the end effector (pressing gives force·n > 0);
+    /// −1 when it reports the force the robot applies to the environment, as franka's
+    /// `external_wrench_in_base_frame` does (libfranka `O_F_ext_hat_K`: "Forces applied by the
+    /// robot to the environment are positive"; franka_ros2 copies it unchanged), the default.
     pub force_sign: f64,
 }
 
@@ -146,7 +149,7 @@ impl TouchParams {
             min: Point3::new(Workspace::DEFAULT_MIN_M[0], Workspace::DEFAULT_MIN_M[1], Workspace::DEFAULT_MIN_M[2]),
             max: Point3::new(Workspace::DEFAULT_MAX_M[0], Workspace::DEFAULT_MAX_M[1], Workspace::DEFAULT_MAX_M[2]),
         },
-        force_sign: 1.0,
+        force_sign: -1.0,
     };
 }
 

@@ -67,7 +67,8 @@ impl Plant {
 
     fn wrench(&mut self, now_s: f64) -> WrenchSample {
         let noise = Vector3::from_fn(|_, _| self.rng.range(-0.05, 0.05));
-        let force = self.contact_force(&self.x, &self.v, now_s) + BIAS_N + noise;
+        // As franka reports it: the force the robot applies to the environment.
+        let force = -self.contact_force(&self.x, &self.v, now_s) + BIAS_N + noise;
         WrenchSample { stamp_s: now_s, force, torque: Vector3::zeros() }
     }
 
@@ -134,7 +135,7 @@ impl Pair {
         let out = self.machine.on_pose(pose, now_s);
         self.record(out);
         let mut w = self.plant.wrench(now_s);
-        let true_normal_n = (w.force - BIAS_N).dot(&self.normal);
+        let true_normal_n = -(w.force - BIAS_N).dot(&self.normal);
         self.peak_normal_n = self.peak_normal_n.max(true_normal_n);
         let out = match self.feed {
             Feed::Normal => self.machine.on_wrench(w, now_s),
@@ -400,16 +401,23 @@ fn sim_touch_workspace_clamps_the_descent() {
     assert!(lowest_z > 0.1915, "lowest {lowest_z}");
 }
 
+/// A sensor whose sign is the opposite of `force_sign`: pressing reads as pulling. The
+/// first descent stops as soon as the force along the normal goes the wrong way by the
+/// threshold, and backs off: the true peak stays near the threshold, far below max_force.
 #[test]
-fn sim_touch_wrong_force_sign_ends_blocked() {
-    // A soft normal, so that the push stays under max_force and the Blocked guard is what ends it.
-    let params = TouchParams { force_sign: -1.0, normal_stiffness_n_per_m: 200.0, ..TouchParams::default() };
+fn sim_touch_inverted_force_sign_stops_the_first_descent() {
+    let params = TouchParams { force_sign: -TouchParams::DEFAULT.force_sign, ..TouchParams::default() };
+    let threshold_n = params.force_threshold_n;
     let mut pair = floor_pair(params, 10);
     pair.start(request());
     pair.run(30.0);
-    let Some(Trip::Blocked { height_m, normal_force_n }) = pair.trip() else { panic!("{:?}", pair.trip()) };
-    assert!((height_m - FLOOR_Z).abs() < 0.001 && normal_force_n < 0.0);
-    assert!(pair.peak_normal_n < 15.0);
+    let Some(Trip::SignInverted { normal_force_n, force_sign }) = pair.trip() else { panic!("{:?}", pair.trip()) };
+    assert!(normal_force_n <= -threshold_n && force_sign == 1.0, "{normal_force_n} {force_sign}");
+    assert!(
+        pair.peak_normal_n < threshold_n + 1.0,
+        "the probe pressed {:.2} N before stopping",
+        pair.peak_normal_n
+    );
 }
 
 #[test]

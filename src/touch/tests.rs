@@ -42,7 +42,7 @@ impl Kin {
             now_s: 0.0,
             tcp,
             bias: Vector3::zeros(),
-            sensor_sign: 1.0,
+            sensor_sign: -1.0, // franka's: the force on the environment
             floor: true,
             events: vec![],
             last: None,
@@ -287,8 +287,8 @@ fn touch_phase_sequence_with_bias() {
 
 #[test]
 fn touch_opposite_sensor_sign_with_force_sign() {
-    let mut k = Kin::new(TouchParams { force_sign: -1.0, ..TouchParams::default() });
-    k.sensor_sign = -1.0;
+    let mut k = Kin::new(TouchParams { force_sign: 1.0, ..TouchParams::default() });
+    k.sensor_sign = 1.0;
     k.start().expect("start");
     k.run();
     assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());

@@ -102,7 +102,7 @@ def main():
             stamp = node.get_clock().now().to_msg()
             w = WrenchStamped()
             w.header.stamp, w.header.frame_id = stamp, "fr3_link0"
-            w.wrench.force.z = force_z
+            w.wrench.force.z = -force_z  # franka's sign: the force the robot applies to the environment
             wrench_pub.publish(w)
             js = JointState()
             js.header.stamp, js.header.frame_id = stamp, "fr3_link0"

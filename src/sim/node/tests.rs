@@ -34,10 +34,12 @@ fn run(arm: &mut SimArm, seconds: f64) -> Vec<FaultTrigger> {
     (0..(seconds / TICK_S).round() as usize).filter_map(|_| arm.tick()).collect()
 }
 
+/// The pressing force along n, from the published wrench (franka's sign: the force on the
+/// environment, so pressing reads negative).
 fn force_along_n(arm: &mut SimArm) -> Option<f64> {
     let n = normal(arm);
     let w = arm.wrench_message(Time::ZERO)?;
-    Some(nalgebra::Vector3::from(w.wrench.force).dot(&n))
+    Some(-nalgebra::Vector3::from(w.wrench.force).dot(&n))
 }
 
 #[test]

@@ -100,9 +100,9 @@ fn pressing_onto_a_face_rests_on_it_with_the_spring_force() {
     assert!((force - 1.0).abs() < 0.05, "contact force {force} N");
     let samples = 1000;
     let mean = (0..samples).map(|_| plant.wrench().expect("sample").force_n).sum::<Vector3<f64>>() / samples as f64;
-    let measured = (mean - bias).dot(&n);
+    let measured = -(mean - bias).dot(&n); // franka's sign: the force on the environment
     assert!((measured - 1.0).abs() < 0.05, "measured {measured} N along n");
-    assert!((mean - bias - n * measured).norm() < 0.01, "no lateral force: {mean:?}");
+    assert!((mean - bias + n * measured).norm() < 0.01, "no lateral force: {mean:?}");
 }
 
 #[test]
@@ -208,7 +208,7 @@ fn force_spike_and_dropout_reach_the_sensor() {
     assert_eq!(plant.wrench().expect("sample").force_n, Vector3::zeros());
     plant.inject_force_spike(40.0, 0.01);
     let mut spiked = 0;
-    run(&mut plant, 0.05, |p| spiked += usize::from(p.wrench().expect("sample").force_n.z > 39.0));
+    run(&mut plant, 0.05, |p| spiked += usize::from(p.wrench().expect("sample").force_n.z < -39.0));
     assert!((9..=11).contains(&spiked), "{spiked} samples spiked");
     assert!(plant.velocity_mps().norm() < 1e-12, "a sensor spike does not push the arm");
     plant.set_wrench_dropout(true);
