@@ -59,6 +59,10 @@ touch_locator:
     wrench_topic: /franka_robot_state_broadcaster/external_wrench_in_base_frame
     # Input: joint states (sensor_msgs/JointState). Range: a ROS name.
     joint_states_topic: /joint_states
+    # Where the TCP pose comes from: joint_states (forward kinematics of the URDF) or current_pose (a geometry_msgs/PoseStamped of the flange-side TCP in the base frame, as franka_robot_state_broadcaster publishes it; the probe offset is added to it). Range: one of joint_states, current_pose.
+    pose_source: joint_states
+    # Input when pose_source is current_pose (geometry_msgs/PoseStamped). Range: a ROS name.
+    current_pose_topic: /franka_robot_state_broadcaster/current_pose
     # Output: equilibrium pose of the impedance controller (geometry_msgs/PoseStamped). Range: a ROS name.
     equilibrium_pose_topic: /cartesian_impedance_example_controller/equilibrium_pose
     # Output: pose with stiffness (touch_locator_msgs/ImpedanceSetpoint). Range: a ROS name.

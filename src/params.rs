@@ -145,6 +145,7 @@ impl ParamField for String {
         let ok = match range {
             Range::RosName { optional } => (optional && s.is_empty()) || is_ros_name(s),
             Range::Path { optional } => optional || !s.is_empty(),
+            Range::OneOf(names) => names.contains(&s.as_str()),
             _ => true,
         };
         if ok {
@@ -234,6 +235,9 @@ pub mod node_tunable {
     pub const RECORD_DIR: Tunable = path("record_dir", true);
     pub const WRENCH_TOPIC: Tunable = name("wrench_topic", false);
     pub const JOINT_STATES_TOPIC: Tunable = name("joint_states_topic", false);
+    pub const POSE_SOURCE: Tunable =
+        Tunable { name: "pose_source", unit: "", range: Range::OneOf(&["joint_states", "current_pose"]) };
+    pub const CURRENT_POSE_TOPIC: Tunable = name("current_pose_topic", false);
     pub const EQUILIBRIUM_POSE_TOPIC: Tunable = name("equilibrium_pose_topic", false);
     pub const SETPOINT_TOPIC: Tunable = name("setpoint_topic", false);
     pub const TOUCHES_TOPIC: Tunable = name("touches_topic", false);
@@ -296,6 +300,12 @@ node_params! {
     wrench_topic: String = "/franka_robot_state_broadcaster/external_wrench_in_base_frame".into(), node::WRENCH_TOPIC;
     /// Input: joint states (sensor_msgs/JointState).
     joint_states_topic: String = "/joint_states".into(), node::JOINT_STATES_TOPIC;
+    /// Where the TCP pose comes from: joint_states (forward kinematics of the URDF) or
+    /// current_pose (a geometry_msgs/PoseStamped of the flange-side TCP in the base frame, as
+    /// franka_robot_state_broadcaster publishes it; the probe offset is added to it).
+    pose_source: String = "joint_states".into(), node::POSE_SOURCE;
+    /// Input when pose_source is current_pose (geometry_msgs/PoseStamped).
+    current_pose_topic: String = "/franka_robot_state_broadcaster/current_pose".into(), node::CURRENT_POSE_TOPIC;
     /// Output: equilibrium pose of the impedance controller (geometry_msgs/PoseStamped).
     equilibrium_pose_topic: String =
         "/cartesian_impedance_example_controller/equilibrium_pose".into(), node::EQUILIBRIUM_POSE_TOPIC;

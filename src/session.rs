@@ -342,7 +342,9 @@ impl Session {
                 Event::Tripped(trip) => {
                     let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_deref());
                     let grace_s = self.tuning.1.sensor_grace_s;
-                    if grace_s > 0.0 && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. }) {
+                    if grace_s > 0.0
+                        && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. })
+                    {
                         msg += &format!(" (it did not clear within sensor_grace, {grace_s} s)");
                     }
                     self.finish(outcome, msg, now_s, events);

@@ -616,6 +616,17 @@ fn t17_a_wrench_gap_mid_travel_is_ridden_through() {
     gap_is_ridden_through(27, "dropout@t2:150", Stream::Wrench, Duration::from_millis(150));
 }
 
+/// The pose from the sim's `current_pose` topic (as franka_robot_state_broadcaster publishes
+/// it) instead of the joint states: the search succeeds in the true hole.
+#[test]
+fn t18_the_pose_from_current_pose() {
+    let spec = RigSpec { node_params: &["pose_source:=current_pose"], ..RigSpec::new(28, "audio_socket") };
+    let mut rig = Rig::start(spec);
+    let run = rig.run(&rig.goal.clone());
+    rig.check_alive();
+    rig.assert_in_true_hole(&run.result);
+}
+
 /// A force spike on the second approach: FORCE_LIMIT.
 #[test]
 fn t10_force_spike_is_a_force_limit() {

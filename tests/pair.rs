@@ -382,3 +382,43 @@ fn an_inverted_wrench_sign_ends_the_first_descent_with_a_message() {
     assert!(peak < threshold_n + 1.0, "pressed {peak:.2} N");
     eprintln!("peak {peak:.2} N: {}", r.message);
 }
+
+/// The pose from franka's `current_pose` (PoseStamped) instead of the joint states: the
+/// search succeeds in the true hole, the same as with forward kinematics; a current pose
+/// whose orientation is not a unit quaternion gives no pose (the goal waits for one, then
+/// ends SENSOR_FAULT naming the topic and why).
+#[test]
+fn the_pose_can_come_from_current_pose() {
+    let with_current = NodeParams { pose_source: "current_pose".into(), ..params() };
+    let (mut p, goal, m) = pair("audio_socket", 4, true, with_current.clone());
+    p.run_for(0.1);
+    p.send(Input::Goal { goal: goal.clone(), id: "current_pose".into() });
+    let r = p.run_until_result(300.0).expect("a result");
+    assert_eq!(r.outcome, Outcome::Succeeded.code(), "{}", r.message);
+    let n = base_from_map(&m) * Vector3::z();
+    let truth = p.arm.plant().truth();
+    let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
+    let d = h - truth.hole_center;
+    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
+    assert!((d - n * n.dot(&d)).norm() <= radius, "not in the true hole");
+
+    // Only broken current poses reach the driver: it never gets a pose.
+    let (mut p, goal, _) = pair("audio_socket", 4, true, with_current);
+    let mut broken = p.arm.current_pose_message(touch_locator::msgs::Time::ZERO);
+    broken.pose.orientation.w = 3.0;
+    p.send(Input::CurrentPose(broken));
+    p.send(Input::Goal { goal, id: "broken".into() });
+    let mut result = None;
+    for _ in 0..5000 {
+        p.send(Input::Tick);
+        p.now += Duration::from_millis(1);
+        if let Some(r) = p.result.clone() {
+            result = Some(r);
+            break;
+        }
+    }
+    let r = result.expect("the goal ended");
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(r.message.contains("current_pose"), "{}", r.message);
+    eprintln!("{}", r.message);
+}

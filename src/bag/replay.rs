@@ -91,6 +91,7 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
     Ok(Some(match role {
         Role::Wrench => Input::Wrench(decode::<WrenchStamped>(role, data)?),
         Role::JointStates => Input::JointState(decode::<JointState>(role, data)?),
+        Role::CurrentPose => Input::CurrentPose(decode::<PoseStamped>(role, data)?),
         Role::Tick => Input::Tick,
         Role::Cancel => Input::Cancel,
         Role::Shutdown => Input::Shutdown,

@@ -56,10 +56,20 @@ impl GoalError {
 /// Why the TCP pose is not known when a goal needs it.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseError {
-    #[error("joint states on {topic} arrive but are unusable: {why}")]
-    Unusable { topic: String, why: String },
-    #[error("no joint states on {topic} within {wait_s} s of the goal: the TCP pose is unknown (is joint_states_topic right?)")]
-    Missing { topic: String, wait_s: f64 },
+    #[error("{} on {} arrive but are unusable: {why}", .input.what, .input.topic)]
+    Unusable { input: PoseSource, why: String },
+    #[error("no {} on {} within {wait_s} s of the goal: the TCP pose is unknown (is {} right?)", .input.what, .input.topic, .input.param)]
+    Missing { input: PoseSource, wait_s: f64 },
+}
+
+/// Where the TCP pose comes from, for messages: the input, its topic and the parameter
+/// naming that topic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseSource {
+    /// "joint states" or "current poses".
+    pub what: &'static str,
+    pub topic: String,
+    pub param: &'static str,
 }
 
 /// The goal's own choices, which hold for the whole goal whatever the parameters do later.

@@ -31,7 +31,7 @@ use crate::registration::StrategyKind;
 use crate::session::{GoalOutcome, GoalResult, GoalSpec, Session, SessionEvent};
 use crate::touch::{PoseSample, WrenchSample};
 use gate::OutputGate;
-use goal::{goal_spec, GoalChoices, GoalError, PoseError};
+use goal::{goal_spec, GoalChoices, GoalError, PoseError, PoseSource};
 use maps::{LoadedMap, MapSource};
 use outputs::{feedback_msg, refusal, result_msg, search_region_msg, setpoint_msgs, touch_msg, BASE_FRAME};
 use pose::{Decoded, PoseTracker};
@@ -63,6 +63,8 @@ pub struct DriverConfig {
 pub enum Input {
     Wrench(WrenchStamped),
     JointState(JointState),
+    /// The measured TCP pose, when `pose_source` is `current_pose`.
+    CurrentPose(PoseStamped),
     /// The 1 ms tick: motion, timeouts.
     Tick,
     /// A new goal (`id` names it in logs and bags).
@@ -208,6 +210,7 @@ impl Driver {
         match input {
             Input::Wrench(msg) => self.on_wrench(msg, now),
             Input::JointState(msg) => self.on_joint_state(msg, now),
+            Input::CurrentPose(msg) => self.on_current_pose(msg, now),
             Input::Tick => self.on_tick(now),
             Input::Goal { goal, id } => self.on_goal(goal, id, now),
             Input::Cancel => self.on_cancel(now),
@@ -268,10 +271,36 @@ impl Driver {
         self.emit(events, now, true);
     }
 
+    /// Whether the pose comes from `current_pose` (the topic table says so) instead of the
+    /// joint states.
+    fn pose_from_current_pose(&self) -> bool {
+        self.config.topics.name(Role::CurrentPose).is_some()
+    }
+
     fn on_joint_state(&mut self, msg: JointState, now: Duration) {
         self.record(Role::JointStates, now, &msg, Some(msg.header.stamp));
+        if self.pose_from_current_pose() {
+            return;
+        }
         let had_problem = self.pose.problem.take();
-        match self.pose.on_joint_state(msg, now) {
+        let decoded = self.pose.on_joint_state(msg, now);
+        self.on_decoded_pose(decoded, had_problem, now);
+    }
+
+    fn on_current_pose(&mut self, msg: PoseStamped, now: Duration) {
+        if !self.pose_from_current_pose() {
+            return;
+        }
+        self.record(Role::CurrentPose, now, &msg, Some(msg.header.stamp));
+        let had_problem = self.pose.problem.take();
+        let decoded = self.pose.on_current_pose(msg, now);
+        self.on_decoded_pose(decoded, had_problem, now);
+    }
+
+    /// A pose input decoded: fed to the session (or starting a waiting goal), or its problem
+    /// noticed once.
+    fn on_decoded_pose(&mut self, decoded: Decoded, had_problem: Option<String>, now: Duration) {
+        match decoded {
             Decoded::Pose(sample) => {
                 if had_problem.is_some() {
                     self.out.push(Output::Notice(Notice::JointStatesUsable { topic: self.joint_topic() }));
@@ -309,10 +338,10 @@ impl Driver {
                 self.emit(events, now, false);
             }
             State::Waiting(w) if t >= w.deadline_s => {
-                let topic = self.joint_topic();
+                let source = self.pose_source();
                 let error = match self.pose.problem.clone() {
-                    Some(why) => PoseError::Unusable { topic, why },
-                    None => PoseError::Missing { topic, wait_s: FIRST_POSE_WAIT_S },
+                    Some(why) => PoseError::Unusable { input: source, why },
+                    None => PoseError::Missing { input: source, wait_s: FIRST_POSE_WAIT_S },
                 };
                 self.state = State::Idle;
                 self.refuse(GoalError::Pose(error));
@@ -363,8 +392,20 @@ impl Driver {
         }
     }
 
+    /// The topic the pose comes from.
     fn joint_topic(&self) -> String {
-        self.config.topics.name(Role::JointStates).unwrap_or(&self.config.params.joint_states_topic).to_string()
+        self.pose_source().topic
+    }
+
+    /// Where the pose comes from, for messages.
+    fn pose_source(&self) -> PoseSource {
+        let p = &self.config.params;
+        let (role, what, param, fallback) = if self.pose_from_current_pose() {
+            (Role::CurrentPose, "current poses", "current_pose_topic", &p.current_pose_topic)
+        } else {
+            (Role::JointStates, "joint states", "joint_states_topic", &p.joint_states_topic)
+        };
+        PoseSource { what, param, topic: self.config.topics.name(role).unwrap_or(fallback).to_string() }
     }
 
     /// A goal: rejected while another runs; else accepted, then refused (INVALID_GOAL,
@@ -387,7 +428,7 @@ impl Driver {
         match (&self.pose.problem, self.pose.last_pose) {
             // The newest joint state decides: an unusable one means the pose is not known now.
             (Some(why), _) => {
-                let error = PoseError::Unusable { topic: self.joint_topic(), why: why.clone() };
+                let error = PoseError::Unusable { input: self.pose_source(), why: why.clone() };
                 self.refuse(GoalError::Pose(error))
             }
             (None, Some(pose)) => self.start(waiting, pose, now),
@@ -452,7 +493,12 @@ impl Driver {
             at: now,
         };
         self.out.push(Output::Record(Record::Start(Box::new(start))));
-        if let Some((msg, when)) = &self.pose.last_joints {
+        if self.pose_from_current_pose() {
+            if let Some((msg, when)) = &self.pose.last_current {
+                let rec = Record::message(Role::CurrentPose, *when, Some(msg.header.stamp), msg);
+                self.out.push(Output::Record(rec));
+            }
+        } else if let Some((msg, when)) = &self.pose.last_joints {
             let rec = Record::message(Role::JointStates, *when, Some(msg.header.stamp), msg);
             self.out.push(Output::Record(rec));
         }

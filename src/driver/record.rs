@@ -28,6 +28,7 @@ pub const SHUTDOWN_TOPIC: &str = "/touch_locator/_replay/shutdown";
 pub enum Role {
     Wrench,
     JointStates,
+    CurrentPose,
     Goal,
     Tick,
     Params,
@@ -42,9 +43,10 @@ pub enum Role {
 }
 
 impl Role {
-    pub const ALL: [Role; 13] = [
+    pub const ALL: [Role; 14] = [
         Role::Wrench,
         Role::JointStates,
+        Role::CurrentPose,
         Role::Goal,
         Role::Tick,
         Role::Params,
@@ -73,6 +75,7 @@ impl Role {
         match self {
             Role::Wrench => "geometry_msgs/msg/WrenchStamped",
             Role::JointStates => "sensor_msgs/msg/JointState",
+            Role::CurrentPose => "geometry_msgs/msg/PoseStamped",
             Role::Goal => "touch_locator_msgs/action/LocateHole_Goal",
             Role::Tick | Role::Cancel | Role::Shutdown => "builtin_interfaces/msg/Time",
             Role::Params => "std_msgs/msg/String",
@@ -90,6 +93,7 @@ impl Role {
         match self {
             Role::Wrench => "wrench",
             Role::JointStates => "joint_states",
+            Role::CurrentPose => "current_pose",
             Role::Goal => "goal",
             Role::Tick => "tick",
             Role::Params => "params",
@@ -110,7 +114,7 @@ impl Role {
 
     /// Whether the node subscribes to it with best-effort (sensor) QoS.
     pub fn best_effort(self) -> bool {
-        matches!(self, Role::Wrench | Role::JointStates)
+        matches!(self, Role::Wrench | Role::JointStates | Role::CurrentPose)
     }
 }
 
@@ -129,6 +133,15 @@ impl Topics {
             "/touch_locator/touches",
             "/touch_locator/locate_hole",
         )
+        .with_pose_source(params, &params.current_pose_topic)
+    }
+
+    /// With the current-pose input when `params.pose_source` asks for it (`topic`, resolved).
+    pub fn with_pose_source(mut self, params: &NodeParams, topic: &str) -> Topics {
+        if params.pose_source == "current_pose" {
+            self.0.insert(2, (Role::CurrentPose, topic.into()));
+        }
+        self
     }
 
     /// From the resolved names of the node's topics and its action.

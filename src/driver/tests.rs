@@ -139,7 +139,8 @@ fn start_errors_take_their_outcome_from_the_touch_error_type() {
     assert_eq!(touch(TouchError::StalePose { age_s: 1.0 }).outcome(), GoalOutcome::SensorFault);
     assert_eq!(touch(TouchError::OutsideWorkspace([0.0; 3])).outcome(), GoalOutcome::InvalidGoal);
     assert_eq!(StartError::Sliding(StrategyKind::Spiral).outcome(), GoalOutcome::InvalidGoal);
-    let pose = GoalError::Pose(PoseError::Missing { topic: "/j".into(), wait_s: 2.0 });
+    let source = PoseSource { what: "joint states", topic: "/j".into(), param: "joint_states_topic" };
+    let pose = GoalError::Pose(PoseError::Missing { input: source, wait_s: 2.0 });
     assert_eq!(pose.outcome(), GoalOutcome::SensorFault);
 }
 

@@ -23,7 +23,7 @@ fn defaults_are_the_specs() {
     assert_eq!(p.search_params().n_d, 20);
     let decl = declarations();
     assert_eq!(decl.len(), SPECS.len());
-    assert_eq!(decl.len(), 30);
+    assert_eq!(decl.len(), 32);
     let get = |n: &str| decl.iter().find(|d| d.0 == n).map(|d| d.1.clone()).unwrap();
     assert_eq!(get("sigma_d"), Double(0.2));
     assert_eq!(get("n_d"), Integer(20));

@@ -75,6 +75,8 @@ struct Outputs {
 struct Inputs {
     wrench: ros2_client::Subscription<WrenchStamped>,
     joints: ros2_client::Subscription<JointState>,
+    /// The measured TCP pose, when `pose_source` is `current_pose`.
+    current_pose: Option<ros2_client::Subscription<PoseStamped>>,
     goals: mpsc::Receiver<NewGoalHandle<LocateHoleGoal>>,
     cancels: mpsc::Receiver<action::CancelHandle>,
 }
@@ -129,6 +131,13 @@ fn open_io(
     };
     let (wrench_topic, wrench_name) = topic(node, &p.wrench_topic, "geometry_msgs", "WrenchStamped")?;
     let (joints_topic, joints_name) = topic(node, &p.joint_states_topic, "sensor_msgs", "JointState")?;
+    let current_pose = if p.pose_source == "current_pose" {
+        let (t, n) = topic(node, &p.current_pose_topic, "geometry_msgs", "PoseStamped")?;
+        // franka_robot_state_broadcaster publishes it best-effort, depth 1, at 1 kHz.
+        Some((node.create_subscription(&t, Some(sensor_qos())).map_err(dds)?, n))
+    } else {
+        None
+    };
     let (eq_topic, eq_name) = topic(node, &p.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
     let (sp_topic, sp_name) = topic(node, &p.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
     let (touches_topic, touches_name) = topic(node, &p.touches_topic, "touch_locator_msgs", "Touch")?;
@@ -150,6 +159,7 @@ fn open_io(
     let inputs = Inputs {
         wrench: node.create_subscription(&wrench_topic, Some(sensor_qos())).map_err(dds)?,
         joints: node.create_subscription(&joints_topic, Some(joints_qos)).map_err(dds)?,
+        current_pose: None,
         goals,
         cancels,
     };
@@ -163,6 +173,10 @@ fn open_io(
     };
     info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
     let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
+    let (topics, inputs) = match current_pose {
+        Some((sub, name)) => (topics.with_pose_source(p, &name), Inputs { current_pose: Some(sub), ..inputs }),
+        None => (topics, inputs),
+    };
     Ok((inputs, outputs, topics))
 }
 
@@ -207,7 +221,11 @@ async fn pump(
     let clock = || start.elapsed();
     let wrenches = inputs.wrench.async_stream();
     let joints = inputs.joints.async_stream();
-    tokio::pin!(wrenches, joints, stop);
+    // No current-pose subscription: a stream that never yields.
+    let poses = futures::stream::iter(inputs.current_pose.as_ref().map(|s| s.async_stream()))
+        .flatten()
+        .chain(futures::stream::pending());
+    tokio::pin!(wrenches, joints, poses, stop);
     let mut tick = tokio::time::interval(Duration::from_millis(1));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let (mut sink, mut active, mut params_seen) = (BagSink::default(), None::<ActiveGoal>, 0);
@@ -241,6 +259,10 @@ async fn pump(
             Some(j) = joints.next() => match j {
                 Ok((msg, _)) => Arrival::Input(Input::JointState(msg)),
                 Err(e) => { warn!("joint state unreadable: {e:?}"); Arrival::Nothing }
+            },
+            Some(c) = poses.next() => match c {
+                Ok((msg, _)) => Arrival::Input(Input::CurrentPose(msg)),
+                Err(e) => { warn!("current pose unreadable: {e:?}"); Arrival::Nothing }
             },
             _ = tick.tick() => Arrival::Input(Input::Tick),
             Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {

@@ -56,6 +56,9 @@ pub const EQUILIBRIUM_TOPIC: &str = "/cartesian_impedance_example_controller/equ
 pub const SETPOINT_TOPIC: &str = "/touch_locator/impedance_setpoint";
 pub const WRENCH_TOPIC: &str = "/franka_robot_state_broadcaster/external_wrench_in_base_frame";
 pub const JOINT_STATES_TOPIC: &str = "/joint_states";
+/// The TCP pose as franka_robot_state_broadcaster publishes it (best effort, with the joint
+/// states).
+pub const CURRENT_POSE_TOPIC: &str = "/franka_robot_state_broadcaster/current_pose";
 pub const TRUE_HOLE_TOPIC: &str = "~/true_hole";
 pub const TRUE_MAP_POSE_TOPIC: &str = "~/true_map_pose";
 /// In: a fault to inject now (`std_msgs/String` in the `--fault` syntax; its trigger is
@@ -235,6 +238,7 @@ struct TopicNames {
     setpoint: ros2_client::Name,
     wrench: ros2_client::Name,
     joint_states: ros2_client::Name,
+    current_pose: ros2_client::Name,
     true_hole: ros2_client::Name,
     true_map_pose: ros2_client::Name,
     inject: ros2_client::Name,
@@ -248,6 +252,7 @@ impl TopicNames {
             setpoint: name(SETPOINT_TOPIC)?,
             wrench: name(WRENCH_TOPIC)?,
             joint_states: name(JOINT_STATES_TOPIC)?,
+            current_pose: name(CURRENT_POSE_TOPIC)?,
             true_hole: name(TRUE_HOLE_TOPIC)?,
             true_map_pose: name(TRUE_MAP_POSE_TOPIC)?,
             inject: name(INJECT_TOPIC)?,
@@ -261,6 +266,7 @@ struct Endpoints {
     setpoint: Subscription<ImpedanceSetpoint>,
     wrench: Publisher<WrenchStamped>,
     joint_states: Publisher<JointState>,
+    current_pose: Publisher<PoseStamped>,
     true_hole: Publisher<PointStamped>,
     true_map_pose: Publisher<PoseStamped>,
     inject: Subscription<crate::msgs::StringMsg>,
@@ -295,6 +301,7 @@ impl Endpoints {
             setpoint: subscription(node, &names.setpoint, reliable_qos(10))?,
             wrench: publisher(node, &names.wrench, sensor_qos())?,
             joint_states: publisher(node, &names.joint_states, reliable_qos(10))?,
+            current_pose: publisher(node, &names.current_pose, sensor_qos())?,
             true_hole: publisher(node, &names.true_hole, latched_qos())?,
             true_map_pose: publisher(node, &names.true_map_pose, latched_qos())?,
             inject: subscription(node, &names.inject, reliable_qos(10))?,
@@ -361,6 +368,9 @@ impl Endpoints {
         }
         if let Err(e) = self.joint_states.publish(arm.joint_state_message(stamp)) {
             debug!("joint state publish: {e:?}");
+        }
+        if let Err(e) = self.current_pose.publish(arm.current_pose_message(stamp)) {
+            debug!("current pose publish: {e:?}");
         }
     }
 

@@ -93,7 +93,7 @@ impl Pair {
     }
 
     /// One 1 ms step: the arm moves, its wrench and (every `joint_state_every` ticks) its
-    /// joint states go to the driver, then the driver's tick.
+    /// joint states and current pose go to the driver, then the driver's tick.
     pub fn step(&mut self) {
         self.arm.tick();
         self.ticks += 1;
@@ -115,6 +115,9 @@ impl Pair {
             let n = u64::from(self.lose_every_nth_joint_state);
             if n == 0 || !self.joint_states_sent.is_multiple_of(n) {
                 self.send(Input::JointState(js));
+                // As franka's broadcaster does, with the joint states; the driver uses the
+                // one its `pose_source` names.
+                self.send(Input::CurrentPose(self.arm.current_pose_message(stamp)));
             }
         }
         self.send(Input::Tick);

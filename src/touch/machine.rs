@@ -254,7 +254,8 @@ impl TouchMachine {
             if self.normal_force_n >= self.params.force_threshold_n {
                 self.contact(sample, now_s, &mut out);
             } else if self.normal_force_n <= -self.params.force_threshold_n {
-                let trip = Trip::SignInverted { normal_force_n: self.normal_force_n, force_sign: self.params.force_sign };
+                let trip =
+                    Trip::SignInverted { normal_force_n: self.normal_force_n, force_sign: self.params.force_sign };
                 self.trip(trip, now_s, &mut out);
             }
         }

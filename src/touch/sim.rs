@@ -413,11 +413,7 @@ fn sim_touch_inverted_force_sign_stops_the_first_descent() {
     pair.run(30.0);
     let Some(Trip::SignInverted { normal_force_n, force_sign }) = pair.trip() else { panic!("{:?}", pair.trip()) };
     assert!(normal_force_n <= -threshold_n && force_sign == 1.0, "{normal_force_n} {force_sign}");
-    assert!(
-        pair.peak_normal_n < threshold_n + 1.0,
-        "the probe pressed {:.2} N before stopping",
-        pair.peak_normal_n
-    );
+    assert!(pair.peak_normal_n < threshold_n + 1.0, "the probe pressed {:.2} N before stopping", pair.peak_normal_n);
 }
 
 #[test]

@@ -206,6 +206,11 @@ impl SimArm {
         }
     }
 
+    /// The TCP pose the arm measures (franka's `current_pose`): the plant's TCP, base frame.
+    pub fn current_pose_message(&self, stamp: Time) -> PoseStamped {
+        PoseStamped { header: Header::new(stamp, BASE_FRAME), pose: self.plant.tcp().into() }
+    }
+
     /// Ground truth: the hole centre (on the goal face), base frame.
     pub fn true_hole_message(&self, stamp: Time) -> PointStamped {
         PointStamped { header: Header::new(stamp, BASE_FRAME), point: self.plant.truth().hole_center.into() }
