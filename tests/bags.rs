@@ -227,6 +227,30 @@ fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() 
     assert!(report.matched(), "{}", report.summary());
 }
 
+/// A goal whose pose came from `current_pose` (not the joint states): its bag records that
+/// channel, and replays bit for bit.
+#[test]
+fn a_bag_recorded_with_the_pose_from_current_pose_replays() {
+    use touch_locator::driver::Input;
+    use touch_locator::sim::node::SimOptions;
+    use touch_locator::sim::pair::Pair;
+    let dir = tempfile::tempdir().unwrap();
+    let (_, goal, _, _, params) = recording_pair(6, dir.path());
+    let params = touch_locator::params::NodeParams { pose_source: "current_pose".into(), ..params };
+    let map_path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml");
+    let sim = SimOptions { seed: 6, ..SimOptions::for_map(&map_path).unwrap() };
+    let mut pair = Pair::new(&sim, params).unwrap();
+    pair.step();
+    pair.send(Input::Goal { goal, id: "current_pose".into() });
+    let r = pair.run_until_result(300.0).expect("a result");
+    assert_eq!(r.outcome, 0, "{}", r.message);
+    let bag = read_bag(&std::fs::read(write_bag(&pair)).unwrap()).unwrap();
+    let poses = bag.messages.iter().filter(|m| bag.channels[&m.channel_id].topic.ends_with("current_pose")).count();
+    assert!(poses > 100, "{poses} current poses recorded");
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+}
+
 /// Writes the bag the pair's driver recorded (its `Record`s through the node's recorder).
 fn write_bag(pair: &touch_locator::sim::pair::Pair) -> PathBuf {
     use touch_locator::bag::record::{BagEvent, BagSink};
