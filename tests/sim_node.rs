@@ -112,7 +112,8 @@ fn the_sim_node_presses_with_the_commanded_stiffness_and_reports_truth() {
         }
         if let Some(w) = latest(&wrench_sub) {
             assert_eq!(w.header.frame_id, "fr3_link0");
-            last_force = Vector3::from(w.wrench.force).dot(&n);
+            // franka's sign: the force the robot applies to the environment, −n when pressing.
+            last_force = -Vector3::from(w.wrench.force).dot(&n);
             // Pressing DEPTH_M below the face at the commanded stiffness: k·d = 1 N.
             in_band = if (last_force - STIFFNESS_N_PER_M * DEPTH_M).abs() < 0.3 { in_band + 1 } else { 0 };
         }
