@@ -53,13 +53,13 @@ touch_locator:
     map_dirs: [maps]
     # Directory for one MCAP bag per goal; "" = no recording. Range: a path, "" = off.
     record_dir: ''
-    # Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force. Range: 1.0 or -1.0.
+    # Sign applied to the measured wrench: -1.0 (the default) for franka's external wrench, the force the robot applies to the environment; 1.0 for a sensor that reports the force on the end effector. Range: 1.0 or -1.0.
     force_sign: -1.0
-    # Input: external wrench on the end effector, base frame (geometry_msgs/WrenchStamped). Range: a ROS name.
+    # Input: external wrench at the end effector, base frame (geometry_msgs/WrenchStamped), signed as force_sign says. Range: a ROS name.
     wrench_topic: /franka_robot_state_broadcaster/external_wrench_in_base_frame
     # Input: joint states (sensor_msgs/JointState). Range: a ROS name.
     joint_states_topic: /joint_states
-    # Where the TCP pose comes from: joint_states (forward kinematics of the URDF) or current_pose (a geometry_msgs/PoseStamped of the flange-side TCP in the base frame, as franka_robot_state_broadcaster publishes it; the probe offset is added to it). Range: one of joint_states, current_pose.
+    # Where the TCP pose comes from, read at start-up: joint_states (forward kinematics of the URDF) or current_pose (geometry_msgs/PoseStamped of the TCP in the base frame, as franka_robot_state_broadcaster publishes O_T_EE: the URDF's TCP only when Desk's end effector is the Franka Hand; the probe offset is added to it). Range: one of joint_states, current_pose.
     pose_source: joint_states
     # Input when pose_source is current_pose (geometry_msgs/PoseStamped). Range: a ROS name.
     current_pose_topic: /franka_robot_state_broadcaster/current_pose

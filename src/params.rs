@@ -294,15 +294,19 @@ node_params! {
     map_dirs: Vec<String> = vec!["maps".into()], node::MAP_DIRS;
     /// Directory for one MCAP bag per goal; "" = no recording.
     record_dir: String = String::new(), node::RECORD_DIR;
-    /// Sign applied to the measured wrench: -1.0 for sensors reporting the reaction force.
+    /// Sign applied to the measured wrench: -1.0 (the default) for franka's external wrench,
+    /// the force the robot applies to the environment; 1.0 for a sensor that reports the
+    /// force on the end effector.
     force_sign: f64 = TouchParams::DEFAULT.force_sign, touch::FORCE_SIGN;
-    /// Input: external wrench on the end effector, base frame (geometry_msgs/WrenchStamped).
+    /// Input: external wrench at the end effector, base frame (geometry_msgs/WrenchStamped),
+    /// signed as force_sign says.
     wrench_topic: String = "/franka_robot_state_broadcaster/external_wrench_in_base_frame".into(), node::WRENCH_TOPIC;
     /// Input: joint states (sensor_msgs/JointState).
     joint_states_topic: String = "/joint_states".into(), node::JOINT_STATES_TOPIC;
-    /// Where the TCP pose comes from: joint_states (forward kinematics of the URDF) or
-    /// current_pose (a geometry_msgs/PoseStamped of the flange-side TCP in the base frame, as
-    /// franka_robot_state_broadcaster publishes it; the probe offset is added to it).
+    /// Where the TCP pose comes from, read at start-up: joint_states (forward kinematics of
+    /// the URDF) or current_pose (geometry_msgs/PoseStamped of the TCP in the base frame, as
+    /// franka_robot_state_broadcaster publishes O_T_EE: the URDF's TCP only when Desk's end
+    /// effector is the Franka Hand; the probe offset is added to it).
     pose_source: String = "joint_states".into(), node::POSE_SOURCE;
     /// Input when pose_source is current_pose (geometry_msgs/PoseStamped).
     current_pose_topic: String = "/franka_robot_state_broadcaster/current_pose".into(), node::CURRENT_POSE_TOPIC;

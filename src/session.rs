@@ -157,7 +157,7 @@ pub struct Session {
     first_touch: bool,
     last_pose: PoseSample,
     /// Why the newest joint state gave no pose (cleared by the next usable one).
-    pose_unusable: Option<String>,
+    pose_unusable: Option<(&'static str, String)>,
     /// Sensor pauses so far, and how many the goal may have.
     pauses: u32,
     max_pauses: u32,
@@ -292,8 +292,8 @@ impl Session {
     /// A joint state arrived that gives no pose (a joint missing, lengths that differ, ...):
     /// no pose for the touch machine, and if the pose then goes stale, the SENSOR_FAULT
     /// message says why.
-    pub fn on_pose_unusable(&mut self, reason: String) {
-        self.pose_unusable = Some(reason);
+    pub fn on_pose_unusable(&mut self, input: &'static str, reason: String) {
+        self.pose_unusable = Some((input, reason));
     }
 
     pub fn tick(&mut self, now_s: f64) -> Vec<SessionEvent> {
@@ -340,7 +340,7 @@ impl Session {
                     events,
                 ),
                 Event::Tripped(trip) => {
-                    let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_deref());
+                    let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_ref());
                     let grace_s = self.tuning.1.sensor_grace_s;
                     if grace_s > 0.0
                         && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. })
@@ -351,7 +351,7 @@ impl Session {
                 }
                 Event::Paused(cause) => {
                     self.pauses += 1;
-                    let (_, why) = trip_result(cause, self.pose_unusable.as_deref());
+                    let (_, why) = trip_result(cause, self.pose_unusable.as_ref());
                     if self.pauses > self.max_pauses {
                         let msg = format!(
                             "{why}; this was sensor pause {} of the goal, more than max_sensor_pauses ({})",
@@ -441,9 +441,9 @@ impl Session {
     }
 }
 
-/// The outcome and message of a tripped touch; `pose_unusable` says why the joint states gave
-/// no pose, when they did not.
-fn trip_result(trip: Trip, pose_unusable: Option<&str>) -> (GoalOutcome, String) {
+/// The outcome and message of a tripped touch; `pose_unusable` says which pose input gave no
+/// pose and why, when it did not.
+fn trip_result(trip: Trip, pose_unusable: Option<&(&'static str, String)>) -> (GoalOutcome, String) {
     match trip {
                 Trip::Force { measured_n, limit_n } => (
                     GoalOutcome::ForceLimit,
@@ -452,8 +452,8 @@ fn trip_result(trip: Trip, pose_unusable: Option<&str>) -> (GoalOutcome, String)
                 Trip::Stale { what, age_s } => (
                     GoalOutcome::SensorFault,
                     match (pose_unusable, what) {
-                        (Some(why), Signal::Pose) => format!(
-                            "Pose input stale ({:.0} ms old) while moving: joint states arrive but are unusable ({why}); holding position",
+                        (Some((input, why)), Signal::Pose) => format!(
+                            "Pose input stale ({:.0} ms old) while moving: {input} arrive but are unusable ({why}); holding position",
                             age_s * 1000.0
                         ),
                         _ => format!("{what:?} input stale ({:.0} ms old) while moving; holding position", age_s * 1000.0),
@@ -469,8 +469,9 @@ fn trip_result(trip: Trip, pose_unusable: Option<&str>) -> (GoalOutcome, String)
                 Trip::SignInverted { normal_force_n, force_sign } => (
                     GoalOutcome::SensorFault,
                     format!(
-                        "the force along the normal went to {normal_force_n:.2} N while descending: the wrench sign looks \
-                         inverted (force_sign is {force_sign}; set force_sign:={}); backed off along the normal",
+                        "the force along the normal went to {normal_force_n:.2} N while descending and stayed there: the \
+                         wrench sign looks inverted (force_sign is {force_sign}; set force_sign:={}), or the wrench \
+                         drifted that far since the tare; backed off along the normal",
                         -force_sign
                     ),
                 ),

@@ -103,6 +103,8 @@ struct Rig {
     node: ClientNode,
     context: ros2_client::Context,
     rt: tokio::runtime::Runtime,
+    /// When the rig was made (before any message).
+    started: Instant,
     /// Held while the rig lives; released after `Drop` stopped the processes.
     _one_at_a_time: std::sync::MutexGuard<'static, ()>,
 }
@@ -129,6 +131,7 @@ impl<'a> RigSpec<'a> {
 impl Rig {
     fn start(spec: RigSpec) -> Rig {
         let one_at_a_time = RIGS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let started = Instant::now();
         let rt = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
         let _in_rt = rt.enter();
         let map_path = Map::resolve(spec.map, &maps_dir());
@@ -182,6 +185,7 @@ impl Rig {
             node,
             context,
             rt,
+            started,
             _one_at_a_time: one_at_a_time,
         };
         rig.rt.block_on(rig.node.wait_for_action(&rig.action, START_TIMEOUT)).unwrap();
@@ -516,7 +520,7 @@ fn t09_wrench_dropout_is_a_sensor_fault_and_holds() {
     rig.assert_held_after(ended);
     let last_fresh = rig.wrenches.lock().unwrap().last().expect("wrench samples").0;
     let (at, lowest) = rig.tcp_height_at_and_lowest_after(last_fresh);
-    let heights = rig.heights_since(Instant::now() - Duration::from_secs(3600));
+    let heights = rig.heights_since(rig.started);
     let set_at = heights.iter().rev().find(|(t, _)| *t <= last_fresh).expect("a setpoint before").1;
     let set_lowest = heights.iter().filter(|(t, _)| *t > last_fresh).map(|(_, h)| *h).fold(set_at, f64::min);
     eprintln!(
@@ -580,16 +584,29 @@ fn gap_is_ridden_through(domain: u16, fault: &str, stream: Stream, gap: Duration
     let (g0, g1) = Rig::longest_gap(log);
     let seen = g1 - g0;
     assert!(seen + Duration::from_millis(20) >= gap, "{fault}: the longest gap seen was {seen:?}");
-    // From the node's detection (a little after g0 + its limit) to the end of the gap.
-    let held: Vec<f64> = rig
-        .heights_since(g0 + timeout + Duration::from_millis(20))
-        .into_iter()
-        .filter(|(t, _)| *t < g1)
-        .map(|(_, h)| h)
-        .collect();
-    assert!(!held.is_empty(), "{fault}: no setpoint while the gap lasted ({seen:?})");
-    let lowest = held.iter().copied().fold(f64::INFINITY, f64::min);
-    assert!(lowest >= held[0] - 1e-4, "{fault}: a setpoint {:.2} mm below the held one", (held[0] - lowest) * 1e3);
+    // The hold: from the node's pause on, its setpoints repeat one pose until the samples
+    // return. Found in the setpoint stream itself (three equal ones in a row after g0), so
+    // the check does not lean on when two DDS streams reached this client.
+    let n = rig.normal();
+    let during: Vec<(Instant, Point3<f64>)> =
+        rig.poses().into_iter().filter(|(t, _)| *t > g0 && *t + Duration::from_millis(10) < g1).collect();
+    let same = |a: &Point3<f64>, b: &Point3<f64>| (a - b).norm() < 1e-9;
+    let start = during
+        .windows(3)
+        .position(|w| same(&w[0].1, &w[1].1) && same(&w[1].1, &w[2].1))
+        .unwrap_or_else(|| panic!("{fault}: no held setpoints during the {seen:?} gap"));
+    let (hold_at, held) = during[start];
+    assert!(hold_at - g0 <= timeout + Duration::from_millis(150), "{fault}: the hold came {:?} after g0", hold_at - g0);
+    for (_, p) in &during[start..] {
+        let below_m = n.dot(&(held - p));
+        assert!(below_m <= 1e-4, "{fault}: a setpoint {:.2} mm below the held one", below_m * 1e3);
+        assert!(
+            (p - held).norm() <= 5e-4,
+            "{fault}: the setpoints moved {:.2} mm during the hold",
+            (p - held).norm() * 1e3
+        );
+    }
+    let held = &during[start..];
     eprintln!(
         "  {fault}: gap {seen:?}, {} setpoints held during it; {} touches, {pauses} pause(s): {}",
         held.len(),
@@ -620,7 +637,9 @@ fn t17_a_wrench_gap_mid_travel_is_ridden_through() {
 /// it) instead of the joint states: the search succeeds in the true hole.
 #[test]
 fn t18_the_pose_from_current_pose() {
-    let spec = RigSpec { node_params: &["pose_source:=current_pose"], ..RigSpec::new(28, "audio_socket") };
+    // No joint states reach the node: forward kinematics cannot stand in for the pose.
+    let params = &["pose_source:=current_pose", "joint_states_topic:=/nowhere"];
+    let spec = RigSpec { node_params: params, ..RigSpec::new(28, "audio_socket") };
     let mut rig = Rig::start(spec);
     let run = rig.run(&rig.goal.clone());
     rig.check_alive();

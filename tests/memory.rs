@@ -4,6 +4,8 @@
 //! use (glibc's mallinfo2), which sees the C libraries' allocations too and does not depend
 //! on page faults or on what the allocator keeps cached.
 
+#![cfg(all(target_os = "linux", target_env = "gnu"))]
+
 use std::path::PathBuf;
 
 /// glibc's `struct mallinfo2` (malloc.h).

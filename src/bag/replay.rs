@@ -200,7 +200,10 @@ pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
             collect(driver.handle(input, now), t, &mut produced, &mut result);
         }
     }
-    let topic = |role: Role| bag.channels.values().find(|c| c.type_name == role.type_name()).map(|c| c.topic.clone());
+    // By role, not by type: the current pose and the equilibrium are both PoseStamped.
+    let topic = |role: Role| {
+        roles.iter().find(|(_, r)| **r == role).and_then(|(id, _)| bag.channels.get(id)).map(|c| c.topic.clone())
+    };
     let mut compared = BTreeMap::new();
     let mut first: Option<Mismatch> = None;
     for role in Role::OUTPUTS {

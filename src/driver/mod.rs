@@ -109,11 +109,14 @@ pub enum Notice {
     ContactDetected {
         normal_force_n: f64,
     },
-    JointStatesUnusable {
+    /// The pose input (joint states or current poses, `what`) gives no pose.
+    PoseInputUnusable {
+        what: &'static str,
         topic: String,
         why: String,
     },
-    JointStatesUsable {
+    PoseInputUsable {
+        what: &'static str,
         topic: String,
     },
 }
@@ -303,7 +306,8 @@ impl Driver {
         match decoded {
             Decoded::Pose(sample) => {
                 if had_problem.is_some() {
-                    self.out.push(Output::Notice(Notice::JointStatesUsable { topic: self.joint_topic() }));
+                    let PoseSource { what, topic, .. } = self.pose_source();
+                    self.out.push(Output::Notice(Notice::PoseInputUsable { what, topic }));
                 }
                 match &mut self.state {
                     State::Running(r) => {
@@ -318,12 +322,12 @@ impl Driver {
                 }
             }
             Decoded::Unusable(why) => {
+                let PoseSource { what, topic, .. } = self.pose_source();
                 if had_problem.as_deref() != Some(why.as_str()) {
-                    let topic = self.joint_topic();
-                    self.out.push(Output::Notice(Notice::JointStatesUnusable { topic, why: why.clone() }));
+                    self.out.push(Output::Notice(Notice::PoseInputUnusable { what, topic, why: why.clone() }));
                 }
                 if let State::Running(r) = &mut self.state {
-                    r.session.on_pose_unusable(why);
+                    r.session.on_pose_unusable(what, why);
                 }
             }
         }

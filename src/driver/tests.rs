@@ -107,7 +107,7 @@ fn unusable_or_missing_joint_states_end_a_goal_sensor_fault() {
     d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
     let g = goal(&d);
     let out = d.handle(Input::JointState(joints(&JOINT_NAMES[..6])), ms(2));
-    assert!(out.iter().any(|o| matches!(o, Output::Notice(Notice::JointStatesUnusable { .. }))));
+    assert!(out.iter().any(|o| matches!(o, Output::Notice(Notice::PoseInputUnusable { .. }))));
     let out = d.handle(Input::Goal { goal: g.clone(), id: "t".into() }, ms(3));
     let r = result_of(&out).expect("refused");
     assert_eq!(r.outcome, Outcome::SensorFault.code());
@@ -272,4 +272,35 @@ fn png_header_only(w: u32, h: u32) -> Vec<u8> {
     chunk(&mut out, b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]);
     chunk(&mut out, b"IEND", &[]);
     out
+}
+
+/// With a probe offset, a current pose (the TCP) gives the same probe point as the forward
+/// kinematics of the joint states; a current pose with a NaN gives none.
+#[test]
+fn a_current_pose_gets_the_probe_offset_as_forward_kinematics_do() {
+    use crate::kinematics::Fr3Model;
+    use nalgebra::Vector3;
+    let urdf = crate::sim::node::default_urdf_path();
+    let bare = Fr3Model::load(&urdf).unwrap();
+    let probe = Vector3::new(0.01, -0.02, 0.05);
+    let mut fk = pose::PoseTracker::new(bare.clone().with_probe_offset(probe));
+    let mut measured = pose::PoseTracker::new(bare.clone().with_probe_offset(probe));
+    let q = Fr3Model::ready_pose();
+    let js = JointState {
+        name: JOINT_NAMES.iter().map(|n| n.to_string()).collect(),
+        position: q.to_vec(),
+        ..Default::default()
+    };
+    let tcp = PoseStamped { header: Header::default(), pose: bare.forward(&q).into() };
+    let at = std::time::Duration::from_millis(5);
+    let (pose::Decoded::Pose(a), pose::Decoded::Pose(b)) =
+        (fk.on_joint_state(js, at), measured.on_current_pose(tcp.clone(), at))
+    else {
+        panic!("both give a pose")
+    };
+    assert!((a.position - b.position).norm() < 1e-9, "{:?} vs {:?}", a.position, b.position);
+    assert!(a.orientation.angle_to(&b.orientation) < 1e-9);
+    let mut nan = tcp;
+    nan.pose.position.x = f64::NAN;
+    assert!(matches!(measured.on_current_pose(nan, at), pose::Decoded::Unusable(why) if why.contains("NaN")));
 }

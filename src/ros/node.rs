@@ -417,12 +417,12 @@ fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
             info!(parent: &span, strategy = %strategy, "goal accepted: {map} from ({:.3}, {:.3}, {:.3})", g[0], g[1], g[2])
         }
         Notice::GoalRefused { outcome, message } => warn!(parent: &span, "goal refused ({outcome:?}): {message}"),
-        Notice::GoalWaitingForPose { topic } => info!(parent: &span, "goal waits for the first joint state on {topic}"),
+        Notice::GoalWaitingForPose { topic } => info!(parent: &span, "goal waits for the first pose on {topic}"),
         Notice::ContactDetected { normal_force_n } => debug!(parent: &touch_span, "contact at {normal_force_n:.2} N"),
-        Notice::JointStatesUnusable { topic, why } => {
-            warn!("joint state on {topic} unusable: {why}; the TCP pose is not updated")
+        Notice::PoseInputUnusable { what, topic, why } => {
+            warn!("{what} on {topic} unusable: {why}; the TCP pose is not updated")
         }
-        Notice::JointStatesUsable { topic } => info!("joint states on {topic} usable again"),
+        Notice::PoseInputUsable { what, topic } => info!("{what} on {topic} usable again"),
         Notice::Paused { cause, pauses } => warn!(parent: &touch_span, "holding (sensor pause {pauses}): {cause}"),
         Notice::Resumed { paused_s } => {
             info!(parent: &touch_span, "inputs fresh again after {:.0} ms: the touch resumes", paused_s * 1e3)

@@ -170,7 +170,8 @@ pub enum PlantError {
     Equilibrium { reason: String },
 }
 
-/// One wrench sample: the external force and torque on the end effector, base frame.
+/// One wrench sample in franka's convention: the force and torque the robot applies to the
+/// environment, base frame (see [`Plant::wrench`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wrench {
     pub force_n: Vector3<f64>,

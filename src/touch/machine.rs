@@ -116,6 +116,12 @@ impl Phase {
 /// crossing gives the height (s).
 pub const CONTACT_POSE_AGE_S: f64 = 0.01;
 
+/// The force along the normal must stay at −`force_threshold` or below for this long (ten
+/// samples at 1 kHz) while descending before the sign is called inverted: a single noisy
+/// sample or a knock is shorter. The probe presses on meanwhile: 0.2 N more in the pair
+/// test, 0.9 N on the touch machine's stiff floor (s).
+pub const SIGN_INVERTED_FOR_S: f64 = 0.01;
+
 /// The touch being made.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Active {
@@ -137,13 +143,23 @@ pub struct TouchMachine {
     pose: Option<PoseSample>,
     /// Tared force along n of the newest wrench sample.
     normal_force_n: f64,
+    /// Since when the force along n has been at −threshold or below while descending.
+    wrong_way_since_s: Option<f64>,
 }
 
 impl TouchMachine {
     /// A machine with validated parameters.
     pub fn new(params: TouchParams) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(TouchMachine { params, phase: Phase::Idle, active: None, wrench: None, pose: None, normal_force_n: 0.0 })
+        Ok(TouchMachine {
+            params,
+            phase: Phase::Idle,
+            active: None,
+            wrench: None,
+            pose: None,
+            normal_force_n: 0.0,
+            wrong_way_since_s: None,
+        })
     }
 
     pub fn params(&self) -> &TouchParams {
@@ -250,16 +266,28 @@ impl TouchMachine {
         let magnitude_n = force.norm();
         if magnitude_n > self.params.max_force_n {
             self.trip(Trip::Force { measured_n: magnitude_n, limit_n: self.params.max_force_n }, now_s, &mut out);
-        } else if matches!(self.phase, Phase::Descend { .. } | Phase::Approach { .. }) {
-            if self.normal_force_n >= self.params.force_threshold_n {
-                self.contact(sample, now_s, &mut out);
-            } else if self.normal_force_n <= -self.params.force_threshold_n {
+        } else if matches!(self.phase, Phase::Descend { .. } | Phase::Approach { .. })
+            && self.normal_force_n >= self.params.force_threshold_n
+        {
+            self.contact(sample, now_s, &mut out);
+        } else if let Some(since_s) = self.wrong_way(now_s) {
+            if now_s - since_s >= SIGN_INVERTED_FOR_S {
                 let trip =
                     Trip::SignInverted { normal_force_n: self.normal_force_n, force_sign: self.params.force_sign };
                 self.trip(trip, now_s, &mut out);
             }
         }
         out
+    }
+
+    /// Since when the force along n has been at −threshold or below in the descent (only the
+    /// compliant descent: the stiff approach ends above the highest face), `None` when it is
+    /// not now.
+    fn wrong_way(&mut self, now_s: f64) -> Option<f64> {
+        let wrong =
+            matches!(self.phase, Phase::Descend { .. }) && self.normal_force_n <= -self.params.force_threshold_n;
+        self.wrong_way_since_s = if wrong { Some(self.wrong_way_since_s.unwrap_or(now_s)) } else { None };
+        self.wrong_way_since_s
     }
 
     /// A TCP pose sample. Returns a hold setpoint when it is invalid during a touch.

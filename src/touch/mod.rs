@@ -18,7 +18,7 @@ mod machine;
 mod motion;
 mod params;
 
-pub use machine::TouchMachine;
+pub use machine::{TouchMachine, SIGN_INVERTED_FOR_S};
 pub use motion::{Pose, Setpoint};
 pub use params::{tunable, ParamError, TouchParams, Workspace};
 
@@ -42,7 +42,9 @@ pub struct TouchRequest {
     pub approach_until_m: f64,
 }
 
-/// The external force and torque on the end effector, base frame.
+/// The external force and torque at the end effector as the sensor reports it, base frame;
+/// `TouchParams::force_sign` turns it into the force on the end effector (franka reports the
+/// force the robot applies to the environment: −1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WrenchSample {
     pub stamp_s: f64,
@@ -105,12 +107,14 @@ pub enum Trip {
     /// A sample (or `now`) had a NaN or infinite value; holding at the measured pose.
     Invalid { what: Signal },
     /// The equilibrium reached its lowest point and neither contact nor the bottom followed
-    /// (a wrong `force_sign`, or the workspace box cutting the descent); backed off along +n.
+    /// (the workspace box cutting the descent, the arm not following, or a wrong
+    /// `force_sign` that [`Trip::SignInverted`] did not catch); backed off along +n.
     Blocked { height_m: f64, normal_force_n: f64 },
     /// While descending, the tared force along the normal went the wrong way, to
-    /// `normal_force_n` ≤ −`force_threshold`: the sensor's sign is the opposite of
-    /// `force_sign` (pressing reads as pulling), so no contact would ever be seen; backed off
-    /// along +n before pressing harder.
+    /// `normal_force_n` ≤ −`force_threshold`, and stayed there for
+    /// [`SIGN_INVERTED_FOR_S`](machine::SIGN_INVERTED_FOR_S): the sensor's sign is the
+    /// opposite of `force_sign` (pressing reads as pulling), so no contact would ever be seen;
+    /// backed off along +n before pressing harder.
     SignInverted { normal_force_n: f64, force_sign: f64 },
     /// A retract ended `arrival_timeout` ago and the TCP is still `short_m` below the safe
     /// height (at `height_m`): the arm does not follow the equilibrium (controller not

@@ -402,8 +402,9 @@ fn sim_touch_workspace_clamps_the_descent() {
 }
 
 /// A sensor whose sign is the opposite of `force_sign`: pressing reads as pulling. The
-/// first descent stops as soon as the force along the normal goes the wrong way by the
-/// threshold, and backs off: the true peak stays near the threshold, far below max_force.
+/// first descent stops once the force along the normal has gone the wrong way by the
+/// threshold for SIGN_INVERTED_FOR_S, and backs off: the true peak stays within 2 N of the
+/// threshold (4.7 N on this stiff floor), far below max_force.
 #[test]
 fn sim_touch_inverted_force_sign_stops_the_first_descent() {
     let params = TouchParams { force_sign: -TouchParams::DEFAULT.force_sign, ..TouchParams::default() };
@@ -413,7 +414,7 @@ fn sim_touch_inverted_force_sign_stops_the_first_descent() {
     pair.run(30.0);
     let Some(Trip::SignInverted { normal_force_n, force_sign }) = pair.trip() else { panic!("{:?}", pair.trip()) };
     assert!(normal_force_n <= -threshold_n && force_sign == 1.0, "{normal_force_n} {force_sign}");
-    assert!(pair.peak_normal_n < threshold_n + 1.0, "the probe pressed {:.2} N before stopping", pair.peak_normal_n);
+    assert!(pair.peak_normal_n < threshold_n + 2.0, "the probe pressed {:.2} N before stopping", pair.peak_normal_n);
 }
 
 #[test]

@@ -404,3 +404,29 @@ fn a_retract_the_arm_does_not_follow_trips_instead_of_reporting_done() {
         assert!((k.last.as_ref().unwrap().position.z - 0.22).abs() < 1e-9, "the equilibrium left the safe height");
     }
 }
+
+/// A pull along the normal shorter than SIGN_INVERTED_FOR_S mid-descent (a knock: −5 N, as
+/// read with the configured sign, for 5 ms) is no inverted sign: the touch goes on to its
+/// contact. One that lasts trips SignInverted.
+#[test]
+fn touch_a_short_pull_mid_descent_is_not_an_inverted_sign() {
+    for (pull_s, trips) in [(0.005, false), (SIGN_INVERTED_FOR_S + 0.005, true)] {
+        let mut k = Kin::new(TouchParams::default());
+        k.start().expect("start");
+        k.run_until(PhaseKind::Descend);
+        // force_sign −1: a reading of +5 N is a pull of 5 N along n.
+        k.bias = Vector3::z() * 5.0;
+        let until = k.now_s + pull_s;
+        while k.now_s < until {
+            k.step();
+        }
+        k.bias = Vector3::zeros();
+        k.run();
+        let outcome = k.outcome();
+        if trips {
+            assert!(matches!(outcome, Some(Err(Trip::SignInverted { .. }))), "{pull_s} s: {outcome:?}");
+        } else {
+            assert!(matches!(outcome, Some(Ok(TouchResult::Contact(_)))), "{pull_s} s: {outcome:?}");
+        }
+    }
+}

@@ -118,8 +118,7 @@ impl SimArm {
         let lateral_mps = (v - normal * normal.dot(&v)).norm();
         let approach = self.approaches.observe(clearance_m, speed_toward_mps).map(Trigger::Approach);
         let travel = self.travels.observe(clearance_m, lateral_mps).map(Trigger::Travel);
-        let fired = [approach, travel].into_iter().flatten().find(|t| self.fault.is_some_and(|f| f.trigger() == *t))?;
-        let fault = self.fault.filter(|f| f.trigger() == fired)?;
+        let fault = self.fault.filter(|f| [approach, travel].contains(&Some(f.trigger())))?;
         self.apply(fault);
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }

@@ -157,7 +157,8 @@ impl ApproachCounter {
 
 /// Counts travels: one each time the TCP, at least [`APPROACH_ZONE_M`] above the face under
 /// it, moves across the map plane faster than [`TRAVEL_SPEED_MPS`]; it must slow below
-/// [`TRAVEL_END_SPEED_MPS`] before the next one counts.
+/// [`TRAVEL_END_SPEED_MPS`] before the next one counts. A move between touches too short to
+/// reach that speed is not counted, so `tK` counts the travels that reach it.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TravelCounter {
     count: u32,
