@@ -32,8 +32,15 @@ enum Command {
     /// Inspect a recorded goal (MCAP).
     #[command(subcommand)]
     Bag(BagCommand),
-    /// Replay a bag through the node's logic (no DDS) and compare every output; exit 1 on a mismatch.
-    Replay { file: PathBuf },
+    /// Replay a bag through the node's logic (no DDS) and compare every output. Exit 0: a
+    /// complete bag whose every output matched; 1: a mismatch, or a truncated bag (its
+    /// complete part replayed) without --allow-truncated; 2: a corrupt or unreadable bag.
+    Replay {
+        file: PathBuf,
+        /// Exit 0 for a truncated bag whose complete part matches.
+        #[arg(long)]
+        allow_truncated: bool,
+    },
     /// Print the node's parameters at their defaults as a ROS 2 params file (config/touch_locator.yaml).
     Params,
     /// Many goals through the action against the sim with random faults, cancels and second goals.
@@ -279,11 +286,11 @@ fn main() -> Result<()> {
         Command::BenchLatency(args) => run_bench_latency(args),
         Command::Bag(BagCommand::Info { file }) => {
             let bytes = std::fs::read(&file).with_context(|| format!("bag {}", file.display()))?;
-            let bag = touch_locator::bag::read::read_bag(&bytes)?;
+            let bag = touch_locator::bag::read::read_bag(&bytes).map_err(|e| unreadable(&file, e))?;
             print!("{}", touch_locator::bag::info::describe(&bag, bytes.len()));
             Ok(())
         }
-        Command::Replay { file } => run_replay(&file),
+        Command::Replay { file, allow_truncated } => run_replay(&file, allow_truncated),
         Command::Soak(args) => run_soak(args),
         Command::Params => {
             print!("{}", touch_locator::params::params_file_text());
@@ -298,7 +305,7 @@ fn run_plot(args: PlotArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     if let Some(file) = &args.file {
         let bytes = std::fs::read(file).with_context(|| format!("bag {}", file.display()))?;
-        let bag = touch_locator::bag::read::read_bag(&bytes)?;
+        let bag = touch_locator::bag::read::read_bag(&bytes).map_err(|e| unreadable(file, e))?;
         for p in plot::bag::plot_bag(&bag, &args.out)? {
             println!("{}", p.display());
         }
@@ -332,15 +339,21 @@ fn run_plot(args: PlotArgs) -> Result<()> {
     Ok(())
 }
 
-fn run_replay(file: &std::path::Path) -> Result<()> {
+fn run_replay(file: &std::path::Path, allow_truncated: bool) -> Result<()> {
     let bytes = std::fs::read(file).with_context(|| format!("bag {}", file.display()))?;
-    let bag = touch_locator::bag::read::read_bag(&bytes)?;
-    let report = touch_locator::bag::replay::replay(&bag)?;
+    let bag = touch_locator::bag::read::read_bag(&bytes).map_err(|e| unreadable(file, e))?;
+    let report = touch_locator::bag::replay::replay(&bag).map_err(|e| unreadable(file, e))?;
     println!("{}", report.summary());
-    if !report.matched() {
+    if !report.matched() || (report.truncated.is_some() && !allow_truncated) {
         std::process::exit(1);
     }
     Ok(())
+}
+
+/// A bag the tools cannot read (corrupt, or not a bag): said on stderr, exit 2.
+fn unreadable(file: &std::path::Path, e: touch_locator::bag::BagError) -> anyhow::Error {
+    eprintln!("Error: {}: {e}", file.display());
+    std::process::exit(2)
 }
 
 /// Re-executes in a private, loopback-only network namespace unless already in one, so that

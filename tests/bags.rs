@@ -290,3 +290,119 @@ fn recording_pair(
     let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
     (pair, goal, z0, map, params)
 }
+
+/// The committed bag the damage tests use, and its bytes.
+fn damage_subject() -> (PathBuf, Vec<u8>) {
+    let path = bags().into_iter().next().expect("a committed bag");
+    let bytes = std::fs::read(&path).unwrap();
+    (path, bytes)
+}
+
+/// The offset of the first record with `opcode` after the magic.
+fn first_record(bytes: &[u8], opcode: u8) -> usize {
+    let mut pos = 8;
+    while pos + 9 <= bytes.len() {
+        if bytes[pos] == opcode {
+            return pos;
+        }
+        pos += 9 + u64::from_le_bytes(bytes[pos + 1..pos + 9].try_into().unwrap()) as usize;
+    }
+    panic!("no record {opcode:#04x}");
+}
+
+/// Damage inside a whole bag is corrupt, named by offset and record, never truncated, never a
+/// panic: a zeroed 4 KiB block, a chunk that says it holds 2^64-1 bytes (refused before any
+/// allocation), a record length of all ones, a flipped bit in a chunk's compressed records.
+#[test]
+fn damage_inside_a_bag_is_corrupt_with_its_offset_and_record() {
+    use touch_locator::bag::BagError;
+    let (_, bytes) = damage_subject();
+    let corrupt = |b: &[u8]| match read_bag(b) {
+        Err(BagError::Corrupt { offset, record, what }) => format!("{offset} {record}: {what}"),
+        other => panic!("not called corrupt: {:?}", other.map(|bag| bag.truncated)),
+    };
+    let mut zeroed = bytes.clone();
+    let mid = bytes.len() / 2;
+    zeroed[mid..mid + 4096].fill(0);
+    eprintln!("zeroed block: {}", corrupt(&zeroed));
+    let chunk = first_record(&bytes, 0x06);
+    let mut bomb = bytes.clone();
+    bomb[chunk + 9 + 16..chunk + 9 + 24].copy_from_slice(&u64::MAX.to_le_bytes());
+    let why = corrupt(&bomb);
+    assert!(why.starts_with(&format!("{chunk} Chunk")) && why.contains("uncompressed"), "{why}");
+    let mut long = bytes.clone();
+    long[chunk + 1..chunk + 9].copy_from_slice(&u64::MAX.to_le_bytes());
+    let why = corrupt(&long);
+    assert!(why.starts_with(&format!("{chunk} Chunk")) && why.contains("runs past the end"), "{why}");
+    let mut flipped = bytes.clone();
+    flipped[chunk + 200] ^= 0x40;
+    eprintln!("flipped bit in the first chunk: {}", corrupt(&flipped));
+}
+
+/// Seeded random bit flips and byte runs anywhere in a committed bag: the reader and replay
+/// never panic, hang or allocate what a field claims; almost every flip is caught as corrupt
+/// (the rest land in fields no CRC covers, such as a chunk's time bounds or the indexes).
+#[test]
+fn fuzzed_bags_never_panic_and_damage_is_caught() {
+    use touch_locator::bag::BagError;
+    let (_, bytes) = damage_subject();
+    let mut rng = touch_locator::rng::Rng::new(2026);
+    let (mut corrupt, mut other) = (0, 0);
+    let trials = 2000;
+    for i in 0..trials {
+        let mut b = bytes.clone();
+        let at = (rng.uniform() * b.len() as f64) as usize % b.len();
+        if i % 3 == 0 {
+            let end = (at + 1 + (rng.uniform() * 64.0) as usize).min(b.len());
+            for x in &mut b[at..end] {
+                *x = (rng.uniform() * 256.0) as u8;
+            }
+        } else {
+            b[at] ^= 1 << ((rng.uniform() * 8.0) as u32 % 8);
+        }
+        match read_bag(&b) {
+            Err(BagError::Corrupt { .. }) => corrupt += 1,
+            Err(_) => other += 1,
+            Ok(bag) => {
+                other += 1;
+                // Neither may panic, whatever they say.
+                let _ = touch_locator::bag::info::describe(&bag, b.len());
+                let _ = replay(&bag);
+            }
+        }
+    }
+    eprintln!("{trials} damaged bags: {corrupt} corrupt, {other} read or refused otherwise");
+    assert!(corrupt * 10 >= trials * 9, "only {corrupt} of {trials} damaged bags were called corrupt");
+}
+
+/// `replay`'s exit codes: 0 for a complete bag that matches, 1 for a truncated one (0 with
+/// --allow-truncated), 2 for a corrupt one, naming the offset and the record.
+#[test]
+fn replay_exit_codes_tell_complete_truncated_and_corrupt() {
+    let (path, bytes) = damage_subject();
+    let dir = tempfile::tempdir().unwrap();
+    let run = |file: &std::path::Path, extra: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_touch_locator"))
+            .arg("replay")
+            .arg(file)
+            .args(extra)
+            .output()
+            .unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr))
+    };
+    assert_eq!(run(&path, &[]).0, Some(0));
+    let cut = dir.path().join("cut.mcap");
+    std::fs::write(&cut, &bytes[..bytes.len() * 6 / 10]).unwrap();
+    let (code, text) = run(&cut, &[]);
+    assert_eq!(code, Some(1), "{text}");
+    assert!(text.contains("truncated"), "{text}");
+    assert_eq!(run(&cut, &["--allow-truncated"]).0, Some(0));
+    let broken = dir.path().join("broken.mcap");
+    let mut b = bytes.clone();
+    let mid = b.len() / 2;
+    b[mid..mid + 4096].fill(0);
+    std::fs::write(&broken, &b).unwrap();
+    let (code, text) = run(&broken, &[]);
+    assert_eq!(code, Some(2), "{text}");
+    assert!(text.contains("corrupt at offset") && text.contains("record"), "{text}");
+}

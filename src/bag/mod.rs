@@ -34,6 +34,9 @@ pub enum BagError {
     Mcap(#[from] mcap::McapError),
     #[error("bag: {0}")]
     Format(String),
+    /// Damage inside the file (not a missing tail).
+    #[error("bag corrupt at offset {offset}, in a {record} record: {what}")]
+    Corrupt { offset: u64, record: &'static str, what: String },
     #[error("bag: the writer thread stopped")]
     WriterGone,
 }
