@@ -23,7 +23,7 @@ mod file;
 mod tests;
 
 pub use args::{parse_param_value, parse_ros_args, yaml_to_value, ParamOverride, Remap, RosArgs};
-pub use file::load_params_file;
+pub use file::{load_params_file, params_from_text};
 
 use crate::registration::{tunable as search, SearchParams, SpiralParams, StrategyKind};
 use crate::touch::{tunable as touch, TouchParams, Workspace};

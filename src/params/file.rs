@@ -34,10 +34,23 @@ pub fn load_params_file(path: impl AsRef<Path>, node_name: &str) -> Result<Vec<(
     })
 }
 
+/// The parameters a params file's `text` sets for `node_name`, as [`load_params_file`] reads
+/// them from a file; `file` names it in errors.
+pub fn params_from_text(text: &str, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, ParamsError> {
+    parse(text, file, node_name).map_err(|reason| {
+        let reason = reason.strip_prefix(&format!("{file}: ")).map_or(reason.clone(), str::to_string);
+        ParamsError::File { file: file.to_string(), reason }
+    })
+}
+
 fn load(path: &Path, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
-    let file = file.to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
-    let root: Value = serde_yaml::from_str(&text).map_err(|e| format!("{file}: not YAML: {e}"))?;
+    parse(&text, file, node_name)
+}
+
+fn parse(text: &str, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
+    let file = file.to_string();
+    let root: Value = serde_yaml::from_str(text).map_err(|e| format!("{file}: not YAML: {e}"))?;
     let Value::Mapping(root) = root else {
         return Err(format!("{file}: expected a mapping of node names at the top"));
     };
