@@ -406,3 +406,20 @@ fn replay_exit_codes_tell_complete_truncated_and_corrupt() {
     assert_eq!(code, Some(2), "{text}");
     assert!(text.contains("corrupt at offset") && text.contains("record"), "{text}");
 }
+
+/// `bag info` counts the messages that do not decode as their channel's type, per channel
+/// and in all, and shows how many the recorder dropped.
+#[test]
+fn bag_info_counts_undecodable_and_dropped_messages() {
+    let (path, bytes) = damage_subject();
+    let (_, mut bag) = load(&path);
+    let text = touch_locator::bag::info::describe(&bag, bytes.len());
+    assert!(text.contains("(0 undecodable)") && text.contains("dropped:   0"), "{text}");
+    let roles = bag.roles().unwrap();
+    let wrench = roles.iter().find(|(_, r)| **r == touch_locator::bag::Role::Wrench).map(|(id, _)| *id).unwrap();
+    for m in bag.messages.iter_mut().filter(|m| m.channel_id == wrench).take(3) {
+        m.data.truncate(6);
+    }
+    let text = touch_locator::bag::info::describe(&bag, bytes.len());
+    assert!(text.contains("(3 undecodable)") && text.contains("3 UNDECODABLE"), "{text}");
+}

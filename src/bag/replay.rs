@@ -167,6 +167,16 @@ fn driver_of(bag: &Bag) -> Result<(Driver, u64), BagError> {
 }
 
 /// Recorded outputs as fields.
+/// Whether a message recorded on `role`'s channel decodes as that role's type (as replay
+/// would decode it).
+pub fn decodes(role: Role, data: &[u8]) -> bool {
+    if Role::OUTPUTS.contains(&role) {
+        recorded(role, data).is_ok()
+    } else {
+        input(role, data).is_ok()
+    }
+}
+
 fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
     Ok(match role {
         Role::EquilibriumPose => compare::pose_stamped(&decode::<PoseStamped>(role, data)?),
