@@ -71,13 +71,40 @@ pub fn reexec_in_private_netns() -> Result<std::process::ExitStatus> {
     if std::env::var_os("TOUCH_LOCATOR_NETNS").is_some() {
         anyhow::bail!("already re-executed in a private network namespace, yet other interfaces are visible");
     }
-    Command::new("unshare")
+    let mut child = Command::new("unshare")
         .env("TOUCH_LOCATOR_NETNS", "1")
         .args(["-n", "sh", "-c", script, "touch_locator-netns"])
         .arg(exe)
         .args(args)
-        .status()
-        .context("unshare -n (a private network namespace needs root; or run the demo under netns-run)")
+        .spawn()
+        .context("unshare -n (a private network namespace needs root; or run the demo under netns-run)")?;
+    // `sh -c 'exec ...'` keeps the pid: a signal to it reaches the re-executed command, which
+    // stops its own children. Without this a SIGINT or SIGTERM to this process would end it
+    // alone and leave the command, the node and the sim running in their namespace.
+    let pid = child.id().to_string();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(child.wait());
+    });
+    let rt = tokio::runtime::Builder::new_current_thread().enable_all().build()?;
+    rt.block_on(async {
+        use tokio::signal::unix::{signal, SignalKind};
+        let (mut int, mut term) = (signal(SignalKind::interrupt())?, signal(SignalKind::terminate())?);
+        let forward = |sig: &str| {
+            let _ = Command::new("kill").arg(sig).arg(&pid).status();
+        };
+        loop {
+            tokio::select! {
+                _ = int.recv() => forward("-INT"),
+                _ = term.recv() => forward("-TERM"),
+                _ = tokio::time::sleep(Duration::from_millis(50)) => {
+                    if let Ok(status) = rx.try_recv() {
+                        return status.context("waiting for the re-executed command");
+                    }
+                }
+            }
+        }
+    })
 }
 
 /// Runs the demo; call it inside a private network namespace.
@@ -87,7 +114,34 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let (mut goal, z0) = client::sim_goal(&map, &opts.map, !opts.unknown_height)?;
     goal.strategy = opts.strategy.clone();
     goal.max_touches = opts.max_touches;
-    let _children = start_children(&opts, &map_path, z0)?;
+    if let Some(i) = opts.sim_args.iter().position(|a| a == "--fault") {
+        let text = opts.sim_args.get(i + 1).map_or("", String::as_str);
+        text.parse::<crate::sim::node::Fault>().map_err(|e| anyhow::anyhow!("--fault: {e}"))?;
+    }
+    let mut children = start_children(&opts, &map_path, z0)?;
+    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())?;
+    // The search races the children and the signals: a child that dies ends the demo with
+    // its status and its last log lines; SIGINT or SIGTERM stops the children (on drop) first.
+    let report = tokio::select! {
+        r = search(&opts, &map, goal, z0) => r?,
+        (who, status) = watch(&mut children) => {
+            bail!("the {who} exited during the demo ({status}){}", log_tail(opts.log_file.as_deref()))
+        }
+        _ = tokio::signal::ctrl_c() => bail!("interrupted (SIGINT): the node and the sim were stopped"),
+        _ = term.recv() => bail!("terminated (SIGTERM): the node and the sim were stopped"),
+    };
+    if let (Some(dir), None) = (&opts.record_dir, &report.bag) {
+        bail!(
+            "no bag was written to {} (the node's log says why{})",
+            dir.display(),
+            log_tail(opts.log_file.as_deref())
+        );
+    }
+    Ok(report)
+}
+
+/// The goal through the action, once the node and the sim are up.
+async fn search(opts: &DemoOptions, map: &Map, goal: crate::msgs::LocateHoleGoal, z0: f64) -> Result<DemoReport> {
     let context = make_context(true)?;
     let mut node = ClientNode::new(&context, "touch_locator_demo")?;
     let truth_sub = node.subscribe::<PointStamped>("/touch_locator_sim/true_hole", latched_qos())?;
@@ -123,9 +177,28 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
         .await
         .map(|p| Point3::new(p.point.x, p.point.y, p.point.z));
     let wall_s = started.elapsed().as_secs_f64();
-    let (error_m, inside_true_hole) = judge(&map, &run.result, true_hole);
+    let (error_m, inside_true_hole) = judge(map, &run.result, true_hole);
     let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
-    Ok(DemoReport { result: run.result, true_hole, error_m, inside_true_hole, wall_s, bag, log_file: opts.log_file })
+    let log_file = opts.log_file.clone();
+    Ok(DemoReport { result: run.result, true_hole, error_m, inside_true_hole, wall_s, bag, log_file })
+}
+
+/// The first child to exit, with its status.
+async fn watch(children: &mut Children) -> (String, std::process::ExitStatus) {
+    loop {
+        if let Some(exited) = children.exited() {
+            return exited;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+/// The last lines of the children's log, for an error message ("" without a log file).
+fn log_tail(log: Option<&std::path::Path>) -> String {
+    let Some(text) = log.and_then(|p| std::fs::read_to_string(p).ok()) else { return String::new() };
+    let lines: Vec<&str> = text.lines().collect();
+    let tail = lines[lines.len().saturating_sub(8)..].join("\n  ");
+    format!("; the last lines of {}:\n  {tail}", log.map_or(String::new(), |p| p.display().to_string()))
 }
 
 /// Starts the simulated FR3 and the node, their logs into the demo's log file if it has one.
