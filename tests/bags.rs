@@ -1,6 +1,9 @@
 //! The committed bags replay exactly (pure: no DDS), a truncated copy replays its complete
 //! part, and a bag whose recorded tuning was altered is caught.
 
+mod common;
+
+use common::recording_pair;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use touch_locator::bag::read::{read_bag, Bag};
@@ -180,7 +183,7 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
 fn a_shutdown_mid_search_retracts_and_its_bag_replays() {
     use touch_locator::driver::{Input, Output};
     let dir = tempfile::tempdir().unwrap();
-    let (mut pair, goal, z0, map, _) = recording_pair(3, dir.path());
+    let (mut pair, goal, z0, map, _) = recording_pair(3, dir.path(), |_| ());
     let safe_m = z0 + map.top_height_m() + touch_locator::session::DEFAULT_CLEARANCE_M;
     pair.step();
     pair.send(Input::Goal { goal, id: "shutdown".into() });
@@ -214,7 +217,7 @@ fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() 
     use touch_locator::driver::Input;
     use touch_locator::params::NodeParams;
     let dir = tempfile::tempdir().unwrap();
-    let (mut pair, goal, _, _, params) = recording_pair(4, dir.path());
+    let (mut pair, goal, _, _, params) = recording_pair(4, dir.path(), |_| ());
     pair.joint_gap = Some((Duration::ZERO, Duration::from_millis(400)));
     pair.send(Input::Goal { goal, id: "waits".into() });
     pair.run_for(0.1);
@@ -232,14 +235,8 @@ fn a_parameter_change_while_a_goal_waits_for_its_pose_is_recorded_and_replays() 
 #[test]
 fn a_bag_recorded_with_the_pose_from_current_pose_replays() {
     use touch_locator::driver::Input;
-    use touch_locator::sim::node::SimOptions;
-    use touch_locator::sim::pair::Pair;
     let dir = tempfile::tempdir().unwrap();
-    let (_, goal, _, _, params) = recording_pair(6, dir.path());
-    let params = touch_locator::params::NodeParams { pose_source: "current_pose".into(), ..params };
-    let map_path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml");
-    let sim = SimOptions { seed: 6, ..SimOptions::for_map(&map_path).unwrap() };
-    let mut pair = Pair::new(&sim, params).unwrap();
+    let (mut pair, goal, ..) = recording_pair(6, dir.path(), |p| p.pose_source = "current_pose".into());
     pair.step();
     pair.send(Input::Goal { goal, id: "current_pose".into() });
     let r = pair.run_until_result(300.0).expect("a result");
@@ -262,33 +259,6 @@ fn write_bag(pair: &touch_locator::sim::pair::Pair) -> PathBuf {
         }
     }
     written.expect("the bag was written")
-}
-
-/// A pair on audio_socket (sim seed `seed`) whose driver records into `dir`: the pair, the
-/// sim's goal, its base height, the map and the parameters.
-fn recording_pair(
-    seed: u64,
-    dir: &std::path::Path,
-) -> (
-    touch_locator::sim::pair::Pair,
-    touch_locator::msgs::LocateHoleGoal,
-    f64,
-    touch_locator::map::Map,
-    touch_locator::params::NodeParams,
-) {
-    use touch_locator::sim::node::{sim_goal, SimOptions};
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let map_path = root.join("maps/audio_socket.yaml");
-    let map = touch_locator::map::Map::load(&map_path).unwrap();
-    let params = touch_locator::params::NodeParams {
-        maps_dir: root.join("maps").display().to_string(),
-        record_dir: dir.display().to_string(),
-        ..touch_locator::params::NodeParams::default()
-    };
-    let sim = SimOptions { seed, ..SimOptions::for_map(&map_path).unwrap() };
-    let pair = touch_locator::sim::pair::Pair::new(&sim, params.clone()).unwrap();
-    let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
-    (pair, goal, z0, map, params)
 }
 
 /// The committed bag the damage tests use, and its bytes.

@@ -6,7 +6,7 @@
 
 #![cfg(all(target_os = "linux", target_env = "gnu"))]
 
-use std::path::PathBuf;
+mod common;
 
 /// glibc's `struct mallinfo2` (malloc.h).
 #[repr(C)]
@@ -38,18 +38,7 @@ fn live_bytes() -> i64 {
 /// One goal's records (a short search on audio_socket, through the pure driver).
 fn one_goals_records(dir: &std::path::Path) -> Vec<touch_locator::driver::record::Record> {
     use touch_locator::driver::Input;
-    use touch_locator::sim::node::{sim_goal, SimOptions};
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let map_path = root.join("maps/audio_socket.yaml");
-    let map = touch_locator::map::Map::load(&map_path).unwrap();
-    let params = touch_locator::params::NodeParams {
-        maps_dir: root.join("maps").display().to_string(),
-        record_dir: dir.display().to_string(),
-        ..touch_locator::params::NodeParams::default()
-    };
-    let sim = SimOptions { seed: 5, ..SimOptions::for_map(&map_path).unwrap() };
-    let mut pair = touch_locator::sim::pair::Pair::new(&sim, params).unwrap();
-    let (goal, _) = sim_goal(&map, "audio_socket", true).unwrap();
+    let (mut pair, goal, ..) = common::recording_pair(5, dir, |_| ());
     pair.step();
     pair.send(Input::Goal { goal, id: "memory".into() });
     let r = pair.run_until_result(120.0).expect("the goal ended");

@@ -35,6 +35,16 @@ fn pair(map: &str, seed: u64, known: bool, params: NodeParams) -> (Pair, LocateH
     (Pair::new(&sim, params).unwrap(), goal, loaded)
 }
 
+/// Whether the result's hole position lies within the goal region's equivalent radius of the
+/// sim's true hole centre, in the map plane.
+fn in_true_hole(p: &Pair, m: &Map, r: &LocateHoleResult) -> bool {
+    let n = base_from_map(m) * Vector3::z();
+    let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
+    let d = h - p.arm.plant().truth().hole_center;
+    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
+    (d - n * n.dot(&d)).norm() <= radius
+}
+
 struct Run {
     result: LocateHoleResult,
     /// Height along the normal of the last setpoint sent.
@@ -76,11 +86,7 @@ fn run(map: &str, strategy: &str, known: bool, seed: u64, cancel_at_s: Option<f6
     });
     let last_setpoint_m = last.map_or(f64::NAN, |q| n.dot(&Vector3::new(q.x, q.y, q.z)));
     let result = p.result.clone().unwrap();
-    let truth = p.arm.plant().truth();
-    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
-    let h = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
-    let d = h - truth.hole_center;
-    let inside_true_hole = result.outcome == Outcome::Succeeded.code() && (d - n * n.dot(&d)).norm() <= radius;
+    let inside_true_hole = result.outcome == Outcome::Succeeded.code() && in_true_hole(&p, &m, &result);
     Run {
         result,
         last_setpoint_m,
@@ -348,12 +354,7 @@ fn joint_states_at_30_hz_losing_one_in_15_still_find_the_hole() {
         p.send(Input::Goal { goal, id: "30 Hz".into() });
         let r = p.run_until_result(600.0).expect("a result");
         assert_eq!(r.outcome, Outcome::Succeeded.code(), "seed {seed}: {}", r.message);
-        let n = base_from_map(&m) * Vector3::z();
-        let truth = p.arm.plant().truth();
-        let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
-        let d = h - truth.hole_center;
-        let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
-        assert!((d - n * n.dot(&d)).norm() <= radius, "seed {seed}: not in the true hole");
+        assert!(in_true_hole(&p, &m, &r), "seed {seed}: not in the true hole");
         eprintln!("seed {seed}: {} touches, {:.1} s: {}", r.touches, p.now.as_secs_f64(), r.message);
     }
 }
@@ -395,12 +396,7 @@ fn the_pose_can_come_from_current_pose() {
     p.send(Input::Goal { goal: goal.clone(), id: "current_pose".into() });
     let r = p.run_until_result(300.0).expect("a result");
     assert_eq!(r.outcome, Outcome::Succeeded.code(), "{}", r.message);
-    let n = base_from_map(&m) * Vector3::z();
-    let truth = p.arm.plant().truth();
-    let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
-    let d = h - truth.hole_center;
-    let radius = (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt();
-    assert!((d - n * n.dot(&d)).norm() <= radius, "not in the true hole");
+    assert!(in_true_hole(&p, &m, &r), "not in the true hole");
 
     // Only broken current poses reach the driver: it never gets a pose.
     let (mut p, goal, _) = pair("audio_socket", 4, true, with_current);
