@@ -321,6 +321,13 @@ node_params! {
     stiffness_service: String = String::new(), node::STIFFNESS_SERVICE;
 }
 
+impl NodeParams {
+    /// Whether `pose_source` names the measured pose (`current_pose`), not the joint states.
+    pub fn pose_from_current_pose(&self) -> bool {
+        self.pose_source == "current_pose"
+    }
+}
+
 /// Every parameter with its default value and description (range included), for declaration.
 pub fn declarations() -> Vec<(&'static str, ParameterValue, String)> {
     let defaults = NodeParams::default();

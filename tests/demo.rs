@@ -36,10 +36,19 @@ fn processes_with(needle: &str) -> Vec<u32> {
     out
 }
 
+/// The demo opens DDS participants: outside a private network namespace a test says so and
+/// does nothing.
+fn outside_private_netns() -> bool {
+    let outside = !touch_locator::tools::demo::in_private_netns();
+    if outside {
+        eprintln!("skipped: not in a private network namespace");
+    }
+    outside
+}
+
 #[test]
 fn demo_refuses_a_bad_fault_before_starting_anything() {
-    if !touch_locator::tools::demo::in_private_netns() {
-        eprintln!("skipped: not in a private network namespace");
+    if outside_private_netns() {
         return;
     }
     let out = demo(61, &["--fault", "bogus", "--no-record", "--seed", "4101"]).output().unwrap();
@@ -51,8 +60,7 @@ fn demo_refuses_a_bad_fault_before_starting_anything() {
 
 #[test]
 fn demo_ends_when_its_node_dies_with_the_status_and_log() {
-    if !touch_locator::tools::demo::in_private_netns() {
-        eprintln!("skipped: not in a private network namespace");
+    if outside_private_netns() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -73,8 +81,7 @@ fn demo_ends_when_its_node_dies_with_the_status_and_log() {
 
 #[test]
 fn demo_stops_its_children_on_sigint() {
-    if !touch_locator::tools::demo::in_private_netns() {
-        eprintln!("skipped: not in a private network namespace");
+    if outside_private_netns() {
         return;
     }
     // The clearance marks the node's command line, the seed the sim's.

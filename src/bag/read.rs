@@ -144,7 +144,7 @@ pub fn read_bag(bytes: &[u8]) -> Result<Bag, BagError> {
             break;
         }
         let opcode = bytes[pos];
-        let len = u64::from_le_bytes(bytes[pos + 1..pos + 9].try_into().expect("8 bytes"));
+        let len = Fields { body: bytes, at: pos + 1 }.u64().ok_or_else(|| corrupt(pos, opcode, "no length"))?;
         if len > (left - 9) as u64 {
             if whole {
                 return Err(corrupt(pos, opcode, format!("its length ({len} bytes) runs past the end of the file")));
@@ -205,7 +205,7 @@ fn read_record(bag: &mut Bag, opcode: u8, body: &[u8], offset: usize) -> Result<
 /// An attachment's CRC (its last 4 bytes, over the rest; 0 = none).
 fn check_attachment_crc(body: &[u8]) -> Result<(), String> {
     let split = body.len().checked_sub(4).ok_or("too short")?;
-    let crc = u32::from_le_bytes(body[split..].try_into().expect("4 bytes"));
+    let crc = Fields { body, at: split }.u32().ok_or("too short")?;
     if crc != 0 && crc != crc32fast::hash(&body[..split]) {
         return Err("its CRC does not match its bytes".into());
     }

@@ -181,13 +181,26 @@ pub struct Driver {
     gate: OutputGate,
     next_seed: u64,
     out: Vec<Output>,
+    /// The pose comes from `current_pose` (the topic table says so, fixed at start-up)
+    /// instead of the joint states.
+    pose_from_current_pose: bool,
 }
 
 impl Driver {
     pub fn new(config: DriverConfig, maps: Box<dyn MapSource>) -> Driver {
         let pose = PoseTracker::new(config.kinematics.clone());
         let next_seed = config.first_seed;
-        Driver { config, maps, pose, state: State::Idle, gate: OutputGate::default(), next_seed, out: Vec::new() }
+        let pose_from_current_pose = config.topics.name(Role::CurrentPose).is_some();
+        Driver {
+            config,
+            maps,
+            pose,
+            state: State::Idle,
+            gate: OutputGate::default(),
+            next_seed,
+            out: Vec::new(),
+            pose_from_current_pose,
+        }
     }
 
     /// The parameters in force.
@@ -274,15 +287,9 @@ impl Driver {
         self.emit(events, now, true);
     }
 
-    /// Whether the pose comes from `current_pose` (the topic table says so) instead of the
-    /// joint states.
-    fn pose_from_current_pose(&self) -> bool {
-        self.config.topics.name(Role::CurrentPose).is_some()
-    }
-
     fn on_joint_state(&mut self, msg: JointState, now: Duration) {
         self.record(Role::JointStates, now, &msg, Some(msg.header.stamp));
-        if self.pose_from_current_pose() {
+        if self.pose_from_current_pose {
             return;
         }
         let had_problem = self.pose.problem.take();
@@ -291,7 +298,7 @@ impl Driver {
     }
 
     fn on_current_pose(&mut self, msg: PoseStamped, now: Duration) {
-        if !self.pose_from_current_pose() {
+        if !self.pose_from_current_pose {
             return;
         }
         self.record(Role::CurrentPose, now, &msg, Some(msg.header.stamp));
@@ -396,15 +403,10 @@ impl Driver {
         }
     }
 
-    /// The topic the pose comes from.
-    fn joint_topic(&self) -> String {
-        self.pose_source().topic
-    }
-
     /// Where the pose comes from, for messages.
     fn pose_source(&self) -> PoseSource {
         let p = &self.config.params;
-        let (role, what, param, fallback) = if self.pose_from_current_pose() {
+        let (role, what, param, fallback) = if self.pose_from_current_pose {
             (Role::CurrentPose, "current poses", "current_pose_topic", &p.current_pose_topic)
         } else {
             (Role::JointStates, "joint states", "joint_states_topic", &p.joint_states_topic)
@@ -437,7 +439,7 @@ impl Driver {
             }
             (None, Some(pose)) => self.start(waiting, pose, now),
             (None, None) => {
-                self.out.push(Output::Notice(Notice::GoalWaitingForPose { topic: self.joint_topic() }));
+                self.out.push(Output::Notice(Notice::GoalWaitingForPose { topic: self.pose_source().topic }));
                 self.state = State::Waiting(Box::new(waiting));
             }
         }
@@ -497,7 +499,7 @@ impl Driver {
             at: now,
         };
         self.out.push(Output::Record(Record::Start(Box::new(start))));
-        if self.pose_from_current_pose() {
+        if self.pose_from_current_pose {
             if let Some((msg, when)) = &self.pose.last_current {
                 let rec = Record::message(Role::CurrentPose, *when, Some(msg.header.stamp), msg);
                 self.out.push(Output::Record(rec));

@@ -138,7 +138,7 @@ impl Topics {
 
     /// With the current-pose input when `params.pose_source` asks for it (`topic`, resolved).
     pub fn with_pose_source(mut self, params: &NodeParams, topic: &str) -> Topics {
-        if params.pose_source == "current_pose" {
+        if params.pose_from_current_pose() {
             self.0.insert(2, (Role::CurrentPose, topic.into()));
         }
         self

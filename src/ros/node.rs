@@ -131,7 +131,7 @@ fn open_io(
     };
     let (wrench_topic, wrench_name) = topic(node, &p.wrench_topic, "geometry_msgs", "WrenchStamped")?;
     let (joints_topic, joints_name) = topic(node, &p.joint_states_topic, "sensor_msgs", "JointState")?;
-    let current_pose = if p.pose_source == "current_pose" {
+    let current_pose = if p.pose_from_current_pose() {
         let (t, n) = topic(node, &p.current_pose_topic, "geometry_msgs", "PoseStamped")?;
         // franka_robot_state_broadcaster publishes it best-effort, depth 1, at 1 kHz.
         Some((node.create_subscription(&t, Some(sensor_qos())).map_err(dds)?, n))
