@@ -739,3 +739,25 @@ fn t12_out_of_range_parameter_refused() {
     assert!(r[0].successful, "sigma_d = 0.3 refused: {}", r[0].reason);
     assert!(matches!(get_one("sigma_d"), ParameterValue::Double(v) if v == 0.3), "sigma_d {:?}", get_one("sigma_d"));
 }
+
+/// A goal on a 2048² map (audio_socket drawn at 0.02 mm, from a `map_dirs` folder): the
+/// node loads it off its event loop, so the inputs stay fresh while it loads and the goal
+/// runs its touch (it ended SENSOR_FAULT "stale" when the load held the loop).
+#[test]
+fn t19_a_large_map_loads_without_holding_the_inputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(maps_dir().join("audio_socket.yaml")).unwrap();
+    assert!(text.contains("resolution: 0.0001 "), "the bundled map's resolution line changed");
+    let big = dir.path().join("audio_socket_2048.yaml");
+    std::fs::write(&big, text.replace("resolution: 0.0001 ", "resolution: 0.00001953125 ")).unwrap();
+    assert_eq!(Map::load(&big).unwrap().width, 2048);
+    let dirs = format!("map_dirs:=[{}]", dir.path().display());
+    let params = [dirs.as_str()];
+    let mut rig = Rig::start(RigSpec { node_params: &params, ..RigSpec::new(29, "audio_socket") });
+    let goal = LocateHoleGoal { map: big.display().to_string(), max_touches: 1, ..rig.goal.clone() };
+    let run = rig.run(&goal);
+    rig.check_alive();
+    assert_ne!(run.result.outcome, LocateHoleResult::SENSOR_FAULT, "{}", run.result.message);
+    assert_eq!(run.result.touches, 1, "{}", run.result.message);
+    assert!(run.touches.iter().all(|t| t.contact_found), "the touch found the object");
+}

@@ -20,6 +20,11 @@ pub enum MapError {
         "{file}: no such map file under the map directories {dirs} (the node reads maps only there: parameters maps_dir, map_dirs)"
     )]
     NotAllowed { file: PathBuf, dirs: String },
+    /// Loading ran past its time budget (a map too large or too complex to use).
+    #[error(
+        "{file}: loading the map took longer than its {limit_s} s budget (stopped while {stage}); use a coarser resolution or simpler shapes"
+    )]
+    OverBudget { file: PathBuf, limit_s: f64, stage: &'static str },
 }
 
 impl MapError {
@@ -28,6 +33,36 @@ impl MapError {
         match self {
             MapError::Field { field, .. } => Some(field),
             _ => None,
+        }
+    }
+}
+
+/// How long a map may take to load. The node loads maps off its event loop and gives each
+/// a budget, so a map too large or too complex ends the goal INVALID_GOAL instead of holding
+/// the node; everything else (bench, replay, tools) loads without one. The clock is the
+/// caller's: `spent` says whether the budget is used up.
+#[derive(Clone, Copy)]
+pub struct LoadBudget<'a> {
+    spent: Option<&'a dyn Fn() -> bool>,
+    limit_s: f64,
+}
+
+impl<'a> LoadBudget<'a> {
+    /// No limit.
+    pub fn unlimited() -> LoadBudget<'static> {
+        LoadBudget { spent: None, limit_s: f64::INFINITY }
+    }
+
+    /// A budget of `limit_s` seconds (named in the error), used up when `spent()` says so.
+    pub fn new(limit_s: f64, spent: &'a dyn Fn() -> bool) -> LoadBudget<'a> {
+        LoadBudget { spent: Some(spent), limit_s }
+    }
+
+    /// An error if the budget is spent, naming what was being done.
+    pub(super) fn check(&self, file: &Path, stage: &'static str) -> Result<(), MapError> {
+        match self.spent {
+            Some(spent) if spent() => Err(MapError::OverBudget { file: file.into(), limit_s: self.limit_s, stage }),
+            _ => Ok(()),
         }
     }
 }
@@ -177,7 +212,9 @@ impl MapSources {
 
     /// `yaml` (as if read from `path`) with the height image it names read from disk.
     pub fn with_image_from_disk(yaml: String, path: &Path) -> Result<MapSources, MapError> {
-        let image = match serde_yaml::from_str::<ImageRef>(&yaml).ok().and_then(|r| r.height_image) {
+        // Too deep to parse (and `parse` says so): no image is looked for.
+        let named = check_nesting(&yaml).ok().and_then(|()| serde_yaml::from_str::<ImageRef>(&yaml).ok());
+        let image = match named.and_then(|r| r.height_image) {
             None => None,
             Some(name) => {
                 let dir = path.parent().unwrap_or(Path::new("."));
@@ -204,11 +241,12 @@ impl MapSources {
 }
 
 pub(super) fn load(path: &Path) -> Result<Map, MapError> {
-    parse(&MapSources::read(path)?)
+    parse(&MapSources::read(path)?, LoadBudget::unlimited())
 }
 
-pub(super) fn parse(sources: &MapSources) -> Result<Map, MapError> {
+pub(super) fn parse(sources: &MapSources, budget: LoadBudget<'_>) -> Result<Map, MapError> {
     let (text, file) = (sources.yaml.as_str(), sources.path.as_path());
+    check_nesting(text).map_err(|reason| MapError::Syntax { file: file.into(), reason })?;
     let spec: MapFile =
         serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: without_content(&e) })?;
     let err = |field: &str, reason: String| MapError::Field { file: file.into(), field: field.into(), reason };
@@ -247,10 +285,11 @@ pub(super) fn parse(sources: &MapSources) -> Result<Map, MapError> {
 
     let (w, h) = (cells[0], cells[1]);
     let painted = match &spec.height_image {
-        None => paint_shapes(&spec, w, h, tolerance, &err)?,
+        None => paint_shapes(&spec, w, h, tolerance, &err, &|| budget.check(file, "painting the regions"))?,
         Some(image) => levels_from_image(&spec, image, sources.image.as_deref(), file, w, h, tolerance, &err)?,
     };
-    assemble(spec, painted, w, h, tolerance, base_from_map, file, &err)
+    budget.check(file, "reading the height image")?;
+    assemble(spec, painted, w, h, tolerance, base_from_map, file, &err, &|| budget.check(file, "building the regions"))
 }
 
 /// Faces before grouping into the map: (name, height, cells), and each cell's face index.
@@ -265,6 +304,7 @@ fn paint_shapes(
     h: usize,
     tolerance: f64,
     err: &dyn Fn(&str, String) -> MapError,
+    in_budget: &dyn Fn() -> Result<(), MapError>,
 ) -> Result<Painted, MapError> {
     if spec.height_scale.is_some() {
         return Err(err("height_scale", "only meaningful together with height_image".into()));
@@ -293,12 +333,9 @@ fn paint_shapes(
     for (r, &face) in spec.regions.iter().zip(&face_of_region) {
         let Some(shape) = &r.shape else { continue };
         for y in 0..h {
+            in_budget()?;
             let cy = (y as f64 + 0.5) * spec.resolution;
-            for x in 0..w {
-                if shape.contains((x as f64 + 0.5) * spec.resolution, cy) {
-                    labels[y * w + x] = face;
-                }
-            }
+            shape.paint_row(cy, spec.resolution, &mut labels[y * w..(y + 1) * w], face);
         }
     }
     Ok(Painted { faces, labels })
@@ -458,6 +495,7 @@ fn assemble(
     base_from_map: Option<Rotation3<f64>>,
     file: &Path,
     err: &dyn Fn(&str, String) -> MapError,
+    in_budget: &dyn Fn() -> Result<(), MapError>,
 ) -> Result<Map, MapError> {
     // Regions sorted by height; face 0 (base) keeps its name.
     let mut order: Vec<usize> = (0..painted.faces.len()).collect();
@@ -471,14 +509,15 @@ fn assemble(
     let regions: Vec<Region> = order
         .iter()
         .map(|&f| {
+            in_budget()?;
             let id = id_of_face[f];
-            Region {
+            Ok(Region {
                 name: painted.faces[f].0.clone(),
                 height_m: painted.faces[f].1,
                 cells: CellSet::from_fn(w, h, id == base, |x, y| labels[y * w + x] == id),
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, MapError>>()?;
     let goal = regions
         .iter()
         .position(|r| r.name == spec.goal)
@@ -503,6 +542,49 @@ fn assemble(
         height_tolerance_m: tolerance,
         base_from_map,
     })
+}
+
+/// Deepest nesting of flow collections (`[`, `{`) and block sequences (`- ` runs) a map may
+/// have; the bundled maps need 4. Checked before the YAML parser runs, which is quadratic in
+/// the depth (100 000 levels took 36 s).
+const MAX_NESTING: usize = 64;
+
+/// An error if `text` nests collections deeper than [`MAX_NESTING`]. It overestimates (a
+/// bracket inside a plain scalar counts), which only matters for maps no one writes.
+fn check_nesting(text: &str) -> Result<(), String> {
+    let (mut flow, mut deepest) = (0usize, 0usize);
+    for (n, line) in text.lines().enumerate() {
+        let body = line.trim_start();
+        // Block nesting: the indentation (one level per column at worst) and `- ` runs.
+        let (mut dashes, mut run) = (0, 0);
+        for token in body.split_whitespace() {
+            run = if token == "-" { run + 1 } else { 0 };
+            dashes = dashes.max(run);
+        }
+        let mut quote: Option<char> = None;
+        for c in body.chars() {
+            match (quote, c) {
+                (Some(q), c) if c == q => quote = None,
+                (Some(_), _) => {}
+                (None, '#') => break,
+                (None, '"' | '\'') => quote = Some(c),
+                (None, '[' | '{') => {
+                    flow += 1;
+                    deepest = deepest.max(flow);
+                }
+                (None, ']' | '}') => flow = flow.saturating_sub(1),
+                _ => {}
+            }
+        }
+        deepest = deepest.max(dashes + (line.len() - body.len()) / 2);
+        if deepest > MAX_NESTING {
+            return Err(format!(
+                "not a valid map file: collections nested deeper than {MAX_NESTING} levels at line {}",
+                n + 1
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn names(regions: &[Region]) -> String {

@@ -11,7 +11,7 @@ mod file;
 mod shape;
 
 pub use cellset::{Cell, CellSet};
-pub use file::{read_capped, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES};
+pub use file::{read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES};
 pub use shape::Shape;
 
 use nalgebra::{Rotation3, Vector2};
@@ -70,12 +70,17 @@ impl Map {
     /// Parses a map from YAML text; `origin` names it in errors. A `height_image` is read
     /// from disk relative to `origin` (use [`Map::from_sources`] to give its bytes).
     pub fn from_yaml(text: &str, origin: &Path) -> Result<Map, MapError> {
-        file::parse(&MapSources::with_image_from_disk(text.into(), origin)?)
+        file::parse(&MapSources::with_image_from_disk(text.into(), origin)?, LoadBudget::unlimited())
     }
 
     /// Parses a map from its source bytes (no file is read).
     pub fn from_sources(sources: &MapSources) -> Result<Map, MapError> {
-        file::parse(sources)
+        file::parse(sources, LoadBudget::unlimited())
+    }
+
+    /// [`Map::from_sources`] within a time budget ([`MapError::OverBudget`] past it).
+    pub fn from_sources_within(sources: &MapSources, budget: LoadBudget<'_>) -> Result<Map, MapError> {
+        file::parse(sources, budget)
     }
 
     /// Resolves a goal's `map` field: a bundled map name (file stem in `maps_dir`) or a path.

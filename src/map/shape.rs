@@ -84,6 +84,42 @@ impl Shape {
         }
     }
 
+    /// Sets `row[x] = value` for every cell x whose centre `((x + 0.5) · resolution, cy)` the
+    /// shape covers: the cells [`Shape::contains`] covers, found for a polygon from its edge
+    /// crossings with the row (O(edges + cells) instead of O(edges · cells)).
+    pub fn paint_row<T: Copy>(&self, cy: f64, resolution: f64, row: &mut [T], value: T) {
+        let Shape::Polygon { points } = self else {
+            for (x, cell) in row.iter_mut().enumerate() {
+                if self.contains((x as f64 + 0.5) * resolution, cy) {
+                    *cell = value;
+                }
+            }
+            return;
+        };
+        // The even-odd rule of point_in_polygon: (x, cy) is inside when an odd number of the
+        // crossings lie strictly right of x. Same expression, same floats, same cells.
+        let mut crossings: Vec<f64> = Vec::new();
+        let mut j = points.len() - 1;
+        for i in 0..points.len() {
+            let (pi, pj) = (points[i], points[j]);
+            if (pi[1] > cy) != (pj[1] > cy) {
+                crossings.push((pj[0] - pi[0]) * (cy - pi[1]) / (pj[1] - pi[1]) + pi[0]);
+            }
+            j = i;
+        }
+        crossings.sort_unstable_by(f64::total_cmp);
+        let mut right = 0; // crossings[..right] are <= x
+        for (x, cell) in row.iter_mut().enumerate() {
+            let cx = (x as f64 + 0.5) * resolution;
+            while right < crossings.len() && crossings[right] <= cx {
+                right += 1;
+            }
+            if (crossings.len() - right) % 2 == 1 {
+                *cell = value;
+            }
+        }
+    }
+
     /// Why the shape is malformed, if it is: the sub-field and the reason.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
         let finite = |v: &[f64]| v.iter().all(|c| c.is_finite());
@@ -107,6 +143,12 @@ impl Shape {
                 if points.len() < 3 {
                     return Err(("polygon.points", format!("need at least 3 points, got {}", points.len())));
                 }
+                if points.len() > MAX_POLYGON_POINTS {
+                    return Err((
+                        "polygon.points",
+                        format!("{} points; at most {MAX_POLYGON_POINTS} (simplify the outline)", points.len()),
+                    ));
+                }
                 if let Some(i) = points.iter().position(|p| !finite(p)) {
                     return Err(("polygon.points", format!("point {i} is not finite (NaN or infinite)")));
                 }
@@ -115,6 +157,9 @@ impl Shape {
         Ok(())
     }
 }
+
+/// Most points a polygon may have: an outline from CAD, simplified, has far fewer.
+pub const MAX_POLYGON_POINTS: usize = 10_000;
 
 fn dist2(c: &[f64; 2], x: f64, y: f64) -> f64 {
     (x - c[0]).powi(2) + (y - c[1]).powi(2)
@@ -137,6 +182,44 @@ fn point_in_polygon(points: &[[f64; 2]], x: f64, y: f64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The row painter covers exactly the cells `contains` covers: random polygons (self-
+    /// intersecting ones and vertices on cell centres among them), circles, rings and rects.
+    #[test]
+    fn paint_row_covers_the_cells_contains_covers() {
+        let mut rng = crate::rng::Rng::new(7);
+        let (w, res) = (64usize, 0.001);
+        for trial in 0..300 {
+            let n = 3 + rng.below(40);
+            // Every third polygon has its vertices on cell centres, where a crossing ties.
+            let snap = |v: f64| if trial % 3 == 0 { ((v / res).floor() + 0.5) * res } else { v };
+            let points: Vec<[f64; 2]> =
+                (0..n).map(|_| [snap(rng.range(-0.005, 0.07)), snap(rng.range(-0.005, 0.07))]).collect();
+            let shapes = [
+                Shape::Polygon { points },
+                Shape::Circle {
+                    center: [rng.range(0.0, 0.064), rng.range(0.0, 0.064)],
+                    radius: rng.range(0.001, 0.03),
+                },
+                Shape::Ring { center: [0.03, 0.03], inner: rng.range(0.0, 0.01), outer: rng.range(0.011, 0.04) },
+                Shape::Rect { min: [0.01, 0.02], max: [rng.range(0.011, 0.07), 0.05] },
+            ];
+            for shape in &shapes {
+                for y in 0..w {
+                    let cy = (y as f64 + 0.5) * res;
+                    let mut row = vec![false; w];
+                    shape.paint_row(cy, res, &mut row, true);
+                    for (x, &painted) in row.iter().enumerate() {
+                        assert_eq!(
+                            painted,
+                            shape.contains((x as f64 + 0.5) * res, cy),
+                            "trial {trial} {shape:?} at ({x}, {y})"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn shapes_cover_what_they_say() {

@@ -220,3 +220,69 @@ fn magnitudes_beyond_an_fr3_cell_are_refused() {
     let e = parse(&poly).unwrap_err().to_string();
     assert!(e.contains("point 1 is not finite"), "{e}");
 }
+
+/// Collections nested past MAX_NESTING are refused before the YAML parser (quadratic in the
+/// depth: 100 000 levels took 36 s) runs, flow and block style alike, quoting nothing.
+#[test]
+fn deep_nesting_is_refused_before_parsing() {
+    for body in ["[".repeat(100_000) + &"]".repeat(100_000), "- ".repeat(100_000) + "secret"] {
+        let e = parse(&format!("name: {body}\n")).unwrap_err().to_string();
+        assert!(e.contains("nested deeper than 64 levels at line 1"), "{e}");
+        assert!(!e.contains("secret") && !e.contains("[["), "{e}");
+    }
+    // The bundled maps (four levels at most) and a flow-style map are not affected.
+    for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
+        bundled(name);
+    }
+    parse(GOOD).unwrap();
+}
+
+/// A load past its budget ends with the budget and the stage named, not a hang.
+#[test]
+fn a_spent_budget_ends_the_load_naming_the_stage() {
+    let sources = MapSources { path: "/tmp/budget.yaml".into(), yaml: GOOD.into(), image: None };
+    let e = Map::from_sources_within(&sources, LoadBudget::new(2.0, &|| true)).unwrap_err();
+    assert!(matches!(e, MapError::OverBudget { .. }), "{e}");
+    let text = e.to_string();
+    assert!(text.contains("/tmp/budget.yaml") && text.contains("painting the regions"), "{text}");
+    assert!(text.contains("its 2 s budget"), "{text}");
+    // Spent half-way: the stage it was in is named.
+    let checks = std::cell::Cell::new(0);
+    let after_rows = || {
+        checks.set(checks.get() + 1);
+        checks.get() > 21 // 2 regions × 10 rows painted, then one check between the stages
+    };
+    let e = Map::from_sources_within(&sources, LoadBudget::new(2.0, &after_rows)).unwrap_err();
+    assert!(e.to_string().contains("building the regions"), "{e}");
+    Map::from_sources_within(&sources, LoadBudget::new(2.0, &|| false)).unwrap();
+}
+
+/// A 4096² map with a 2000-point polygon (32 s when every cell tested every edge) paints row
+/// by row from the edge crossings; the polygon covers the cells of its area. A polygon with
+/// more points than anyone draws is refused, naming the field.
+#[test]
+fn a_large_map_with_a_detailed_polygon_loads() {
+    let points: Vec<String> = (0..2000)
+        .map(|i| {
+            let a = i as f64 / 2000.0 * std::f64::consts::TAU;
+            let r = 0.015 + 0.002 * (7.0 * a).sin();
+            format!("[{:.6}, {:.6}]", 0.02048 + r * a.cos(), 0.02048 + r * a.sin())
+        })
+        .collect();
+    let yaml = format!(
+        "name: big\nresolution: 0.00001\nsize: [0.04096, 0.04096]\ngoal: hole\nbase_name: table\nregions:\n  - name: hole\n    height: -0.002\n    shape: {{polygon: {{points: [{}]}}}}\n",
+        points.join(", ")
+    );
+    let m = parse(&yaml).unwrap();
+    assert_eq!((m.width, m.height), (4096, 4096));
+    let area_m2 = m.goal_region().area_cells() as f64 * m.cell_area_m2();
+    let expected = std::f64::consts::PI * (0.015f64.powi(2) + 0.002f64.powi(2) / 2.0);
+    assert!((area_m2 / expected - 1.0).abs() < 0.01, "{area_m2} vs {expected}");
+    let many: Vec<String> = (0..10_001).map(|i| format!("[{}, {}]", i % 7, i % 5)).collect();
+    let e = parse(&GOOD.replace(
+        "shape: {rect: {min: [0.0, 0.0], max: [0.01, 0.01]}}",
+        &format!("shape: {{polygon: {{points: [{}]}}}}", many.join(", ")),
+    ))
+    .unwrap_err();
+    assert_eq!(e.field(), Some("regions[0].shape.polygon.points"), "{e}");
+}

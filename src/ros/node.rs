@@ -13,10 +13,11 @@
 use super::context::{action_qos, make_context, reliable_qos, resolve, sensor_qos, RosError};
 use super::params::{make_node, ParamStore};
 use crate::bag::record::{BagEvent, BagSink};
-use crate::driver::maps::FileMaps;
+use crate::driver::maps::SharedMaps;
 use crate::driver::record::Topics;
 use crate::driver::{Driver, DriverConfig, Input, Notice, Output};
 use crate::kinematics::Fr3Model;
+use crate::map::LoadBudget;
 use crate::msgs::{
     ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Outcome,
     PoseStamped, Touch, WrenchStamped,
@@ -110,8 +111,9 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let (inputs, outputs, topics) = open_io(&mut node, &cli.ros, &namespace, &name, &params)?;
     let epoch_ns = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64);
     let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed: 1, params };
-    let driver = Driver::new(config, Box::new(FileMaps::default()));
-    pump(driver, inputs, outputs, store, stop).await
+    let maps = SharedMaps::default();
+    let driver = Driver::new(config, Box::new(maps.clone()));
+    pump(driver, maps, inputs, outputs, store, stop).await
 }
 
 /// Subscriptions, publishers and the action server, on the names the parameters and remaps give.
@@ -182,6 +184,33 @@ fn open_io(
 
 /// How long a shutdown waits for the goal in progress to retract.
 const SHUTDOWN_WAIT: Duration = Duration::from_secs(1);
+/// How long a goal's map may take to load (off the event loop) before the goal is refused.
+const MAP_LOAD_BUDGET: Duration = Duration::from_secs(5);
+
+/// A goal whose map loads on a blocking thread; it goes to the driver when the load ends.
+struct Preload {
+    handle: NewGoalHandle<LocateHoleGoal>,
+    goal: LocateHoleGoal,
+    task: tokio::task::JoinHandle<()>,
+}
+
+impl Preload {
+    /// Starts loading `goal`'s map with the parameters in force now.
+    fn start(
+        handle: NewGoalHandle<LocateHoleGoal>,
+        goal: LocateHoleGoal,
+        maps: &SharedMaps,
+        store: &ParamStore,
+    ) -> Preload {
+        let (maps, params, name) = (maps.clone(), store.snapshot(), goal.map.clone());
+        let task = tokio::task::spawn_blocking(move || {
+            let deadline = Instant::now() + MAP_LOAD_BUDGET;
+            let spent = || Instant::now() > deadline;
+            maps.preload(&name, &params, LoadBudget::new(MAP_LOAD_BUDGET.as_secs_f64(), &spent));
+        });
+        Preload { handle, goal, task }
+    }
+}
 
 /// SIGINT or SIGTERM.
 async fn stop_signal() {
@@ -206,12 +235,15 @@ async fn stop_signal() {
 enum Arrival {
     Input(Input),
     Goal(NewGoalHandle<LocateHoleGoal>, LocateHoleGoal),
+    /// The map of the goal in `Preload` is loaded (or failed to).
+    MapLoaded,
     Nothing,
 }
 
 /// The loop: DDS in → driver → DDS out and recorder, until `stop`.
 async fn pump(
     mut driver: Driver,
+    maps: SharedMaps,
     mut inputs: Inputs,
     outputs: Outputs,
     store: Arc<ParamStore>,
@@ -229,6 +261,7 @@ async fn pump(
     let mut tick = tokio::time::interval(Duration::from_millis(1));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let (mut sink, mut active, mut params_seen) = (BagSink::default(), None::<ActiveGoal>, 0);
+    let mut preload: Option<Preload> = None;
     // The first stop signal retracts a goal in progress (for up to SHUTDOWN_WAIT); a second
     // one, or the wait running out, stops at once with the arm holding its last equilibrium.
     let mut stopping: Option<tokio::time::Instant> = None;
@@ -264,6 +297,7 @@ async fn pump(
                 Ok((msg, _)) => Arrival::Input(Input::CurrentPose(msg)),
                 Err(e) => { warn!("current pose unreadable: {e:?}"); Arrival::Nothing }
             },
+            _ = async { (&mut preload.as_mut().expect("guarded").task).await }, if preload.is_some() => Arrival::MapLoaded,
             _ = tick.tick() => Arrival::Input(Input::Tick),
             Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {
                 Some(goal) => Arrival::Goal(g, goal),
@@ -278,7 +312,22 @@ async fn pump(
         }
         let (input, new_goal) = match arrival {
             Arrival::Input(i) => (i, None),
+            Arrival::Goal(g, _) if preload.is_some() => {
+                reject(&outputs.server, g, "one goal at a time: another goal's map is loading").await;
+                continue;
+            }
+            // The driver rejects a goal while another runs; else the map loads first, off the loop.
+            Arrival::Goal(g, goal) if !driver.busy() => {
+                preload = Some(Preload::start(g, goal, &maps, &store));
+                continue;
+            }
             Arrival::Goal(g, goal) => (Input::Goal { goal, id: format!("{:?}", g.goal_id()) }, Some(g)),
+            Arrival::MapLoaded => match preload.take() {
+                Some(Preload { handle: g, goal, .. }) => {
+                    (Input::Goal { goal, id: format!("{:?}", g.goal_id()) }, Some(g))
+                }
+                None => continue,
+            },
             Arrival::Nothing => continue,
         };
         let out = driver.handle(input, at);
@@ -289,6 +338,9 @@ async fn pump(
             let out = driver.handle(Input::Cancel, clock());
             send(&outputs, &mut sink, &mut active, out, None, clock(), &clock).await;
         }
+    }
+    if let Some(p) = preload.take() {
+        reject(&outputs.server, p.handle, "the node is stopping").await;
     }
     let out = driver.shutdown(clock());
     send(&outputs, &mut sink, &mut active, out, None, clock(), &clock).await;
@@ -336,10 +388,7 @@ async fn send(
             }
             Output::Rejected { reason } => {
                 let Some(g) = new_goal.take() else { continue };
-                info!(goal = ?g.goal_id(), "second goal rejected: {reason}");
-                if let Err(e) = outputs.server.reject_goal(g).await {
-                    warn!("reject failed: {e:?}");
-                }
+                reject(&outputs.server, g, &reason).await;
             }
             Output::Setpoint { pose, setpoint, contact_stop } => {
                 publish(&outputs.equilibrium, pose, "equilibrium pose");
@@ -383,6 +432,14 @@ async fn send(
 fn publish<T: serde::Serialize + std::fmt::Debug>(publisher: &Publisher<T>, msg: T, what: &str) {
     if let Err(e) = publisher.publish(msg) {
         warn!("{what} not published: {e:?}");
+    }
+}
+
+/// Rejects a goal on the action server (the action protocol carries no reason: it is logged).
+async fn reject(server: &Arc<Server>, g: NewGoalHandle<LocateHoleGoal>, reason: &str) {
+    info!(goal = ?g.goal_id(), "goal rejected: {reason}");
+    if let Err(e) = server.reject_goal(g).await {
+        warn!("reject failed: {e:?}");
     }
 }
 

@@ -45,6 +45,11 @@ impl ParamStore {
         Ok(())
     }
 
+    /// The parameters now.
+    pub fn snapshot(&self) -> NodeParams {
+        self.lock().clone()
+    }
+
     /// The parameters, when they changed since `seen` (which is updated).
     pub fn changed_since(&self, seen: &mut u64) -> Option<NodeParams> {
         let now = self.version.load(Ordering::Acquire);
