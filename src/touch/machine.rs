@@ -610,8 +610,12 @@ impl TouchMachine {
         Phase::Retract { seg: self.segment(from, to, now_s, self.params.travel_speed_mps), then }
     }
 
+    /// A segment between the ends as the limiter will clamp them: its duration (and every
+    /// timeout after its end) comes from the motion that can happen, not from a target far
+    /// outside the workspace.
     fn segment(&self, from: Pose, to: Pose, now_s: f64, speed_mps: f64) -> Segment {
-        Segment::new(from, to, now_s, speed_mps, self.params.rotation_speed_radps)
+        let clamp = |p: Pose| Pose { position: self.params.workspace.clamp(&p.position).0, ..p };
+        Segment::new(clamp(from), clamp(to), now_s, speed_mps, self.params.rotation_speed_radps)
     }
 
     fn enter(&mut self, next: Phase, out: &mut Output) {

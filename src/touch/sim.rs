@@ -394,10 +394,12 @@ fn sim_touch_workspace_clamps_the_descent() {
         lowest_z = lowest_z.min(pair.plant.x.z);
     }
     assert!(matches!(pair.trip(), Some(Trip::Blocked { .. })), "{:?}", pair.trip());
-    assert!(pair.setpoints.iter().any(|s| s.clamped));
+    // The descent is planned to the box floor (its timing from the motion as clamped), so
+    // the limiter has nothing left to cut; the floor is where it ends.
     let ws = params.workspace;
     assert!(pair.setpoints.iter().all(|s| ws.contains(&s.position)));
-    assert!(pair.setpoints.iter().filter(|s| s.clamped).all(|s| s.position.z == 0.192));
+    let lowest = pair.setpoints.iter().map(|s| s.position.z).fold(f64::INFINITY, f64::min);
+    assert_eq!(lowest, 0.192);
     assert!(lowest_z > 0.1915, "lowest {lowest_z}");
 }
 

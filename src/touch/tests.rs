@@ -430,3 +430,22 @@ fn touch_a_short_pull_mid_descent_is_not_an_inverted_sign() {
         }
     }
 }
+
+/// A descent aimed far below the workspace (a face a map put at −1000 m) ends at the
+/// workspace floor, BLOCKED once the clamped motion's end plus arrival_timeout has passed:
+/// its duration comes from the motion as clamped (from the target, it was 11 hours).
+#[test]
+fn a_descent_below_the_workspace_is_timed_by_the_clamped_motion() {
+    let mut k = Kin::new(TouchParams::default());
+    k.floor = false;
+    k.step();
+    let out = k.m.start(TouchRequest { lowest_face_m: -1000.0, ..request() }, k.now_s).expect("start");
+    k.record(out);
+    k.run();
+    assert!(!k.m.is_busy(), "still {:?} after {} s", k.m.phase(), k.now_s);
+    let floor = TouchParams::default().workspace.min.z;
+    assert!(matches!(k.outcome(), Some(Err(Trip::Blocked { .. }))), "{:?}", k.outcome());
+    let p = TouchParams::default();
+    assert!(k.now_s < (0.21 - floor) / p.approach_speed_mps + p.arrival_timeout_s + 1.0, "at {} s", k.now_s);
+    assert!(k.tcp.z >= floor - 1e-9, "below the workspace: {}", k.tcp.z);
+}
