@@ -61,7 +61,7 @@ fn a_truncated_bag_replays_its_complete_part_and_says_so() {
 }
 
 /// A copy of the bag with one key of the `touch_locator` metadata replaced.
-fn with_metadata(bag: &Bag, key: &str, edit: impl Fn(&str) -> String) -> Vec<u8> {
+fn with_metadata(bag: &Bag, key: &str, mut edit: impl FnMut(&str) -> String) -> Vec<u8> {
     let mut out = mcap::WriteOptions::new().profile("ros2").create(std::io::Cursor::new(Vec::new())).unwrap();
     let mut ids = BTreeMap::new();
     for (id, ch) in &bag.channels {
@@ -103,16 +103,6 @@ fn a_bag_replayed_with_other_tuning_reports_the_first_mismatch() {
     assert!(m.topic.contains("equilibrium_pose") || m.topic.contains("impedance_setpoint"), "{m}");
 }
 
-fn write_png16(path: &std::path::Path, w: u32, h: u32, grey: &[u16]) {
-    let f = std::fs::File::create(path).unwrap();
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(f), w, h);
-    enc.set_color(png::ColorType::Grayscale);
-    enc.set_depth(png::BitDepth::Sixteen);
-    let mut wr = enc.write_header().unwrap();
-    let bytes: Vec<u8> = grey.iter().flat_map(|g| g.to_be_bytes()).collect();
-    wr.write_image_data(&bytes).unwrap();
-}
-
 /// A goal on a scanned map (a 16-bit height image) recorded by the node's driver against the
 /// simulated arm: the bag carries the map's YAML and image, so it replays exactly and plots
 /// after the map files were edited and then deleted (the bag holds the map that was in use).
@@ -139,7 +129,7 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
             }
         })
         .collect();
-    write_png16(&maps.join("socket.png"), 400, 400, &grey);
+    std::fs::write(maps.join("socket.png"), common::png16(400, 400, &grey)).unwrap();
     let yaml = "name: scanned_socket\nresolution: 0.0001\nsize: [0.04, 0.04]\ngoal: hole\nbase_name: table\n\
                 height_image: socket.png\nheight_scale: 1.0e-5\nregions:\n  - {name: hole, height: 0.005}\n  - {name: housing, height: 0.01}\n";
     let yaml_path = maps.join("scanned_socket.yaml");
@@ -317,8 +307,9 @@ fn fuzzed_bags_never_panic_and_damage_is_caught() {
     use touch_locator::bag::BagError;
     let (_, bytes) = damage_subject();
     let mut rng = touch_locator::rng::Rng::new(2026);
-    let (mut corrupt, mut other) = (0, 0);
+    let (mut corrupt, mut other, mut plotted) = (0, 0, 0);
     let trials = 2000;
+    let plots = std::env::temp_dir().join(format!("touch_locator_fuzz_plots_{}", std::process::id()));
     for i in 0..trials {
         let mut b = bytes.clone();
         let at = (rng.uniform() * b.len() as f64) as usize % b.len();
@@ -338,10 +329,16 @@ fn fuzzed_bags_never_panic_and_damage_is_caught() {
                 // Neither may panic, whatever they say.
                 let _ = touch_locator::bag::info::describe(&bag, b.len());
                 let _ = replay(&bag);
+                // Drawing is the slow part: a dozen of them (each up to nine pictures).
+                if plotted < 12 {
+                    let _ = touch_locator::plot::bag::plot_bag(&bag, &plots);
+                    plotted += 1;
+                }
             }
         }
     }
-    eprintln!("{trials} damaged bags: {corrupt} corrupt, {other} read or refused otherwise");
+    let _ = std::fs::remove_dir_all(&plots);
+    eprintln!("{trials} damaged bags: {corrupt} corrupt, {other} read or refused otherwise ({plotted} plotted)");
     assert!(corrupt * 10 >= trials * 9, "only {corrupt} of {trials} damaged bags were called corrupt");
 }
 
@@ -392,4 +389,42 @@ fn bag_info_counts_undecodable_and_dropped_messages() {
     }
     let text = touch_locator::bag::info::describe(&bag, bytes.len());
     assert!(text.contains("(3 undecodable)") && text.contains("3 UNDECODABLE"), "{text}");
+}
+
+/// Bags whose CRCs are right but whose recorded map or parameters are garbled (a bag is a
+/// file from anywhere): replay, `bag info` and `plot` refuse them or cope, never panic.
+#[test]
+fn bags_with_garbled_metadata_never_panic_replay_info_or_plot() {
+    let path = bags().into_iter().find(|p| p.to_string_lossy().contains("audio_socket_known")).expect("bag");
+    let (_, bag) = load(&path);
+    let mut rng = touch_locator::rng::Rng::new(99);
+    let plots = std::env::temp_dir().join(format!("touch_locator_meta_plots_{}", std::process::id()));
+    let (mut refused, n) = (0, 40);
+    for i in 0..n {
+        let key = ["map_yaml", "params", "goal"][i % 3];
+        let bytes = with_metadata(&bag, key, |text| {
+            let mut b = text.as_bytes().to_vec();
+            for _ in 0..1 + rng.below(3) {
+                let at = rng.below(b.len().max(1));
+                match rng.below(3) {
+                    0 => b.truncate(at),
+                    1 => b.insert(at, b"[{-:9e999,.nan'\n"[rng.below(16)]),
+                    _ => {
+                        if at < b.len() {
+                            b[at] = b"0123456789-.e"[rng.below(13)];
+                        }
+                    }
+                }
+            }
+            String::from_utf8_lossy(&b).into_owned()
+        });
+        let bag = read_bag(&bytes).expect("the rewrite is a whole, valid MCAP");
+        let _ = touch_locator::bag::info::describe(&bag, bytes.len());
+        if replay(&bag).is_err() {
+            refused += 1;
+        }
+        let _ = touch_locator::plot::bag::plot_bag(&bag, &plots);
+    }
+    let _ = std::fs::remove_dir_all(&plots);
+    eprintln!("{n} bags with garbled metadata: replay refused {refused}");
 }

@@ -4,6 +4,8 @@
 //! bag reader's fuzzing is in tests/bags.rs (it needs the committed bags). A case that once
 //! failed belongs in `regressions` below, kept for good.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use touch_locator::msgs::{from_cdr, to_cdr, JointState, LocateHoleGoal, PoseStamped, StringMsg, WrenchStamped};
 use touch_locator::rng::Rng;
@@ -177,6 +179,50 @@ fn map_yaml_parsing() {
         n += 1;
     }
     eprintln!("{n} mutated maps: {loaded} still load");
+}
+
+/// Map height images: mutations of a valid 16-bit greyscale PNG (flips, cuts, splices, and
+/// headers that claim sizes and depths the data does not have). A mutated image that still
+/// loads must give a usable map.
+#[test]
+fn map_image_parsing() {
+    let mut rng = Rng::new(5);
+    let (w, h) = (40u32, 24u32);
+    let grey: Vec<u16> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, i / w);
+            if (x as i32 - 20).pow(2) + (y as i32 - 12).pow(2) < 30 {
+                20
+            } else if (8..32).contains(&x) {
+                100
+            } else {
+                0
+            }
+        })
+        .collect();
+    let png = common::png16(w, h, &grey);
+    let yaml = "name: img\nresolution: 0.001\nsize: [0.04, 0.024]\ngoal: hole\nbase_name: table\nheight_image: h.png\nheight_scale: 0.0001\nregions:\n  - {name: hole, height: 0.002}\n";
+    let sources = |image: Vec<u8>| touch_locator::map::MapSources {
+        path: "/fuzz/img.yaml".into(),
+        yaml: yaml.into(),
+        image: Some(image),
+    };
+    touch_locator::map::Map::from_sources(&sources(png.clone())).expect("the unmutated image loads");
+    let (mut loaded, n) = (0, 5_000);
+    for i in 0..n {
+        let image = if i % 10 == 0 {
+            // A header that lies about the size or the depth.
+            let (cw, ch) = [(w, h), (65_535, 65_535), (22_000, 22_000), (w, h + 1), (0, h)][rng.below(5)];
+            common::with_claimed_size(&png, cw, ch, [1, 2, 4, 8, 16, 32][rng.below(6)])
+        } else {
+            mutate(&mut rng, &png)
+        };
+        if let Ok(map) = touch_locator::map::Map::from_sources(&sources(image)) {
+            assert!(!map.regions.is_empty() && map.goal < map.regions.len());
+            loaded += 1;
+        }
+    }
+    eprintln!("{n} mutated height images: {loaded} still load");
 }
 
 /// Inputs that once failed, kept as regression cases.

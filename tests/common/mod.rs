@@ -1,5 +1,6 @@
 //! What several test files share (cargo builds `tests/common/` into each that says
-//! `mod common;`, and not as a test of its own).
+//! `mod common;`, and not as a test of its own). Not every such file uses every helper.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 
@@ -34,4 +35,30 @@ pub fn recording_pair(
     let pair = touch_locator::sim::pair::Pair::new(&sim, params.clone()).unwrap();
     let (goal, z0) = sim_goal(&map, "audio_socket", true).unwrap();
     (pair, goal, z0, map, params)
+}
+
+/// A 16-bit greyscale PNG of `w` × `h` pixels (`grey` row by row), as a map's height image.
+pub fn png16(w: u32, h: u32, grey: &[u16]) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, w, h);
+    enc.set_color(png::ColorType::Grayscale);
+    enc.set_depth(png::BitDepth::Sixteen);
+    let mut wr = enc.write_header().expect("header");
+    let bytes: Vec<u8> = grey.iter().flat_map(|g| g.to_be_bytes()).collect();
+    wr.write_image_data(&bytes).expect("data");
+    wr.finish().expect("end");
+    out
+}
+
+/// `png` with its header's size replaced (and the header's CRC made right again), the rest
+/// of the file as it was: an image that claims to be larger than its data.
+pub fn with_claimed_size(png: &[u8], w: u32, h: u32, bit_depth: u8) -> Vec<u8> {
+    let mut b = png.to_vec();
+    // Signature (8), IHDR length (4), "IHDR" (4), width, height, depth, ...; CRC over type+data.
+    b[16..20].copy_from_slice(&w.to_be_bytes());
+    b[20..24].copy_from_slice(&h.to_be_bytes());
+    b[24] = bit_depth;
+    let crc = crc32fast::hash(&b[12..29]);
+    b[29..33].copy_from_slice(&crc.to_be_bytes());
+    b
 }
