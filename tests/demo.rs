@@ -102,3 +102,35 @@ fn demo_stops_its_children_on_sigint() {
     assert!(processes_with("--seed 4103 ").is_empty(), "the sim left running");
     assert!(processes_with("clearance:=0.0051").is_empty(), "the node left running");
 }
+
+/// A recording that leaves no bag is an error, naming the folder: the demo records into a
+/// folder it can see but the node cannot write (a read-only bind mount, in a mount namespace
+/// of the test's own; skipped where `unshare -m` is not allowed). `--verbose` logs to the
+/// terminal: otherwise the demo's own log file, in the same folder, is refused first (a clear
+/// error of its own, "log file …: Read-only file system").
+#[test]
+fn demo_says_so_when_no_bag_was_written() {
+    if outside_private_netns() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    let probe = Command::new("unshare").args(["-m", "true"]).status();
+    if !probe.is_ok_and(|s| s.success()) {
+        eprintln!("skipped: no mount namespace here (unshare -m)");
+        return;
+    }
+    let inner = demo(64, &["--verbose", "--seed", "4104", "--max-touches", "1", "--record-dir", d]);
+    let mut c = Command::new("unshare");
+    c.args(["-m", "sh", "-c", r#"mount --bind "$1" "$1" && mount -o remount,bind,ro "$1" "$1" && shift && exec "$@""#, "sh", d])
+        .arg(inner.get_program())
+        .args(inner.get_args())
+        .envs(inner.get_envs().filter_map(|(k, v)| Some((k, v?))))
+        .stdin(Stdio::null());
+    let out = c.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "the demo exited 0 without a bag: {err}");
+    assert!(err.contains(&format!("no bag was written to {d}")), "{err}");
+    assert!(std::fs::read_dir(d).unwrap().next().is_none(), "the folder stayed empty");
+    assert!(processes_with("--seed 4104").is_empty(), "the sim is still running");
+}
