@@ -122,11 +122,18 @@ fn demo_says_so_when_no_bag_was_written() {
     }
     let inner = demo(64, &["--verbose", "--seed", "4104", "--max-touches", "1", "--record-dir", d]);
     let mut c = Command::new("unshare");
-    c.args(["-m", "sh", "-c", r#"mount --bind "$1" "$1" && mount -o remount,bind,ro "$1" "$1" && shift && exec "$@""#, "sh", d])
-        .arg(inner.get_program())
-        .args(inner.get_args())
-        .envs(inner.get_envs().filter_map(|(k, v)| Some((k, v?))))
-        .stdin(Stdio::null());
+    c.args([
+        "-m",
+        "sh",
+        "-c",
+        r#"mount --bind "$1" "$1" && mount -o remount,bind,ro "$1" "$1" && shift && exec "$@""#,
+        "sh",
+        d,
+    ])
+    .arg(inner.get_program())
+    .args(inner.get_args())
+    .envs(inner.get_envs().filter_map(|(k, v)| Some((k, v?))))
+    .stdin(Stdio::null());
     let out = c.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "the demo exited 0 without a bag: {err}");

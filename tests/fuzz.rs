@@ -151,6 +151,10 @@ fn params_file_parsing() {
     let _ = touch_locator::params::params_from_text(&deep, "deep.yaml", "touch_locator");
     let nested = "[".repeat(2_000);
     let _ = touch_locator::params::params_from_text(&nested, "nested.yaml", "touch_locator");
+    // Deep nesting is refused before the (quadratic) YAML parser runs: a bag's params too.
+    let deep = format!("touch_locator:\n  ros__parameters:\n    sigma_d: {}", "[".repeat(200_000));
+    let e = touch_locator::params::params_from_text(&deep, "deep.yaml", "touch_locator").unwrap_err().to_string();
+    assert!(e.contains("deep.yaml") && e.contains("nested deeper than 64 levels at line 3"), "{e}");
     eprintln!("{n} params files read or refused");
 }
 

@@ -175,7 +175,7 @@ pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, String> {
         return Err("not a regular file".into());
     }
     if meta.len() > cap {
-        return Err(format!("{} bytes, more than the {cap} a map file may have", meta.len()));
+        return Err(format!("{} bytes, more than the {cap} this file may have", meta.len()));
     }
     // Opened without blocking (O_NONBLOCK), and the opened file checked again: a FIFO swapped
     // in after the check above cannot block the node.
@@ -187,7 +187,7 @@ pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, String> {
     let mut bytes = Vec::new();
     file.take(cap + 1).read_to_end(&mut bytes).map_err(|e| e.to_string())?;
     if bytes.len() as u64 > cap {
-        return Err(format!("more than the {cap} bytes a map file may have"));
+        return Err(format!("more than the {cap} bytes this file may have"));
     }
     Ok(bytes)
 }
@@ -246,7 +246,8 @@ pub(super) fn load(path: &Path) -> Result<Map, MapError> {
 
 pub(super) fn parse(sources: &MapSources, budget: LoadBudget<'_>) -> Result<Map, MapError> {
     let (text, file) = (sources.yaml.as_str(), sources.path.as_path());
-    check_nesting(text).map_err(|reason| MapError::Syntax { file: file.into(), reason })?;
+    check_nesting(text)
+        .map_err(|reason| MapError::Syntax { file: file.into(), reason: format!("not a valid map file: {reason}") })?;
     let spec: MapFile =
         serde_yaml::from_str(text).map_err(|e| MapError::Syntax { file: file.into(), reason: without_content(&e) })?;
     let err = |field: &str, reason: String| MapError::Field { file: file.into(), field: field.into(), reason };
@@ -549,9 +550,10 @@ fn assemble(
 /// the depth (100 000 levels took 36 s).
 const MAX_NESTING: usize = 64;
 
-/// An error if `text` nests collections deeper than [`MAX_NESTING`]. It overestimates (a
+/// An error if YAML `text` nests collections deeper than [`MAX_NESTING`] (maps, and the
+/// params files a bag or an operator gives, are checked before serde_yaml sees them). It overestimates (a
 /// bracket inside a plain scalar counts), which only matters for maps no one writes.
-fn check_nesting(text: &str) -> Result<(), String> {
+pub fn check_nesting(text: &str) -> Result<(), String> {
     let (mut flow, mut deepest) = (0usize, 0usize);
     for (n, line) in text.lines().enumerate() {
         let body = line.trim_start();
@@ -578,10 +580,7 @@ fn check_nesting(text: &str) -> Result<(), String> {
         }
         deepest = deepest.max(dashes + (line.len() - body.len()) / 2);
         if deepest > MAX_NESTING {
-            return Err(format!(
-                "not a valid map file: collections nested deeper than {MAX_NESTING} levels at line {}",
-                n + 1
-            ));
+            return Err(format!("collections nested deeper than {MAX_NESTING} levels at line {}", n + 1));
         }
     }
     Ok(())

@@ -11,7 +11,9 @@ mod file;
 mod shape;
 
 pub use cellset::{Cell, CellSet};
-pub use file::{read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES};
+pub use file::{
+    check_nesting as check_yaml_nesting, read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES,
+};
 pub use shape::Shape;
 
 use nalgebra::{Rotation3, Vector2};

@@ -44,12 +44,15 @@ pub fn params_from_text(text: &str, file: &str, node_name: &str) -> Result<Vec<(
 }
 
 fn load(path: &Path, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
+    // A regular file of a params file's size (a FIFO or /dev/zero cannot hold the start-up).
+    let bytes = crate::map::read_capped(path, crate::map::MAX_YAML_BYTES).map_err(|e| format!("{file}: {e}"))?;
+    let text = String::from_utf8(bytes).map_err(|_| format!("{file}: not UTF-8 text"))?;
     parse(&text, file, node_name)
 }
 
 fn parse(text: &str, file: &str, node_name: &str) -> Result<Vec<(String, ParameterValue)>, String> {
     let file = file.to_string();
+    crate::map::check_yaml_nesting(text).map_err(|e| format!("{file}: not a params file: {e}"))?;
     let root: Value = serde_yaml::from_str(text).map_err(|e| format!("{file}: not YAML: {e}"))?;
     let Value::Mapping(root) = root else {
         return Err(format!("{file}: expected a mapping of node names at the top"));

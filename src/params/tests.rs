@@ -303,6 +303,9 @@ fn params_file_errors_name_the_file_and_the_parameter() {
     }
     let err = load_params_file("/nonexistent/p.yaml", "touch_locator").unwrap_err().to_string();
     assert!(err.starts_with("/nonexistent/p.yaml: "), "{err}");
+    // A device or a FIFO is refused before it is read (/dev/zero never ends; a FIFO blocks).
+    let err = load_params_file("/dev/zero", "touch_locator").unwrap_err().to_string();
+    assert_eq!(err, "/dev/zero: not a regular file");
 
     // Values are checked when applied, naming the file.
     let f = yaml_file("touch_locator:\n  ros__parameters:\n    sigma_d: high\n");
