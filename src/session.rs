@@ -81,6 +81,8 @@ pub enum SessionEvent {
     Resumed {
         paused_s: f64,
     },
+    /// Set this stiffness on the controller; answer with [`Session::on_stiffness_ack`].
+    Stiffness(crate::touch::StiffnessRequest),
     Finished(GoalResult),
 }
 
@@ -98,6 +100,9 @@ pub struct GoalSpec {
     /// Sensor pauses (faults ridden through) allowed in the goal before it ends SENSOR_FAULT.
     pub max_sensor_pauses: u32,
     pub seed: u64,
+    /// The controller's stiffness call, as the messages name it (empty: stiffness travels in
+    /// the setpoints, nothing is called).
+    pub stiffness_call: String,
 }
 
 /// Safe height above the highest face of the map for travelling (m): default and range.
@@ -161,6 +166,9 @@ pub struct Session {
     /// Sensor pauses so far, and how many the goal may have.
     pauses: u32,
     max_pauses: u32,
+    /// The controller's stiffness call (for messages), and its last refusal.
+    stiffness_call: String,
+    stiffness_refusal: Option<String>,
 }
 
 impl Session {
@@ -188,6 +196,8 @@ impl Session {
             pose_unusable: None,
             pauses: 0,
             max_pauses: spec.max_sensor_pauses,
+            stiffness_call: spec.stiffness_call.clone(),
+            stiffness_refusal: None,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events)?;
@@ -209,6 +219,7 @@ impl Session {
         self.search.retune(search.sigma_d, search.n_d, search.max_touches)?;
         let mut machine = TouchMachine::new(touch)?;
         machine.on_pose(self.last_pose, now_s);
+        machine.keep_stiffness_of(&self.touch);
         self.touch = machine;
         Ok(())
     }
@@ -301,6 +312,15 @@ impl Session {
         self.collect(out, now_s)
     }
 
+    /// The controller's answer to the last [`SessionEvent::Stiffness`]: taken, or refused
+    /// with the controller's reason (or the caller's, when the call failed).
+    pub fn on_stiffness_ack(&mut self, answer: Result<(), String>, now_s: f64) -> Vec<SessionEvent> {
+        let ok = answer.is_ok();
+        self.stiffness_refusal = answer.err();
+        let out = self.touch.on_stiffness_ack(ok, now_s);
+        self.collect(out, now_s)
+    }
+
     /// Cancel: retract to the safe height, then CANCELED.
     pub fn cancel(&mut self, now_s: f64) -> Vec<SessionEvent> {
         let mut events = Vec::new();
@@ -326,6 +346,9 @@ impl Session {
         if let Some(sp) = out.setpoint {
             events.push(SessionEvent::Setpoint(sp));
         }
+        if let Some(k) = out.stiffness {
+            events.push(SessionEvent::Stiffness(k));
+        }
         for ev in out.events {
             match ev {
                 Event::Done(TouchResult::Contact(c)) => {
@@ -341,10 +364,19 @@ impl Session {
                 ),
                 Event::Tripped(trip) => {
                     let (outcome, mut msg) = trip_result(trip, self.pose_unusable.as_ref());
+                    if let Trip::StiffnessRefused { .. } | Trip::StiffnessTimeout { .. } = trip {
+                        msg = self.stiffness_message(trip, msg);
+                    }
                     let grace_s = self.tuning.1.sensor_grace_s;
-                    if grace_s > 0.0
-                        && !matches!(trip, Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. })
-                    {
+                    let clears = !matches!(
+                        trip,
+                        Trip::Force { .. }
+                            | Trip::Blocked { .. }
+                            | Trip::SignInverted { .. }
+                            | Trip::StiffnessRefused { .. }
+                            | Trip::StiffnessTimeout { .. }
+                    );
+                    if grace_s > 0.0 && clears {
                         msg += &format!(" (it did not clear within sensor_grace, {grace_s} s)");
                     }
                     self.finish(outcome, msg, now_s, events);
@@ -441,6 +473,17 @@ impl Session {
     }
 }
 
+impl Session {
+    /// A stiffness trip's message with the controller's call and its reason.
+    fn stiffness_message(&self, trip: Trip, what: String) -> String {
+        let call = &self.stiffness_call;
+        match (trip, &self.stiffness_refusal) {
+            (Trip::StiffnessRefused { .. }, Some(why)) => format!("{call}: {what}: {why}; holding position"),
+            _ => format!("{call}: {what}; holding position"),
+        }
+    }
+}
+
 /// The outcome and message of a tripped touch; `pose_unusable` says which pose input gave no
 /// pose and why, when it did not.
 fn trip_result(trip: Trip, pose_unusable: Option<&(&'static str, String)>) -> (GoalOutcome, String) {
@@ -475,6 +518,16 @@ fn trip_result(trip: Trip, pose_unusable: Option<&(&'static str, String)>) -> (G
                         -force_sign
                     ),
                 ),
+                Trip::StiffnessRefused { compliant } => {
+                    (GoalOutcome::SensorFault, format!("the controller refused the {}", stiffness_name(compliant)))
+                }
+                Trip::StiffnessTimeout { compliant, waited_s } => (
+                    GoalOutcome::SensorFault,
+                    format!(
+                        "the controller did not take the {} within {waited_s:.1} s (is it running, under that name?)",
+                        stiffness_name(compliant)
+                    ),
+                ),
                 Trip::RetractShort { height_m, short_m } => (
                     GoalOutcome::SensorFault,
                     format!(
@@ -484,5 +537,13 @@ fn trip_result(trip: Trip, pose_unusable: Option<&(&'static str, String)>) -> (G
                         short_m * 1000.0
                     ),
                 ),
+    }
+}
+
+fn stiffness_name(compliant: bool) -> &'static str {
+    if compliant {
+        "soft normal stiffness for the descent"
+    } else {
+        "travel stiffness"
     }
 }

@@ -129,6 +129,8 @@ fn collect(outputs: Vec<Output>, t: f64, produced: &mut Produced, result: &mut O
                 push(Role::ImpedanceSetpoint, compare::impedance_setpoint(&setpoint));
             }
             Output::Touch(msg) => push(Role::Touches, compare::touch(&msg)),
+            // Not recorded (the profiles that ask are not wired to the node yet).
+            Output::Stiffness(_) => {}
             Output::SearchRegion(grid) => push(Role::SearchRegion, compare::grid(&grid)),
             Output::Feedback(msg) => push(Role::Feedback, compare::feedback(&msg)),
             Output::Result(msg) => {

@@ -155,6 +155,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
         orientation: tcp,
         clearance_m: p.clearance_m,
         max_sensor_pauses: p.max_sensor_pauses,
+        stiffness_call: String::new(),
         seed,
     })
 }
@@ -225,5 +226,47 @@ mod tests {
         check(LocateHoleGoal { base_height: 0.095, ..goal() }, "below the top face");
         check(LocateHoleGoal { base_height: f64::INFINITY, ..goal() }, "base_height");
         check(LocateHoleGoal { max_touches: 1_000_000, ..goal() }, "max_touches");
+    }
+
+    /// A goal whose controller takes stiffness by a call: the session asks for it before
+    /// the first move, and a refusal ends the goal SENSOR_FAULT naming the call and the
+    /// controller's reason; an unanswered call names the call and the wait.
+    #[test]
+    fn a_refused_or_unanswered_stiffness_call_ends_the_goal_naming_the_call() {
+        use crate::session::{Session, SessionEvent};
+        use crate::touch::{PoseSample, StiffnessMode};
+        let mut spec = spec_of(&goal(), &params(), &mut FileMaps::default()).unwrap();
+        spec.touch.stiffness_mode = StiffnessMode::Acknowledged { settle_s: 0.1, timeout_s: 0.5 };
+        spec.stiffness_call = "franka_example: service /c/set_cartesian_stiffness".into();
+        let pose =
+            PoseSample { stamp_s: 0.0, position: nalgebra::Point3::new(0.45, 0.0, 0.2), orientation: spec.orientation };
+        let result = |events: &[SessionEvent]| {
+            events.iter().find_map(|e| if let SessionEvent::Finished(r) = e { Some(r.clone()) } else { None })
+        };
+        let (mut session, events) = Session::start(spec.clone(), pose, 0.0).unwrap();
+        assert!(events.iter().any(|e| matches!(e, SessionEvent::Stiffness(k) if !k.compliant)), "{events:?}");
+        let events = session.on_stiffness_ack(Err("Cartesian stiffness must contain 6 finite values".into()), 0.01);
+        let r = result(&events).expect("ended");
+        assert_eq!(r.outcome, crate::session::GoalOutcome::SensorFault);
+        assert!(r.message.starts_with("franka_example: service /c/set_cartesian_stiffness: "), "{}", r.message);
+        assert!(r.message.contains("refused the travel stiffness: Cartesian stiffness must"), "{}", r.message);
+        assert!(!r.message.contains("sensor_grace"), "{}", r.message);
+
+        let (mut session, _) = Session::start(spec, pose, 0.0).unwrap();
+        let mut ended = None;
+        for i in 1..=600 {
+            let t = i as f64 * 0.001;
+            session.on_pose(PoseSample { stamp_s: t, ..pose }, t);
+            let zero = nalgebra::Vector3::zeros();
+            session.on_wrench(crate::touch::WrenchSample { stamp_s: t, force: zero, torque: zero }, t);
+            ended = ended.or_else(|| result(&session.tick(t)));
+        }
+        let r = ended.expect("timed out");
+        assert!(
+            r.message
+                .contains("/c/set_cartesian_stiffness: the controller did not take the travel stiffness within 0.5 s"),
+            "{}",
+            r.message
+        );
     }
 }

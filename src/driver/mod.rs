@@ -79,6 +79,9 @@ pub enum Input {
     Shutdown,
     /// The parameters in force changed (validated by [`NodeParams::set`]).
     Params(NodeParams),
+    /// The controller's answer to the last [`Output::Stiffness`]: taken, or refused (its
+    /// reason, or why the call failed).
+    StiffnessAck(Result<(), String>),
 }
 
 /// What an operator wants to see in the log; the pump logs them.
@@ -126,6 +129,9 @@ pub enum Notice {
 pub enum Output {
     /// The goal was accepted: the pump accepts it on the action server.
     Accepted,
+    /// Set this stiffness on the controller, as its profile says, and answer with
+    /// [`Input::StiffnessAck`].
+    Stiffness(crate::touch::StiffnessRequest),
     /// The goal was rejected (another one runs).
     Rejected {
         reason: String,
@@ -232,6 +238,12 @@ impl Driver {
             Input::Cancel => self.on_cancel(now),
             Input::Shutdown => self.on_shutdown(now),
             Input::Params(p) => self.on_params(p, now),
+            Input::StiffnessAck(answer) => {
+                if let State::Running(r) = &mut self.state {
+                    let events = r.session.on_stiffness_ack(answer, now.as_secs_f64());
+                    self.emit(events, now, false);
+                }
+            }
         }
         std::mem::take(&mut self.out)
     }
@@ -535,6 +547,7 @@ impl Driver {
                     }
                 }
                 SessionEvent::Resumed { paused_s } => self.out.push(Output::Notice(Notice::Resumed { paused_s })),
+                SessionEvent::Stiffness(k) => self.out.push(Output::Stiffness(k)),
                 SessionEvent::Finished(r) => self.finished(&r, now),
                 SessionEvent::ContactDetected { normal_force_n, .. } => {
                     self.out.push(Output::Notice(Notice::ContactDetected { normal_force_n }))

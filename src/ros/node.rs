@@ -425,6 +425,9 @@ async fn send(
             }
             Output::Record(r) => log_bag(sink.apply(r)),
             Output::Notice(n) => log_notice(&n, active.as_ref()),
+            // Only a controller profile that sets stiffness by a call asks (none is wired to
+            // the node yet: the generic profile sends stiffness in every setpoint).
+            Output::Stiffness(k) => warn!("stiffness request with no controller call to make: {k:?}"),
         }
     }
 }

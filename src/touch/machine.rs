@@ -1,9 +1,9 @@
 //! The touch state machine: phases, transitions and guards.
 
 use super::motion::{self, at_height, height, Compliance, Pose, Segment};
-use super::params::{ParamError, TouchParams};
+use super::params::{ParamError, StiffnessMode, TouchParams};
 use super::{Contact, Event, Output, PhaseKind, PoseSample, Signal, TouchError, TouchRequest, TouchResult, Trip};
-use super::{Setpoint, WrenchSample};
+use super::{Setpoint, StiffnessRequest, WrenchSample};
 use nalgebra::Vector3;
 use tracing::debug;
 
@@ -52,6 +52,15 @@ enum Phase {
         trip: Trip,
         hold: Pose,
     },
+    /// Holding `hold` while the controller takes the stiffness for `want` (asked at `t0_s`,
+    /// answered at `acked_s`); `next` follows `settle_s` after the answer.
+    Stiffen {
+        hold: Pose,
+        want: Compliance,
+        next: AfterStiffen,
+        t0_s: f64,
+        acked_s: Option<f64>,
+    },
     /// A guard fired that may clear (an input stale or invalid, a retract not followed):
     /// holding `hold` since `since_s`, for up to `sensor_grace_s`; then `resume`, or the trip.
     Paused {
@@ -60,6 +69,17 @@ enum Phase {
         since_s: f64,
         resume: Resume,
     },
+}
+
+/// What a stiffness change is made for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum AfterStiffen {
+    /// The rise that starts a touch (stiff).
+    Rise,
+    /// The compliant descent from the hold.
+    Descend,
+    /// The retract after a contact or no contact (stiff), ending in this result.
+    Retract(TouchResult),
 }
 
 /// How a paused touch carries on once its inputs are fresh again.
@@ -87,6 +107,7 @@ impl Phase {
             Phase::Done { .. } => PhaseKind::Done,
             Phase::Tripped { .. } => PhaseKind::Tripped,
             Phase::Paused { .. } => PhaseKind::Paused,
+            Phase::Stiffen { .. } => PhaseKind::Stiffen,
         }
     }
 
@@ -106,6 +127,8 @@ impl Phase {
             Phase::Release { hold, .. } | Phase::Tripped { hold, .. } | Phase::Paused { hold, .. } => {
                 Some((*hold, Compliance::Compliant))
             }
+            // The setpoint keeps the stiffness in force until the controller has the new one.
+            Phase::Stiffen { hold, want, .. } => Some((*hold, want.other())),
         }
     }
 }
@@ -145,6 +168,8 @@ pub struct TouchMachine {
     normal_force_n: f64,
     /// Since when the force along n has been at −threshold or below while descending.
     wrong_way_since_s: Option<f64>,
+    /// The stiffness the controller acknowledged last ([`StiffnessMode::Acknowledged`]).
+    applied: Option<Compliance>,
 }
 
 impl TouchMachine {
@@ -159,6 +184,7 @@ impl TouchMachine {
             pose: None,
             normal_force_n: 0.0,
             wrong_way_since_s: None,
+            applied: None,
         })
     }
 
@@ -208,14 +234,57 @@ impl TouchMachine {
             return Err(TouchError::OutsideWorkspace([above.x, above.y, above.z]));
         }
         let from = Pose { position: pose.position, orientation: pose.orientation };
-        let to = Pose { position: at_height(&from.position, &req.normal, req.safe_height_m), ..from };
         self.active = Some(Active { req, started_s: now_s, bias: Vector3::zeros(), commanded: from });
         self.normal_force_n = 0.0;
-        let seg = self.segment(from, to, now_s, self.params.travel_speed_mps);
         let mut out = Output::default();
-        self.enter(Phase::Rise { seg }, &mut out);
+        let next = self.stiffen(from, Compliance::Stiff, AfterStiffen::Rise, now_s).unwrap_or_else(|| self.rise(now_s));
+        self.enter(next, &mut out);
         self.emit(now_s, &mut out);
         Ok(out)
+    }
+
+    /// Takes over the stiffness the controller acknowledged to `prev` (the machine of the
+    /// touch before), unless the stiffness values differ: then the next change asks anew.
+    pub fn keep_stiffness_of(&mut self, prev: &TouchMachine) {
+        let (a, b) = (&self.params, &prev.params);
+        let same = a.normal_stiffness_n_per_m == b.normal_stiffness_n_per_m
+            && a.lateral_stiffness_n_per_m == b.lateral_stiffness_n_per_m
+            && a.rotational_stiffness_nm_per_rad == b.rotational_stiffness_nm_per_rad
+            && a.damping_ratio == b.damping_ratio;
+        self.applied = if same { prev.applied } else { None };
+    }
+
+    /// The controller's answer to the last [`Output::stiffness`]: `ok` when it took it. The
+    /// touch moves on `settle_s` later; a refusal trips. An answer nobody waits for (after a
+    /// cancel, say) is ignored.
+    pub fn on_stiffness_ack(&mut self, ok: bool, now_s: f64) -> Output {
+        let mut out = Output::default();
+        if let Phase::Stiffen { want, acked_s: acked @ None, .. } = &mut self.phase {
+            let want = *want;
+            if ok {
+                *acked = Some(now_s);
+                self.applied = Some(want);
+            } else {
+                self.applied = None;
+                self.trip(Trip::StiffnessRefused { compliant: want == Compliance::Compliant }, now_s, &mut out);
+            }
+        }
+        out
+    }
+
+    /// The rise along n from the measured pose to exactly the safe height.
+    fn rise(&self, now_s: f64) -> Phase {
+        let Some(a) = self.active else { return Phase::Idle };
+        let from = Pose { position: self.measured().position, orientation: self.measured().orientation };
+        let to = Pose { position: at_height(&from.position, &a.req.normal, a.req.safe_height_m), ..from };
+        Phase::Rise { seg: self.segment(from, to, now_s, self.params.travel_speed_mps) }
+    }
+
+    /// A hold at `hold` while the controller takes `want`, when it takes stiffness by an
+    /// acknowledged call and does not have `want` already; `None`: go on at once.
+    fn stiffen(&self, hold: Pose, want: Compliance, next: AfterStiffen, now_s: f64) -> Option<Phase> {
+        let StiffnessMode::Acknowledged { .. } = self.params.stiffness_mode else { return None };
+        (self.applied != Some(want)).then_some(Phase::Stiffen { hold, want, next, t0_s: now_s, acked_s: None })
     }
 
     /// Leaves the current motion and retracts to the safe height, then `Done(Canceled)`.
@@ -366,10 +435,27 @@ impl TouchMachine {
                     let to = Pose { position: at_height(&hold.position, &n, a.req.approach_until_m), ..*hold };
                     Phase::Approach { seg: self.segment(*hold, to, now_s, p.travel_speed_mps) }
                 } else {
-                    self.descend(*hold, now_s)
+                    self.to_descent(*hold, now_s)
                 }
             }
-            Phase::Approach { seg } if seg.finished(now_s) => self.descend(seg.to, now_s),
+            Phase::Approach { seg } if seg.finished(now_s) => self.to_descent(seg.to, now_s),
+            Phase::Stiffen { t0_s, acked_s: None, want, .. } => match self.params.stiffness_mode {
+                StiffnessMode::Acknowledged { timeout_s, .. } if now_s >= t0_s + timeout_s => {
+                    let trip =
+                        Trip::StiffnessTimeout { compliant: *want == Compliance::Compliant, waited_s: now_s - t0_s };
+                    self.trip(trip, now_s, out);
+                    return true;
+                }
+                _ => return false,
+            },
+            Phase::Stiffen { hold, next, acked_s: Some(acked_s), .. } => match self.params.stiffness_mode {
+                StiffnessMode::Acknowledged { settle_s, .. } if now_s < acked_s + settle_s => return false,
+                _ => match *next {
+                    AfterStiffen::Rise => self.rise(now_s),
+                    AfterStiffen::Descend => self.descend(*hold, now_s),
+                    AfterStiffen::Retract(then) => self.retract(then, now_s),
+                },
+            },
             Phase::Descend { seg } => {
                 let tcp_m = height(&self.measured().position, &n);
                 if tcp_m <= bottom_m {
@@ -381,10 +467,12 @@ impl TouchMachine {
                     return false;
                 }
             }
-            Phase::Release { t0_s, contact, measured: true, .. }
+            Phase::Release { t0_s, contact, measured: true, hold }
                 if self.normal_force_n <= 0.5 * p.force_threshold_n || now_s >= t0_s + p.release_s =>
             {
-                self.retract(TouchResult::Contact(*contact), now_s)
+                let then = TouchResult::Contact(*contact);
+                self.stiffen(*hold, Compliance::Stiff, AfterStiffen::Retract(then), now_s)
+                    .unwrap_or_else(|| self.retract(then, now_s))
             }
             Phase::Retract { seg, then } if seg.finished(now_s) => {
                 let tcp_m = height(&self.measured().position, &n);
@@ -408,6 +496,12 @@ impl TouchMachine {
         };
         self.enter(next, out);
         true
+    }
+
+    /// The descent from `from`, once the controller has the soft normal stiffness.
+    fn to_descent(&self, from: Pose, now_s: f64) -> Phase {
+        self.stiffen(from, Compliance::Compliant, AfterStiffen::Descend, now_s)
+            .unwrap_or_else(|| self.descend(from, now_s))
     }
 
     /// The slow, compliant part of the descent, from `from` to the equilibrium's lowest point.
@@ -459,7 +553,9 @@ impl TouchMachine {
         let hold = match trip {
             Trip::Force { .. } | Trip::Blocked { .. } | Trip::SignInverted { .. } => self.backoff(),
             Trip::Stale { .. } | Trip::Invalid { .. } => self.measured(),
-            Trip::RetractShort { .. } => self.active.map_or_else(|| self.measured(), |a| a.commanded),
+            Trip::RetractShort { .. } | Trip::StiffnessRefused { .. } | Trip::StiffnessTimeout { .. } => {
+                self.active.map_or_else(|| self.measured(), |a| a.commanded)
+            }
         };
         // A broken clock is not a fault that clears: it trips at once (a pause needs time).
         let clears = matches!(trip, Trip::Stale { .. } | Trip::Invalid { what: Signal::Wrench | Signal::Pose });
@@ -624,6 +720,13 @@ impl TouchMachine {
         match &next {
             Phase::Done { result, .. } => out.events.push(Event::Done(*result)),
             Phase::Tripped { trip, .. } => out.events.push(Event::Tripped(*trip)),
+            Phase::Stiffen { hold, want, .. } => {
+                let normal = self.active.map_or_else(Vector3::z_axis, |a| a.req.normal);
+                let sp = motion::setpoint(&self.params, hold, &normal, *want);
+                let compliant = *want == Compliance::Compliant;
+                out.stiffness =
+                    Some(StiffnessRequest { stiffness: sp.stiffness, damping_ratio: sp.damping_ratio, compliant });
+            }
             _ => {}
         }
         self.phase = next;

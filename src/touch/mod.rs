@@ -20,7 +20,7 @@ mod params;
 
 pub use machine::{TouchMachine, SIGN_INVERTED_FOR_S};
 pub use motion::{Pose, Setpoint};
-pub use params::{tunable, ParamError, TouchParams, Workspace};
+pub use params::{tunable, ParamError, StiffnessMode, TouchParams, Workspace};
 
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 
@@ -120,6 +120,10 @@ pub enum Trip {
     /// height (at `height_m`): the arm does not follow the equilibrium (controller not
     /// running, or the probe caught). The equilibrium stays at the safe height.
     RetractShort { height_m: f64, short_m: f64 },
+    /// The controller refused the stiffness asked for (the caller has its reason).
+    StiffnessRefused { compliant: bool },
+    /// The controller did not answer the stiffness call within the profile's timeout.
+    StiffnessTimeout { compliant: bool, waited_s: f64 },
 }
 
 /// The phases, as shown in feedback and logs.
@@ -136,6 +140,8 @@ pub enum PhaseKind {
     Tripped,
     /// Holding while a fault may clear (stale or invalid input, a retract not followed).
     Paused,
+    /// Holding while the controller takes a new stiffness.
+    Stiffen,
 }
 
 /// Something that happened while handling an input.
@@ -161,6 +167,18 @@ pub enum Event {
 pub struct Output {
     pub setpoint: Option<Setpoint>,
     pub events: Vec<Event>,
+    /// Set this stiffness on the controller and answer with
+    /// [`TouchMachine::on_stiffness_ack`] ([`StiffnessMode::Acknowledged`] only).
+    pub stiffness: Option<StiffnessRequest>,
+}
+
+/// A stiffness for the controller: the diagonal in the base frame axes (x, y, z, rx, ry, rz)
+/// as in [`Setpoint`], and whether it is the soft normal one (descending) or the stiff one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffnessRequest {
+    pub stiffness: [f64; 6],
+    pub damping_ratio: [f64; 6],
+    pub compliant: bool,
 }
 
 /// Misuse of the sans-IO interface, or a request that cannot be run.

@@ -37,6 +37,16 @@ pub(super) enum Compliance {
     Compliant,
 }
 
+impl Compliance {
+    /// The other one.
+    pub fn other(self) -> Compliance {
+        match self {
+            Compliance::Stiff => Compliance::Compliant,
+            Compliance::Compliant => Compliance::Stiff,
+        }
+    }
+}
+
 /// Builds the setpoint for `pose`, passing it through the workspace limiter.
 pub(super) fn setpoint(params: &TouchParams, pose: &Pose, normal: &Unit<Vector3<f64>>, c: Compliance) -> Setpoint {
     let (position, clamped) = params.workspace.clamp(&pose.position);

@@ -88,6 +88,21 @@ pub struct TouchParams {
     /// `external_wrench_in_base_frame` does (libfranka `O_F_ext_hat_K`: "Forces applied by the
     /// robot to the environment are positive"; franka_ros2 copies it unchanged), the default.
     pub force_sign: f64,
+    /// How the controller takes stiffness (set by the controller profile, not a parameter).
+    pub stiffness_mode: StiffnessMode,
+}
+
+/// How the Cartesian impedance controller takes its stiffness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StiffnessMode {
+    /// In every setpoint (the generic `~/impedance_setpoint`): nothing to wait for.
+    InSetpoint,
+    /// Through a call the controller answers (a service, a parameter set): before each
+    /// descent (the soft normal stiffness) and before the travel after it (the stiff one),
+    /// the machine asks ([`super::Output::stiffness`]) and holds until
+    /// [`super::TouchMachine::on_stiffness_ack`], then `settle_s` more (the controller's own
+    /// filter) before it moves on; no answer within `timeout_s` trips.
+    Acknowledged { settle_s: f64, timeout_s: f64 },
 }
 
 /// The operator-tunable fields: ROS name, unit and range, owned here once.
@@ -150,6 +165,7 @@ impl TouchParams {
             max: Point3::new(Workspace::DEFAULT_MAX_M[0], Workspace::DEFAULT_MAX_M[1], Workspace::DEFAULT_MAX_M[2]),
         },
         force_sign: -1.0,
+        stiffness_mode: StiffnessMode::InSetpoint,
     };
 }
 
@@ -192,6 +208,13 @@ impl TouchParams {
         SENSOR_GRACE.real(self.sensor_grace_s)?;
         self.validate_workspace()?;
         FORCE_SIGN.real(self.force_sign)?;
+        if let StiffnessMode::Acknowledged { settle_s, timeout_s } = self.stiffness_mode {
+            if !(settle_s.is_finite() && settle_s >= 0.0 && timeout_s.is_finite() && timeout_s > 0.0) {
+                let reason =
+                    format!("stiffness settle {settle_s} s and timeout {timeout_s} s must be finite, ≥ 0 and > 0");
+                return Err(ParamError { name: "controller", reason });
+            }
+        }
         Ok(())
     }
 

@@ -449,3 +449,111 @@ fn a_descent_below_the_workspace_is_timed_by_the_clamped_motion() {
     assert!(k.now_s < (0.21 - floor) / p.approach_speed_mps + p.arrival_timeout_s + 1.0, "at {} s", k.now_s);
     assert!(k.tcp.z >= floor - 1e-9, "below the workspace: {}", k.tcp.z);
 }
+
+/// A controller that takes stiffness by a call: each change is asked for once and the touch
+/// holds until the answer and `settle_s` after it. The first touch asks three times (stiff
+/// to rise, soft to descend, stiff to retract); a touch that keeps the controller's
+/// stiffness from the one before asks twice. No descent runs before the soft stiffness was
+/// acknowledged; the setpoints meanwhile keep the stiffness in force.
+#[test]
+fn an_acknowledged_stiffness_is_asked_before_each_descent_and_after() {
+    let mode = StiffnessMode::Acknowledged { settle_s: 0.2, timeout_s: 1.0 };
+    let params = TouchParams { stiffness_mode: mode, ..TouchParams::default() };
+    let ack_after_s = 0.05;
+    // Starts a touch on `k` and runs it, answering every request `ack_after_s` later; the
+    // requests, with when they were made.
+    let run = |k: &mut Kin| -> Vec<(f64, StiffnessRequest)> {
+        let mut asked: Vec<(f64, StiffnessRequest)> = Vec::new();
+        let mut outs = vec![k.m.start(request(), k.now_s).expect("start")];
+        let mut pending: Option<f64> = None;
+        loop {
+            for out in outs.drain(..) {
+                if let Some(r) = out.stiffness {
+                    asked.push((k.now_s, r));
+                    pending = Some(k.now_s);
+                }
+                if let (Some(sp), PhaseKind::Stiffen) = (&out.setpoint, k.m.phase()) {
+                    let asked_for = asked.last().expect("asked").1;
+                    assert_ne!(sp.stiffness, asked_for.stiffness, "the setpoint keeps the stiffness in force");
+                }
+                k.record(out);
+            }
+            if !k.m.is_busy() || k.now_s > 30.0 {
+                return asked;
+            }
+            k.now_s += 0.001;
+            let (p, w) = (k.pose(), k.wrench());
+            outs = vec![k.m.on_pose(p, k.now_s), k.m.on_wrench(w, k.now_s), k.m.tick(k.now_s)];
+            if pending.is_some_and(|t| k.now_s >= t + ack_after_s) {
+                pending = None;
+                outs.push(k.m.on_stiffness_ack(true, k.now_s));
+            }
+        }
+    };
+    let mut k = Kin::new(params.clone());
+    k.step();
+    let first = run(&mut k);
+    assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());
+    let kinds: Vec<bool> = first.iter().map(|(_, r)| r.compliant).collect();
+    assert_eq!(kinds, [false, true, false], "stiff to rise, soft to descend, stiff to retract");
+    let p = TouchParams::default();
+    assert_eq!(first[1].1.stiffness[2], p.normal_stiffness_n_per_m, "soft along n");
+    assert_eq!(first[0].1.stiffness[2], p.lateral_stiffness_n_per_m, "stiff along n");
+    // The descent comes after the wait for the soft stiffness.
+    let entered = k.entered();
+    let descend_at = entered.iter().position(|e| *e == PhaseKind::Descend).expect("descended");
+    assert!(entered[..descend_at].contains(&PhaseKind::Stiffen));
+    // A second touch with the stiffness kept asks twice.
+    let mut next = TouchMachine::new(params).expect("params");
+    next.on_pose(k.pose(), k.now_s);
+    next.keep_stiffness_of(&k.m);
+    k.m = next;
+    k.events.clear();
+    let second = run(&mut k);
+    assert_eq!(second.iter().map(|(_, r)| r.compliant).collect::<Vec<_>>(), [true, false]);
+    assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());
+}
+
+/// No answer within the timeout, or a refusal: the touch trips holding where it is, and
+/// never descends. An answer nobody waits for is ignored.
+#[test]
+fn an_unanswered_or_refused_stiffness_trips_before_the_descent() {
+    let mode = StiffnessMode::Acknowledged { settle_s: 0.0, timeout_s: 0.5 };
+    let params = TouchParams { stiffness_mode: mode, ..TouchParams::default() };
+    let mut k = Kin::new(params.clone());
+    k.step();
+    let out = k.m.start(request(), k.now_s).expect("start");
+    k.record(out);
+    let before = k.tcp;
+    k.run();
+    let Some(Err(Trip::StiffnessTimeout { compliant: false, waited_s })) = k.outcome() else {
+        panic!("{:?}", k.outcome())
+    };
+    assert!((0.5..0.51).contains(&waited_s), "{waited_s}");
+    assert!((k.tcp - before).norm() < 1e-9, "it held");
+
+    let mut k = Kin::new(params);
+    k.step();
+    let out = k.m.start(request(), k.now_s).expect("start");
+    k.record(out);
+    let out = k.m.on_stiffness_ack(false, k.now_s);
+    k.record(out);
+    assert_eq!(k.outcome(), Some(Err(Trip::StiffnessRefused { compliant: false })));
+    assert!(!k.entered().contains(&PhaseKind::Descend));
+    // After the trip an answer is ignored.
+    let out = k.m.on_stiffness_ack(true, k.now_s);
+    assert_eq!(out, Output::default());
+}
+
+/// Stiffness in the setpoints (the generic profile): nothing is asked, no phase waits.
+#[test]
+fn stiffness_in_the_setpoints_asks_nothing() {
+    let mut k = Kin::new(TouchParams::default());
+    k.step();
+    let out = k.m.start(request(), k.now_s).expect("start");
+    assert!(out.stiffness.is_none());
+    k.record(out);
+    k.run();
+    assert!(!k.entered().contains(&PhaseKind::Stiffen));
+    assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());
+}
