@@ -69,5 +69,9 @@ touch_locator:
     setpoint_topic: ~/impedance_setpoint
     # Output: one touch_locator_msgs/Touch per completed touch. Range: a ROS name.
     touches_topic: ~/touches
-    # franka_msgs/srv/SetCartesianStiffness service to call; "" = off. Range: a ROS name, "" = off.
+    # franka_msgs/srv/SetCartesianStiffness service of the franka_example profile; "" = the controller's own (`<controller_name>/set_cartesian_stiffness`). Range: a ROS name, "" = off.
     stiffness_service: ''
+    # The Cartesian impedance controller driven, read at start-up: generic (the pose on equilibrium_pose_topic, stiffness in every impedance setpoint), franka_example, crisp or fzi_compliance (their own topics, frame rules and stiffness calls). Range: one of generic, franka_example, crisp, fzi_compliance.
+    controller: generic
+    # The controller's fully qualified node name; "" = the profile's usual one. Range: a ROS name, "" = off.
+    controller_name: ''

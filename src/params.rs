@@ -18,6 +18,7 @@
 //! node, are in [`args`] and [`file`].
 
 mod args;
+pub mod controller;
 mod file;
 #[cfg(test)]
 mod tests;
@@ -242,6 +243,9 @@ pub mod node_tunable {
     pub const SETPOINT_TOPIC: Tunable = name("setpoint_topic", false);
     pub const TOUCHES_TOPIC: Tunable = name("touches_topic", false);
     pub const STIFFNESS_SERVICE: Tunable = name("stiffness_service", true);
+    pub const CONTROLLER: Tunable =
+        Tunable { name: "controller", unit: "", range: Range::OneOf(super::controller::NAMES) };
+    pub const CONTROLLER_NAME: Tunable = name("controller_name", true);
 }
 
 use node_tunable as node;
@@ -317,11 +321,31 @@ node_params! {
     setpoint_topic: String = "~/impedance_setpoint".into(), node::SETPOINT_TOPIC;
     /// Output: one touch_locator_msgs/Touch per completed touch.
     touches_topic: String = "~/touches".into(), node::TOUCHES_TOPIC;
-    /// franka_msgs/srv/SetCartesianStiffness service to call; "" = off.
+    /// franka_msgs/srv/SetCartesianStiffness service of the franka_example profile; "" = the
+    /// controller's own (`<controller_name>/set_cartesian_stiffness`).
     stiffness_service: String = String::new(), node::STIFFNESS_SERVICE;
+    /// The Cartesian impedance controller driven, read at start-up: generic (the pose on
+    /// equilibrium_pose_topic, stiffness in every impedance setpoint), franka_example,
+    /// crisp or fzi_compliance (their own topics, frame rules and stiffness calls).
+    controller: String = "generic".into(), node::CONTROLLER;
+    /// The controller's fully qualified node name; "" = the profile's usual one.
+    controller_name: String = String::new(), node::CONTROLLER_NAME;
 }
 
 impl NodeParams {
+    /// The controller profile these parameters name, its targets in `base_frame`.
+    pub fn controller_profile(&self, base_frame: &str) -> controller::Profile {
+        let args = controller::ProfileArgs {
+            controller: &self.controller,
+            controller_name: &self.controller_name,
+            equilibrium_pose_topic: &self.equilibrium_pose_topic,
+            stiffness_service: &self.stiffness_service,
+            base_frame,
+        };
+        // `controller` is validated against the profile names when set.
+        controller::profile_of(controller::Kind::parse(&self.controller).unwrap_or(controller::Kind::Generic), args)
+    }
+
     /// Whether `pose_source` names the measured pose (`current_pose`), not the joint states.
     pub fn pose_from_current_pose(&self) -> bool {
         self.pose_source == "current_pose"

@@ -418,3 +418,67 @@ fn the_pose_can_come_from_current_pose() {
     assert!(r.message.contains("current_pose"), "{}", r.message);
     eprintln!("{}", r.message);
 }
+
+/// Every controller profile that takes stiffness by a call (franka's example by its service,
+/// CRISP and FZI's compliance controller by their parameters), against a simulated
+/// controller that has a stiffness only once its call was answered and ignores the
+/// setpoints' stiffness: the search succeeds in the true hole, the soft normal stiffness is
+/// in force at every contact, the calls are one travel stiffness to start and then a soft
+/// and a travel one per touch, and the contact force stays within force_threshold + 1 N.
+#[test]
+fn every_controller_profile_sets_the_soft_stiffness_before_each_descent() {
+    let p0 = params();
+    let soft = p0.normal_stiffness_npm;
+    for controller in ["franka_example", "crisp", "fzi_compliance"] {
+        let params = NodeParams { controller: controller.into(), ..params() };
+        let (mut p, goal, m) = pair("audio_socket", 3, true, params);
+        let n = base_from_map(&m) * Vector3::z();
+        p.stiffness_answer_after = Some(Duration::from_millis(20));
+        p.step();
+        p.send(Input::Goal { goal, id: controller.into() });
+        let mut peak = 0.0f64;
+        while p.result.is_none() && p.now < Duration::from_secs(300) {
+            p.step();
+            peak = peak.max(p.arm.plant().contact_force_n().dot(&n));
+        }
+        let r = p.result.clone().expect("a result");
+        assert_eq!(r.outcome, Outcome::Succeeded.code(), "{controller}: {}", r.message);
+        assert!(in_true_hole(&p, &m, &r), "{controller}: not in the true hole");
+        assert_eq!(p.stiffness_at_contacts.len(), r.touches as usize, "{controller}: one contact per touch");
+        assert!(p.stiffness_at_contacts.iter().all(|&k| k == soft), "{controller}: {:?}", p.stiffness_at_contacts);
+        let kinds: Vec<bool> = p.stiffness_calls.iter().map(|(_, k)| k.compliant).collect();
+        let mut expected = vec![false];
+        for _ in 0..r.touches {
+            expected.extend([true, false]);
+        }
+        assert_eq!(kinds, expected, "{controller}: travel, then soft and travel per touch");
+        assert!(peak <= p0.force_threshold_n + 1.0, "{controller}: peak contact force {peak:.2} N");
+        eprintln!(
+            "{controller}: {} touches, {} stiffness calls, peak {peak:.2} N, {:.1} s simulated",
+            r.touches,
+            kinds.len(),
+            p.now.as_secs_f64()
+        );
+    }
+}
+
+/// A controller that never answers the stiffness call: the goal ends SENSOR_FAULT before
+/// the first move, naming the call; nothing was pressed.
+#[test]
+fn a_controller_that_never_answers_ends_the_goal_naming_its_call() {
+    let params = NodeParams { controller: "franka_example".into(), ..params() };
+    let (mut p, goal, _) = pair("audio_socket", 3, true, params);
+    p.stiffness_answer_after = None;
+    p.step();
+    p.send(Input::Goal { goal, id: "silent".into() });
+    let r = p.run_until_result(10.0).expect("a result");
+    assert_eq!(r.outcome, Outcome::SensorFault.code(), "{}", r.message);
+    assert!(
+        r.message.contains("service /cartesian_impedance_example_controller/set_cartesian_stiffness")
+            && r.message.contains("did not take the travel stiffness within 2.0 s"),
+        "{}",
+        r.message
+    );
+    assert_eq!(r.touches, 0);
+    assert_eq!(p.stiffness_calls.len(), 1);
+}

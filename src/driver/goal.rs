@@ -155,6 +155,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
         orientation: tcp,
         clearance_m: p.clearance_m,
         max_sensor_pauses: p.max_sensor_pauses,
+        // The driver sets both from the controller it was made for.
         stiffness_call: String::new(),
         seed,
     })

@@ -190,6 +190,8 @@ pub struct Driver {
     /// The pose comes from `current_pose` (the topic table says so, fixed at start-up)
     /// instead of the joint states.
     pose_from_current_pose: bool,
+    /// The controller profile, fixed at start-up (the node's topics and calls are made for it).
+    controller: crate::params::controller::Profile,
 }
 
 impl Driver {
@@ -197,6 +199,7 @@ impl Driver {
         let pose = PoseTracker::new(config.kinematics.clone());
         let next_seed = config.first_seed;
         let pose_from_current_pose = config.topics.name(Role::CurrentPose).is_some();
+        let controller = config.params.controller_profile(BASE_FRAME);
         Driver {
             config,
             maps,
@@ -206,7 +209,19 @@ impl Driver {
             next_seed,
             out: Vec::new(),
             pose_from_current_pose,
+            controller,
         }
+    }
+
+    /// The touch parameters in force, with the start-up controller's stiffness mode.
+    fn touch_params(&self) -> crate::touch::TouchParams {
+        let mode = self.controller.stiffness_mode();
+        crate::touch::TouchParams { stiffness_mode: mode, ..self.config.params.touch_params() }
+    }
+
+    /// The controller profile the driver was made for.
+    pub fn controller(&self) -> &crate::params::controller::Profile {
+        &self.controller
     }
 
     /// The parameters in force.
@@ -378,9 +393,10 @@ impl Driver {
             return;
         }
         self.config.params = params;
+        let touch = self.touch_params();
         if let State::Running(r) = &mut self.state {
             let search = r.choices.search_params(&self.config.params);
-            r.session.retune(search, self.config.params.touch_params());
+            r.session.retune(search, touch);
         }
         let yaml = StringMsg { data: self.config.params.to_yaml() };
         self.record(Role::Params, now, &yaml, None);
@@ -462,7 +478,9 @@ impl Driver {
             return Err(GoalError::EmptyMap);
         }
         let map = self.maps.load(&goal.map, &self.config.params)?;
-        let spec = goal_spec(goal, &self.config.params, map.map.clone(), seed)?;
+        let mut spec = goal_spec(goal, &self.config.params, map.map.clone(), seed)?;
+        spec.touch.stiffness_mode = self.controller.stiffness_mode();
+        spec.stiffness_call = self.controller.call();
         Ok((spec, map))
     }
 

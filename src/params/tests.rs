@@ -23,11 +23,13 @@ fn defaults_are_the_specs() {
     assert_eq!(p.search_params().n_d, 20);
     let decl = declarations();
     assert_eq!(decl.len(), SPECS.len());
-    assert_eq!(decl.len(), 32);
+    assert_eq!(decl.len(), 34);
     let get = |n: &str| decl.iter().find(|d| d.0 == n).map(|d| d.1.clone()).unwrap();
     assert_eq!(get("sigma_d"), Double(0.2));
     assert_eq!(get("n_d"), Integer(20));
     assert_eq!(get("strategy"), s("informed"));
+    assert_eq!(get("controller"), s("generic"));
+    assert_eq!(get("controller_name"), s(""));
     assert_eq!(get("workspace_min"), DoubleArray(vec![0.2, -0.6, 0.0]));
     assert_eq!(get("stiffness_service"), s(""));
     assert_eq!(get("wrench_topic"), s("/franka_robot_state_broadcaster/external_wrench_in_base_frame"));

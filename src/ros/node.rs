@@ -96,6 +96,14 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let name = cli.ros.node_name("touch_locator").to_string();
     let namespace = cli.ros.namespace(&name).to_string();
     let params = super::params::initial_params(&cli.ros, &name)?;
+    if params.controller != "generic" {
+        // The driver, the touch machine and the simulated pair run every profile; the node's
+        // calls for them (services, parameter sets, the publisher check) are not made yet.
+        anyhow::bail!(
+            "parameter `controller`: `{}` is not driven by this node yet (its stiffness call is not made); use controller:=generic",
+            params.controller
+        );
+    }
     let kinematics = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
     // Bags carry the model the poses were computed with.
     let urdf = std::fs::read_to_string(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;

@@ -36,6 +36,16 @@ pub struct Pair {
     pub outputs: Vec<(Duration, Output)>,
     /// The result, once the goal ended.
     pub result: Option<LocateHoleResult>,
+    /// A controller that takes stiffness by a call (the driver's profile says so) answers
+    /// each call this long after it, and only then has the stiffness; `None`: never answers.
+    pub stiffness_answer_after: Option<Duration>,
+    /// Every stiffness call the driver made, when.
+    pub stiffness_calls: Vec<(Duration, crate::touch::StiffnessRequest)>,
+    /// The arm's stiffness along z at each contact the driver detected.
+    pub stiffness_at_contacts: Vec<f64>,
+    stiffness_by_call: bool,
+    pending_call: Option<(Duration, crate::touch::StiffnessRequest)>,
+    applied_stiffness: [f64; 6],
     ticks: u64,
     joint_states_sent: u64,
 }
@@ -56,6 +66,8 @@ impl Pair {
         let topics = Topics::defaults(&params);
         let config = DriverConfig { kinematics, urdf, topics, epoch_ns: PAIR_EPOCH_NS, first_seed: 1, params };
         let driver = Driver::new(config, maps);
+        let stiffness_by_call =
+            !matches!(driver.controller().stiffness, crate::params::controller::StiffnessCall::InSetpoint);
         Ok(Pair {
             driver,
             arm,
@@ -67,6 +79,12 @@ impl Pair {
             lose_every_nth_joint_state: 0,
             outputs: Vec::new(),
             result: None,
+            stiffness_answer_after: Some(Duration::from_millis(5)),
+            stiffness_calls: Vec::new(),
+            stiffness_at_contacts: Vec::new(),
+            stiffness_by_call,
+            pending_call: None,
+            applied_stiffness: [0.0; 6],
             ticks: 0,
             joint_states_sent: 0,
         })
@@ -79,10 +97,21 @@ impl Pair {
             match o {
                 Output::Setpoint { pose, setpoint, .. } if self.controller_follows => {
                     if let Ok(iso) = pose.pose.to_isometry() {
-                        // As the sim node: the stiffness topic first, then the equilibrium.
-                        let _ = self.arm.set_stiffness(setpoint.stiffness);
+                        // As the sim node: the stiffness topic first, then the equilibrium. A
+                        // controller that takes stiffness by a call ignores the setpoint's.
+                        if !self.stiffness_by_call {
+                            let _ = self.arm.set_stiffness(setpoint.stiffness);
+                            self.applied_stiffness = setpoint.stiffness;
+                        }
                         let _ = self.arm.set_equilibrium_pose(iso);
                     }
+                }
+                Output::Stiffness(k) => {
+                    self.stiffness_calls.push((self.now, *k));
+                    self.pending_call = Some((self.now, *k));
+                }
+                Output::Notice(crate::driver::Notice::ContactDetected { .. }) => {
+                    self.stiffness_at_contacts.push(self.applied_stiffness[2])
                 }
                 Output::Result(r) => self.result = Some(r.clone()),
                 _ => {}
@@ -118,6 +147,14 @@ impl Pair {
                 // As franka's broadcaster does, with the joint states; the driver uses the
                 // one its `pose_source` names.
                 self.send(Input::CurrentPose(self.arm.current_pose_message(stamp)));
+            }
+        }
+        if let (Some((asked, k)), Some(after)) = (self.pending_call, self.stiffness_answer_after) {
+            if self.now >= asked + after {
+                self.pending_call = None;
+                let _ = self.arm.set_stiffness(k.stiffness);
+                self.applied_stiffness = k.stiffness;
+                self.send(Input::StiffnessAck(Ok(())));
             }
         }
         self.send(Input::Tick);

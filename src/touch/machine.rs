@@ -448,8 +448,14 @@ impl TouchMachine {
                 }
                 _ => return false,
             },
-            Phase::Stiffen { hold, next, acked_s: Some(acked_s), .. } => match self.params.stiffness_mode {
-                StiffnessMode::Acknowledged { settle_s, .. } if now_s < acked_s + settle_s => return false,
+            // Only the soft stiffness must be in force before the move (the descent presses
+            // with it); a stiffer one filtering in while the probe rises does no harm.
+            Phase::Stiffen { hold, next, want, acked_s: Some(acked_s), .. } => match self.params.stiffness_mode {
+                StiffnessMode::Acknowledged { settle_s, .. }
+                    if *want == Compliance::Compliant && now_s < acked_s + settle_s =>
+                {
+                    return false
+                }
                 _ => match *next {
                     AfterStiffen::Rise => self.rise(now_s),
                     AfterStiffen::Descend => self.descend(*hold, now_s),

@@ -100,8 +100,9 @@ pub enum StiffnessMode {
     /// Through a call the controller answers (a service, a parameter set): before each
     /// descent (the soft normal stiffness) and before the travel after it (the stiff one),
     /// the machine asks ([`super::Output::stiffness`]) and holds until
-    /// [`super::TouchMachine::on_stiffness_ack`], then `settle_s` more (the controller's own
-    /// filter) before it moves on; no answer within `timeout_s` trips.
+    /// [`super::TouchMachine::on_stiffness_ack`], then (for the soft one, which must be in
+    /// force before the probe presses) `settle_s` more, the controller's own filter, before
+    /// it moves on; no answer within `timeout_s` trips.
     Acknowledged { settle_s: f64, timeout_s: f64 },
 }
 
