@@ -231,7 +231,8 @@ struct BenchArgs {
     /// Seed of the true placements (same seed, same numbers).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Only these maps (bundled names), comma-separated.
+    /// Only these maps, comma-separated: bundled names, and map files (a path or a .yaml
+    /// name; their rows are the known, unknown and noisy scenarios, named by the file).
     #[arg(long, value_delimiter = ',')]
     map: Option<Vec<String>>,
     /// Only these strategies, comma-separated.
@@ -525,6 +526,16 @@ fn run_bench(args: BenchArgs) -> Result<()> {
         scenarios: args.scenario,
         params,
     };
+    if let Some(unknown) = plan
+        .maps
+        .iter()
+        .flatten()
+        .find(|m| !bench::is_map_file(m) && !bench::scenarios().iter().any(|sc| sc.maps.contains(&m.as_str())))
+    {
+        bail!(
+            "--map {unknown}: not a bundled map (audio_socket, taskboard_probe, taskboard_connector) nor a .yaml file"
+        );
+    }
     let rows = bench::plan_rows(&plan);
     if rows.is_empty() {
         bail!("the filters select no row (see --help for the maps, strategies and scenarios)");
@@ -532,9 +543,14 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     let mut maps = std::collections::HashMap::new();
     for (_, m, _) in &rows {
         if !maps.contains_key(m) {
-            let path = args.maps_dir.join(format!("{m}.yaml"));
-            let map = Map::load(&path).with_context(|| format!("loading bundled map {}", path.display()))?;
-            maps.insert(*m, Arc::new(map));
+            let map = if bench::is_map_file(m) {
+                // The error names the file and the field.
+                Map::load(m)?
+            } else {
+                let path = args.maps_dir.join(format!("{m}.yaml"));
+                Map::load(&path).with_context(|| format!("loading bundled map {}", path.display()))?
+            };
+            maps.insert(m.clone(), Arc::new(map));
         }
     }
     let bar = indicatif::ProgressBar::new(rows.len() as u64 * plan.trials);
@@ -545,7 +561,8 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     let mut out = Vec::new();
     for (sc, m, st) in &rows {
         bar.set_message(format!("{} / {m} / {st}", sc.name));
-        out.push(bench::run_row(&maps[m], sc, *st, &plan, || bar.inc(1)));
+        let label = if bench::is_map_file(m) { m.as_str() } else { maps[m].name.as_str() };
+        out.push(bench::run_row_as(label, &maps[m], sc, *st, &plan, || bar.inc(1)));
     }
     bar.finish_and_clear();
     let mut stdout = std::io::stdout().lock();

@@ -214,30 +214,54 @@ pub struct BenchPlan {
     pub params: SearchParams,
 }
 
-/// The rows the plan selects, in table order: (scenario, map name, strategy).
-pub fn plan_rows(plan: &BenchPlan) -> Vec<(Scenario, &'static str, StrategyKind)> {
+/// The scenarios that apply to any map (a user's own file): the sliding ones are set up for
+/// one bundled map's goal.
+pub const ANY_MAP_SCENARIOS: &[&str] = &["known", "unknown", "noisy"];
+
+/// Whether a `--map` entry names a file (a path, or a `.yaml` name) rather than a bundled map.
+pub fn is_map_file(name: &str) -> bool {
+    name.ends_with(".yaml") || name.ends_with(".yml") || name.contains('/')
+}
+
+/// The rows the plan selects, in table order: (scenario, map, strategy). The map is a
+/// bundled name or, for each file `plan.maps` names, that file's path (the rows of
+/// [`ANY_MAP_SCENARIOS`]).
+pub fn plan_rows(plan: &BenchPlan) -> Vec<(Scenario, String, StrategyKind)> {
+    let files: Vec<&String> = plan.maps.iter().flatten().filter(|m| is_map_file(m)).collect();
     let mut rows = Vec::new();
     for sc in scenarios() {
         if plan.scenarios.as_ref().is_some_and(|s| !s.iter().any(|n| n == sc.name)) {
             continue;
         }
-        for &m in sc.maps {
-            if plan.maps.as_ref().is_some_and(|ms| !ms.iter().any(|n| n == m)) {
-                continue;
-            }
+        let bundled =
+            sc.maps.iter().map(|m| m.to_string()).filter(|m| plan.maps.as_ref().is_none_or(|ms| ms.contains(m)));
+        let own = files.iter().filter(|_| ANY_MAP_SCENARIOS.contains(&sc.name)).map(|f| f.to_string());
+        for m in bundled.chain(own) {
             for &st in sc.strategies {
                 if plan.strategies.as_ref().is_some_and(|ss| !ss.contains(&st)) {
                     continue;
                 }
-                rows.push((sc.clone(), m, st));
+                rows.push((sc.clone(), m.clone(), st));
             }
         }
     }
     rows
 }
 
-/// Runs one row.
+/// Runs one row; the row names the map by its `name` (see [`run_row_as`]).
 pub fn run_row(
+    map: &Arc<Map>,
+    scenario: &Scenario,
+    strategy: StrategyKind,
+    plan: &BenchPlan,
+    tick: impl FnMut(),
+) -> Row {
+    run_row_as(&map.name, map, scenario, strategy, plan, tick)
+}
+
+/// Runs one row, naming the map `label` (a user's map by its file).
+pub fn run_row_as(
+    label: &str,
     map: &Arc<Map>,
     scenario: &Scenario,
     strategy: StrategyKind,
@@ -256,7 +280,7 @@ pub fn run_row(
             t
         })
         .collect();
-    let mut row = Row::new(scenario, &map.name, strategy, &trials);
+    let mut row = Row::new(scenario, label, strategy, &trials);
     if scenario.known_height && scenario.noise == Noise::NONE {
         row.touch_lower_bound = Some(bound::touch_lower_bound(map));
     }

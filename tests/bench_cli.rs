@@ -1,0 +1,60 @@
+//! `touch_locator bench --map`: a user's own map file, beside the bundled names; its rows
+//! name the file, and a broken file's error names the file and the field.
+
+use std::process::Command;
+
+const EXE: &str = env!("CARGO_BIN_EXE_touch_locator");
+
+fn bench(args: &[&str]) -> std::process::Output {
+    Command::new(EXE)
+        .arg("bench")
+        .arg("--maps-dir")
+        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/maps"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_map_file_outside_maps_is_benched_and_named_by_its_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/audio_socket.yaml")).unwrap();
+    let mine = dir.path().join("my_socket.yaml");
+    std::fs::write(&mine, text.replace("name: audio_socket", "name: my_socket")).unwrap();
+    let maps = format!("{},taskboard_probe", mine.display());
+    let out = bench(&["--map", &maps, "--trials", "3", "--strategy", "informed", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    let named: Vec<(String, String)> = rows
+        .iter()
+        .map(|r| (r["scenario"].as_str().unwrap().to_string(), r["map"].as_str().unwrap().to_string()))
+        .collect();
+    let file = mine.display().to_string();
+    // known, unknown and noisy apply to any map; the bundled map keeps its own scenarios.
+    for sc in ["known", "unknown", "noisy"] {
+        assert!(named.contains(&(sc.to_string(), file.clone())), "{sc}: {named:?}");
+    }
+    assert!(named.contains(&("known".into(), "taskboard_probe".into())), "{named:?}");
+    assert!(!named.iter().any(|(sc, m)| sc.starts_with("sliding") && *m == file), "{named:?}");
+    for r in rows {
+        assert_eq!(r["success_rate"].as_f64(), Some(1.0), "{r}");
+    }
+}
+
+#[test]
+fn a_broken_map_file_or_an_unknown_name_is_an_error_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/audio_socket.yaml")).unwrap();
+    let broken = dir.path().join("broken.yaml");
+    std::fs::write(&broken, text.replace("resolution: 0.0001 ", "resolution: -0.0001 ")).unwrap();
+    let out = bench(&["--map", broken.to_str().unwrap(), "--trials", "1"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(broken.to_str().unwrap()) && err.contains("`resolution`"), "{err}");
+
+    let out = bench(&["--map", "no_such_map", "--trials", "1"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--map no_such_map: not a bundled map"), "{err}");
+}
