@@ -238,10 +238,36 @@ fn a_bag_recorded_with_the_pose_from_current_pose_replays() {
     assert!(report.matched(), "{}", report.summary());
 }
 
+/// A goal against a controller that takes stiffness by a call (franka's example): the bag
+/// records the controller's answers, and replays bit for bit; with the answers taken out,
+/// the replay cannot reproduce the search (the touch waits for them).
+#[test]
+fn a_bag_with_stiffness_calls_records_the_answers_and_replays() {
+    use touch_locator::driver::Input;
+    let dir = tempfile::tempdir().unwrap();
+    let (mut pair, goal, ..) = recording_pair(7, dir.path(), |p| p.controller = "franka_example".into());
+    pair.step();
+    pair.send(Input::Goal { goal, id: "franka".into() });
+    let r = pair.run_until_result(300.0).expect("a result");
+    assert_eq!(r.outcome, 0, "{}", r.message);
+    let bytes = std::fs::read(write_bag(&pair)).unwrap();
+    let bag = read_bag(&bytes).unwrap();
+    let answers = bag.messages.iter().filter(|m| bag.channels[&m.channel_id].topic.ends_with("stiffness_ack")).count();
+    assert_eq!(answers, pair.stiffness_calls.len(), "one recorded answer per call");
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+    // The same bag without its answers.
+    let ack_channel = bag.channels.iter().find(|(_, c)| c.topic.ends_with("stiffness_ack")).map(|(id, _)| *id).unwrap();
+    let mut silent = bag.clone();
+    silent.messages.retain(|m| m.channel_id != ack_channel);
+    assert!(!replay(&silent).unwrap().matched(), "a replay without the answers reproduced the search");
+}
+
 /// Writes the bag the pair's driver recorded (its `Record`s through the node's recorder).
 fn write_bag(pair: &touch_locator::sim::pair::Pair) -> PathBuf {
     use touch_locator::bag::record::{BagEvent, BagSink};
-    let mut sink = BagSink::default();
+    // All at once: the writer must not drop what a faster-than-real-time pair feeds it.
+    let mut sink = BagSink::lossless();
     let mut written = None;
     for rec in pair.records().cloned().collect::<Vec<_>>() {
         if let Some(BagEvent::Written(path)) = sink.apply(rec) {

@@ -31,6 +31,8 @@ pub struct Recorder {
     dropped: u64,
     path: PathBuf,
     thread: Option<JoinHandle<Result<(), BagError>>>,
+    /// Wait for the writer rather than drop ([`BagSink::lossless`]).
+    lossless: bool,
 }
 
 /// `2025-12-13_10-47-05`, UTC, from nanoseconds since the epoch.
@@ -85,7 +87,7 @@ impl Recorder {
                 Err(BagError::WriterGone)
             })
             .map_err(io(&path))?;
-        Ok(Recorder { tx, epoch_ns: start.epoch_ns, dropped: 0, path, thread: Some(thread) })
+        Ok(Recorder { tx, epoch_ns: start.epoch_ns, dropped: 0, path, thread: Some(thread), lossless: false })
     }
 
     pub fn path(&self) -> &Path {
@@ -101,7 +103,14 @@ impl Recorder {
             self.dropped += 1;
             return;
         }
-        match self.tx.try_send(Command::Message { role, log_ns, publish_ns, data }) {
+        let cmd = Command::Message { role, log_ns, publish_ns, data };
+        if self.lossless {
+            if self.tx.send(cmd).is_err() {
+                self.dropped += 1;
+            }
+            return;
+        }
+        match self.tx.try_send(cmd) {
             Ok(()) => {}
             Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) => self.dropped += 1,
         }
@@ -146,16 +155,25 @@ pub enum BagEvent {
 #[derive(Default)]
 pub struct BagSink {
     recorder: Option<Recorder>,
+    lossless: bool,
 }
 
 impl BagSink {
+    /// A sink that waits for the bag writer instead of dropping a message when its queue is
+    /// full: for writing a recorded goal's records all at once (tests, tools), never for the
+    /// node, whose loop must not wait on the disk.
+    pub fn lossless() -> BagSink {
+        BagSink { recorder: None, lossless: true }
+    }
+
     /// Does what `rec` says; the bag's start and end are reported.
     pub fn apply(&mut self, rec: Record) -> Option<BagEvent> {
         match rec {
             Record::Start(start) => {
                 let now_ns = log_time_ns(start.epoch_ns, start.at);
                 match Recorder::start(Path::new(&start.params.record_dir), &start, now_ns) {
-                    Ok(r) => {
+                    Ok(mut r) => {
+                        r.lossless = self.lossless;
                         let path = r.path().to_path_buf();
                         self.recorder = Some(r);
                         Some(BagEvent::Recording(path))

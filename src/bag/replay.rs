@@ -100,6 +100,16 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
             let msg: StringMsg = decode(role, data)?;
             Input::Params(recorded_params(&msg.data)?)
         }
+        Role::StiffnessAck => {
+            let msg: StringMsg = decode(role, data)?;
+            Input::StiffnessAck(match msg.data.strip_prefix("refused: ") {
+                Some(why) => Err(why.to_string()),
+                None if msg.data == "ok" => Ok(()),
+                None => {
+                    return Err(BagError::Format("a stiffness answer that is neither `ok` nor `refused: …`".into()))
+                }
+            })
+        }
         _ => return Ok(None),
     }))
 }
@@ -129,7 +139,7 @@ fn collect(outputs: Vec<Output>, t: f64, produced: &mut Produced, result: &mut O
                 push(Role::ImpedanceSetpoint, compare::impedance_setpoint(&setpoint));
             }
             Output::Touch(msg) => push(Role::Touches, compare::touch(&msg)),
-            // Not recorded (the profiles that ask are not wired to the node yet).
+            // The request is not recorded; the answer is (an input) and steers the touch.
             Output::Stiffness(_) => {}
             Output::SearchRegion(grid) => push(Role::SearchRegion, compare::grid(&grid)),
             Output::Feedback(msg) => push(Role::Feedback, compare::feedback(&msg)),

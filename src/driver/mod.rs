@@ -254,6 +254,11 @@ impl Driver {
             Input::Shutdown => self.on_shutdown(now),
             Input::Params(p) => self.on_params(p, now),
             Input::StiffnessAck(answer) => {
+                let data = match &answer {
+                    Ok(()) => "ok".to_string(),
+                    Err(why) => format!("refused: {why}"),
+                };
+                self.record(Role::StiffnessAck, now, &StringMsg { data }, None);
                 if let State::Running(r) = &mut self.state {
                     let events = r.session.on_stiffness_ack(answer, now.as_secs_f64());
                     self.emit(events, now, false);

@@ -22,6 +22,9 @@ pub const PARAMS_TOPIC: &str = "/touch_locator/_replay/params";
 pub const CANCEL_TOPIC: &str = "/touch_locator/_replay/cancel";
 /// The node's shutdown (SIGINT, SIGTERM) while a goal ran, `builtin_interfaces/msg/Time`.
 pub const SHUTDOWN_TOPIC: &str = "/touch_locator/_replay/shutdown";
+/// The controller's answers to the stiffness calls, `std_msgs/msg/String`: `ok`, or
+/// `refused: <reason>` (only with a profile that sets stiffness by a call).
+pub const STIFFNESS_ACK_TOPIC: &str = "/touch_locator/_replay/stiffness_ack";
 
 /// What a channel carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -40,10 +43,11 @@ pub enum Role {
     SearchRegion,
     Feedback,
     Result,
+    StiffnessAck,
 }
 
 impl Role {
-    pub const ALL: [Role; 14] = [
+    pub const ALL: [Role; 15] = [
         Role::Wrench,
         Role::JointStates,
         Role::CurrentPose,
@@ -58,6 +62,7 @@ impl Role {
         Role::SearchRegion,
         Role::Feedback,
         Role::Result,
+        Role::StiffnessAck,
     ];
 
     /// The outputs of the node (what replay compares).
@@ -78,7 +83,7 @@ impl Role {
             Role::CurrentPose => "geometry_msgs/msg/PoseStamped",
             Role::Goal => "touch_locator_msgs/action/LocateHole_Goal",
             Role::Tick | Role::Cancel | Role::Shutdown => "builtin_interfaces/msg/Time",
-            Role::Params => "std_msgs/msg/String",
+            Role::Params | Role::StiffnessAck => "std_msgs/msg/String",
             Role::EquilibriumPose => "geometry_msgs/msg/PoseStamped",
             Role::ImpedanceSetpoint => "touch_locator_msgs/msg/ImpedanceSetpoint",
             Role::Touches => "touch_locator_msgs/msg/Touch",
@@ -105,6 +110,7 @@ impl Role {
             Role::SearchRegion => "search_region",
             Role::Feedback => "feedback",
             Role::Result => "result",
+            Role::StiffnessAck => "stiffness_ack",
         }
     }
 
@@ -134,6 +140,15 @@ impl Topics {
             "/touch_locator/locate_hole",
         )
         .with_pose_source(params, &params.current_pose_topic)
+        .with_controller(&params.controller_profile(""))
+    }
+
+    /// With the stiffness answers' channel when the controller takes stiffness by a call.
+    pub fn with_controller(mut self, profile: &crate::params::controller::Profile) -> Topics {
+        if !matches!(profile.stiffness, crate::params::controller::StiffnessCall::InSetpoint) {
+            self.0.push((Role::StiffnessAck, STIFFNESS_ACK_TOPIC.into()));
+        }
+        self
     }
 
     /// With the current-pose input when `params.pose_source` asks for it (`topic`, resolved).
