@@ -218,6 +218,10 @@ struct SimArgs {
     /// The FR3 URDF (default: config/fr3.urdf here, else in the crate).
     #[arg(long)]
     urdf: Option<PathBuf>,
+    /// The controller the sim stands in for: generic (stiffness from ~/impedance_setpoint) or
+    /// franka_example (stiffness only through its set_cartesian_stiffness service).
+    #[arg(long, default_value = "generic")]
+    controller: String,
     /// ROS arguments: --ros-args -r from:=to -r __node:=name -r __ns:=/ns ...
     #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
     ros_args: Vec<String>,
@@ -490,6 +494,7 @@ fn run_sim_command(args: SimArgs) -> Result<()> {
     opts.time_scale = args.time_scale;
     opts.fault = args.fault;
     opts.urdf = args.urdf;
+    opts.controller = args.controller;
     opts.base_height_m = args.base_height.unwrap_or(opts.base_height_m);
     opts.wrench_noise_n = args.wrench_noise.unwrap_or(opts.wrench_noise_n);
     opts.wrench_bias_n = three("wrench-bias", args.wrench_bias)?.unwrap_or(opts.wrench_bias_n);

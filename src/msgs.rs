@@ -391,6 +391,24 @@ ros_message! {
     }
 }
 
+ros_message! {
+    /// `franka_msgs/srv/SetCartesianStiffness` request (frankarobotics/franka_ros2, jazzy):
+    /// "Cartesian stiffness represented as (x, y, z, roll, pitch, yaw)".
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct SetCartesianStiffnessRequest = "franka_msgs/srv/SetCartesianStiffness_Request" {
+        "float64[6]" cartesian_stiffness: [f64; 6],
+    }
+}
+
+ros_message! {
+    /// `franka_msgs/srv/SetCartesianStiffness` response.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct SetCartesianStiffnessResponse = "franka_msgs/srv/SetCartesianStiffness_Response" {
+        "bool" success: bool,
+        "string" error: String,
+    }
+}
+
 /// A CDR payload that could not be encoded or decoded.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("CDR: {0}")]

@@ -761,3 +761,35 @@ fn t19_a_large_map_loads_without_holding_the_inputs() {
     assert_eq!(run.result.touches, 1, "{}", run.result.message);
     assert!(run.touches.iter().all(|t| t.contact_found), "the touch found the object");
 }
+
+/// The franka_example profile against the sim standing in for franka's example controller:
+/// the sim takes stiffness only through `set_cartesian_stiffness` (the setpoints' stiffness
+/// is ignored, as that controller has no such input) and counts the calls it answered. The
+/// node sets the travel stiffness to start and the soft and the travel one around every
+/// descent; the search succeeds in the true hole.
+#[test]
+fn t20_franka_example_profile_sets_stiffness_through_its_service() {
+    let spec = RigSpec {
+        sim_args: &["--controller", "franka_example"],
+        node_params: &["controller:=franka_example"],
+        ..RigSpec::new(30, "audio_socket")
+    };
+    let mut rig = Rig::start(spec);
+    let run = rig.run(&rig.goal.clone());
+    rig.check_alive();
+    rig.assert_in_true_hole(&run.result);
+    let calls: Subscription<touch_locator::msgs::StringMsg> =
+        rig.node.subscribe("/touch_locator_sim/stiffness_calls", latched_qos()).unwrap();
+    // The latched history may hold more than the last count: the highest is the total.
+    let mut count = 0u32;
+    while let Some(m) = rig.rt.block_on(client::next_message(&calls, Duration::from_secs(2))) {
+        count = count.max(m.data.parse().expect("a count"));
+    }
+    let touches = run.result.touches;
+    assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
+    assert!(
+        run.touches.iter().all(|t| t.force_n <= 4.5),
+        "{:?}",
+        run.touches.iter().map(|t| t.force_n).collect::<Vec<_>>()
+    );
+}

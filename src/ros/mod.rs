@@ -2,5 +2,6 @@
 //! context, names and QoS it and the other participants use.
 
 pub mod context;
+pub mod controller;
 pub mod node;
 pub mod params;

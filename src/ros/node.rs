@@ -11,6 +11,7 @@
 //! blocks on a client.
 
 use super::context::{action_qos, make_context, reliable_qos, resolve, sensor_qos, RosError};
+use super::controller::StiffnessClient;
 use super::params::{make_node, ParamStore};
 use crate::bag::record::{BagEvent, BagSink};
 use crate::driver::maps::SharedMaps;
@@ -68,6 +69,10 @@ struct Outputs {
     touches: Publisher<Touch>,
     search_region: Publisher<OccupancyGrid>,
     server: Arc<Server>,
+    /// The controller's stiffness call, and where its answers go (to `Inputs::stiffness_acks`).
+    stiffness: Arc<StiffnessClient>,
+    stiffness_timeout: Duration,
+    stiffness_acks: mpsc::Sender<Result<(), String>>,
     /// Results being sent (each waits for its client to ask); awaited briefly at shutdown.
     results: std::sync::Mutex<Vec<tokio::task::JoinHandle<()>>>,
 }
@@ -80,6 +85,8 @@ struct Inputs {
     current_pose: Option<ros2_client::Subscription<PoseStamped>>,
     goals: mpsc::Receiver<NewGoalHandle<LocateHoleGoal>>,
     cancels: mpsc::Receiver<action::CancelHandle>,
+    /// The controller's answers to the stiffness calls.
+    stiffness_acks: mpsc::Receiver<Result<(), String>>,
 }
 
 /// The goal the action server is executing, with its log spans.
@@ -96,14 +103,6 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
     let name = cli.ros.node_name("touch_locator").to_string();
     let namespace = cli.ros.namespace(&name).to_string();
     let params = super::params::initial_params(&cli.ros, &name)?;
-    if params.controller != "generic" {
-        // The driver, the touch machine and the simulated pair run every profile; the node's
-        // calls for them (services, parameter sets, the publisher check) are not made yet.
-        anyhow::bail!(
-            "parameter `controller`: `{}` is not driven by this node yet (its stiffness call is not made); use controller:=generic",
-            params.controller
-        );
-    }
     let kinematics = Fr3Model::load(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
     // Bags carry the model the poses were computed with.
     let urdf = std::fs::read_to_string(&cli.urdf).with_context(|| format!("robot model {}", cli.urdf.display()))?;
@@ -148,7 +147,9 @@ fn open_io(
     } else {
         None
     };
-    let (eq_topic, eq_name) = topic(node, &p.equilibrium_pose_topic, "geometry_msgs", "PoseStamped")?;
+    // The target pose goes where the controller profile says (generic: equilibrium_pose_topic).
+    let profile = p.controller_profile(crate::driver::outputs::BASE_FRAME);
+    let (eq_topic, eq_name) = topic(node, &profile.target_topic, "geometry_msgs", "PoseStamped")?;
     let (sp_topic, sp_name) = topic(node, &p.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
     let (touches_topic, touches_name) = topic(node, &p.touches_topic, "touch_locator_msgs", "Touch")?;
     let (region_topic, _) = topic(node, "~/search_region", "nav_msgs", "OccupancyGrid")?;
@@ -164,6 +165,7 @@ fn open_io(
     ));
     let (goal_tx, goals) = mpsc::channel(8);
     let (cancel_tx, cancels) = mpsc::channel(8);
+    let (ack_tx, stiffness_acks) = mpsc::channel(8);
     spawn_receivers(server.clone(), goal_tx, cancel_tx);
     let joints_qos = sensor_qos().history(History::KeepLast { depth: 10 });
     let inputs = Inputs {
@@ -172,17 +174,23 @@ fn open_io(
         current_pose: None,
         goals,
         cancels,
+        stiffness_acks,
     };
     let outputs = Outputs {
-        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(10))).map_err(dds)?,
+        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(profile.target_depth))).map_err(dds)?,
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
         touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
         search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
         server,
         results: std::sync::Mutex::new(Vec::new()),
+        stiffness: Arc::new(StiffnessClient::open(node, &profile)?),
+        // The touch machine trips at profile.timeout_s; the call gives up a little later.
+        stiffness_timeout: Duration::from_secs_f64(profile.timeout_s + 0.5),
+        stiffness_acks: ack_tx,
     };
     info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
-    let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string());
+    let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string())
+        .with_controller(&profile);
     let (topics, inputs) = match current_pose {
         Some((sub, name)) => (topics.with_pose_source(p, &name), Inputs { current_pose: Some(sub), ..inputs }),
         None => (topics, inputs),
@@ -312,6 +320,7 @@ async fn pump(
                 None => { warn!("goal vanished before it was read"); Arrival::Nothing }
             },
             Some(c) = inputs.cancels.recv() => cancel_arrival(&outputs.server, c, active.as_ref()).await,
+            Some(answer) = inputs.stiffness_acks.recv() => Arrival::Input(Input::StiffnessAck(answer)),
         };
         let at = clock();
         if let Some(p) = store.changed_since(&mut params_seen) {
@@ -433,9 +442,19 @@ async fn send(
             }
             Output::Record(r) => log_bag(sink.apply(r)),
             Output::Notice(n) => log_notice(&n, active.as_ref()),
-            // Only a controller profile that sets stiffness by a call asks (none is wired to
-            // the node yet: the generic profile sends stiffness in every setpoint).
-            Output::Stiffness(k) => warn!("stiffness request with no controller call to make: {k:?}"),
+            Output::Stiffness(k) => {
+                let what = if k.compliant { "soft normal" } else { "travel" };
+                info!("setting the {what} stiffness {:?} on the controller", k.stiffness);
+                let (client, timeout, acks) =
+                    (outputs.stiffness.clone(), outputs.stiffness_timeout, outputs.stiffness_acks.clone());
+                tokio::spawn(async move {
+                    let answer = client.call(k.stiffness, timeout).await;
+                    if let Err(why) = &answer {
+                        warn!("the controller did not take the {what} stiffness: {why}");
+                    }
+                    let _ = acks.send(answer).await;
+                });
+            }
         }
     }
 }

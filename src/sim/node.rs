@@ -35,7 +35,7 @@ use crate::kinematics::{Fr3Model, KinematicsError};
 use crate::map::{Map, MapError};
 use crate::msgs::{
     message_type_name, ImpedanceSetpoint, JointState, LocateHoleGoal, PointStamped, PoseStamped, Quaternion, RosType,
-    Time, WrenchStamped,
+    SetCartesianStiffnessRequest, SetCartesianStiffnessResponse, Time, WrenchStamped,
 };
 use crate::params::RosArgs;
 use crate::rng::Rng;
@@ -65,6 +65,13 @@ pub const TRUE_MAP_POSE_TOPIC: &str = "~/true_map_pose";
 /// ignored): `dropout@1:150`, `jointgap@1:200`, `nojoint@1:3:200`, `spike@1:40` ... (the soak
 /// run's faults).
 pub const INJECT_TOPIC: &str = "~/inject";
+/// The stiffness calls the sim answered so far (`std_msgs/String`, the count), latched:
+/// what a test checks the node made.
+pub const STIFFNESS_CALLS_TOPIC: &str = "~/stiffness_calls";
+/// franka's example controller's stiffness service, as the sim serves it.
+pub const FRANKA_STIFFNESS_SERVICE: &str = "/cartesian_impedance_example_controller/set_cartesian_stiffness";
+/// The simulated controllers (`--controller`).
+pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example"];
 /// The default initial guess is this far above the map's top face (m).
 pub const GUESS_ABOVE_TOP_M: f64 = 0.03;
 /// The default base height puts the ready TCP this far above the top face (m).
@@ -97,6 +104,10 @@ pub struct SimOptions {
     pub fault: Option<Fault>,
     /// The FR3 URDF; `None`: [`default_urdf_path`].
     pub urdf: Option<PathBuf>,
+    /// The controller the sim stands in for: `generic` (the stiffness from
+    /// `~/impedance_setpoint`) or `franka_example` (only from its `set_cartesian_stiffness`
+    /// service; the setpoints' stiffness is ignored, as that controller has no such input).
+    pub controller: String,
 }
 
 impl SimOptions {
@@ -119,6 +130,7 @@ impl SimOptions {
             initial_guess: None,
             fault: None,
             urdf: None,
+            controller: "generic".into(),
         })
     }
 }
@@ -242,6 +254,7 @@ struct TopicNames {
     true_hole: ros2_client::Name,
     true_map_pose: ros2_client::Name,
     inject: ros2_client::Name,
+    stiffness_calls: ros2_client::Name,
 }
 
 impl TopicNames {
@@ -256,6 +269,7 @@ impl TopicNames {
             true_hole: name(TRUE_HOLE_TOPIC)?,
             true_map_pose: name(TRUE_MAP_POSE_TOPIC)?,
             inject: name(INJECT_TOPIC)?,
+            stiffness_calls: name(STIFFNESS_CALLS_TOPIC)?,
         })
     }
 }
@@ -270,6 +284,10 @@ struct Endpoints {
     true_hole: Publisher<PointStamped>,
     true_map_pose: Publisher<PoseStamped>,
     inject: Subscription<crate::msgs::StringMsg>,
+    /// franka's stiffness service, when the sim stands in for that controller.
+    franka: Option<ros2_client::Server<SetCartesianStiffnessRequest, SetCartesianStiffnessResponse>>,
+    stiffness_calls: Publisher<crate::msgs::StringMsg>,
+    calls: std::cell::Cell<u32>,
 }
 
 fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
@@ -295,8 +313,23 @@ fn subscription<T: RosType + 'static>(
 }
 
 impl Endpoints {
-    fn new(node: &mut Node, names: &TopicNames) -> Result<Endpoints, RosError> {
+    fn new(node: &mut Node, names: &TopicNames, controller: &str) -> Result<Endpoints, RosError> {
+        let franka = match controller {
+            "franka_example" => {
+                let qos = crate::ros::context::action_service_qos();
+                let name = crate::ros::context::resolve(FRANKA_STIFFNESS_SERVICE, "/", NODE_NAME)?;
+                let ty = ros2_client::ServiceTypeName::new("franka_msgs", "SetCartesianStiffness");
+                let server = node
+                    .create_server(ros2_client::ServiceMapping::Enhanced, &name, &ty, qos.clone(), qos)
+                    .map_err(dds("stiffness service"))?;
+                Some(server)
+            }
+            _ => None,
+        };
         Ok(Endpoints {
+            franka,
+            stiffness_calls: publisher(node, &names.stiffness_calls, latched_qos())?,
+            calls: std::cell::Cell::new(0),
             equilibrium: subscription(node, &names.equilibrium, reliable_qos(10))?,
             setpoint: subscription(node, &names.setpoint, reliable_qos(10))?,
             wrench: publisher(node, &names.wrench, sensor_qos())?,
@@ -332,8 +365,31 @@ impl Endpoints {
                 }
             }
         }
+        if let Some(server) = &self.franka {
+            while let Ok(Some((id, req))) = server.receive_request() {
+                // As franka's controller: six finite, non-negative values, else refused.
+                let k = req.cartesian_stiffness;
+                let resp = if k.iter().all(|v| v.is_finite() && *v >= 0.0) {
+                    arm.set_stiffness(k).unwrap_or_else(|e| warn!("stiffness refused: {e}"));
+                    self.calls.set(self.calls.get() + 1);
+                    let count = crate::msgs::StringMsg { data: self.calls.get().to_string() };
+                    if let Err(e) = self.stiffness_calls.publish(count) {
+                        debug!("stiffness_calls publish: {e:?}");
+                    }
+                    SetCartesianStiffnessResponse { success: true, error: String::new() }
+                } else {
+                    let error = "Cartesian stiffness must contain 6 finite, non-negative values.".to_string();
+                    SetCartesianStiffnessResponse { success: false, error }
+                };
+                if let Err(e) = server.send_response(id, resp) {
+                    warn!("stiffness response: {e:?}");
+                }
+            }
+        }
         loop {
             match self.setpoint.take() {
+                // franka's example takes stiffness only from its service.
+                Ok(Some(_)) if self.franka.is_some() => {}
                 Ok(Some((msg, _))) => {
                     arm.set_stiffness(msg.stiffness).unwrap_or_else(|e| warn!("impedance setpoint refused: {e}"))
                 }
@@ -403,7 +459,10 @@ pub async fn run_sim(opts: SimOptions, ros: RosArgs, stop: impl Future) -> anyho
         .new_node(node_name(&namespace, &base_name)?, NodeOptions::new().enable_rosout(true))
         .map_err(dds("node"))?;
     let names = TopicNames::new(&ros, &namespace, &base_name)?;
-    let endpoints = Endpoints::new(&mut node, &names)?;
+    if !SIM_CONTROLLERS.contains(&opts.controller.as_str()) {
+        anyhow::bail!("--controller {}: the sim stands in for {}", opts.controller, SIM_CONTROLLERS.join(", "));
+    }
+    let endpoints = Endpoints::new(&mut node, &names, &opts.controller)?;
     info!(node = %node.fully_qualified_name(), wrench = %names.wrench, joint_states = %names.joint_states,
         equilibrium = %names.equilibrium, setpoint = %names.setpoint, "sim node up");
     let spinner = node.spinner().map_err(dds("spinner"))?;
