@@ -235,6 +235,22 @@ def wait_for_node(peer, name="touch_locator", timeout_s=30.0):
     peer.spin_until(seen, timeout_s, f"node {name} in the ROS graph")
 
 
+def peer_once_up(domain_id, node_proc, timeout_s=30.0):
+    """A Peer made once the node logged that its endpoints are made ("touch_locator ready").
+
+    A participant that joins while the other is still making its endpoints was twice seen to
+    miss the node's parameter services for good (four clients of 15 s each, in CI): made
+    after, it discovers them with everything else in one pass."""
+    deadline = time.monotonic() + timeout_s
+    while b"touch_locator ready" not in Path(node_proc.log_path).read_bytes():
+        if node_proc.poll() is not None:
+            raise AssertionError(f"the node exited ({node_proc.returncode}) before it was ready")
+        if time.monotonic() > deadline:
+            raise AssertionError(f"the node was not ready after {timeout_s} s")
+        time.sleep(0.05)
+    return Peer(domain_id)
+
+
 def _made_ready(peer, make, what, attempts, each_s):
     """A client made by `make()` whose server is ready. A client made while discovery is still
     settling can miss its server for good (Fast DDS: eProsima/Fast-DDS#2314; seen here as the

@@ -24,7 +24,7 @@ def sim_and_node(touch_locator_bin, start_process, ros_domain):
     z0, _ = peers.demo_goal_numbers()
     start_process(peers.sim_args(touch_locator_bin, 5, z0), env=env)
     node = start_process(peers.node_args(touch_locator_bin), env=env)
-    peer = peers.Peer(ros_domain)
+    peer = peers.peer_once_up(ros_domain, node)
     yield peer, z0, node
     peer.close()
 

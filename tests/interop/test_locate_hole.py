@@ -36,8 +36,8 @@ def search_run(touch_locator_bin, start_module_process, module_ros_domain):
     env = {"ROS_DOMAIN_ID": str(module_ros_domain)}
     z0, _ = peers.demo_goal_numbers()
     start_module_process(peers.sim_args(touch_locator_bin, SEED, z0), env=env)
-    start_module_process(peers.node_args(touch_locator_bin), env=env)
-    peer = peers.Peer(module_ros_domain)
+    node = start_module_process(peers.node_args(touch_locator_bin), env=env)
+    peer = peers.peer_once_up(module_ros_domain, node)
     run = SearchRun(z0=z0)
     try:
         run.touches = peers.subscribe(peer, Touch, "/touch_locator/touches")

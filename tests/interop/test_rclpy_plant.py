@@ -38,7 +38,7 @@ def test_search_completes_against_an_rclpy_plant(touch_locator_bin, start_proces
     plant = start_process([sys.executable, PLANT, "--hole", *(repr(float(v)) for v in hole), "--base-height", repr(float(z0)),
                            "--seconds", "200"], env=env)
     node = start_process(peers.node_args(touch_locator_bin), env=env)
-    peer = peers.Peer(ros_domain)
+    peer = peers.peer_once_up(ros_domain, node)
     try:
         # A goal sent before the node hears the plant is refused SENSOR_FAULT (rightly): wait
         # until the plant streams and the node's joint-state subscription is in the graph.
