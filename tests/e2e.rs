@@ -793,3 +793,29 @@ fn t20_franka_example_profile_sets_stiffness_through_its_service() {
         run.touches.iter().map(|t| t.force_n).collect::<Vec<_>>()
     );
 }
+
+/// The fzi_compliance profile against the sim standing in for FZI's compliance controller:
+/// a node `cartesian_compliance_controller` whose `stiffness.*` parameters are the arm's
+/// stiffness (the setpoints' is ignored), targets on its `target_frame` taken only in its
+/// `robot_base_link` frame. The node sets the stiffness by SetParameters around every
+/// descent; the search succeeds in the true hole.
+#[test]
+fn t21_fzi_compliance_profile_sets_stiffness_through_its_parameters() {
+    let spec = RigSpec {
+        sim_args: &["--controller", "fzi_compliance"],
+        node_params: &["controller:=fzi_compliance"],
+        ..RigSpec::new(31, "audio_socket")
+    };
+    let mut rig = Rig::start(spec);
+    let run = rig.run(&rig.goal.clone());
+    rig.check_alive();
+    rig.assert_in_true_hole(&run.result);
+    let calls: Subscription<touch_locator::msgs::StringMsg> =
+        rig.node.subscribe("/touch_locator_sim/stiffness_calls", latched_qos()).unwrap();
+    let mut count = 0u32;
+    while let Some(m) = rig.rt.block_on(client::next_message(&calls, Duration::from_secs(2))) {
+        count = count.max(m.data.parse().expect("a count"));
+    }
+    let touches = run.result.touches;
+    assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
+}

@@ -71,7 +71,67 @@ pub const STIFFNESS_CALLS_TOPIC: &str = "~/stiffness_calls";
 /// franka's example controller's stiffness service, as the sim serves it.
 pub const FRANKA_STIFFNESS_SERVICE: &str = "/cartesian_impedance_example_controller/set_cartesian_stiffness";
 /// The simulated controllers (`--controller`).
-pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example"];
+pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example", "fzi_compliance"];
+/// FZI's compliance controller, as the sim stands in for it: its node, target topic, base
+/// link and stiffness parameters (with their defaults, cartesian_compliance_controller.cpp).
+pub const FZI_NODE: &str = "cartesian_compliance_controller";
+pub const FZI_TARGET_TOPIC: &str = "/cartesian_compliance_controller/target_frame";
+pub const FZI_ROBOT_BASE_LINK: &str = "fr3_link0";
+pub const FZI_STIFFNESS: [(&str, f64); 6] = [
+    ("stiffness.trans_x", 500.0),
+    ("stiffness.trans_y", 500.0),
+    ("stiffness.trans_z", 500.0),
+    ("stiffness.rot_x", 50.0),
+    ("stiffness.rot_y", 50.0),
+    ("stiffness.rot_z", 50.0),
+];
+
+/// The stand-in for FZI's compliance controller: a node of that name whose `stiffness.*`
+/// parameters (set by `SetParameters`, as the controller reads them every cycle) are the
+/// arm's stiffness. `pending` holds the values and whether they changed since applied.
+struct FziStandIn {
+    _node: Node,
+    pending: Arc<std::sync::Mutex<([f64; 6], bool, u32)>>,
+}
+
+impl FziStandIn {
+    fn new(context: &ros2_client::Context) -> Result<FziStandIn, RosError> {
+        let pending = Arc::new(std::sync::Mutex::new((FZI_STIFFNESS.map(|(_, v)| v), false, 0u32)));
+        let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let (in_set, ready_in_set) = (pending.clone(), ready.clone());
+        let options = FZI_STIFFNESS
+            .iter()
+            .fold(NodeOptions::new(), |o, (n, v)| o.declare_parameter(n, ros2_client::ParameterValue::Double(*v)))
+            .parameter_validator(Box::new(|_, v| match v {
+                ros2_client::ParameterValue::Double(k) if k.is_finite() && *k >= 0.0 => Ok(()),
+                _ => Err("a stiffness is a finite, non-negative double".into()),
+            }))
+            .parameter_set_action(Box::new(move |n, v| {
+                let (Some(i), ros2_client::ParameterValue::Double(k)) =
+                    (FZI_STIFFNESS.iter().position(|(p, _)| *p == n), v)
+                else {
+                    return Ok(());
+                };
+                // ros2-client sets every declared value once at creation: not a call.
+                if ready_in_set.load(std::sync::atomic::Ordering::Relaxed) {
+                    let mut p = in_set.lock().unwrap_or_else(|e| e.into_inner());
+                    p.0[i] = *k;
+                    p.1 = true;
+                    p.2 += 1;
+                }
+                Ok(())
+            }));
+        let mut node = context.new_node(node_name("/", FZI_NODE)?, options).map_err(dds("fzi node"))?;
+        ready.store(true, std::sync::atomic::Ordering::Relaxed);
+        let spinner = node.spinner().map_err(dds("fzi spinner"))?;
+        tokio::spawn(async move {
+            if let Err(e) = spinner.spin().await {
+                warn!("fzi stand-in spinner stopped: {e:?}");
+            }
+        });
+        Ok(FziStandIn { _node: node, pending })
+    }
+}
 /// The default initial guess is this far above the map's top face (m).
 pub const GUESS_ABOVE_TOP_M: f64 = 0.03;
 /// The default base height puts the ready TCP this far above the top face (m).
@@ -258,10 +318,11 @@ struct TopicNames {
 }
 
 impl TopicNames {
-    fn new(ros: &RosArgs, namespace: &str, node: &str) -> Result<TopicNames, RosError> {
+    fn new(ros: &RosArgs, namespace: &str, node: &str, controller: &str) -> Result<TopicNames, RosError> {
         let name = |default: &str| resolve(&ros.remap_name(node, default), namespace, node);
+        let target = if controller == "fzi_compliance" { FZI_TARGET_TOPIC } else { EQUILIBRIUM_TOPIC };
         Ok(TopicNames {
-            equilibrium: name(EQUILIBRIUM_TOPIC)?,
+            equilibrium: name(target)?,
             setpoint: name(SETPOINT_TOPIC)?,
             wrench: name(WRENCH_TOPIC)?,
             joint_states: name(JOINT_STATES_TOPIC)?,
@@ -288,6 +349,7 @@ struct Endpoints {
     franka: Option<ros2_client::Server<SetCartesianStiffnessRequest, SetCartesianStiffnessResponse>>,
     stiffness_calls: Publisher<crate::msgs::StringMsg>,
     calls: std::cell::Cell<u32>,
+    fzi: Option<FziStandIn>,
 }
 
 fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
@@ -313,7 +375,13 @@ fn subscription<T: RosType + 'static>(
 }
 
 impl Endpoints {
-    fn new(node: &mut Node, names: &TopicNames, controller: &str) -> Result<Endpoints, RosError> {
+    fn new(
+        node: &mut Node,
+        names: &TopicNames,
+        controller: &str,
+        context: &ros2_client::Context,
+    ) -> Result<Endpoints, RosError> {
+        let fzi = if controller == "fzi_compliance" { Some(FziStandIn::new(context)?) } else { None };
         let franka = match controller {
             "franka_example" => {
                 let qos = crate::ros::context::action_service_qos();
@@ -327,6 +395,7 @@ impl Endpoints {
             _ => None,
         };
         Ok(Endpoints {
+            fzi,
             franka,
             stiffness_calls: publisher(node, &names.stiffness_calls, latched_qos())?,
             calls: std::cell::Cell::new(0),
@@ -354,6 +423,13 @@ impl Endpoints {
         }
         loop {
             match self.equilibrium.take() {
+                // FZI's rule: a target in another frame than robot_base_link is dropped.
+                Ok(Some((msg, _))) if self.fzi.is_some() && msg.header.frame_id != FZI_ROBOT_BASE_LINK => {
+                    warn!(
+                        "Got target pose in wrong reference frame. Expected: {FZI_ROBOT_BASE_LINK} but got {}",
+                        msg.header.frame_id
+                    )
+                }
                 Ok(Some((msg, _))) => match msg.pose.to_isometry() {
                     Ok(pose) => arm.set_equilibrium_pose(pose).unwrap_or_else(|e| warn!("equilibrium refused: {e}")),
                     Err(e) => warn!("equilibrium refused: {e}"),
@@ -362,6 +438,17 @@ impl Endpoints {
                 Err(e) => {
                     warn!("equilibrium pose: {e:?}");
                     break;
+                }
+            }
+        }
+        if let Some(fzi) = &self.fzi {
+            let mut p = fzi.pending.lock().unwrap_or_else(|e| e.into_inner());
+            if std::mem::replace(&mut p.1, false) {
+                arm.set_stiffness(p.0).unwrap_or_else(|e| warn!("stiffness refused: {e}"));
+                // One SetParameters call sets all six.
+                let count = crate::msgs::StringMsg { data: (p.2 / 6).to_string() };
+                if let Err(e) = self.stiffness_calls.publish(count) {
+                    debug!("stiffness_calls publish: {e:?}");
                 }
             }
         }
@@ -388,8 +475,8 @@ impl Endpoints {
         }
         loop {
             match self.setpoint.take() {
-                // franka's example takes stiffness only from its service.
-                Ok(Some(_)) if self.franka.is_some() => {}
+                // franka's and FZI's controllers take stiffness only by their own calls.
+                Ok(Some(_)) if self.franka.is_some() || self.fzi.is_some() => {}
                 Ok(Some((msg, _))) => {
                     arm.set_stiffness(msg.stiffness).unwrap_or_else(|e| warn!("impedance setpoint refused: {e}"))
                 }
@@ -458,11 +545,11 @@ pub async fn run_sim(opts: SimOptions, ros: RosArgs, stop: impl Future) -> anyho
     let mut node = context
         .new_node(node_name(&namespace, &base_name)?, NodeOptions::new().enable_rosout(true))
         .map_err(dds("node"))?;
-    let names = TopicNames::new(&ros, &namespace, &base_name)?;
+    let names = TopicNames::new(&ros, &namespace, &base_name, &opts.controller)?;
     if !SIM_CONTROLLERS.contains(&opts.controller.as_str()) {
         anyhow::bail!("--controller {}: the sim stands in for {}", opts.controller, SIM_CONTROLLERS.join(", "));
     }
-    let endpoints = Endpoints::new(&mut node, &names, &opts.controller)?;
+    let endpoints = Endpoints::new(&mut node, &names, &opts.controller, &context)?;
     info!(node = %node.fully_qualified_name(), wrench = %names.wrench, joint_states = %names.joint_states,
         equilibrium = %names.equilibrium, setpoint = %names.setpoint, "sim node up");
     let spinner = node.spinner().map_err(dds("spinner"))?;

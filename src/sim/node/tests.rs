@@ -324,12 +324,12 @@ fn topic_names_follow_remaps_and_the_namespace() {
             .to_vec();
     let ros = parse_ros_args(&args).unwrap();
     let node = ros.node_name(NODE_NAME);
-    let names = TopicNames::new(&ros, ros.namespace(node), node).unwrap();
+    let names = TopicNames::new(&ros, ros.namespace(node), node, "generic").unwrap();
     assert_eq!(names.joint_states.to_string(), "/franka/joint_states");
     assert_eq!(names.true_hole.to_string(), "/arm/hole");
     assert_eq!(names.true_map_pose.to_string(), "/arm/touch_locator_sim/true_map_pose");
     assert_eq!(names.wrench.to_string(), WRENCH_TOPIC);
-    let plain = TopicNames::new(&RosArgs::default(), "/", NODE_NAME).unwrap();
+    let plain = TopicNames::new(&RosArgs::default(), "/", NODE_NAME, "generic").unwrap();
     assert_eq!(plain.true_hole.to_string(), "/touch_locator_sim/true_hole");
     assert_eq!(plain.setpoint.to_string(), SETPOINT_TOPIC);
 }
