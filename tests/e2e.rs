@@ -239,6 +239,18 @@ impl Rig {
         (hole.point.into(), pose.pose.to_isometry().unwrap())
     }
 
+    /// The stiffness calls the sim (standing in for a controller) answered so far. The
+    /// latched history may hold more than the last count: the highest is the total.
+    fn sim_stiffness_calls(&mut self) -> u32 {
+        let calls: Subscription<touch_locator::msgs::StringMsg> =
+            self.node.subscribe("/touch_locator_sim/stiffness_calls", latched_qos()).unwrap();
+        let mut count = 0u32;
+        while let Some(m) = self.rt.block_on(client::next_message(&calls, Duration::from_secs(2))) {
+            count = count.max(m.data.parse().expect("a count"));
+        }
+        count
+    }
+
     /// Asserts SUCCEEDED with the reported hole position in the sim's true goal region.
     fn assert_in_true_hole(&self, r: &LocateHoleResult) {
         assert_eq!(r.outcome, LocateHoleResult::SUCCEEDED, "not SUCCEEDED: {}", r.message);
@@ -778,13 +790,7 @@ fn t20_franka_example_profile_sets_stiffness_through_its_service() {
     let run = rig.run(&rig.goal.clone());
     rig.check_alive();
     rig.assert_in_true_hole(&run.result);
-    let calls: Subscription<touch_locator::msgs::StringMsg> =
-        rig.node.subscribe("/touch_locator_sim/stiffness_calls", latched_qos()).unwrap();
-    // The latched history may hold more than the last count: the highest is the total.
-    let mut count = 0u32;
-    while let Some(m) = rig.rt.block_on(client::next_message(&calls, Duration::from_secs(2))) {
-        count = count.max(m.data.parse().expect("a count"));
-    }
+    let count = rig.sim_stiffness_calls();
     let touches = run.result.touches;
     assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
     assert!(
@@ -810,12 +816,7 @@ fn t21_fzi_compliance_profile_sets_stiffness_through_its_parameters() {
     let run = rig.run(&rig.goal.clone());
     rig.check_alive();
     rig.assert_in_true_hole(&run.result);
-    let calls: Subscription<touch_locator::msgs::StringMsg> =
-        rig.node.subscribe("/touch_locator_sim/stiffness_calls", latched_qos()).unwrap();
-    let mut count = 0u32;
-    while let Some(m) = rig.rt.block_on(client::next_message(&calls, Duration::from_secs(2))) {
-        count = count.max(m.data.parse().expect("a count"));
-    }
+    let count = rig.sim_stiffness_calls();
     let touches = run.result.touches;
     assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
 }
