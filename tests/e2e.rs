@@ -774,17 +774,18 @@ fn t19_a_large_map_loads_without_holding_the_inputs() {
     assert!(run.touches.iter().all(|t| t.contact_found), "the touch found the object");
 }
 
-/// The franka_example profile against the sim standing in for franka's example controller:
-/// the sim takes stiffness only through `set_cartesian_stiffness` (the setpoints' stiffness
-/// is ignored, as that controller has no such input) and counts the calls it answered. The
-/// node sets the travel stiffness to start and the soft and the travel one around every
-/// descent; the search succeeds in the true hole.
-#[test]
-fn t20_franka_example_profile_sets_stiffness_through_its_service() {
+/// A search with `controller` against the sim standing in for that controller: it takes
+/// stiffness only by the controller's own call (the setpoints' stiffness is ignored) and
+/// counts the calls it answered. The node sets the travel stiffness to start and the soft
+/// and the travel one around every descent; the search succeeds in the true hole, with
+/// gentle contacts.
+fn profile_search(domain: u16, controller: &str) {
+    let param = format!("controller:={controller}");
+    let params = [param.as_str()];
     let spec = RigSpec {
-        sim_args: &["--controller", "franka_example"],
-        node_params: &["controller:=franka_example"],
-        ..RigSpec::new(30, "audio_socket")
+        sim_args: &["--controller", controller],
+        node_params: &params,
+        ..RigSpec::new(domain, "audio_socket")
     };
     let mut rig = Rig::start(spec);
     let run = rig.run(&rig.goal.clone());
@@ -792,31 +793,21 @@ fn t20_franka_example_profile_sets_stiffness_through_its_service() {
     rig.assert_in_true_hole(&run.result);
     let count = rig.sim_stiffness_calls();
     let touches = run.result.touches;
-    assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
-    assert!(
-        run.touches.iter().all(|t| t.force_n <= 4.5),
-        "{:?}",
-        run.touches.iter().map(|t| t.force_n).collect::<Vec<_>>()
-    );
+    assert_eq!(count, 2 * touches + 1, "{controller}: stiffness calls for {touches} touches");
+    let forces: Vec<f64> = run.touches.iter().map(|t| t.force_n).collect();
+    assert!(forces.iter().all(|&f| f <= 4.5), "{controller}: contact forces {forces:?}");
 }
 
-/// The fzi_compliance profile against the sim standing in for FZI's compliance controller:
-/// a node `cartesian_compliance_controller` whose `stiffness.*` parameters are the arm's
-/// stiffness (the setpoints' is ignored), targets on its `target_frame` taken only in its
-/// `robot_base_link` frame. The node sets the stiffness by SetParameters around every
-/// descent; the search succeeds in the true hole.
+/// franka's example controller: stiffness through its `set_cartesian_stiffness` service.
+#[test]
+fn t20_franka_example_profile_sets_stiffness_through_its_service() {
+    profile_search(30, "franka_example");
+}
+
+/// FZI's compliance controller: a node `cartesian_compliance_controller` whose `stiffness.*`
+/// parameters are the arm's stiffness, set by SetParameters; targets on its `target_frame`
+/// taken only in its `robot_base_link` frame.
 #[test]
 fn t21_fzi_compliance_profile_sets_stiffness_through_its_parameters() {
-    let spec = RigSpec {
-        sim_args: &["--controller", "fzi_compliance"],
-        node_params: &["controller:=fzi_compliance"],
-        ..RigSpec::new(31, "audio_socket")
-    };
-    let mut rig = Rig::start(spec);
-    let run = rig.run(&rig.goal.clone());
-    rig.check_alive();
-    rig.assert_in_true_hole(&run.result);
-    let count = rig.sim_stiffness_calls();
-    let touches = run.result.touches;
-    assert_eq!(count, 2 * touches + 1, "stiffness calls for {touches} touches");
+    profile_search(31, "fzi_compliance");
 }
