@@ -362,3 +362,18 @@ fn a_default_strategy_the_node_cannot_run_is_refused() {
     assert!(err.contains("not a level"), "{err}");
     assert!(parse_ros_args(&args(&["--ros-args", "--log-level", "rcl:=DEBUG"])).is_ok());
 }
+
+/// The ready params file of every controller profile loads, names its profile, and leaves
+/// every other parameter at its default.
+#[test]
+fn each_controller_profile_has_a_ready_params_file() {
+    for name in crate::params::controller::NAMES.iter().filter(|n| **n != "generic") {
+        let path = format!("{}/config/controller_{name}.yaml", env!("CARGO_MANIFEST_DIR"));
+        let loaded = load_params_file(&path, "touch_locator").unwrap_or_else(|e| panic!("{path}: {e}"));
+        let mut p = NodeParams::default();
+        p.apply(&path, &loaded).unwrap();
+        assert_eq!(p.controller, *name);
+        assert_eq!(NodeParams { controller: "generic".into(), ..p.clone() }, NodeParams::default(), "{path}");
+        assert_eq!(crate::params::controller::NAMES[p.controller_profile("fr3_link0").kind as usize], *name);
+    }
+}
