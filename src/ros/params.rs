@@ -10,6 +10,8 @@ use std::sync::{Arc, Mutex};
 use tracing::info;
 
 /// The parameters from the defaults, `--params-file`s and `-p` overrides, in that order.
+/// The map folders resolve as bundled files do ([`super::node::find_resource`]): `maps`
+/// is the current directory's, else the install's share folder's, else the source tree's.
 pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsError> {
     let mut params = NodeParams::default();
     for file in &ros.params_files {
@@ -17,6 +19,9 @@ pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsErr
         params.apply(&file.display().to_string(), &values)?;
     }
     params.apply("--ros-args -p", &ros.param_overrides(node))?;
+    let bundled = |dir: &String| super::node::find_resource(std::path::Path::new(dir)).display().to_string();
+    params.maps_dir = bundled(&params.maps_dir);
+    params.map_dirs = params.map_dirs.iter().map(bundled).collect();
     Ok(params)
 }
 

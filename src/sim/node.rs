@@ -212,14 +212,10 @@ pub enum SimError {
     Option { field: &'static str, reason: String },
 }
 
-/// `config/fr3.urdf` under the current directory if there, else under the crate root.
+/// `config/fr3.urdf` as [`crate::ros::node::find_resource`] finds it (the current
+/// directory, the install's share folder, the source tree).
 pub fn default_urdf_path() -> PathBuf {
-    let relative = Path::new("config/fr3.urdf");
-    if relative.is_file() {
-        relative.to_path_buf()
-    } else {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join(relative)
-    }
+    crate::ros::node::find_resource(Path::new("config/fr3.urdf"))
 }
 
 /// The map's orientation in the robot frame (R₀): the map file's, else the identity.
