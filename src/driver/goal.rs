@@ -38,6 +38,9 @@ pub enum GoalError {
     Pose(PoseError),
     #[error(transparent)]
     Start(#[from] StartError),
+    /// The controller ignores its target while another node publishes on its topic.
+    #[error("controller {controller} ignores every target on {topic} while another node publishes there, and {} does: stop it or remap its topic, then send the goal again", .others.join(", "))]
+    TargetShared { controller: String, topic: String, others: Vec<String> },
 }
 
 impl GoalError {
@@ -46,9 +49,11 @@ impl GoalError {
         match self {
             GoalError::Pose(_) => GoalOutcome::SensorFault,
             GoalError::Start(e) => e.outcome(),
-            GoalError::EmptyMap | GoalError::Map(_) | GoalError::Field(_) | GoalError::Tuning(_) => {
-                GoalOutcome::InvalidGoal
-            }
+            GoalError::EmptyMap
+            | GoalError::Map(_)
+            | GoalError::Field(_)
+            | GoalError::Tuning(_)
+            | GoalError::TargetShared { .. } => GoalOutcome::InvalidGoal,
         }
     }
 }

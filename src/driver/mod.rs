@@ -82,6 +82,11 @@ pub enum Input {
     /// The controller's answer to the last [`Output::Stiffness`]: taken, or refused (its
     /// reason, or why the call failed).
     StiffnessAck(Result<(), String>),
+    /// The nodes besides this one publishing on the target topic of a controller that
+    /// ignores its target while it has more than one publisher (crisp), as the graph shows
+    /// them when a goal arrives: the pump sends it just before that [`Input::Goal`], which
+    /// is refused while any is there.
+    TargetPublishers(Vec<String>),
 }
 
 /// What an operator wants to see in the log; the pump logs them.
@@ -192,6 +197,8 @@ pub struct Driver {
     pose_from_current_pose: bool,
     /// The controller profile, fixed at start-up (the node's topics and calls are made for it).
     controller: crate::params::controller::Profile,
+    /// [`Input::TargetPublishers`], for the next goal.
+    target_publishers: Vec<String>,
 }
 
 impl Driver {
@@ -210,6 +217,7 @@ impl Driver {
             out: Vec::new(),
             pose_from_current_pose,
             controller,
+            target_publishers: Vec::new(),
         }
     }
 
@@ -253,6 +261,7 @@ impl Driver {
             Input::Cancel => self.on_cancel(now),
             Input::Shutdown => self.on_shutdown(now),
             Input::Params(p) => self.on_params(p, now),
+            Input::TargetPublishers(others) => self.target_publishers = others,
             Input::StiffnessAck(answer) => {
                 let data = match &answer {
                     Ok(()) => "ok".to_string(),
@@ -479,6 +488,11 @@ impl Driver {
     }
 
     fn admit(&mut self, goal: &LocateHoleGoal, seed: u64) -> Result<(GoalSpec, LoadedMap), GoalError> {
+        let others = std::mem::take(&mut self.target_publishers);
+        if self.controller.single_publisher && !others.is_empty() {
+            let controller = crate::params::controller::NAMES[self.controller.kind as usize].to_string();
+            return Err(GoalError::TargetShared { controller, topic: self.controller.target_topic.clone(), others });
+        }
         if goal.map.trim().is_empty() {
             return Err(GoalError::EmptyMap);
         }

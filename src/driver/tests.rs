@@ -10,8 +10,13 @@ use maps::FileMaps;
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn driver() -> Driver {
+    driver_for("generic")
+}
+
+fn driver_for(controller: &str) -> Driver {
     let urdf = std::fs::read_to_string(format!("{ROOT}/config/fr3.urdf")).unwrap();
-    let params = NodeParams { maps_dir: format!("{ROOT}/maps"), ..NodeParams::default() };
+    let params =
+        NodeParams { maps_dir: format!("{ROOT}/maps"), controller: controller.into(), ..NodeParams::default() };
     let config = DriverConfig {
         kinematics: Fr3Model::from_urdf_str(&urdf).unwrap(),
         urdf,
@@ -98,6 +103,41 @@ fn each_goal_error_class_ends_with_its_outcome() {
         assert_eq!(code, outcome, "{what}: {message}");
         assert!(message.contains(text), "{what}: {message}");
     }
+}
+
+/// crisp ignores its target while its topic has a second publisher: a goal sent while the
+/// graph shows one ends INVALID_GOAL naming it and the topic; once it is gone the next goal
+/// starts. Profiles without the rule do not look.
+#[test]
+fn a_second_publisher_on_crisps_target_topic_refuses_the_goal() {
+    let mut d = driver_for("crisp");
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    d.handle(Input::TargetPublishers(vec!["/teleop_node".into()]), ms(2));
+    let out = d.handle(Input::Goal { goal: goal(&d), id: "t".into() }, ms(2));
+    let r = result_of(&out).expect("refused");
+    assert_eq!(r.outcome, Outcome::InvalidGoal.code(), "{}", r.message);
+    assert!(
+        r.message.contains("controller crisp")
+            && r.message.contains("/target_pose")
+            && r.message.contains("/teleop_node"),
+        "{}",
+        r.message
+    );
+    d.handle(Input::TargetPublishers(Vec::new()), ms(3));
+    let out = d.handle(Input::Goal { goal: goal(&d), id: "u".into() }, ms(3));
+    assert!(result_of(&out).is_none() && d.busy(), "{out:?}");
+    // The list is for one goal: a stale one does not refuse a later goal.
+    let mut d = driver_for("crisp");
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    d.handle(Input::TargetPublishers(vec!["/teleop_node".into()]), ms(2));
+    d.handle(Input::Goal { goal: LocateHoleGoal::default(), id: "empty".into() }, ms(2));
+    let out = d.handle(Input::Goal { goal: goal(&d), id: "v".into() }, ms(3));
+    assert!(result_of(&out).is_none() && d.busy(), "{out:?}");
+    let mut d = driver_for("fzi_compliance");
+    d.handle(Input::JointState(joints(&JOINT_NAMES)), ms(1));
+    d.handle(Input::TargetPublishers(vec!["/teleop_node".into()]), ms(2));
+    let out = d.handle(Input::Goal { goal: goal(&d), id: "w".into() }, ms(2));
+    assert!(result_of(&out).is_none() && d.busy(), "{out:?}");
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! | profile | target (PoseStamped) | QoS | frame rule | stiffness |
 //! |---|---|---|---|---|
 //! | `generic` | `equilibrium_pose_topic` + `~/impedance_setpoint` | reliable, 10 | base | in every setpoint |
-//! | `franka_example` | `<controller>/equilibrium_pose` | reliable, 10 (SystemDefaultsQoS) | not read (O_T_EE: base) | service `<controller>/set_cartesian_stiffness` (franka_msgs/srv/SetCartesianStiffness), low-pass filtered (0.005 per 1 kHz cycle: τ ≈ 0.2 s) |
+//! | `franka_example` | `<controller>/equilibrium_pose` | SystemDefaultsQoS: the rmw's defaults (Fast DDS: a best-effort reader, which the node's reliable writer, depth 10, matches) | not read (O_T_EE: base) | service `<controller>/set_cartesian_stiffness` (franka_msgs/srv/SetCartesianStiffness), low-pass filtered (0.005 per 1 kHz cycle: τ ≈ 0.2 s) |
 //! | `crisp` | `target_pose`, in the controller's namespace | reliable, 1 (`rclcpp::QoS(1)`) | `base_frame`; ignored while the topic has more than one publisher | parameters `task.k_pos_{x,y,z}`, `task.k_rot_{x,y,z}`, read every cycle |
 //! | `fzi_compliance` | `<controller>/target_frame` | reliable, 3 | `header.frame_id` must equal its `robot_base_link` | parameters `stiffness.trans_{x,y,z}`, `stiffness.rot_{x,y,z}`, read every cycle |
 //!

@@ -3,5 +3,6 @@
 
 pub mod context;
 pub mod controller;
+pub mod graph;
 pub mod node;
 pub mod params;

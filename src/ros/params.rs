@@ -19,10 +19,13 @@ pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsErr
         params.apply(&file.display().to_string(), &values)?;
     }
     params.apply("--ros-args -p", &ros.param_overrides(node))?;
-    let bundled = |dir: &String| super::node::find_resource(std::path::Path::new(dir)).display().to_string();
     params.maps_dir = bundled(&params.maps_dir);
-    params.map_dirs = params.map_dirs.iter().map(bundled).collect();
+    params.map_dirs = params.map_dirs.iter().map(|d| bundled(d)).collect();
     Ok(params)
+}
+
+fn bundled(dir: &str) -> String {
+    super::node::find_resource(std::path::Path::new(dir)).display().to_string()
 }
 
 /// The parameters as `ros2 param set` changes them: validated there, picked up by the loop.
