@@ -82,7 +82,12 @@ struct Outputs {
     /// The controller's stiffness call, and where its answers go (to `Inputs::stiffness_acks`).
     stiffness: Arc<StiffnessClient>,
     stiffness_timeout: Duration,
-    stiffness_acks: mpsc::Sender<Result<(), String>>,
+    stiffness_acks: mpsc::Sender<(u64, Result<(), String>)>,
+    /// The number of the last stiffness call: only its answer goes to the driver (a late
+    /// answer to an earlier call, one the touch gave up on, must not count for a later one).
+    stiffness_calls: std::sync::atomic::AtomicU64,
+    /// For a controller that ignores a shared target topic: who else publishes there.
+    target_graph: Option<TargetGraph>,
     /// Results being sent (each waits for its client to ask); awaited briefly at shutdown.
     results: std::sync::Mutex<Vec<tokio::task::JoinHandle<()>>>,
 }
@@ -95,8 +100,22 @@ struct Inputs {
     current_pose: Option<ros2_client::Subscription<PoseStamped>>,
     goals: mpsc::Receiver<NewGoalHandle<LocateHoleGoal>>,
     cancels: mpsc::Receiver<action::CancelHandle>,
-    /// The controller's answers to the stiffness calls.
-    stiffness_acks: mpsc::Receiver<Result<(), String>>,
+    /// The controller's answers to the stiffness calls, numbered as the calls are.
+    stiffness_acks: mpsc::Receiver<(u64, Result<(), String>)>,
+}
+
+/// The target topic of a single-publisher controller, and this node's writer on it.
+struct TargetGraph {
+    context: ros2_client::Context,
+    owners: super::graph::WriterOwners,
+    topic: String,
+    own: ros2_client::Gid,
+}
+
+impl TargetGraph {
+    fn others(&self) -> Vec<String> {
+        super::graph::other_publishers(&self.context, &self.owners, &self.topic, self.own)
+    }
 }
 
 /// The goal the action server is executing, with its log spans.
@@ -125,7 +144,7 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
             warn!("spinner stopped: {e:?}");
         }
     });
-    let (inputs, outputs, topics) = open_io(&mut node, &cli.ros, &namespace, &name, &params)?;
+    let (inputs, outputs, topics) = open_io(&mut node, &context, &cli.ros, &namespace, &name, &params)?;
     let epoch_ns = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64);
     let config = DriverConfig { kinematics, urdf, topics, epoch_ns, first_seed: 1, params };
     let maps = SharedMaps::default();
@@ -136,6 +155,7 @@ pub async fn run_node(cli: NodeOptionsCli, stop: impl std::future::Future<Output
 /// Subscriptions, publishers and the action server, on the names the parameters and remaps give.
 fn open_io(
     node: &mut Node,
+    context: &ros2_client::Context,
     ros: &RosArgs,
     namespace: &str,
     name: &str,
@@ -186,8 +206,16 @@ fn open_io(
         cancels,
         stiffness_acks,
     };
+    let equilibrium: Publisher<PoseStamped> =
+        node.create_publisher(&eq_topic, Some(reliable_qos(profile.target_depth))).map_err(dds)?;
+    let target_graph = profile.single_publisher.then(|| TargetGraph {
+        context: context.clone(),
+        owners: super::graph::WriterOwners::watch(node),
+        topic: eq_name.clone(),
+        own: equilibrium.gid(),
+    });
     let outputs = Outputs {
-        equilibrium: node.create_publisher(&eq_topic, Some(reliable_qos(profile.target_depth))).map_err(dds)?,
+        equilibrium,
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
         touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
         search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
@@ -197,6 +225,8 @@ fn open_io(
         // The touch machine trips at profile.timeout_s; the call gives up a little later.
         stiffness_timeout: Duration::from_secs_f64(profile.timeout_s + 0.5),
         stiffness_acks: ack_tx,
+        stiffness_calls: Default::default(),
+        target_graph,
     };
     info!(node = %node.fully_qualified_name(), action = %action_name, domain = node.domain_id(), "touch_locator ready");
     let topics = Topics::new(&wrench_name, &joints_name, &eq_name, &sp_name, &touches_name, &action_name.to_string())
@@ -330,7 +360,14 @@ async fn pump(
                 None => { warn!("goal vanished before it was read"); Arrival::Nothing }
             },
             Some(c) = inputs.cancels.recv() => cancel_arrival(&outputs.server, c, active.as_ref()).await,
-            Some(answer) = inputs.stiffness_acks.recv() => Arrival::Input(Input::StiffnessAck(answer)),
+            Some((call, answer)) = inputs.stiffness_acks.recv() => {
+                if call == outputs.stiffness_calls.load(std::sync::atomic::Ordering::Acquire) {
+                    Arrival::Input(Input::StiffnessAck(answer))
+                } else {
+                    warn!("a late answer to stiffness call {call}, an earlier one than the last, dropped: {answer:?}");
+                    Arrival::Nothing
+                }
+            }
         };
         let at = clock();
         if let Some(p) = store.changed_since(&mut params_seen) {
@@ -351,6 +388,9 @@ async fn pump(
             Arrival::Goal(g, goal) => (Input::Goal { goal, id: format!("{:?}", g.goal_id()) }, Some(g)),
             Arrival::MapLoaded => match preload.take() {
                 Some(Preload { handle: g, goal, .. }) => {
+                    if let Some(graph) = &outputs.target_graph {
+                        driver.handle(Input::TargetPublishers(graph.others()), at);
+                    }
                     (Input::Goal { goal, id: format!("{:?}", g.goal_id()) }, Some(g))
                 }
                 None => continue,
@@ -457,12 +497,13 @@ async fn send(
                 info!("setting the {what} stiffness {:?} on the controller", k.stiffness);
                 let (client, timeout, acks) =
                     (outputs.stiffness.clone(), outputs.stiffness_timeout, outputs.stiffness_acks.clone());
+                let call = outputs.stiffness_calls.fetch_add(1, std::sync::atomic::Ordering::AcqRel) + 1;
                 tokio::spawn(async move {
                     let answer = client.call(k.stiffness, timeout).await;
                     if let Err(why) = &answer {
                         warn!("the controller did not take the {what} stiffness: {why}");
                     }
-                    let _ = acks.send(answer).await;
+                    let _ = acks.send((call, answer)).await;
                 });
             }
         }
