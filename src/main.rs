@@ -218,8 +218,9 @@ struct SimArgs {
     /// The FR3 URDF (default: config/fr3.urdf here, else in the crate).
     #[arg(long)]
     urdf: Option<PathBuf>,
-    /// The controller the sim stands in for: generic (stiffness from ~/impedance_setpoint) or
-    /// franka_example (stiffness only through its set_cartesian_stiffness service).
+    /// The controller the sim stands in for: generic (stiffness from ~/impedance_setpoint),
+    /// franka_example (stiffness only through its set_cartesian_stiffness service), crisp or
+    /// fzi_compliance (only through their node's stiffness parameters).
     #[arg(long, default_value = "generic")]
     controller: String,
     /// ROS arguments: --ros-args -r from:=to -r __node:=name -r __ns:=/ns ...

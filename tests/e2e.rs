@@ -811,3 +811,11 @@ fn t20_franka_example_profile_sets_stiffness_through_its_service() {
 fn t21_fzi_compliance_profile_sets_stiffness_through_its_parameters() {
     profile_search(31, "fzi_compliance");
 }
+
+/// crisp's Cartesian impedance controller: a node `cartesian_impedance_controller` whose
+/// `task.k_pos_*` / `task.k_rot_*` parameters are the arm's stiffness; targets on
+/// `/target_pose`, ignored while that topic has a second publisher.
+#[test]
+fn t22_crisp_profile_sets_stiffness_through_its_parameters() {
+    profile_search(32, "crisp");
+}

@@ -71,7 +71,7 @@ pub const STIFFNESS_CALLS_TOPIC: &str = "~/stiffness_calls";
 /// franka's example controller's stiffness service, as the sim serves it.
 pub const FRANKA_STIFFNESS_SERVICE: &str = "/cartesian_impedance_example_controller/set_cartesian_stiffness";
 /// The simulated controllers (`--controller`).
-pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example", "fzi_compliance"];
+pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example", "crisp", "fzi_compliance"];
 /// FZI's compliance controller, as the sim stands in for it: its node, target topic, base
 /// link and stiffness parameters (with their defaults, cartesian_compliance_controller.cpp).
 pub const FZI_NODE: &str = "cartesian_compliance_controller";
@@ -86,20 +86,40 @@ pub const FZI_STIFFNESS: [(&str, f64); 6] = [
     ("stiffness.rot_z", 50.0),
 ];
 
-/// The stand-in for FZI's compliance controller: a node of that name whose `stiffness.*`
-/// parameters (set by `SetParameters`, as the controller reads them every cycle) are the
-/// arm's stiffness. `pending` holds the values and whether they changed since applied.
-struct FziStandIn {
+/// crisp_controllers' Cartesian impedance controller, as the sim stands in for it: its node,
+/// its target topic (`target_pose` in the controller's namespace, QoS depth 1), ignored while
+/// the topic has more than one publisher, and its stiffness parameters `task.k_pos_*`,
+/// `task.k_rot_*` (read every update). The defaults are the stand-in's own, stiff, so that a
+/// touch the node did not soften presses visibly harder.
+pub const CRISP_NODE: &str = "cartesian_impedance_controller";
+pub const CRISP_TARGET_TOPIC: &str = "/target_pose";
+pub const CRISP_STIFFNESS: [(&str, f64); 6] = [
+    ("task.k_pos_x", 1000.0),
+    ("task.k_pos_y", 1000.0),
+    ("task.k_pos_z", 1000.0),
+    ("task.k_rot_x", 30.0),
+    ("task.k_rot_y", 30.0),
+    ("task.k_rot_z", 30.0),
+];
+
+/// The stand-in for a controller whose stiffness is six double parameters of its node (FZI's
+/// `stiffness.*`, crisp's `task.k_*`), set by `SetParameters` and read every cycle.
+/// `pending` holds the values, whether they changed since applied, and how many were set.
+struct ParamStandIn {
     _node: Node,
     pending: Arc<std::sync::Mutex<([f64; 6], bool, u32)>>,
 }
 
-impl FziStandIn {
-    fn new(context: &ros2_client::Context) -> Result<FziStandIn, RosError> {
-        let pending = Arc::new(std::sync::Mutex::new((FZI_STIFFNESS.map(|(_, v)| v), false, 0u32)));
+impl ParamStandIn {
+    fn new(
+        context: &ros2_client::Context,
+        name: &str,
+        parameters: &'static [(&'static str, f64); 6],
+    ) -> Result<ParamStandIn, RosError> {
+        let pending = Arc::new(std::sync::Mutex::new((parameters.map(|(_, v)| v), false, 0u32)));
         let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
         let (in_set, ready_in_set) = (pending.clone(), ready.clone());
-        let options = FZI_STIFFNESS
+        let options = parameters
             .iter()
             .fold(NodeOptions::new(), |o, (n, v)| o.declare_parameter(n, ros2_client::ParameterValue::Double(*v)))
             .parameter_validator(Box::new(|_, v| match v {
@@ -108,7 +128,7 @@ impl FziStandIn {
             }))
             .parameter_set_action(Box::new(move |n, v| {
                 let (Some(i), ros2_client::ParameterValue::Double(k)) =
-                    (FZI_STIFFNESS.iter().position(|(p, _)| *p == n), v)
+                    (parameters.iter().position(|(p, _)| *p == n), v)
                 else {
                     return Ok(());
                 };
@@ -121,15 +141,15 @@ impl FziStandIn {
                 }
                 Ok(())
             }));
-        let mut node = context.new_node(node_name("/", FZI_NODE)?, options).map_err(dds("fzi node"))?;
+        let mut node = context.new_node(node_name("/", name)?, options).map_err(dds("stand-in node"))?;
         ready.store(true, std::sync::atomic::Ordering::Relaxed);
-        let spinner = node.spinner().map_err(dds("fzi spinner"))?;
+        let spinner = node.spinner().map_err(dds("stand-in spinner"))?;
         tokio::spawn(async move {
             if let Err(e) = spinner.spin().await {
-                warn!("fzi stand-in spinner stopped: {e:?}");
+                warn!("controller stand-in spinner stopped: {e:?}");
             }
         });
-        Ok(FziStandIn { _node: node, pending })
+        Ok(ParamStandIn { _node: node, pending })
     }
 }
 /// The default initial guess is this far above the map's top face (m).
@@ -165,8 +185,9 @@ pub struct SimOptions {
     /// The FR3 URDF; `None`: [`default_urdf_path`].
     pub urdf: Option<PathBuf>,
     /// The controller the sim stands in for: `generic` (the stiffness from
-    /// `~/impedance_setpoint`) or `franka_example` (only from its `set_cartesian_stiffness`
-    /// service; the setpoints' stiffness is ignored, as that controller has no such input).
+    /// `~/impedance_setpoint`), `franka_example` (only from its `set_cartesian_stiffness`
+    /// service), `crisp` or `fzi_compliance` (only from their node's parameters); all but
+    /// generic ignore the setpoints' stiffness, as those controllers have no such input.
     pub controller: String,
 }
 
@@ -316,7 +337,11 @@ struct TopicNames {
 impl TopicNames {
     fn new(ros: &RosArgs, namespace: &str, node: &str, controller: &str) -> Result<TopicNames, RosError> {
         let name = |default: &str| resolve(&ros.remap_name(node, default), namespace, node);
-        let target = if controller == "fzi_compliance" { FZI_TARGET_TOPIC } else { EQUILIBRIUM_TOPIC };
+        let target = match controller {
+            "fzi_compliance" => FZI_TARGET_TOPIC,
+            "crisp" => CRISP_TARGET_TOPIC,
+            _ => EQUILIBRIUM_TOPIC,
+        };
         Ok(TopicNames {
             equilibrium: name(target)?,
             setpoint: name(SETPOINT_TOPIC)?,
@@ -345,7 +370,12 @@ struct Endpoints {
     franka: Option<ros2_client::Server<SetCartesianStiffnessRequest, SetCartesianStiffnessResponse>>,
     stiffness_calls: Publisher<crate::msgs::StringMsg>,
     calls: std::cell::Cell<u32>,
-    fzi: Option<FziStandIn>,
+    /// FZI's or crisp's stiffness parameters, when the sim stands in for one of them.
+    parameters: Option<ParamStandIn>,
+    /// FZI's rule: targets in another frame than this are dropped.
+    required_frame: Option<&'static str>,
+    /// crisp's rule: targets are ignored while this topic has more than one publisher.
+    single_publisher: Option<(ros2_client::Context, String)>,
 }
 
 fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
@@ -377,7 +407,15 @@ impl Endpoints {
         controller: &str,
         context: &ros2_client::Context,
     ) -> Result<Endpoints, RosError> {
-        let fzi = if controller == "fzi_compliance" { Some(FziStandIn::new(context)?) } else { None };
+        let parameters = match controller {
+            "fzi_compliance" => Some(ParamStandIn::new(context, FZI_NODE, &FZI_STIFFNESS)?),
+            "crisp" => Some(ParamStandIn::new(context, CRISP_NODE, &CRISP_STIFFNESS)?),
+            _ => None,
+        };
+        let required_frame = (controller == "fzi_compliance").then_some(FZI_ROBOT_BASE_LINK);
+        let single_publisher = (controller == "crisp").then(|| (context.clone(), names.equilibrium.to_string()));
+        // crisp's target subscription keeps one sample (rclcpp::QoS(1)).
+        let target_depth = if controller == "crisp" { 1 } else { 10 };
         let franka = match controller {
             "franka_example" => {
                 let qos = crate::ros::context::action_service_qos();
@@ -391,11 +429,13 @@ impl Endpoints {
             _ => None,
         };
         Ok(Endpoints {
-            fzi,
+            parameters,
+            required_frame,
+            single_publisher,
             franka,
             stiffness_calls: publisher(node, &names.stiffness_calls, latched_qos())?,
             calls: std::cell::Cell::new(0),
-            equilibrium: subscription(node, &names.equilibrium, reliable_qos(10))?,
+            equilibrium: subscription(node, &names.equilibrium, reliable_qos(target_depth))?,
             setpoint: subscription(node, &names.setpoint, reliable_qos(10))?,
             wrench: publisher(node, &names.wrench, sensor_qos())?,
             joint_states: publisher(node, &names.joint_states, reliable_qos(10))?,
@@ -420,11 +460,21 @@ impl Endpoints {
         loop {
             match self.equilibrium.take() {
                 // FZI's rule: a target in another frame than robot_base_link is dropped.
-                Ok(Some((msg, _))) if self.fzi.is_some() && msg.header.frame_id != FZI_ROBOT_BASE_LINK => {
+                Ok(Some((msg, _))) if self.required_frame.is_some_and(|f| msg.header.frame_id != f) => {
                     warn!(
-                        "Got target pose in wrong reference frame. Expected: {FZI_ROBOT_BASE_LINK} but got {}",
+                        "Got target pose in wrong reference frame. Expected: {} but got {}",
+                        self.required_frame.unwrap_or_default(),
                         msg.header.frame_id
                     )
+                }
+                // crisp's rule: while the topic has more than one publisher, targets are ignored.
+                Ok(Some(_))
+                    if self
+                        .single_publisher
+                        .as_ref()
+                        .is_some_and(|(context, topic)| crate::ros::graph::publishers(context, topic).len() > 1) =>
+                {
+                    warn!("more than one publisher on the target topic: target ignored")
                 }
                 Ok(Some((msg, _))) => match msg.pose.to_isometry() {
                     Ok(pose) => arm.set_equilibrium_pose(pose).unwrap_or_else(|e| warn!("equilibrium refused: {e}")),
@@ -437,8 +487,8 @@ impl Endpoints {
                 }
             }
         }
-        if let Some(fzi) = &self.fzi {
-            let mut p = fzi.pending.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(stand_in) = &self.parameters {
+            let mut p = stand_in.pending.lock().unwrap_or_else(|e| e.into_inner());
             if std::mem::replace(&mut p.1, false) {
                 arm.set_stiffness(p.0).unwrap_or_else(|e| warn!("stiffness refused: {e}"));
                 // One SetParameters call sets all six.
@@ -471,8 +521,8 @@ impl Endpoints {
         }
         loop {
             match self.setpoint.take() {
-                // franka's and FZI's controllers take stiffness only by their own calls.
-                Ok(Some(_)) if self.franka.is_some() || self.fzi.is_some() => {}
+                // franka's, crisp's and FZI's controllers take stiffness only by their own calls.
+                Ok(Some(_)) if self.franka.is_some() || self.parameters.is_some() => {}
                 Ok(Some((msg, _))) => {
                     arm.set_stiffness(msg.stiffness).unwrap_or_else(|e| warn!("impedance setpoint refused: {e}"))
                 }
