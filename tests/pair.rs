@@ -422,8 +422,9 @@ fn the_pose_can_come_from_current_pose() {
 /// Every controller profile that takes stiffness by a call (franka's example by its service,
 /// CRISP and FZI's compliance controller by their parameters), against a simulated
 /// controller that has a stiffness only once its call was answered and ignores the
-/// setpoints' stiffness: the search succeeds in the true hole, the soft normal stiffness is
-/// in force at every contact, the calls are one travel stiffness to start and then a soft
+/// setpoints' stiffness (franka's low-passes target and stiffness, τ ≈ 0.2 s), with joint
+/// states at franka's 30 Hz: the search succeeds in the true hole, the soft normal stiffness
+/// is in force at every contact, the calls are one travel stiffness to start and then a soft
 /// and a travel one per touch, and the contact force stays within force_threshold + 1 N.
 #[test]
 fn every_controller_profile_sets_the_soft_stiffness_before_each_descent() {
@@ -434,6 +435,7 @@ fn every_controller_profile_sets_the_soft_stiffness_before_each_descent() {
         let (mut p, goal, m) = pair("audio_socket", 3, true, params);
         let n = base_from_map(&m) * Vector3::z();
         p.stiffness_answer_after = Some(Duration::from_millis(20));
+        p.joint_state_every = 33;
         p.step();
         p.send(Input::Goal { goal, id: controller.into() });
         let mut peak = 0.0f64;
@@ -445,7 +447,9 @@ fn every_controller_profile_sets_the_soft_stiffness_before_each_descent() {
         assert_eq!(r.outcome, Outcome::Succeeded.code(), "{controller}: {}", r.message);
         assert!(in_true_hole(&p, &m, &r), "{controller}: not in the true hole");
         assert_eq!(p.stiffness_at_contacts.len(), r.touches as usize, "{controller}: one contact per touch");
-        assert!(p.stiffness_at_contacts.iter().all(|&k| k == soft), "{controller}: {:?}", p.stiffness_at_contacts);
+        // franka's filter: 1 s of settling leaves e^(−1/0.2) ≈ 0.7 % of the step.
+        let in_force = |k: f64| (k - soft).abs() <= 0.01 * soft;
+        assert!(p.stiffness_at_contacts.iter().all(|&k| in_force(k)), "{controller}: {:?}", p.stiffness_at_contacts);
         let kinds: Vec<bool> = p.stiffness_calls.iter().map(|(_, k)| k.compliant).collect();
         let mut expected = vec![false];
         for _ in 0..r.touches {

@@ -224,7 +224,11 @@ impl Driver {
     /// The touch parameters in force, with the start-up controller's stiffness mode.
     fn touch_params(&self) -> crate::touch::TouchParams {
         let mode = self.controller.stiffness_mode();
-        crate::touch::TouchParams { stiffness_mode: mode, ..self.config.params.touch_params() }
+        crate::touch::TouchParams {
+            stiffness_mode: mode,
+            target_filter_s: self.controller.target_filter_s,
+            ..self.config.params.touch_params()
+        }
     }
 
     /// The controller profile the driver was made for.
@@ -499,6 +503,7 @@ impl Driver {
         let map = self.maps.load(&goal.map, &self.config.params)?;
         let mut spec = goal_spec(goal, &self.config.params, map.map.clone(), seed)?;
         spec.touch.stiffness_mode = self.controller.stiffness_mode();
+        spec.touch.target_filter_s = self.controller.target_filter_s;
         spec.stiffness_call = self.controller.call();
         Ok((spec, map))
     }

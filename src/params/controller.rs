@@ -59,6 +59,8 @@ pub struct Profile {
     pub settle_s: f64,
     /// How long a stiffness call may take before the touch trips.
     pub timeout_s: f64,
+    /// The time constant the controller low-passes its target pose with (0: none).
+    pub target_filter_s: f64,
     /// The controller ignores the target while another node publishes on its topic.
     pub single_publisher: bool,
 }
@@ -68,6 +70,9 @@ pub const STIFFNESS_TIMEOUT_S: f64 = 2.0;
 /// franka's example filters stiffness with 0.005 per 1 kHz cycle (τ = 0.2 s): after 1 s
 /// 99.3 % of a step is in force.
 pub const FRANKA_SETTLE_S: f64 = 1.0;
+/// franka's example filters its target pose as its stiffness: x += 0.005 (target − x) each
+/// 1 kHz cycle, a time constant of −1 ms / ln(0.995) = 0.1995 s.
+pub const FRANKA_FILTER_S: f64 = 0.1995;
 /// Controllers that read their parameters every cycle: a few cycles, and margin.
 pub const PARAMETER_SETTLE_S: f64 = 0.02;
 
@@ -129,6 +134,7 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
             stiffness: StiffnessCall::InSetpoint,
             settle_s: 0.0,
             timeout_s: STIFFNESS_TIMEOUT_S,
+            target_filter_s: 0.0,
             single_publisher: false,
         },
         Kind::FrankaExample => Profile {
@@ -145,6 +151,7 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
             },
             settle_s: FRANKA_SETTLE_S,
             timeout_s: STIFFNESS_TIMEOUT_S,
+            target_filter_s: FRANKA_FILTER_S,
             single_publisher: false,
         },
         Kind::Crisp => Profile {
@@ -162,6 +169,7 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
             ]),
             settle_s: PARAMETER_SETTLE_S,
             timeout_s: STIFFNESS_TIMEOUT_S,
+            target_filter_s: 0.0,
             single_publisher: true,
         },
         Kind::FziCompliance => Profile {
@@ -179,6 +187,7 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
             ]),
             settle_s: PARAMETER_SETTLE_S,
             timeout_s: STIFFNESS_TIMEOUT_S,
+            target_filter_s: 0.0,
             single_publisher: false,
         },
     }

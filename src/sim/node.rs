@@ -317,7 +317,17 @@ pub fn simulated_arm(opts: &SimOptions) -> Result<SimArm, SimError> {
     };
     let mut plant = Plant::new(map, placement, cfg, tcp)?;
     plant.set_displacement_origin(guess);
+    plant.set_target_filter_s(target_filter_of(&opts.controller));
     Ok(SimArm::new(plant, model, q0, opts.fault)?)
+}
+
+/// The time constant the simulated controller low-passes its target and stiffness with:
+/// franka's example filters both (0.005 per 1 kHz cycle); the others take them at once.
+pub fn target_filter_of(controller: &str) -> f64 {
+    match controller {
+        "franka_example" => crate::params::controller::FRANKA_FILTER_S,
+        _ => 0.0,
+    }
 }
 
 /// The resolved topic names of a node.

@@ -45,7 +45,6 @@ pub struct Pair {
     pub stiffness_at_contacts: Vec<f64>,
     stiffness_by_call: bool,
     pending_call: Option<(Duration, crate::touch::StiffnessRequest)>,
-    applied_stiffness: [f64; 6],
     ticks: u64,
     joint_states_sent: u64,
 }
@@ -58,7 +57,7 @@ impl Pair {
     }
 
     pub fn with_maps(sim: &SimOptions, params: NodeParams, maps: Box<dyn MapSource>) -> Result<Pair, SimError> {
-        let arm = simulated_arm(sim)?;
+        let mut arm = simulated_arm(sim)?;
         let urdf_path = sim.urdf.clone().unwrap_or_else(super::node::default_urdf_path);
         let urdf = std::fs::read_to_string(&urdf_path)
             .map_err(|e| SimError::Option { field: "urdf", reason: format!("{}: {e}", urdf_path.display()) })?;
@@ -68,6 +67,11 @@ impl Pair {
         let driver = Driver::new(config, maps);
         let stiffness_by_call =
             !matches!(driver.controller().stiffness, crate::params::controller::StiffnessCall::InSetpoint);
+        // The simulated controller is the one the driver drives (its filter, if it has one).
+        let profile = crate::params::controller::NAMES[driver.controller().kind as usize];
+        if sim.controller == "generic" {
+            arm.set_target_filter_s(super::node::target_filter_of(profile));
+        }
         Ok(Pair {
             driver,
             arm,
@@ -84,7 +88,6 @@ impl Pair {
             stiffness_at_contacts: Vec::new(),
             stiffness_by_call,
             pending_call: None,
-            applied_stiffness: [0.0; 6],
             ticks: 0,
             joint_states_sent: 0,
         })
@@ -101,7 +104,6 @@ impl Pair {
                         // controller that takes stiffness by a call ignores the setpoint's.
                         if !self.stiffness_by_call {
                             let _ = self.arm.set_stiffness(setpoint.stiffness);
-                            self.applied_stiffness = setpoint.stiffness;
                         }
                         let _ = self.arm.set_equilibrium_pose(iso);
                     }
@@ -111,7 +113,7 @@ impl Pair {
                     self.pending_call = Some((self.now, *k));
                 }
                 Output::Notice(crate::driver::Notice::ContactDetected { .. }) => {
-                    self.stiffness_at_contacts.push(self.applied_stiffness[2])
+                    self.stiffness_at_contacts.push(self.arm.plant().stiffness()[2])
                 }
                 Output::Result(r) => self.result = Some(r.clone()),
                 _ => {}
@@ -153,7 +155,6 @@ impl Pair {
             if self.now >= asked + after {
                 self.pending_call = None;
                 let _ = self.arm.set_stiffness(k.stiffness);
-                self.applied_stiffness = k.stiffness;
                 self.send(Input::StiffnessAck(Ok(())));
             }
         }

@@ -206,9 +206,14 @@ pub struct Plant {
     position: Point3<f64>,
     velocity: Vector3<f64>,
     orientation: UnitQuaternion<f64>,
-    /// The commanded equilibrium position (before the displacement error).
+    /// The equilibrium position in force (before the displacement error).
     equilibrium: Point3<f64>,
     stiffness: [f64; 6],
+    /// The commanded equilibrium and stiffness: in force at once, or through the
+    /// controller's low-pass filter of time constant `target_filter_s` (franka's example).
+    commanded: Point3<f64>,
+    commanded_stiffness: [f64; 6],
+    target_filter_s: f64,
     displacement_origin: Point3<f64>,
     time_s: f64,
     dropout: bool,
@@ -241,6 +246,9 @@ impl Plant {
             orientation: initial_tcp.rotation,
             equilibrium: position,
             stiffness: DEFAULT_STIFFNESS,
+            commanded: position,
+            commanded_stiffness: DEFAULT_STIFFNESS,
+            target_filter_s: 0.0,
             displacement_origin: position,
             time_s: 0.0,
             dropout: false,
@@ -260,10 +268,28 @@ impl Plant {
                 reason: format!("stiffness {stiffness:?} must be finite and ≥ 0")
             });
         }
-        self.equilibrium = Point3::from(p);
+        self.commanded = Point3::from(p);
         self.orientation = pose.rotation;
-        self.stiffness = stiffness;
+        self.commanded_stiffness = stiffness;
+        if self.target_filter_s <= 0.0 {
+            self.equilibrium = self.commanded;
+            self.stiffness = stiffness;
+        }
         Ok(())
+    }
+
+    /// The controller low-passes the commanded equilibrium and stiffness with this time
+    /// constant from now on, as franka's example controller does (0.005 per 1 kHz cycle:
+    /// τ ≈ 0.2 s); 0 (the default) takes them at once. Ignored unless finite and ≥ 0.
+    pub fn set_target_filter_s(&mut self, tau_s: f64) {
+        if tau_s.is_finite() && tau_s >= 0.0 {
+            self.target_filter_s = tau_s;
+        }
+    }
+
+    /// The stiffness in force (translational N/m, then rotational).
+    pub fn stiffness(&self) -> [f64; 6] {
+        self.stiffness
     }
 
     /// Sets the point the commanded lateral displacements are scaled from (the goal's
@@ -281,6 +307,13 @@ impl Plant {
     pub fn step(&mut self, dt_s: f64) {
         if !(dt_s > 0.0 && dt_s.is_finite()) {
             return;
+        }
+        if self.target_filter_s > 0.0 {
+            let alpha = 1.0 - (-dt_s / self.target_filter_s).exp();
+            self.equilibrium += (self.commanded - self.equilibrium) * alpha;
+            for (k, target) in self.stiffness.iter_mut().zip(self.commanded_stiffness) {
+                *k += (target - *k) * alpha;
+            }
         }
         let substeps = (dt_s / self.max_substep_s()).ceil().max(1.0) as usize;
         let h = dt_s / substeps as f64;

@@ -546,11 +546,33 @@ impl TouchMachine {
                 _ => self.params.normal_stiffness_n_per_m,
             };
             let deflection_m = self.normal_force_n / k_n;
-            a.commanded.position + a.req.normal.into_inner() * deflection_m
+            self.controller_equilibrium(now_s, a.commanded.position) + a.req.normal.into_inner() * deflection_m
         };
         let hold = Pose { position, orientation: a.req.orientation };
         self.enter(Phase::Release { hold, t0_s: now_s, contact, measured }, out);
         self.emit(now_s, out);
+    }
+
+    /// Where the controller's equilibrium is now, `commanded` being the last target sent: the
+    /// target itself, or, when the controller low-passes its targets (time constant τ =
+    /// `target_filter_s`), behind it along the segment in progress by the first-order lag of a
+    /// ramp at speed v started at rest: v·τ·(1 − e^(−t/τ)) after t of motion, decaying as
+    /// e^(−t/τ) once the segment ended.
+    fn controller_equilibrium(&self, now_s: f64, commanded: nalgebra::Point3<f64>) -> nalgebra::Point3<f64> {
+        let tau = self.params.target_filter_s;
+        let (Phase::Descend { seg } | Phase::Approach { seg }) = &self.phase else { return commanded };
+        let path = seg.to.position - seg.from.position;
+        let length_m = path.norm();
+        if tau <= 0.0 || length_m <= 0.0 || seg.duration_s <= 0.0 {
+            return commanded;
+        }
+        let elapsed_s = (now_s - seg.t0_s).max(0.0);
+        let moving_s = elapsed_s.min(seg.duration_s);
+        let lag_m = length_m / seg.duration_s
+            * tau
+            * (1.0 - (-moving_s / tau).exp())
+            * (-(elapsed_s - seg.duration_s).max(0.0) / tau).exp();
+        commanded - path / length_m * lag_m
     }
 
     /// Ends the touch with `trip`: back off along +n after a force, hold at the measured pose

@@ -90,6 +90,11 @@ pub struct TouchParams {
     pub force_sign: f64,
     /// How the controller takes stiffness (set by the controller profile, not a parameter).
     pub stiffness_mode: StiffnessMode,
+    /// The controller low-passes its target pose with this time constant (s; set by the
+    /// controller profile, not a parameter; 0 = it takes the target at once): its
+    /// equilibrium trails a descent by up to speed × this, which a contact estimated from
+    /// the equilibrium must allow for.
+    pub target_filter_s: f64,
 }
 
 /// How the Cartesian impedance controller takes its stiffness.
@@ -167,6 +172,7 @@ impl TouchParams {
         },
         force_sign: -1.0,
         stiffness_mode: StiffnessMode::InSetpoint,
+        target_filter_s: 0.0,
     };
 }
 
@@ -209,6 +215,10 @@ impl TouchParams {
         SENSOR_GRACE.real(self.sensor_grace_s)?;
         self.validate_workspace()?;
         FORCE_SIGN.real(self.force_sign)?;
+        if !(self.target_filter_s.is_finite() && self.target_filter_s >= 0.0) {
+            let reason = format!("target filter {} s must be finite and ≥ 0", self.target_filter_s);
+            return Err(ParamError { name: "controller", reason });
+        }
         if let StiffnessMode::Acknowledged { settle_s, timeout_s } = self.stiffness_mode {
             if !(settle_s.is_finite() && settle_s >= 0.0 && timeout_s.is_finite() && timeout_s > 0.0) {
                 let reason =

@@ -147,6 +147,12 @@ impl SimArm {
         &self.plant
     }
 
+    /// The controller low-passes its target and stiffness with this time constant
+    /// ([`Plant::set_target_filter_s`]).
+    pub fn set_target_filter_s(&mut self, tau_s: f64) {
+        self.plant.set_target_filter_s(tau_s);
+    }
+
     /// Applies `fault` now, whatever its trigger says (run-time injection, `~/inject`).
     pub fn apply(&mut self, fault: Fault) {
         match fault {
