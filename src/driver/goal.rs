@@ -39,7 +39,7 @@ pub enum GoalError {
     #[error(transparent)]
     Start(#[from] StartError),
     /// The controller ignores its target while another node publishes on its topic.
-    #[error("controller {controller} ignores every target on {topic} while another node publishes there, and {} does: stop it or remap its topic, then send the goal again", .others.join(", "))]
+    #[error("controller {controller} ignores every target on {topic} while another node publishes there, and {} does: stop that publisher or remap its topic, then send the goal again", .others.join(" and "))]
     TargetShared { controller: String, topic: String, others: Vec<String> },
 }
 

@@ -3,55 +3,76 @@
 //! readers and writers). crisp's controller ignores its target while its topic has more than
 //! one publisher; the node looks before each goal and names the other one.
 
-use ros2_client::{Gid, Node, NodeEvent};
+use futures::StreamExt;
+use ros2_client::{Gid, MessageTypeName, Node};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
+use tracing::warn;
 
-/// The writers' owners, as the participants announced them, kept current by a task.
+/// The writers' owners, per participant as each last announced them, kept current by a task.
 #[derive(Clone, Default)]
-pub struct WriterOwners(Arc<Mutex<HashMap<Gid, String>>>);
+pub struct WriterOwners(Arc<Mutex<HashMap<Gid, Vec<NodeEntities>>>>);
 
-/// `rmw_dds_common/msg/NodeEntitiesInfo` as its serde form gives it (ros2-client keeps the
-/// writer list private; its serde form is the message's fields).
+/// `rmw_dds_common/msg/ParticipantEntitiesInfo`, the sample each participant keeps on
+/// `ros_discovery_info` (reliable, transient local): its nodes and their readers and writers.
 #[derive(Deserialize)]
-struct NodeWriters {
+struct ParticipantEntities {
+    gid: Gid,
+    node_entities_info_seq: Vec<NodeEntities>,
+}
+
+/// `rmw_dds_common/msg/NodeEntitiesInfo`.
+#[derive(Deserialize)]
+struct NodeEntities {
     node_namespace: String,
     node_name: String,
+    #[allow(dead_code)] // on the wire before the writers; not needed here
+    reader_gid_seq: Vec<Gid>,
     writer_gid_seq: Vec<Gid>,
 }
 
 impl WriterOwners {
-    /// Follows `node`'s discovery events from now on (needs the node's spinner running).
-    pub fn watch(node: &Node) -> WriterOwners {
+    /// Reads `ros_discovery_info` from now on with a reader of its own (every participant's
+    /// last sample arrives as it is matched, transient local, and each update after), so no
+    /// announcement is lost to a full event queue.
+    pub fn watch(node: &mut Node, context: &ros2_client::Context) -> anyhow::Result<WriterOwners> {
+        let qos = super::context::latched_qos().history(ros2_client::qos::History::KeepLast { depth: 64 });
+        let ty = MessageTypeName::new("rmw_dds_common", "ParticipantEntitiesInfo");
+        let topic = context
+            .create_topic("ros_discovery_info".into(), ty, &qos)
+            .map_err(|e| anyhow::anyhow!("ros_discovery_info topic: {e:?}"))?;
+        let reader = node
+            .create_subscription::<ParticipantEntities>(&topic, Some(qos))
+            .map_err(|e| anyhow::anyhow!("ros_discovery_info reader: {e:?}"))?;
         let owners = WriterOwners::default();
-        if let Some(events) = node.status_receiver() {
-            let table = owners.clone();
-            tokio::spawn(async move {
-                while let Ok(event) = events.recv().await {
-                    if let NodeEvent::ParticipantEntities(info) = event {
-                        table.note(info.nodes().iter().filter_map(|n| serde_yaml::to_value(n).ok()));
-                    }
+        let table = owners.clone();
+        tokio::spawn(async move {
+            let stream = reader.async_stream();
+            futures::pin_mut!(stream);
+            while let Some(sample) = stream.next().await {
+                match sample {
+                    Ok((info, _)) => table.note(info),
+                    Err(e) => warn!("ros_discovery_info sample unreadable: {e:?}"),
                 }
-            });
-        }
-        owners
-    }
-
-    /// Records the nodes of one participant's announcement.
-    fn note(&self, nodes: impl Iterator<Item = serde_yaml::Value>) {
-        let mut table = self.0.lock().unwrap_or_else(|p| p.into_inner());
-        for node in nodes.filter_map(|v| serde_yaml::from_value::<NodeWriters>(v).ok()) {
-            let name = qualified(&node.node_namespace, &node.node_name);
-            for gid in node.writer_gid_seq {
-                table.insert(gid, name.clone());
             }
-        }
+        });
+        Ok(owners)
     }
 
-    /// The owner of `writer`, if announced.
+    /// Takes one participant's announcement (it replaces the one before).
+    fn note(&self, info: ParticipantEntities) {
+        self.0.lock().unwrap_or_else(|p| p.into_inner()).insert(info.gid, info.node_entities_info_seq);
+    }
+
+    /// The node owning `writer`, if its participant announced it.
     pub fn owner(&self, writer: Gid) -> Option<String> {
-        self.0.lock().unwrap_or_else(|p| p.into_inner()).get(&writer).cloned()
+        let table = self.0.lock().unwrap_or_else(|p| p.into_inner());
+        table
+            .values()
+            .flatten()
+            .find(|n| n.writer_gid_seq.contains(&writer))
+            .map(|n| qualified(&n.node_namespace, &n.node_name))
     }
 }
 
@@ -90,17 +111,23 @@ pub fn other_publishers(context: &ros2_client::Context, owners: &WriterOwners, t
 mod tests {
     use super::*;
 
-    /// Through the serde form of ros2-client's own NodeEntitiesInfo, as the task reads it.
+    /// An announcement names the writers of each node; a later one of the same participant
+    /// replaces it (a node gone, its writers unknown).
     #[test]
     fn announced_writers_are_named_by_their_node() {
         let owners = WriterOwners::default();
-        let gid = Gid::from([7u8; 16]);
-        let mut info =
-            ros2_client::entities_info::NodeEntitiesInfo::new(ros2_client::NodeName::new("/fr3", "teleop").unwrap());
-        info.add_writer(gid);
-        owners.note(std::iter::once(serde_yaml::to_value(&info).unwrap()));
+        let (participant, gid) = (Gid::from([1u8; 16]), Gid::from([7u8; 16]));
+        let node = |name: &str, writers: Vec<Gid>| NodeEntities {
+            node_namespace: "/fr3".into(),
+            node_name: name.into(),
+            reader_gid_seq: vec![],
+            writer_gid_seq: writers,
+        };
+        owners.note(ParticipantEntities { gid: participant, node_entities_info_seq: vec![node("teleop", vec![gid])] });
         assert_eq!(owners.owner(gid).as_deref(), Some("/fr3/teleop"));
         assert_eq!(owners.owner(Gid::from([8u8; 16])), None);
+        owners.note(ParticipantEntities { gid: participant, node_entities_info_seq: vec![node("other", vec![])] });
+        assert_eq!(owners.owner(gid), None);
         assert_eq!(qualified("/", "touch_locator"), "/touch_locator");
     }
 }

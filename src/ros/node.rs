@@ -208,12 +208,15 @@ fn open_io(
     };
     let equilibrium: Publisher<PoseStamped> =
         node.create_publisher(&eq_topic, Some(reliable_qos(profile.target_depth))).map_err(dds)?;
-    let target_graph = profile.single_publisher.then(|| TargetGraph {
-        context: context.clone(),
-        owners: super::graph::WriterOwners::watch(node),
-        topic: eq_name.clone(),
-        own: equilibrium.gid(),
-    });
+    let target_graph = match profile.single_publisher {
+        true => Some(TargetGraph {
+            context: context.clone(),
+            owners: super::graph::WriterOwners::watch(node, context)?,
+            topic: eq_name.clone(),
+            own: equilibrium.gid(),
+        }),
+        false => None,
+    };
     let outputs = Outputs {
         equilibrium,
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,

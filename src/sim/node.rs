@@ -317,8 +317,10 @@ pub fn simulated_arm(opts: &SimOptions) -> Result<SimArm, SimError> {
     };
     let mut plant = Plant::new(map, placement, cfg, tcp)?;
     plant.set_displacement_origin(guess);
-    plant.set_target_filter_s(target_filter_of(&opts.controller));
-    Ok(SimArm::new(plant, model, q0, opts.fault)?)
+    let mut arm = SimArm::new(plant, model, q0, opts.fault)?;
+    // After the arm's hold stiffness is commanded, so that it is in force from the start.
+    arm.set_target_filter_s(target_filter_of(&opts.controller));
+    Ok(arm)
 }
 
 /// The time constant the simulated controller low-passes its target and stiffness with:
@@ -385,7 +387,28 @@ struct Endpoints {
     /// FZI's rule: targets in another frame than this are dropped.
     required_frame: Option<&'static str>,
     /// crisp's rule: targets are ignored while this topic has more than one publisher.
-    single_publisher: Option<(ros2_client::Context, String)>,
+    single_publisher: Option<SharedTopic>,
+}
+
+/// crisp's one-publisher rule: whether the target topic has more than one publisher, from
+/// the graph, looked up at most every 100 ms (the discovered-writer list is copied per look).
+struct SharedTopic {
+    context: ros2_client::Context,
+    topic: String,
+    last: std::cell::Cell<Option<(Instant, bool)>>,
+}
+
+impl SharedTopic {
+    fn shared(&self) -> bool {
+        match self.last.get() {
+            Some((at, shared)) if at.elapsed() < Duration::from_millis(100) => shared,
+            _ => {
+                let shared = crate::ros::graph::publishers(&self.context, &self.topic).len() > 1;
+                self.last.set(Some((Instant::now(), shared)));
+                shared
+            }
+        }
+    }
 }
 
 fn dds<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
@@ -423,7 +446,11 @@ impl Endpoints {
             _ => None,
         };
         let required_frame = (controller == "fzi_compliance").then_some(FZI_ROBOT_BASE_LINK);
-        let single_publisher = (controller == "crisp").then(|| (context.clone(), names.equilibrium.to_string()));
+        let single_publisher = (controller == "crisp").then(|| SharedTopic {
+            context: context.clone(),
+            topic: names.equilibrium.to_string(),
+            last: Default::default(),
+        });
         // crisp's target subscription keeps one sample (rclcpp::QoS(1)).
         let target_depth = if controller == "crisp" { 1 } else { 10 };
         let franka = match controller {
@@ -478,12 +505,7 @@ impl Endpoints {
                     )
                 }
                 // crisp's rule: while the topic has more than one publisher, targets are ignored.
-                Ok(Some(_))
-                    if self
-                        .single_publisher
-                        .as_ref()
-                        .is_some_and(|(context, topic)| crate::ros::graph::publishers(context, topic).len() > 1) =>
-                {
+                Ok(Some(_)) if self.single_publisher.as_ref().is_some_and(SharedTopic::shared) => {
                     warn!("more than one publisher on the target topic: target ignored")
                 }
                 Ok(Some((msg, _))) => match msg.pose.to_isometry() {

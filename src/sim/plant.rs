@@ -280,10 +280,13 @@ impl Plant {
 
     /// The controller low-passes the commanded equilibrium and stiffness with this time
     /// constant from now on, as franka's example controller does (0.005 per 1 kHz cycle:
-    /// τ ≈ 0.2 s); 0 (the default) takes them at once. Ignored unless finite and ≥ 0.
+    /// τ ≈ 0.2 s); 0 (the default) takes them at once. What was commanded so far is in force
+    /// (the filter starts settled). Ignored unless finite and ≥ 0.
     pub fn set_target_filter_s(&mut self, tau_s: f64) {
         if tau_s.is_finite() && tau_s >= 0.0 {
             self.target_filter_s = tau_s;
+            self.equilibrium = self.commanded;
+            self.stiffness = self.commanded_stiffness;
         }
     }
 

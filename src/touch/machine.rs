@@ -154,6 +154,28 @@ struct Active {
     bias: Vector3<f64>,
     /// The last equilibrium returned, after clamping.
     commanded: Pose,
+    /// Where the controller's equilibrium was at `filtered_s`: `commanded` itself, or, when
+    /// the controller low-passes its targets (`target_filter_s` = τ), the filter's state,
+    /// followed as the controller runs it: each target held until the next one.
+    filtered: nalgebra::Point3<f64>,
+    filtered_s: f64,
+}
+
+impl Active {
+    fn new(req: TouchRequest, from: Pose, now_s: f64) -> Active {
+        let position = from.position;
+        Active { req, started_s: now_s, bias: Vector3::zeros(), commanded: from, filtered: position, filtered_s: now_s }
+    }
+
+    /// The controller's equilibrium at `now_s`, the last target having been `commanded`
+    /// since `filtered_s`: x += (1 − e^(−Δt/τ)) (target − x).
+    fn filtered_at(&self, now_s: f64, tau_s: f64) -> nalgebra::Point3<f64> {
+        if tau_s <= 0.0 {
+            return self.commanded.position;
+        }
+        let alpha = 1.0 - (-(now_s - self.filtered_s).max(0.0) / tau_s).exp();
+        self.filtered + (self.commanded.position - self.filtered) * alpha
+    }
 }
 
 /// One guarded touch at a time; see the [module docs](super).
@@ -234,7 +256,7 @@ impl TouchMachine {
             return Err(TouchError::OutsideWorkspace([above.x, above.y, above.z]));
         }
         let from = Pose { position: pose.position, orientation: pose.orientation };
-        self.active = Some(Active { req, started_s: now_s, bias: Vector3::zeros(), commanded: from });
+        self.active = Some(Active::new(req, from, now_s));
         self.normal_force_n = 0.0;
         let mut out = Output::default();
         let next = self.stiffen(from, Compliance::Stiff, AfterStiffen::Rise, now_s).unwrap_or_else(|| self.rise(now_s));
@@ -546,33 +568,11 @@ impl TouchMachine {
                 _ => self.params.normal_stiffness_n_per_m,
             };
             let deflection_m = self.normal_force_n / k_n;
-            self.controller_equilibrium(now_s, a.commanded.position) + a.req.normal.into_inner() * deflection_m
+            a.filtered_at(now_s, self.params.target_filter_s) + a.req.normal.into_inner() * deflection_m
         };
         let hold = Pose { position, orientation: a.req.orientation };
         self.enter(Phase::Release { hold, t0_s: now_s, contact, measured }, out);
         self.emit(now_s, out);
-    }
-
-    /// Where the controller's equilibrium is now, `commanded` being the last target sent: the
-    /// target itself, or, when the controller low-passes its targets (time constant τ =
-    /// `target_filter_s`), behind it along the segment in progress by the first-order lag of a
-    /// ramp at speed v started at rest: v·τ·(1 − e^(−t/τ)) after t of motion, decaying as
-    /// e^(−t/τ) once the segment ended.
-    fn controller_equilibrium(&self, now_s: f64, commanded: nalgebra::Point3<f64>) -> nalgebra::Point3<f64> {
-        let tau = self.params.target_filter_s;
-        let (Phase::Descend { seg } | Phase::Approach { seg }) = &self.phase else { return commanded };
-        let path = seg.to.position - seg.from.position;
-        let length_m = path.norm();
-        if tau <= 0.0 || length_m <= 0.0 || seg.duration_s <= 0.0 {
-            return commanded;
-        }
-        let elapsed_s = (now_s - seg.t0_s).max(0.0);
-        let moving_s = elapsed_s.min(seg.duration_s);
-        let lag_m = length_m / seg.duration_s
-            * tau
-            * (1.0 - (-moving_s / tau).exp())
-            * (-(elapsed_s - seg.duration_s).max(0.0) / tau).exp();
-        commanded - path / length_m * lag_m
     }
 
     /// Ends the touch with `trip`: back off along +n after a force, hold at the measured pose
@@ -672,7 +672,8 @@ impl TouchMachine {
         let Some(a) = self.active else { return Phase::Idle };
         let from = self.measured();
         let to = Pose { position: at_height(&from.position, &a.req.normal, a.req.safe_height_m), ..from };
-        self.active = Some(Active { bias: Vector3::zeros(), commanded: from, ..a });
+        let filtered = a.filtered_at(now_s, self.params.target_filter_s);
+        self.active = Some(Active { bias: Vector3::zeros(), commanded: from, filtered, filtered_s: now_s, ..a });
         self.normal_force_n = 0.0;
         Phase::Rise { seg: self.segment(from, to, now_s, self.params.travel_speed_mps) }
     }
@@ -765,6 +766,8 @@ impl TouchMachine {
         let Some((pose, compliance)) = self.phase.equilibrium(now_s) else { return };
         let Some(a) = self.active.as_mut() else { return };
         let sp: Setpoint = motion::setpoint(&self.params, &pose, &a.req.normal, compliance);
+        a.filtered = a.filtered_at(now_s, self.params.target_filter_s);
+        a.filtered_s = now_s;
         a.commanded = Pose { position: sp.position, orientation: sp.orientation };
         out.setpoint = Some(sp);
     }
