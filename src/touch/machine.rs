@@ -7,6 +7,9 @@ use super::{Setpoint, StiffnessRequest, WrenchSample};
 use nalgebra::Vector3;
 use tracing::debug;
 
+mod stiffness;
+use stiffness::AfterStiffen;
+
 /// Where the touch is; the data each phase needs travels with it.
 #[derive(Debug, Clone, PartialEq)]
 enum Phase {
@@ -69,17 +72,6 @@ enum Phase {
         since_s: f64,
         resume: Resume,
     },
-}
-
-/// What a stiffness change is made for.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum AfterStiffen {
-    /// The rise that starts a touch (stiff).
-    Rise,
-    /// The compliant descent from the hold.
-    Descend,
-    /// The retract after a contact or no contact (stiff), ending in this result.
-    Retract(TouchResult),
 }
 
 /// How a paused touch carries on once its inputs are fresh again.
@@ -265,48 +257,12 @@ impl TouchMachine {
         Ok(out)
     }
 
-    /// Takes over the stiffness the controller acknowledged to `prev` (the machine of the
-    /// touch before), unless the stiffness values differ: then the next change asks anew.
-    pub fn keep_stiffness_of(&mut self, prev: &TouchMachine) {
-        let (a, b) = (&self.params, &prev.params);
-        let same = a.normal_stiffness_n_per_m == b.normal_stiffness_n_per_m
-            && a.lateral_stiffness_n_per_m == b.lateral_stiffness_n_per_m
-            && a.rotational_stiffness_nm_per_rad == b.rotational_stiffness_nm_per_rad
-            && a.damping_ratio == b.damping_ratio;
-        self.applied = if same { prev.applied } else { None };
-    }
-
-    /// The controller's answer to the last [`Output::stiffness`]: `ok` when it took it. The
-    /// touch moves on `settle_s` later; a refusal trips. An answer nobody waits for (after a
-    /// cancel, say) is ignored.
-    pub fn on_stiffness_ack(&mut self, ok: bool, now_s: f64) -> Output {
-        let mut out = Output::default();
-        if let Phase::Stiffen { want, acked_s: acked @ None, .. } = &mut self.phase {
-            let want = *want;
-            if ok {
-                *acked = Some(now_s);
-                self.applied = Some(want);
-            } else {
-                self.applied = None;
-                self.trip(Trip::StiffnessRefused { compliant: want == Compliance::Compliant }, now_s, &mut out);
-            }
-        }
-        out
-    }
-
     /// The rise along n from the measured pose to exactly the safe height.
     fn rise(&self, now_s: f64) -> Phase {
         let Some(a) = self.active else { return Phase::Idle };
         let from = Pose { position: self.measured().position, orientation: self.measured().orientation };
         let to = Pose { position: at_height(&from.position, &a.req.normal, a.req.safe_height_m), ..from };
         Phase::Rise { seg: self.segment(from, to, now_s, self.params.travel_speed_mps) }
-    }
-
-    /// A hold at `hold` while the controller takes `want`, when it takes stiffness by an
-    /// acknowledged call and does not have `want` already; `None`: go on at once.
-    fn stiffen(&self, hold: Pose, want: Compliance, next: AfterStiffen, now_s: f64) -> Option<Phase> {
-        let StiffnessMode::Acknowledged { .. } = self.params.stiffness_mode else { return None };
-        (self.applied != Some(want)).then_some(Phase::Stiffen { hold, want, next, t0_s: now_s, acked_s: None })
     }
 
     /// Leaves the current motion and retracts to the safe height, then `Done(Canceled)`.
@@ -461,28 +417,9 @@ impl TouchMachine {
                 }
             }
             Phase::Approach { seg } if seg.finished(now_s) => self.to_descent(seg.to, now_s),
-            Phase::Stiffen { t0_s, acked_s: None, want, .. } => match self.params.stiffness_mode {
-                StiffnessMode::Acknowledged { timeout_s, .. } if now_s >= t0_s + timeout_s => {
-                    let trip =
-                        Trip::StiffnessTimeout { compliant: *want == Compliance::Compliant, waited_s: now_s - t0_s };
-                    self.trip(trip, now_s, out);
-                    return true;
-                }
-                _ => return false,
-            },
-            // Only the soft stiffness must be in force before the move (the descent presses
-            // with it); a stiffer one filtering in while the probe rises does no harm.
-            Phase::Stiffen { hold, next, want, acked_s: Some(acked_s), .. } => match self.params.stiffness_mode {
-                StiffnessMode::Acknowledged { settle_s, .. }
-                    if *want == Compliance::Compliant && now_s < acked_s + settle_s =>
-                {
-                    return false
-                }
-                _ => match *next {
-                    AfterStiffen::Rise => self.rise(now_s),
-                    AfterStiffen::Descend => self.descend(*hold, now_s),
-                    AfterStiffen::Retract(then) => self.retract(then, now_s),
-                },
+            Phase::Stiffen { .. } => match self.stiffen_step(now_s, out) {
+                Ok(next) => next,
+                Err(changed) => return changed,
             },
             Phase::Descend { seg } => {
                 let tcp_m = height(&self.measured().position, &n);
