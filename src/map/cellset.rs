@@ -9,13 +9,28 @@
 //!
 //! Cells outside the grid read as the set's *fill* value: a region mask of the base plane is
 //! filled with ones (the table goes on beyond the map), every other region with zeros.
+//!
+//! **Cost as maps grow** (issue 16; `cargo bench --bench scale` measures 400² to 4096²). A
+//! face other than the base is small against the map, so the work is bounded by the face,
+//! not by the candidate set: a map's regions carry a row index (first and last occupied word
+//! per row, [`CellSet::indexed`]), and shifting the set onto such a region computes only the
+//! words the region's occupied words reach, clearing or skipping the rest
+//! ([`CellSet::retain_shifted`], [`CellSet::count_shifted`]; the base, filled outside, keeps
+//! the plain path, and the informed score never shifts onto it: its count is the rest). The
+//! whole-set queries that a decision makes once go a word at a time: the centroid by
+//! popcounts of index masks (summed in integers, exactly the cell-by-cell sum), the nearest
+//! cell by searching each row outwards from the point, a sample of cells by rank skipping
+//! words by their popcount ([`CellSet::select`]). Every fast path gives the plain answer:
+//! unit tests compare them on random sets, and `tests/fast_path.rs` runs whole searches of
+//! every strategy on the bundled maps both ways. No threads: one decision is a few ms at
+//! 1600², and the node's event loop already has the other core.
 
 /// A cell index on the map grid: `x` along columns, `y` along rows. Signed, because a cell
 /// shifted by a displacement can leave the grid.
 pub type Cell = (i32, i32);
 
 /// A set of cells of a fixed grid.
-#[derive(Clone, PartialEq, Eq)]
+#[derive(Clone)]
 pub struct CellSet {
     width: usize,
     height: usize,
@@ -23,7 +38,19 @@ pub struct CellSet {
     words: Vec<u64>,
     /// Value of every cell outside the grid.
     fill: bool,
+    /// Per row, the first and last word holding a cell (`(1, 0)`: none), for a set that
+    /// does not change (a map's regions, [`CellSet::indexed`]); every change drops it.
+    spans: Option<std::sync::Arc<[(u32, u32)]>>,
 }
+
+/// Sets are equal by their cells (and grid and fill); an index does not count.
+impl PartialEq for CellSet {
+    fn eq(&self, other: &Self) -> bool {
+        (self.width, self.height, self.fill, &self.words) == (other.width, other.height, other.fill, &other.words)
+    }
+}
+
+impl Eq for CellSet {}
 
 impl std::fmt::Debug for CellSet {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -35,7 +62,8 @@ impl CellSet {
     /// The empty set on a `width × height` grid (outside reads as `fill`).
     pub fn empty(width: usize, height: usize, fill: bool) -> Self {
         let words_per_row = width.div_ceil(64);
-        let mut set = CellSet { width, height, words_per_row, words: vec![0; words_per_row * height], fill };
+        let mut set =
+            CellSet { width, height, words_per_row, words: vec![0; words_per_row * height], fill, spans: None };
         set.set_tail_bits();
         set
     }
@@ -43,6 +71,7 @@ impl CellSet {
     /// Bits past `width` in the last word of each row read as the fill value, so that a
     /// funnel shift across the row end sees "outside".
     fn set_tail_bits(&mut self) {
+        self.spans = None;
         let used = self.width % 64;
         if used == 0 {
             return;
@@ -81,6 +110,7 @@ impl CellSet {
     /// Adds cell `(x, y)`, which must lie on the grid.
     pub fn insert(&mut self, x: usize, y: usize) {
         debug_assert!(x < self.width && y < self.height);
+        self.spans = None;
         self.words[y * self.words_per_row + x / 64] |= 1 << (x % 64);
     }
 
@@ -143,8 +173,43 @@ impl CellSet {
     }
 
     /// Keeps the cells `p` for which `p + shift` lies in `region`; returns how many remain.
+    ///
+    /// A region whose outside is empty (every face but the base) takes the sparse path: per
+    /// row, only the words its occupied words shift onto are computed, the rest of the row
+    /// is cleared, and a row whose region row is empty is cleared whole. The answer is the
+    /// plain path's ([`Self::retain_shifted_plain`]; a test compares them).
     pub fn retain_shifted(&mut self, region: &CellSet, shift: Cell) -> usize {
+        if !sparse_for(self, region) {
+            return self.retain_shifted_plain(region, shift);
+        }
+        self.spans = None;
+        let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let mut remaining = 0;
+        for (y, row) in self.words.chunks_mut(wpr).enumerate() {
+            if row.iter().all(|&w| w == 0) {
+                continue;
+            }
+            let Some(lane) = ShiftLane::new(region, y as i64 + shift.1 as i64, shift.0) else {
+                row.fill(0);
+                continue;
+            };
+            let (lo, hi) = lane.span;
+            row[..lo].fill(0);
+            row[hi + 1..].fill(0);
+            for (w, word) in row.iter_mut().enumerate().take(hi + 1).skip(lo) {
+                *word &= lane.bits(w);
+            }
+            row[wpr - 1] &= tail_mask;
+            remaining += row[lo..=hi].iter().map(|w| w.count_ones() as usize).sum::<usize>();
+        }
+        remaining
+    }
+
+    /// [`Self::retain_shifted`] word by word over every row, for any region.
+    pub fn retain_shifted_plain(&mut self, region: &CellSet, shift: Cell) -> usize {
         debug_assert_eq!((self.width, self.height), (region.width, region.height));
+        self.spans = None;
         let tail_mask = self.tail_mask();
         let wpr = self.words_per_row;
         let mut window = ShiftWindow::new(region, shift.0);
@@ -164,8 +229,28 @@ impl CellSet {
     }
 
     /// How many cells `p` of this set have `p + shift` in `region` (the count of
-    /// [`retain_shifted`](Self::retain_shifted) without changing the set).
+    /// [`retain_shifted`](Self::retain_shifted) without changing the set). Sparse for a
+    /// region whose outside is empty, as `retain_shifted` is.
     pub fn count_shifted(&self, region: &CellSet, shift: Cell) -> usize {
+        if !sparse_for(self, region) {
+            return self.count_shifted_plain(region, shift);
+        }
+        let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let mut n = 0;
+        for (y, row) in self.words.chunks(wpr).enumerate() {
+            let Some(lane) = ShiftLane::new(region, y as i64 + shift.1 as i64, shift.0) else { continue };
+            let (lo, hi) = lane.span;
+            for (w, &word) in row.iter().enumerate().take(hi + 1).skip(lo) {
+                let mine = if w == wpr - 1 { word & tail_mask } else { word };
+                n += (mine & lane.bits(w)).count_ones() as usize;
+            }
+        }
+        n
+    }
+
+    /// [`Self::count_shifted`] word by word over every row, for any region.
+    pub fn count_shifted_plain(&self, region: &CellSet, shift: Cell) -> usize {
         let tail_mask = self.tail_mask();
         let wpr = self.words_per_row;
         let mut window = ShiftWindow::new(region, shift.0);
@@ -218,24 +303,70 @@ impl CellSet {
         })
     }
 
-    /// Mean of the cell indices (cell units), or `None` for the empty set.
+    /// Mean of the cell indices (cell units), or `None` for the empty set. Summed a word at
+    /// a time in integers (the bit indices of a word by the popcounts of six masks), which
+    /// is exactly the cell-by-cell sum: every partial sum is an integer below 2⁵³.
     pub fn centroid(&self) -> Option<(f64, f64)> {
-        let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
-        for (x, y) in self.iter() {
-            sx += x as f64;
-            sy += y as f64;
-            n += 1;
+        const INDEX_BITS: [u64; 6] = [
+            0xAAAA_AAAA_AAAA_AAAA,
+            0xCCCC_CCCC_CCCC_CCCC,
+            0xF0F0_F0F0_F0F0_F0F0,
+            0xFF00_FF00_FF00_FF00,
+            0xFFFF_0000_FFFF_0000,
+            0xFFFF_FFFF_0000_0000,
+        ];
+        let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let (mut sx, mut sy, mut n) = (0u64, 0u64, 0u64);
+        for (y, row) in self.words.chunks(wpr).enumerate() {
+            for (wx, &w) in row.iter().enumerate() {
+                let word = if wx == wpr - 1 { w & tail_mask } else { w };
+                if word == 0 {
+                    continue;
+                }
+                let k = u64::from(word.count_ones());
+                let bits: u64 =
+                    INDEX_BITS.iter().enumerate().map(|(b, m)| u64::from((word & m).count_ones()) << b).sum();
+                sx += k * 64 * wx as u64 + bits;
+                sy += k * y as u64;
+                n += k;
+            }
         }
-        (n > 0).then(|| (sx / n as f64, sy / n as f64))
+        (n > 0).then(|| (sx as f64 / n as f64, sy as f64 / n as f64))
     }
 
     /// The cell of the set closest to `point` (cell units); ties go to the first in row order.
+    /// Per row only the nearest cells left and right of `point` can be closest, so each row
+    /// is searched outwards from the point's word rather than cell by cell.
     pub fn closest_to(&self, point: (f64, f64)) -> Option<Cell> {
+        let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let word = |row: &[u64], i: usize| if i == wpr - 1 { row[i] & tail_mask } else { row[i] };
+        let px = point.0.floor().clamp(0.0, (self.width.max(1) - 1) as f64) as usize;
         let mut best: Option<(f64, Cell)> = None;
-        for c in self.iter() {
-            let d = (c.0 as f64 - point.0).powi(2) + (c.1 as f64 - point.1).powi(2);
-            if best.is_none_or(|(bd, _)| d < bd) {
-                best = Some((d, c));
+        for (y, row) in self.words.chunks(wpr).enumerate() {
+            // The last cell at or before px, then the first one after it.
+            let (pw, pb) = (px / 64, px % 64);
+            let at_or_before = |i: usize, w: u64| (w != 0).then(|| i * 64 + 63 - w.leading_zeros() as usize);
+            let mut left = at_or_before(pw, word(row, pw) & (!0u64 >> (63 - pb)));
+            let mut i = pw;
+            while left.is_none() && i > 0 {
+                i -= 1;
+                left = at_or_before(i, word(row, i));
+            }
+            let first = |i: usize, w: u64| (w != 0).then(|| i * 64 + w.trailing_zeros() as usize);
+            let mut right = if pb == 63 { None } else { first(pw, word(row, pw) & (!0u64 << (pb + 1))) };
+            let mut i = pw;
+            while right.is_none() && i + 1 < wpr {
+                i += 1;
+                right = first(i, word(row, i));
+            }
+            for x in [left, right].into_iter().flatten() {
+                let c = (x as i32, y as i32);
+                let d = (c.0 as f64 - point.0).powi(2) + (c.1 as f64 - point.1).powi(2);
+                if best.is_none_or(|(bd, _)| d < bd) {
+                    best = Some((d, c));
+                }
             }
         }
         best.map(|(_, c)| c)
@@ -243,7 +374,54 @@ impl CellSet {
 
     /// The `k`-th cell in row order (`k < count()`).
     pub fn nth(&self, k: usize) -> Option<Cell> {
-        self.iter().nth(k)
+        let mut out = Vec::with_capacity(1);
+        self.select(&[k], &mut out);
+        out.pop()
+    }
+
+    /// The cells of ranks `ranks` (ascending, repeats allowed) in row order, appended to
+    /// `out`: words are skipped by their popcount, and only a word holding a rank is opened.
+    pub fn select(&self, ranks: &[usize], out: &mut Vec<Cell>) {
+        let tail_mask = self.tail_mask();
+        let wpr = self.words_per_row;
+        let mut ranks = ranks.iter().peekable();
+        let mut seen = 0usize;
+        for (i, &w) in self.words.iter().enumerate() {
+            let Some(&&next) = ranks.peek() else { return };
+            let word = if i % wpr == wpr - 1 { w & tail_mask } else { w };
+            let k = word.count_ones() as usize;
+            if next >= seen + k {
+                seen += k;
+                continue;
+            }
+            let (y, wx) = (i / wpr, i % wpr);
+            let mut bits = word;
+            for j in 0..k {
+                let b = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                while ranks.peek().is_some_and(|&&r| r == seen + j) {
+                    out.push(((wx * 64 + b) as i32, y as i32));
+                    ranks.next();
+                }
+            }
+            seen += k;
+        }
+    }
+
+    /// This set with its row index: the first and last occupied word of every row, kept
+    /// until the set changes, so that shifting it onto another set skips the empty words
+    /// without looking for them (a map's regions are indexed when the map loads).
+    pub fn indexed(mut self) -> CellSet {
+        let spans: Vec<(u32, u32)> = self
+            .words
+            .chunks(self.words_per_row)
+            .map(|row| match (row.iter().position(|&w| w != 0), row.iter().rposition(|&w| w != 0)) {
+                (Some(a), Some(b)) => (a as u32, b as u32),
+                _ => (1, 0),
+            })
+            .collect();
+        self.spans = Some(spans.into());
+        self
     }
 
     /// Cells in both sets.
@@ -328,9 +506,136 @@ impl<'a> ShiftWindow<'a> {
     }
 }
 
+/// Whether [`CellSet::retain_shifted`] and [`CellSet::count_shifted`] take their sparse
+/// path for regions whose outside is empty (the default). Off, they run the plain word by
+/// word path everywhere: the answers are the same, which `tests/fast_path.rs` checks on
+/// whole searches.
+static SPARSE_SHIFTS: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
+
+/// Turns the sparse shift paths on or off (process-wide; for comparing them, see above).
+pub fn set_sparse_shifts(on: bool) {
+    SPARSE_SHIFTS.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+fn sparse_for(set: &CellSet, region: &CellSet) -> bool {
+    !region.fill
+        && (set.width, set.height) == (region.width, region.height)
+        && SPARSE_SHIFTS.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// One row of a region whose outside is empty, shifted by `dx` cells: the row words
+/// `span.0..=span.1` are the only ones its occupied words reach.
+struct ShiftLane<'a> {
+    src: &'a [u64],
+    q: i64,
+    r: u32,
+    span: (usize, usize),
+}
+
+impl<'a> ShiftLane<'a> {
+    /// Region row `ry` shifted by `dx`; `None` when nothing of it lands on the row.
+    fn new(region: &'a CellSet, ry: i64, dx: i32) -> Option<Self> {
+        if ry < 0 || ry >= region.height as i64 {
+            return None;
+        }
+        let wpr = region.words_per_row;
+        let src = &region.words[ry as usize * wpr..(ry as usize + 1) * wpr];
+        let (a, b) = match &region.spans {
+            Some(spans) => match spans[ry as usize] {
+                (a, b) if a <= b => (a as i64, b as i64),
+                _ => return None,
+            },
+            None => (src.iter().position(|&w| w != 0)? as i64, src.iter().rposition(|&w| w != 0)? as i64),
+        };
+        let (q, r) = ((dx as i64).div_euclid(64), (dx as i64).rem_euclid(64) as u32);
+        // Row word w reads region words w + q and w + q + 1.
+        let (lo, hi) = ((a - 1 - q).max(0), (b - q).min(wpr as i64 - 1));
+        (lo <= hi).then_some(ShiftLane { src, q, r, span: (lo as usize, hi as usize) })
+    }
+
+    /// The shifted bits aligned with row word `w`.
+    #[inline]
+    fn bits(&self, w: usize) -> u64 {
+        let at = |k: i64| if (0..self.src.len() as i64).contains(&k) { self.src[k as usize] } else { 0 };
+        let i = w as i64 + self.q;
+        if self.r == 0 {
+            at(i)
+        } else {
+            (at(i) >> self.r) | (at(i + 1) << (64 - self.r))
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// centroid, closest_to, nth and select as the cell-by-cell definitions give them.
+    #[test]
+    fn word_wise_queries_equal_the_cell_by_cell_ones() {
+        let mut rng = crate::rng::Rng::new(17);
+        for case in 0..200 {
+            let (w, h) = (1 + rng.below(200), 1 + rng.below(60));
+            let density = rng.below(12);
+            let set = CellSet::from_fn(w, h, case % 3 == 0, |x, y| (x * 13 + y * 7 + case) % 11 < density);
+            let cells: Vec<Cell> = set.iter().collect();
+            let n = cells.len();
+            let centroid = (n > 0).then(|| {
+                let (sx, sy) = cells.iter().fold((0.0, 0.0), |a, c| (a.0 + c.0 as f64, a.1 + c.1 as f64));
+                (sx / n as f64, sy / n as f64)
+            });
+            assert_eq!(set.centroid(), centroid, "centroid {w}x{h}");
+            for _ in 0..5 {
+                let p = (rng.range(-20.0, w as f64 + 20.0), rng.range(-20.0, h as f64 + 20.0));
+                let mut best: Option<(f64, Cell)> = None;
+                for &c in &cells {
+                    let d = (c.0 as f64 - p.0).powi(2) + (c.1 as f64 - p.1).powi(2);
+                    if best.is_none_or(|(bd, _)| d < bd) {
+                        best = Some((d, c));
+                    }
+                }
+                assert_eq!(set.closest_to(p), best.map(|b| b.1), "closest_to {p:?} in {w}x{h}");
+            }
+            if n > 0 {
+                let mut ranks: Vec<usize> = (0..7).map(|_| rng.below(n)).collect();
+                ranks.sort_unstable();
+                let mut got = Vec::new();
+                set.select(&ranks, &mut got);
+                assert_eq!(got, ranks.iter().map(|&r| cells[r]).collect::<Vec<_>>());
+                assert_eq!(set.nth(n - 1), cells.last().copied());
+            }
+            assert_eq!(set.nth(n), None);
+        }
+    }
+
+    /// The sparse paths give the plain paths' answers: random sets and sparse regions (a few
+    /// blobs, rows left empty), shifts in, across and beyond the grid, widths with tails.
+    #[test]
+    fn sparse_shifted_paths_equal_the_plain_ones() {
+        let mut rng = crate::rng::Rng::new(16);
+        for case in 0..300 {
+            let (w, h) = (1 + rng.below(300), 1 + rng.below(120));
+            let density = 1 + rng.below(9);
+            let set = CellSet::from_fn(w, h, false, |x, y| (x * 31 + y * 17 + case) % 10 < density);
+            let (cx, cy, rad) = (rng.below(w) as i64, rng.below(h) as i64, 1 + rng.below(40) as i64);
+            let region = CellSet::from_fn(w, h, false, |x, y| {
+                let (dx, dy) = (x as i64 - cx, y as i64 - cy);
+                dx * dx + dy * dy <= rad * rad || (x + 3 * y) % 97 == 0
+            });
+            // Half the cases with the row index, half scanning for the occupied words.
+            let region = if case % 2 == 0 { region.indexed() } else { region };
+            let mut span = |n: usize| rng.below(4 * n + 2) as i32 - 2 * n as i32 - 1;
+            let shift = (span(w), span(h));
+            assert_eq!(
+                set.count_shifted(&region, shift),
+                set.count_shifted_plain(&region, shift),
+                "count {w}x{h} shift {shift:?}"
+            );
+            let (mut fast, mut plain) = (set.clone(), set.clone());
+            assert_eq!(fast.retain_shifted(&region, shift), plain.retain_shifted_plain(&region, shift));
+            assert_eq!(fast, plain, "retain {w}x{h} shift {shift:?}");
+        }
+    }
 
     fn naive_retain(set: &CellSet, region: &CellSet, shift: Cell) -> Vec<Cell> {
         set.iter().filter(|&(x, y)| region.contains((x + shift.0, y + shift.1))).collect()

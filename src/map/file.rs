@@ -515,7 +515,7 @@ fn assemble(
             Ok(Region {
                 name: painted.faces[f].0.clone(),
                 height_m: painted.faces[f].1,
-                cells: CellSet::from_fn(w, h, id == base, |x, y| labels[y * w + x] == id),
+                cells: CellSet::from_fn(w, h, id == base, |x, y| labels[y * w + x] == id).indexed(),
             })
         })
         .collect::<Result<_, MapError>>()?;

@@ -10,7 +10,7 @@ mod cellset;
 mod file;
 mod shape;
 
-pub use cellset::{Cell, CellSet};
+pub use cellset::{set_sparse_shifts, Cell, CellSet};
 pub use file::{
     check_nesting as check_yaml_nesting, read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES,
 };

@@ -15,6 +15,19 @@
 
 use crate::map::{Cell, CellSet, Map, RegionId};
 
+/// The largest value (0 for none), eight lanes at a time.
+fn max_of(p: &[f32]) -> f32 {
+    let mut lanes = [0f32; 8];
+    let chunks = p.chunks_exact(8);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (l, &v) in lanes.iter_mut().zip(c) {
+            *l = if v > *l { v } else { *l };
+        }
+    }
+    lanes.iter().chain(rest).fold(0f32, |m, &v| if v > m { v } else { m })
+}
+
 /// Relative weight below which a cell no longer widens the window.
 const PRUNE_RELATIVE: f32 = 1e-12;
 /// Cells within this factor of the maximum count as "most probable".
@@ -142,37 +155,52 @@ impl Belief {
         *self = Belief { x0: self.x0 + xmin as i32, y0: self.y0 + ymin as i32, w, h, p };
     }
 
-    /// p_e: the most probable current cell.
+    /// p_e: the most probable current cell. Row by row, the centroid of the tied cells summed
+    /// in integers (exactly the cell-by-cell f64 sum: every partial sum is an integer
+    /// below 2⁵³), the nearest tied cell then by a second pass only when the centroid's own
+    /// cell is not tied (ties in distance: the first in row order).
     pub fn estimate(&self) -> Option<Cell> {
-        let max = self.p.iter().cloned().fold(0.0f32, f32::max);
+        let max = max_of(&self.p);
         if max <= 0.0 {
             return None;
         }
         let tie = max * (1.0 - TIE_RELATIVE);
-        let tied = || {
-            self.p
-                .iter()
-                .enumerate()
-                .filter(move |(_, &v)| v >= tie)
-                .map(|(i, _)| (self.x0 + (i % self.w) as i32, self.y0 + (i / self.w) as i32))
-        };
-        let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
-        for (x, y) in tied() {
-            sx += x as f64;
-            sy += y as f64;
-            n += 1;
+        let (mut sx, mut sy, mut n) = (0i64, 0i64, 0i64);
+        for (y, row) in self.p.chunks(self.w).enumerate() {
+            let (mut row_x, mut row_n) = (0i64, 0i64);
+            for (x, &v) in row.iter().enumerate() {
+                let hit = i64::from(v >= tie);
+                row_x += hit * x as i64;
+                row_n += hit;
+            }
+            sx += row_x + row_n * i64::from(self.x0);
+            sy += row_n * (y as i64 + i64::from(self.y0));
+            n += row_n;
         }
-        let c = (sx / n as f64, sy / n as f64);
+        let c = (sx as f64 / n as f64, sy as f64 / n as f64);
         // As Algorithm 1's GetPoint: the centroid itself when it is one of the tied cells.
         let rc = (c.0.round() as i32, c.1.round() as i32);
         if self.prob(rc) >= tie {
             return Some(rc);
         }
-        tied().min_by(|a, b| {
-            let da = (a.0 as f64 - c.0).powi(2) + (a.1 as f64 - c.1).powi(2);
-            let db = (b.0 as f64 - c.0).powi(2) + (b.1 as f64 - c.1).powi(2);
-            da.total_cmp(&db)
-        })
+        let mut best: Option<(f64, Cell)> = None;
+        for (y, row) in self.p.chunks(self.w).enumerate() {
+            let cy = self.y0 + y as i32;
+            let dy2 = (cy as f64 - c.1).powi(2);
+            if best.is_some_and(|(d, _)| dy2 > d) {
+                continue;
+            }
+            for (x, &v) in row.iter().enumerate() {
+                if v >= tie {
+                    let cell = (self.x0 + x as i32, cy);
+                    let d = (cell.0 as f64 - c.0).powi(2) + dy2;
+                    if best.is_none_or(|(bd, _)| d < bd) {
+                        best = Some((d, cell));
+                    }
+                }
+            }
+        }
+        best.map(|(_, cell)| cell)
     }
 
     /// Cells that still carry weight (the support of S_s).
@@ -194,5 +222,61 @@ impl Belief {
     /// Window origin and size (cells), for plots.
     pub fn window(&self) -> (Cell, usize, usize) {
         ((self.x0, self.y0), self.w, self.h)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The estimate as the definition reads: every tied cell, one by one.
+    fn estimate_cell_by_cell(b: &Belief) -> Option<Cell> {
+        let max = b.p.iter().cloned().fold(0.0f32, f32::max);
+        if max <= 0.0 {
+            return None;
+        }
+        let tie = max * (1.0 - TIE_RELATIVE);
+        let tied: Vec<Cell> = (0..b.p.len())
+            .filter(|&i| b.p[i] >= tie)
+            .map(|i| (b.x0 + (i % b.w) as i32, b.y0 + (i / b.w) as i32))
+            .collect();
+        let n = tied.len() as f64;
+        let c = (tied.iter().map(|t| t.0 as f64).sum::<f64>() / n, tied.iter().map(|t| t.1 as f64).sum::<f64>() / n);
+        let rc = (c.0.round() as i32, c.1.round() as i32);
+        if b.prob(rc) >= tie {
+            return Some(rc);
+        }
+        tied.into_iter().min_by(|a, d| {
+            let da = (a.0 as f64 - c.0).powi(2) + (a.1 as f64 - c.1).powi(2);
+            let db = (d.0 as f64 - c.0).powi(2) + (d.1 as f64 - c.1).powi(2);
+            da.total_cmp(&db)
+        })
+    }
+
+    /// Random windows (off-map origins, rings whose centroid is not tied, single peaks,
+    /// all-zero): the row-wise estimate is the cell-by-cell one.
+    #[test]
+    fn the_row_wise_estimate_is_the_cell_by_cell_one() {
+        let mut rng = crate::rng::Rng::new(12);
+        for case in 0..400 {
+            let (w, h) = (1 + rng.below(90), 1 + rng.below(70));
+            let (x0, y0) = (rng.below(200) as i32 - 100, rng.below(200) as i32 - 100);
+            let (cx, cy, r) = (rng.range(0.0, w as f64), rng.range(0.0, h as f64), rng.range(0.0, 30.0));
+            let levels = 1 + rng.below(3);
+            let p: Vec<f32> = (0..w * h)
+                .map(|i| {
+                    let (x, y) = ((i % w) as f64, (i / w) as f64);
+                    let ring = ((x - cx).hypot(y - cy) - r).abs() < 2.0;
+                    match case % 4 {
+                        0 => f32::from(ring),
+                        1 => (rng.below(levels + 1)) as f32,
+                        2 => f32::from(i == 0) * 0.5,
+                        _ => 0.0,
+                    }
+                })
+                .collect();
+            let b = Belief { x0, y0, w, h, p };
+            assert_eq!(b.estimate(), estimate_cell_by_cell(&b), "case {case}: {w}x{h} at ({x0}, {y0})");
+        }
     }
 }

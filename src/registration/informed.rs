@@ -90,8 +90,9 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedPara
     deltas.sort_unstable();
     deltas.dedup();
     let goal_cells = map.goal_region().area_cells().max(1) as f64;
+    let counts = Counts::of(hyps);
     let mut scored: Vec<Scored> =
-        deltas.into_iter().map(|d| score(map, hyps, total, d, goal_cells, params.alpha)).collect();
+        deltas.into_iter().map(|d| score(map, hyps, &counts, d, goal_cells, params.alpha)).collect();
     scored.sort_by(|a, b| a.expected_cost.total_cmp(&b.expected_cost).then(b.p_goal.total_cmp(&a.p_goal)));
     if params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1 {
         // Second step for the best few: the expected cost with the best reply to each outcome.
@@ -138,10 +139,11 @@ fn two_step(
         }
         // Merge hypotheses of one base height (they are one after this outcome).
         let sample = sample_cells(&sub, n, params.lookahead_candidates, rng);
+        let counts = Counts::of(&sub);
         let reply = sample
             .iter()
             .map(|h| {
-                score(map, &sub, n, (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1), goal_cells, params.alpha)
+                score(map, &sub, &counts, (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1), goal_cells, params.alpha)
                     .expected_cost
             })
             .fold(f64::INFINITY, f64::min);
@@ -177,35 +179,50 @@ fn largest(hyps: &Hypotheses) -> usize {
     (0..hyps.list.len()).max_by_key(|&i| hyps.list[i].cells.count()).unwrap_or(0)
 }
 
-/// K cells drawn uniformly from all hypotheses' cells (all of them when there are few).
+/// K cells drawn uniformly from all hypotheses' cells (all of them when there are few),
+/// in the order of the hypotheses and, within each, row order; found by rank a word at a
+/// time ([`crate::map::CellSet::select`]), not by walking every cell.
 fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<Cell> {
-    let all = hyps.list.iter().flat_map(|h| h.cells.iter());
     if total <= k {
-        return all.collect();
+        return hyps.list.iter().flat_map(|h| h.cells.iter()).collect();
     }
     let mut picks: Vec<usize> = (0..k).map(|_| rng.below(total)).collect();
     picks.sort_unstable();
     let mut out = Vec::with_capacity(k);
-    let mut it = picks.iter().peekable();
-    for (i, c) in all.enumerate() {
-        while it.peek().is_some_and(|&&p| p == i) {
-            out.push(c);
-            it.next();
-        }
-        if it.peek().is_none() {
-            break;
-        }
+    let mut offset = 0;
+    for h in &hyps.list {
+        let n = h.cells.count();
+        let from = picks.partition_point(|&p| p < offset);
+        let to = picks.partition_point(|&p| p < offset + n);
+        let ranks: Vec<usize> = picks[from..to].iter().map(|&p| p - offset).collect();
+        h.cells.select(&ranks, &mut out);
+        offset += n;
     }
     out
 }
 
+/// The cells of each hypothesis and their total, counted once per decision (every
+/// candidate's score needs them).
+pub struct Counts {
+    each: Vec<usize>,
+    total: usize,
+}
+
+impl Counts {
+    pub fn of(hyps: &Hypotheses) -> Counts {
+        let each: Vec<usize> = hyps.list.iter().map(|h| h.cells.count()).collect();
+        let total = each.iter().sum();
+        Counts { each, total }
+    }
+}
+
 /// Expected cost of moving to offset `delta`.
-pub fn score(map: &Map, hyps: &Hypotheses, total: usize, delta: Cell, goal_cells: f64, alpha: f64) -> Scored {
+pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_cells: f64, alpha: f64) -> Scored {
+    let total = counts.total;
     // (height relative to the first touch, cells, every cell lands in the goal)
     let mut outcomes: Vec<(f64, usize, bool)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
     let mut goal_hits = 0usize;
-    for h in &hyps.list {
-        let n_h = h.cells.count();
+    for (h, &n_h) in hyps.list.iter().zip(&counts.each) {
         let h0 = map.regions[h.region0].height_m;
         let mut rest = n_h;
         for (r, region) in map.regions.iter().enumerate() {
