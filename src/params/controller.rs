@@ -65,6 +65,19 @@ pub struct Profile {
     pub single_publisher: bool,
 }
 
+/// crisp's stiffness parameters, x, y, z, rx, ry, rz (its controller's parameter YAML).
+pub const CRISP_STIFFNESS_PARAMETERS: [&str; 6] =
+    ["task.k_pos_x", "task.k_pos_y", "task.k_pos_z", "task.k_rot_x", "task.k_rot_y", "task.k_rot_z"];
+/// FZI's compliance controller's stiffness parameters, in the same order.
+pub const FZI_STIFFNESS_PARAMETERS: [&str; 6] = [
+    "stiffness.trans_x",
+    "stiffness.trans_y",
+    "stiffness.trans_z",
+    "stiffness.rot_x",
+    "stiffness.rot_y",
+    "stiffness.rot_z",
+];
+
 /// How long a stiffness call may take (a service round trip on a loaded PC is milliseconds).
 pub const STIFFNESS_TIMEOUT_S: f64 = 2.0;
 /// franka's example filters stiffness with 0.005 per 1 kHz cycle (τ = 0.2 s): after 1 s
@@ -123,25 +136,23 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
     let name = if args.controller_name.is_empty() { kind.default_controller_name() } else { args.controller_name };
     let name = name.trim_end_matches('/');
     let namespace = name.rfind('/').map_or("", |i| &name[..i]);
-    let base = args.base_frame.to_string();
     let parameters = |names| StiffnessCall::Parameters { node: name.to_string(), names };
+    // What the profiles share; each arm says how its controller differs.
+    let common = Profile {
+        kind,
+        target_topic: String::new(),
+        target_depth: 10,
+        frame_id: args.base_frame.to_string(),
+        stiffness: StiffnessCall::InSetpoint,
+        settle_s: 0.0,
+        timeout_s: STIFFNESS_TIMEOUT_S,
+        target_filter_s: 0.0,
+        single_publisher: false,
+    };
     match kind {
-        Kind::Generic => Profile {
-            kind,
-            target_topic: args.equilibrium_pose_topic.to_string(),
-            target_depth: 10,
-            frame_id: base,
-            stiffness: StiffnessCall::InSetpoint,
-            settle_s: 0.0,
-            timeout_s: STIFFNESS_TIMEOUT_S,
-            target_filter_s: 0.0,
-            single_publisher: false,
-        },
+        Kind::Generic => Profile { target_topic: args.equilibrium_pose_topic.to_string(), ..common },
         Kind::FrankaExample => Profile {
-            kind,
             target_topic: format!("{name}/equilibrium_pose"),
-            target_depth: 10,
-            frame_id: base,
             stiffness: StiffnessCall::FrankaService {
                 service: if args.stiffness_service.is_empty() {
                     format!("{name}/set_cartesian_stiffness")
@@ -150,45 +161,23 @@ pub fn profile_of(kind: Kind, args: ProfileArgs<'_>) -> Profile {
                 },
             },
             settle_s: FRANKA_SETTLE_S,
-            timeout_s: STIFFNESS_TIMEOUT_S,
             target_filter_s: FRANKA_FILTER_S,
-            single_publisher: false,
+            ..common
         },
         Kind::Crisp => Profile {
-            kind,
             target_topic: format!("{namespace}/target_pose"),
             target_depth: 1,
-            frame_id: base,
-            stiffness: parameters([
-                "task.k_pos_x",
-                "task.k_pos_y",
-                "task.k_pos_z",
-                "task.k_rot_x",
-                "task.k_rot_y",
-                "task.k_rot_z",
-            ]),
+            stiffness: parameters(CRISP_STIFFNESS_PARAMETERS),
             settle_s: PARAMETER_SETTLE_S,
-            timeout_s: STIFFNESS_TIMEOUT_S,
-            target_filter_s: 0.0,
             single_publisher: true,
+            ..common
         },
         Kind::FziCompliance => Profile {
-            kind,
             target_topic: format!("{name}/target_frame"),
             target_depth: 3,
-            frame_id: base,
-            stiffness: parameters([
-                "stiffness.trans_x",
-                "stiffness.trans_y",
-                "stiffness.trans_z",
-                "stiffness.rot_x",
-                "stiffness.rot_y",
-                "stiffness.rot_z",
-            ]),
+            stiffness: parameters(FZI_STIFFNESS_PARAMETERS),
             settle_s: PARAMETER_SETTLE_S,
-            timeout_s: STIFFNESS_TIMEOUT_S,
-            target_filter_s: 0.0,
-            single_publisher: false,
+            ..common
         },
     }
 }

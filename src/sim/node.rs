@@ -37,6 +37,7 @@ use crate::msgs::{
     message_type_name, ImpedanceSetpoint, JointState, LocateHoleGoal, PointStamped, PoseStamped, Quaternion, RosType,
     SetCartesianStiffnessRequest, SetCartesianStiffnessResponse, Time, WrenchStamped,
 };
+use crate::params::controller::{CRISP_STIFFNESS_PARAMETERS, FZI_STIFFNESS_PARAMETERS};
 use crate::params::RosArgs;
 use crate::rng::Rng;
 use crate::ros::context::{latched_qos, make_context, node_name, reliable_qos, resolve, sensor_qos, RosError};
@@ -77,14 +78,8 @@ pub const SIM_CONTROLLERS: &[&str] = &["generic", "franka_example", "crisp", "fz
 pub const FZI_NODE: &str = "cartesian_compliance_controller";
 pub const FZI_TARGET_TOPIC: &str = "/cartesian_compliance_controller/target_frame";
 pub const FZI_ROBOT_BASE_LINK: &str = "fr3_link0";
-pub const FZI_STIFFNESS: [(&str, f64); 6] = [
-    ("stiffness.trans_x", 500.0),
-    ("stiffness.trans_y", 500.0),
-    ("stiffness.trans_z", 500.0),
-    ("stiffness.rot_x", 50.0),
-    ("stiffness.rot_y", 50.0),
-    ("stiffness.rot_z", 50.0),
-];
+/// Defaults of FZI's `stiffness.*` (the profile's parameter names, in its order).
+pub const FZI_STIFFNESS: [f64; 6] = [500.0, 500.0, 500.0, 50.0, 50.0, 50.0];
 
 /// crisp_controllers' Cartesian impedance controller, as the sim stands in for it: its node,
 /// its target topic (`target_pose` in the controller's namespace, QoS depth 1), ignored while
@@ -93,14 +88,7 @@ pub const FZI_STIFFNESS: [(&str, f64); 6] = [
 /// touch the node did not soften presses visibly harder.
 pub const CRISP_NODE: &str = "cartesian_impedance_controller";
 pub const CRISP_TARGET_TOPIC: &str = "/target_pose";
-pub const CRISP_STIFFNESS: [(&str, f64); 6] = [
-    ("task.k_pos_x", 1000.0),
-    ("task.k_pos_y", 1000.0),
-    ("task.k_pos_z", 1000.0),
-    ("task.k_rot_x", 30.0),
-    ("task.k_rot_y", 30.0),
-    ("task.k_rot_z", 30.0),
-];
+pub const CRISP_STIFFNESS: [f64; 6] = [1000.0, 1000.0, 1000.0, 30.0, 30.0, 30.0];
 
 /// The stand-in for a controller whose stiffness is six double parameters of its node (FZI's
 /// `stiffness.*`, crisp's `task.k_*`), set by `SetParameters` and read every cycle.
@@ -114,22 +102,22 @@ impl ParamStandIn {
     fn new(
         context: &ros2_client::Context,
         name: &str,
-        parameters: &'static [(&'static str, f64); 6],
+        names: [&'static str; 6],
+        defaults: [f64; 6],
     ) -> Result<ParamStandIn, RosError> {
-        let pending = Arc::new(std::sync::Mutex::new((parameters.map(|(_, v)| v), false, 0u32)));
+        let pending = Arc::new(std::sync::Mutex::new((defaults, false, 0u32)));
         let ready = Arc::new(std::sync::atomic::AtomicBool::new(false));
         let (in_set, ready_in_set) = (pending.clone(), ready.clone());
-        let options = parameters
+        let options = names
             .iter()
-            .fold(NodeOptions::new(), |o, (n, v)| o.declare_parameter(n, ros2_client::ParameterValue::Double(*v)))
+            .zip(defaults)
+            .fold(NodeOptions::new(), |o, (n, v)| o.declare_parameter(n, ros2_client::ParameterValue::Double(v)))
             .parameter_validator(Box::new(|_, v| match v {
                 ros2_client::ParameterValue::Double(k) if k.is_finite() && *k >= 0.0 => Ok(()),
                 _ => Err("a stiffness is a finite, non-negative double".into()),
             }))
             .parameter_set_action(Box::new(move |n, v| {
-                let (Some(i), ros2_client::ParameterValue::Double(k)) =
-                    (parameters.iter().position(|(p, _)| *p == n), v)
-                else {
+                let (Some(i), ros2_client::ParameterValue::Double(k)) = (names.iter().position(|p| *p == n), v) else {
                     return Ok(());
                 };
                 // ros2-client sets every declared value once at creation: not a call.
@@ -441,8 +429,8 @@ impl Endpoints {
         context: &ros2_client::Context,
     ) -> Result<Endpoints, RosError> {
         let parameters = match controller {
-            "fzi_compliance" => Some(ParamStandIn::new(context, FZI_NODE, &FZI_STIFFNESS)?),
-            "crisp" => Some(ParamStandIn::new(context, CRISP_NODE, &CRISP_STIFFNESS)?),
+            "fzi_compliance" => Some(ParamStandIn::new(context, FZI_NODE, FZI_STIFFNESS_PARAMETERS, FZI_STIFFNESS)?),
+            "crisp" => Some(ParamStandIn::new(context, CRISP_NODE, CRISP_STIFFNESS_PARAMETERS, CRISP_STIFFNESS)?),
             _ => None,
         };
         let required_frame = (controller == "fzi_compliance").then_some(FZI_ROBOT_BASE_LINK);
