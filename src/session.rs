@@ -43,6 +43,9 @@ pub struct GoalResult {
     pub outcome: GoalOutcome,
     pub message: String,
     pub hole_position: Option<Point3<f64>>,
+    /// The located goal point (the centred estimate with `hole_tolerance`, else
+    /// `hole_position`): the hole frame and `hole_pose`.
+    pub hole_centre: Option<Point3<f64>>,
     pub touches: u32,
     pub elapsed_s: f64,
     pub base_height_m: Option<f64>,
@@ -451,6 +454,7 @@ impl Session {
             outcome,
             message,
             hole_position: f.hole_position,
+            hole_centre: f.hole_centre,
             touches: f.touches,
             elapsed_s: now_s - self.started_s,
             base_height_m: f.base_height_m,
@@ -464,6 +468,7 @@ impl Session {
             outcome,
             message,
             hole_position: None,
+            hole_centre: None,
             touches: self.search.touches(),
             elapsed_s: now_s - self.started_s,
             base_height_m: self.search.base_height(),

@@ -98,6 +98,7 @@ mod tests {
             outcome: GoalOutcome::Canceled,
             message: String::new(),
             hole_position: None,
+            hole_centre: None,
             touches: 0,
             elapsed_s: 0.0,
             base_height_m: None,

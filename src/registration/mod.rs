@@ -10,6 +10,7 @@
 //! height along the map normal `n = R₀ e_z` (Eq. 4). Whole cells keep the elimination exact.
 
 mod belief;
+pub mod centring;
 mod choice;
 mod hypotheses;
 pub mod informed;
@@ -98,6 +99,9 @@ pub struct Finish {
     pub outcome: Outcome,
     /// The contact inside the goal region (robot frame), on success.
     pub hole_position: Option<Point3<f64>>,
+    /// The located goal point p_g (robot frame), on success: the centred estimate when
+    /// `hole_tolerance` asked for one and it was reached, else `hole_position`.
+    pub hole_centre: Option<Point3<f64>>,
     pub touches: u32,
     /// z₀ used (estimated when it was unknown).
     pub base_height_m: Option<f64>,
@@ -143,6 +147,8 @@ pub struct Search {
     last_contact: Option<Point3<f64>>,
     last_region: Option<RegionId>,
     finished: Option<Finish>,
+    /// The touch that read the goal, while centring on it (`hole_tolerance`).
+    found: Option<Point3<f64>>,
 }
 
 impl Search {
@@ -173,6 +179,7 @@ impl Search {
             last_contact: None,
             last_region: None,
             finished: None,
+            found: None,
         })
     }
 
@@ -215,6 +222,9 @@ impl Search {
             let phase = if self.setup.base_height_m.is_some() { Phase::Registration } else { Phase::HeightEstimation };
             return self.request_touch((0, 0), phase);
         }
+        if let Some(found) = self.found {
+            return self.centring_move(found);
+        }
         if self.touches >= self.params.max_touches && !self.sliding() {
             return self.finish(Outcome::NotFound, None, format!("touch budget of {} spent", self.params.max_touches));
         }
@@ -235,8 +245,25 @@ impl Search {
     }
 
     fn finish(&mut self, outcome: Outcome, hole: Option<Point3<f64>>, message: String) -> Request {
-        let f =
-            Finish { outcome, hole_position: hole, touches: self.touches, base_height_m: self.base_height(), message };
+        self.finish_centred(outcome, hole, hole, message)
+    }
+
+    fn finish_centred(
+        &mut self,
+        outcome: Outcome,
+        hole: Option<Point3<f64>>,
+        centre: Option<Point3<f64>>,
+        message: String,
+    ) -> Request {
+        self.found = None;
+        let f = Finish {
+            outcome,
+            hole_position: hole,
+            hole_centre: centre,
+            touches: self.touches,
+            base_height_m: self.base_height(),
+            message,
+        };
         self.finished = Some(f.clone());
         self.pending = None;
         Request::Finished(f)
@@ -288,6 +315,7 @@ impl Search {
         let f = Finish {
             outcome,
             hole_position: None,
+            hole_centre: None,
             touches: self.touches,
             base_height_m: self.base_height(),
             message: message.into(),
@@ -336,7 +364,14 @@ impl Search {
             return Ok(());
         }
         self.last_region = self.base_height().and_then(|z0| self.map.classify_height(z - z0));
-        if self.reads_goal(z) {
+        if let Some(found) = self.found {
+            self.centring_observed(found);
+        } else if self.reads_goal(z) {
+            if self.centres() {
+                self.found = Some(contact);
+                self.centring_observed(contact);
+                return Ok(());
+            }
             let msg =
                 format!("touched the goal region `{}` after {} touches", self.map.goal_region().name, self.touches);
             self.finish(Outcome::Succeeded, Some(contact), msg);
@@ -508,24 +543,122 @@ impl Search {
         }
     }
 
-    /// Believed goal point in the robot frame.
-    pub fn estimate(&self) -> Option<Point3<f64>> {
+    /// Whether this search centres on the goal once found: `hole_tolerance` > 0 and a
+    /// deterministic mode that registers by touching (`paper`, `informed`; [`centring`]).
+    fn centres(&self) -> bool {
+        self.params.hole_tolerance_m > 0.0 && matches!(self.mode, Mode::Discrete { .. })
+    }
+
+    /// The goal point under the centroid of S_s and how far (m) any hypothesis left puts it
+    /// from there; `None` when no hypothesis is left.
+    fn centred(&self) -> Option<(Point3<f64>, f64)> {
+        let ((cx, cy), far) = centring::spread(self.hyps()?)?;
+        let r = self.map.resolution_m;
         let goal = self.map.goal_cell;
+        let t = self.setup.initial_guess
+            + self.setup.base_from_map * Vector3::new((goal.0 as f64 - cx) * r, (goal.1 as f64 - cy) * r, 0.0);
+        let z_goal = self.base_height()? + self.map.goal_region().height_m;
+        Some((t + self.normal * (z_goal - self.normal.dot(&t.coords)), far * r))
+    }
+
+    /// After a centring touch (or the one that found the goal): done when S_s is within the
+    /// tolerance. Should the touches contradict every hypothesis, the goal was still found:
+    /// the touch that read it stands as the hole, and the message says centring failed.
+    fn centring_observed(&mut self, found: Point3<f64>) {
+        let tol = self.params.hole_tolerance_m;
+        let name = self.map.goal_region().name.clone();
+        match self.centred() {
+            Some((centre, spread)) if spread <= tol => {
+                let msg = format!(
+                    "touched the goal region `{name}` and centred on it to {:.2} mm after {} touches",
+                    spread * 1e3,
+                    self.touches
+                );
+                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
+            }
+            Some(_) => {}
+            None => {
+                let msg = format!(
+                    "touched the goal region `{name}` after {} touches; centring failed (the touches around it fit \
+                     no placement), so the hole is the touch that found it",
+                    self.touches
+                );
+                self.finish(Outcome::Succeeded, Some(found), msg);
+            }
+        }
+    }
+
+    /// The next centring touch, or the end when the budget is spent or no move helps.
+    fn centring_move(&mut self, found: Point3<f64>) -> Request {
+        let name = self.map.goal_region().name.clone();
+        let Some((centre, spread)) = self.centred() else {
+            return self.finish(Outcome::Succeeded, Some(found), format!("touched the goal region `{name}`"));
+        };
+        let stop = |why: &str| {
+            format!(
+                "touched the goal region `{name}` after {} touches; centred to {:.2} mm, not the {:.2} mm of \
+                 hole_tolerance: {why}",
+                self.touches,
+                spread * 1e3,
+                self.params.hole_tolerance_m * 1e3
+            )
+        };
+        if self.touches >= self.params.max_touches {
+            let msg = stop(&format!("the touch budget of {} is spent", self.params.max_touches));
+            return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
+        }
+        let map = self.map.clone();
         let delta = match &self.mode {
+            Mode::Discrete { hyps: Some(h) } => centring::choose(&map, h, &mut self.rng),
+            _ => None,
+        };
+        match delta {
+            Some(d) => self.request_touch(d, Phase::Registration),
+            None => {
+                let msg = stop("no touch tells the placements left apart");
+                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg)
+            }
+        }
+    }
+
+    /// The map cell believed under offset (0, 0), the first touch's point: the largest
+    /// hypothesis's centre in the deterministic modes, the belief's estimate moved back by
+    /// the probe's offset in `probabilistic`.
+    fn believed_first_cell(&self) -> Option<Cell> {
+        match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => {
                 let pe = b.estimate()?;
-                (self.at.0 + goal.0 - pe.0, self.at.1 + goal.1 - pe.1)
+                Some((pe.0 - self.at.0, pe.1 - self.at.1))
             }
             _ => {
                 let h = self.hyps()?;
                 let best = h.list.iter().max_by_key(|x| x.cells.count())?;
-                let p = paper_point(&best.cells)?;
-                (goal.0 - p.0, goal.1 - p.1)
+                paper_point(&best.cells)
             }
-        };
-        let t = self.target_of(delta);
+        }
+    }
+
+    /// Believed goal point in the robot frame.
+    pub fn estimate(&self) -> Option<Point3<f64>> {
+        let goal = self.map.goal_cell;
+        let p = self.believed_first_cell()?;
+        let t = self.target_of((goal.0 - p.0, goal.1 - p.1));
         let z_goal = self.base_height()? + self.map.goal_region().height_m;
         Some(t + self.normal * (z_goal - self.normal.dot(&t.coords)))
+    }
+
+    /// The believed placement of the map: the robot-frame position of the map frame's origin
+    /// (cell (0, 0)'s corner on the base plane); the frame's orientation is R₀
+    /// ([`Setup::base_from_map`]). The same belief as [`Search::estimate`]: the goal cell's
+    /// centre at the goal face's height lies at the estimate.
+    pub fn map_origin(&self) -> Option<Point3<f64>> {
+        let p = self.believed_first_cell()?;
+        let r = self.map.resolution_m;
+        // The first touch landed at the centre of cell p, at offset (0, 0).
+        let corner = Vector3::new(-(p.0 as f64 + 0.5) * r, -(p.1 as f64 + 0.5) * r, 0.0);
+        let t = self.setup.initial_guess + self.setup.base_from_map * corner;
+        let z0 = self.base_height()?;
+        Some(t + self.normal * (z0 - self.normal.dot(&t.coords)))
     }
 }
 

@@ -122,6 +122,9 @@ pub struct SearchParams {
     pub spiral: SpiralParams,
     /// Grid of the random baseline (m).
     pub random_grid_m: f64,
+    /// Once a touch finds the goal region, keep touching until the goal point is located to
+    /// this (m), in the deterministic modes ([`super::centring`]); 0 = stop at that touch.
+    pub hole_tolerance_m: f64,
 }
 
 impl Default for SearchParams {
@@ -136,6 +139,7 @@ impl Default for SearchParams {
             informed: InformedParams::default(),
             spiral: SpiralParams::default(),
             random_grid_m: 0.0002,
+            hole_tolerance_m: 0.0,
         }
     }
 }
@@ -155,6 +159,7 @@ pub mod tunable {
     pub const DELTA_MIN: Tunable = Tunable::new("delta_min", "m", Range::real(0.0, true, 0.01, false));
     pub const MAX_RADIUS: Tunable = Tunable::new("max_radius", "m", Range::real(0.0, true, 1.0, false));
     pub const RANDOM_GRID: Tunable = Tunable::new("random_grid", "m", Range::real(0.0, true, 0.01, false));
+    pub const HOLE_TOLERANCE: Tunable = Tunable::new("hole_tolerance", "m", Range::real(0.0, false, 0.01, false));
 }
 
 impl SearchParams {
@@ -173,6 +178,7 @@ impl SearchParams {
         DELTA_MIN.real(self.spiral.delta_min_m)?;
         MAX_RADIUS.real(self.spiral.max_radius_m)?;
         RANDOM_GRID.real(self.random_grid_m)?;
+        HOLE_TOLERANCE.real(self.hole_tolerance_m)?;
         Ok(())
     }
 }

@@ -330,3 +330,57 @@ fn same_seed_same_numbers() {
     assert!(!a.is_empty());
     assert_eq!(a, b);
 }
+
+#[test]
+fn centring_locates_the_goal_point_to_the_tolerance() {
+    // With hole_tolerance the search goes on after finding the goal until S_s is within it:
+    // the true placement stays in S_s, so the reported centre lies within the tolerance (and
+    // half a cell, the true point's place inside its cell) of the true goal point.
+    const TOL_M: f64 = 0.0006;
+    for name in MAPS {
+        let map = bundled(name);
+        let goal_xy = map.cell_center(map.goal_cell);
+        let mut extra = Vec::new();
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed] {
+            for seed in 0..12 {
+                let known = seed % 3 != 0;
+                let params = SearchParams { strategy, hole_tolerance_m: TOL_M, ..SearchParams::default() };
+                let mut w = world_with(&map, params, known, Noise::NONE, seed);
+                let f = run(&mut w, |_, _| {});
+                let what = format!("{name} {strategy} seed {seed}");
+                assert_eq!(f.outcome, Outcome::Succeeded, "{what}: {}", f.message);
+                assert!(f.message.contains("centred on it"), "{what}: {}", f.message);
+                let centre = w.model.map_point(&f.hole_centre.unwrap()).xy();
+                let error = (centre - goal_xy).norm();
+                assert!(error <= TOL_M + map.resolution_m, "{what}: centre {:.3} mm off", error * 1e3);
+                // The hole position is still the touch that read the goal.
+                let hole = w.model.map_point(&f.hole_position.unwrap()).xy();
+                assert_eq!(map.region_at(map.cell_of(hole)), map.goal, "{what}");
+                let mut plain = world(&map, strategy, known, Noise::NONE, seed);
+                let g = run(&mut plain, |_, _| {});
+                assert_eq!(g.hole_centre, g.hole_position, "{what}: without centring the centre is the touch");
+                extra.push(f.touches as f64 - g.touches as f64);
+            }
+        }
+        let mean = extra.iter().sum::<f64>() / extra.len() as f64;
+        eprintln!("{name}: centring to {:.1} mm costs {mean:.2} touches on average", TOL_M * 1e3);
+        assert!(extra.iter().all(|&e| e >= 0.0), "{name}: centring never saves touches: {extra:?}");
+    }
+}
+
+#[test]
+fn the_believed_map_origin_puts_the_goal_cell_at_the_estimate() {
+    for name in MAPS {
+        let map = bundled(name);
+        for strategy in [StrategyKind::Informed, StrategyKind::Probabilistic] {
+            let mut w = world(&map, strategy, true, Noise::NONE, 3);
+            let r0 = w.search.setup().base_from_map;
+            run(&mut w, |s, _| {
+                let (Some(o), Some(e)) = (s.map_origin(), s.estimate()) else { return };
+                let c = s.map().cell_center(s.map().goal_cell);
+                let at = o + r0 * Vector3::new(c.x, c.y, s.map().goal_region().height_m);
+                assert!((at - e).norm() < 1e-9, "{name} {strategy}: {at} vs {e}");
+            });
+        }
+    }
+}
