@@ -47,6 +47,8 @@ touch_locator:
     gamma: 0.01
     # Registration update spacing along the spiral δ_min, Eq. 12. Range: (0, 0.01] m.
     delta_min: 0.0005
+    # Once a touch finds the goal region, keep touching until the hole's centre is located to this, then report it as the hole frame and hole_pose (paper, informed; read when a goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the goal region, up to its radius from the centre. Range: [0, 0.01] m.
+    hole_tolerance: 0.0
     # Directory of the bundled maps, resolved against the working directory. Range: a path.
     maps_dir: maps
     # Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir. Range: a list of one or more paths.
@@ -75,3 +77,7 @@ touch_locator:
     controller: generic
     # The controller's fully qualified node name; "" = the profile's usual one. Range: a ROS name, "" = off.
     controller_name: ''
+    # tf2 frame of the located object on /tf_static (the map frame where the registration places it), child of the robot base frame; ~/search_region is drawn in it. Range: a tf2 frame id (a relative ROS name, no leading /).
+    object_frame: touch_locator/object
+    # tf2 frame of the located hole on /tf_static (the hole point with the map's orientation), child of the robot base frame, broadcast when a goal succeeds. Range: a tf2 frame id (a relative ROS name, no leading /).
+    hole_frame: touch_locator/hole

@@ -214,6 +214,41 @@ ros_message! {
         "float64" elapsed_s: f64,
         /// The z0 used (estimated when it was unknown).
         "float64" base_height: f64,
+        /// Robot frame: the hole as a pose, `hole_position` with the map's orientation.
+        "geometry_msgs/PoseStamped" hole_pose: PoseStamped,
+    }
+}
+
+/// `LocateHole_Result` as bags recorded before `hole_pose` was added (read back with an
+/// empty pose).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LocateHoleResultV1 {
+    pub outcome: u8,
+    pub message: String,
+    pub hole_position: Point,
+    pub touches: u32,
+    pub elapsed_s: f64,
+    pub base_height: f64,
+}
+
+impl LocateHoleResult {
+    /// Decodes a result as any version of the node wrote it (before `hole_pose`, too).
+    pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleResult, CdrError> {
+        from_cdr::<LocateHoleResult>(payload).or_else(|_| from_cdr::<LocateHoleResultV1>(payload).map(Into::into))
+    }
+}
+
+impl From<LocateHoleResultV1> for LocateHoleResult {
+    fn from(r: LocateHoleResultV1) -> Self {
+        LocateHoleResult {
+            outcome: r.outcome,
+            message: r.message,
+            hole_position: r.hole_position,
+            touches: r.touches,
+            elapsed_s: r.elapsed_s,
+            base_height: r.base_height,
+            ..LocateHoleResult::default()
+        }
     }
 }
 
@@ -388,6 +423,124 @@ ros_message! {
     #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
     pub struct StringMsg = "std_msgs/msg/String" {
         "string" data: String,
+    }
+}
+
+ros_message! {
+    /// `builtin_interfaces/msg/Duration`.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+    pub struct RosDuration = "builtin_interfaces/msg/Duration" {
+        "int32" sec: i32,
+        "uint32" nanosec: u32,
+    }
+}
+
+ros_message! {
+    /// `std_msgs/msg/ColorRGBA`, each channel in [0, 1].
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct ColorRGBA = "std_msgs/msg/ColorRGBA" {
+        "float32" r: f32,
+        "float32" g: f32,
+        "float32" b: f32,
+        "float32" a: f32,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/Transform`.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Transform = "geometry_msgs/msg/Transform" {
+        "geometry_msgs/Vector3" translation: Vector3,
+        "geometry_msgs/Quaternion" rotation: Quaternion,
+    }
+}
+
+ros_message! {
+    /// `geometry_msgs/msg/TransformStamped`: frame `child_frame_id` in `header.frame_id`.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct TransformStamped = "geometry_msgs/msg/TransformStamped" {
+        "std_msgs/Header" header: Header,
+        "string" child_frame_id: String,
+        "geometry_msgs/Transform" transform: Transform,
+    }
+}
+
+ros_message! {
+    /// `tf2_msgs/msg/TFMessage`: what `/tf` and `/tf_static` carry.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct TfMessage = "tf2_msgs/msg/TFMessage" {
+        "geometry_msgs/TransformStamped[]" transforms: Vec<TransformStamped>,
+    }
+}
+
+ros_message! {
+    /// `sensor_msgs/msg/CompressedImage` (a Marker's texture; the node leaves it empty).
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct CompressedImage = "sensor_msgs/msg/CompressedImage" {
+        "std_msgs/Header" header: Header,
+        "string" format: String,
+        "uint8[]" data: Vec<u8>,
+    }
+}
+
+ros_message! {
+    /// `visualization_msgs/msg/UVCoordinate`.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct UvCoordinate = "visualization_msgs/msg/UVCoordinate" {
+        "float32" u: f32,
+        "float32" v: f32,
+    }
+}
+
+ros_message! {
+    /// `visualization_msgs/msg/MeshFile` (a Marker's in-message mesh; the node leaves it empty).
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct MeshFile = "visualization_msgs/msg/MeshFile" {
+        "string" filename: String,
+        "uint8[]" data: Vec<u8>,
+    }
+}
+
+ros_message! {
+    /// `visualization_msgs/msg/Marker` as Humble, Jazzy and Kilted define it (texture and
+    /// mesh-file fields included); the constants are on the impl. The field `type` is
+    /// `kind` here (a Rust keyword); CDR carries no names.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Marker = "visualization_msgs/msg/Marker" {
+        "std_msgs/Header" header: Header,
+        "string" ns: String,
+        "int32" id: i32,
+        "int32" kind: i32,
+        "int32" action: i32,
+        "geometry_msgs/Pose" pose: Pose,
+        "geometry_msgs/Vector3" scale: Vector3,
+        "std_msgs/ColorRGBA" color: ColorRGBA,
+        "builtin_interfaces/Duration" lifetime: RosDuration,
+        "bool" frame_locked: bool,
+        "geometry_msgs/Point[]" points: Vec<Point>,
+        "std_msgs/ColorRGBA[]" colors: Vec<ColorRGBA>,
+        "string" texture_resource: String,
+        "sensor_msgs/CompressedImage" texture: CompressedImage,
+        "visualization_msgs/UVCoordinate[]" uv_coordinates: Vec<UvCoordinate>,
+        "string" text: String,
+        "string" mesh_resource: String,
+        "visualization_msgs/MeshFile" mesh_file: MeshFile,
+        "bool" mesh_use_embedded_materials: bool,
+    }
+}
+
+impl Marker {
+    pub const SPHERE: i32 = 2;
+    pub const CUBE_LIST: i32 = 6;
+    pub const ADD: i32 = 0;
+    pub const DELETEALL: i32 = 3;
+}
+
+ros_message! {
+    /// `visualization_msgs/msg/MarkerArray`.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+    pub struct MarkerArray = "visualization_msgs/msg/MarkerArray" {
+        "visualization_msgs/Marker[]" markers: Vec<Marker>,
     }
 }
 

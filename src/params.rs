@@ -145,6 +145,7 @@ impl ParamField for String {
         let range = t.range;
         let ok = match range {
             Range::RosName { optional } => (optional && s.is_empty()) || is_ros_name(s),
+            Range::FrameId => !s.starts_with(['/', '~']) && is_ros_name(s),
             Range::Path { optional } => optional || !s.is_empty(),
             Range::OneOf(names) => names.contains(&s.as_str()),
             _ => true,
@@ -246,9 +247,14 @@ pub mod node_tunable {
     pub const CONTROLLER: Tunable =
         Tunable { name: "controller", unit: "", range: Range::OneOf(super::controller::NAMES) };
     pub const CONTROLLER_NAME: Tunable = name("controller_name", true);
+    pub const OBJECT_FRAME: Tunable = Tunable { name: "object_frame", unit: "", range: Range::FrameId };
+    pub const HOLE_FRAME: Tunable = Tunable { name: "hole_frame", unit: "", range: Range::FrameId };
 }
 
 use node_tunable as node;
+
+/// The robot base frame: the FR3's base, parent of every frame and pose the node sends.
+pub const BASE_FRAME: &str = "fr3_link0";
 
 node_params! {
     /// Relative spread of the displacement length, fraction of ‖d‖ (the paper's "20" is 0.20).
@@ -292,6 +298,11 @@ node_params! {
     gamma: f64 = SpiralParams::default().gamma, search::GAMMA;
     /// Registration update spacing along the spiral δ_min, Eq. 12.
     delta_min_m: f64 = SpiralParams::default().delta_min_m, search::DELTA_MIN;
+    /// Once a touch finds the goal region, keep touching until the hole's centre is located
+    /// to this, then report it as the hole frame and hole_pose (paper, informed; read when a
+    /// goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the
+    /// goal region, up to its radius from the centre.
+    hole_tolerance_m: f64 = SearchParams::default().hole_tolerance_m, search::HOLE_TOLERANCE;
     /// Directory of the bundled maps, resolved against the working directory.
     maps_dir: String = "maps".into(), node::MAPS_DIR;
     /// Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir.
@@ -330,6 +341,12 @@ node_params! {
     controller: String = "generic".into(), node::CONTROLLER;
     /// The controller's fully qualified node name; "" = the profile's usual one.
     controller_name: String = String::new(), node::CONTROLLER_NAME;
+    /// tf2 frame of the located object on /tf_static (the map frame where the registration
+    /// places it), child of the robot base frame; ~/search_region is drawn in it.
+    object_frame: String = "touch_locator/object".into(), node::OBJECT_FRAME;
+    /// tf2 frame of the located hole on /tf_static (the hole point with the map's
+    /// orientation), child of the robot base frame, broadcast when a goal succeeds.
+    hole_frame: String = "touch_locator/hole".into(), node::HOLE_FRAME;
 }
 
 impl NodeParams {
@@ -405,6 +422,15 @@ impl NodeParams {
 
     /// The rules that involve two parameters: the core structs' own validation.
     fn check_relations(&self) -> Result<(), String> {
+        let base = BASE_FRAME;
+        if self.object_frame == self.hole_frame {
+            return Err(format!("object_frame and hole_frame are both {:?}: they must differ", self.hole_frame));
+        }
+        if let Some(name) = [&self.object_frame, &self.hole_frame].into_iter().find(|f| f.as_str() == base) {
+            return Err(format!(
+                "{name:?} is the robot base frame: object_frame and hole_frame must be the node's own"
+            ));
+        }
         if self.strategy.slides() {
             return Err(format!(
                 "strategy `{}` slides in contact, which the node does not drive yet: every goal would be refused",
@@ -433,6 +459,7 @@ impl NodeParams {
                 delta_min_m: self.delta_min_m,
                 ..SpiralParams::default()
             },
+            hole_tolerance_m: self.hole_tolerance_m,
             ..SearchParams::default()
         }
     }

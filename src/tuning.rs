@@ -20,6 +20,8 @@ pub enum Range {
     OneOf(&'static [&'static str]),
     /// A ROS topic or service name (absolute, relative or `~/` private); `optional` allows "".
     RosName { optional: bool },
+    /// A tf2 frame id: a relative ROS name (no leading `/` or `~`).
+    FrameId,
     /// A file-system path; `optional` allows "".
     Path { optional: bool },
     /// One or more non-empty file-system paths.
@@ -64,6 +66,7 @@ impl fmt::Display for Range {
             Range::Box3 { limit } => write!(f, "3 reals within ±{limit}"),
             Range::OneOf(names) => write!(f, "one of {}", names.join(", ")),
             Range::RosName { optional } => f.write_str(if optional { "a ROS name, \"\" = off" } else { "a ROS name" }),
+            Range::FrameId => f.write_str("a tf2 frame id (a relative ROS name, no leading /)"),
             Range::Path { optional } => f.write_str(if optional { "a path, \"\" = off" } else { "a path" }),
             Range::Paths => f.write_str("a list of one or more paths"),
         }

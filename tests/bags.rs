@@ -43,6 +43,65 @@ fn every_committed_bag_reproduces_its_outputs_and_result() {
 }
 
 #[test]
+fn committed_bags_record_the_frames_and_markers_and_replay_compares_them() {
+    use touch_locator::driver::record::Role;
+    for path in bags() {
+        let (_, bag) = load(&path);
+        let report = replay(&bag).unwrap();
+        let markers = report.compared.get(&Role::Markers).copied().unwrap_or(0);
+        assert!(markers >= 2, "{}: {markers} marker arrays compared", path.display());
+        let succeeded = report.result.as_ref().is_some_and(|r| r.outcome == 0);
+        if succeeded {
+            let tf = report.compared.get(&Role::TfStatic).copied().unwrap_or(0);
+            assert!(tf >= 2, "{}: {tf} /tf_static messages compared", path.display());
+            let r = report.result.as_ref().unwrap();
+            assert_eq!(r.hole_pose.header.frame_id, "fr3_link0", "{}", path.display());
+        }
+    }
+    // Replay really compares them: a marker array or a frame altered in the bag is caught.
+    let path = bags().into_iter().find(|p| p.to_string_lossy().contains("audio_socket_known")).expect("bag");
+    let (_, bag) = load(&path);
+    let roles = bag.roles().unwrap();
+    use touch_locator::msgs::{from_cdr, to_cdr, MarkerArray, TfMessage};
+    let alter_markers = |d: &[u8]| {
+        let mut m: MarkerArray = from_cdr(d).unwrap();
+        let last = m.markers.last_mut().unwrap();
+        last.pose.position.x += 1e-6;
+        to_cdr(&m).unwrap()
+    };
+    let alter_tf = |d: &[u8]| {
+        let mut m: TfMessage = from_cdr(d).unwrap();
+        m.transforms[0].transform.translation.y -= 1e-6;
+        to_cdr(&m).unwrap()
+    };
+    let alters: [(Role, &str, &dyn Fn(&[u8]) -> Vec<u8>); 2] =
+        [(Role::Markers, "markers", &alter_markers), (Role::TfStatic, "tf_static", &alter_tf)];
+    for (role, topic, alter) in alters {
+        let channel = roles.iter().find(|(_, r)| **r == role).map(|(id, _)| *id).unwrap();
+        let target = bag.messages.iter().enumerate().filter(|(_, m)| m.channel_id == channel).nth(1).unwrap().0;
+        let damaged = rewrite(&bag, |_, _| {}, |i, data| if i == target { alter(data) } else { data.to_vec() });
+        let report = replay(&read_bag(&damaged).unwrap()).unwrap();
+        let m = report.mismatch.unwrap_or_else(|| panic!("an altered {topic} message replayed as a match"));
+        assert!(m.topic.contains(topic), "{m}");
+    }
+}
+
+#[test]
+fn a_bag_recorded_before_the_frames_and_markers_still_replays() {
+    // Recorded before /tf_static, ~/markers and the result's hole_pose existed (the result
+    // has six fields): replay compares what it holds and leaves the new outputs out.
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/audio_socket_known_before_scene.mcap");
+    let (_, bag) = load(&path);
+    let report = replay(&bag).unwrap();
+    assert!(report.matched(), "{}", report.summary());
+    let r = report.result.expect("a result");
+    assert_eq!((r.outcome, r.touches), (0, 9));
+    use touch_locator::driver::record::Role;
+    assert!(!report.compared.contains_key(&Role::Markers) || report.compared[&Role::Markers] == 0);
+    assert!(report.compared.values().sum::<usize>() > 100);
+}
+
+#[test]
 fn a_truncated_bag_replays_its_complete_part_and_says_so() {
     let path = bags().into_iter().next().expect("a committed bag");
     let (bytes, full) = load(&path);
@@ -62,6 +121,25 @@ fn a_truncated_bag_replays_its_complete_part_and_says_so() {
 
 /// A copy of the bag with one key of the `touch_locator` metadata replaced.
 fn with_metadata(bag: &Bag, key: &str, mut edit: impl FnMut(&str) -> String) -> Vec<u8> {
+    rewrite(
+        bag,
+        |name, meta| {
+            if name == "touch_locator" {
+                let v = edit(&meta[key]);
+                meta.insert(key.into(), v);
+            }
+        },
+        |_, data| data.to_vec(),
+    )
+}
+
+/// A copy of the bag, each metadata record and each message (by its index) passed through
+/// an edit.
+fn rewrite(
+    bag: &Bag,
+    mut meta_edit: impl FnMut(&str, &mut BTreeMap<String, String>),
+    mut msg_edit: impl FnMut(usize, &[u8]) -> Vec<u8>,
+) -> Vec<u8> {
     let mut out = mcap::WriteOptions::new().profile("ros2").create(std::io::Cursor::new(Vec::new())).unwrap();
     let mut ids = BTreeMap::new();
     for (id, ch) in &bag.channels {
@@ -71,10 +149,7 @@ fn with_metadata(bag: &Bag, key: &str, mut edit: impl FnMut(&str) -> String) -> 
     }
     for (name, meta) in &bag.metadata {
         let mut meta = meta.clone();
-        if name == "touch_locator" {
-            let v = edit(&meta[key]);
-            meta.insert(key.into(), v);
-        }
+        meta_edit(name, &mut meta);
         out.write_metadata(&mcap::records::Metadata { name: name.clone(), metadata: meta }).unwrap();
     }
     for (seq, m) in bag.messages.iter().enumerate() {
@@ -84,7 +159,7 @@ fn with_metadata(bag: &Bag, key: &str, mut edit: impl FnMut(&str) -> String) -> 
             log_time: m.log_ns,
             publish_time: m.publish_ns,
         };
-        out.write_to_known_channel(&header, &m.data).unwrap();
+        out.write_to_known_channel(&header, &msg_edit(seq, &m.data)).unwrap();
     }
     out.finish().unwrap();
     out.into_inner().into_inner()

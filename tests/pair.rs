@@ -486,3 +486,102 @@ fn a_controller_that_never_answers_ends_the_goal_naming_its_call() {
     assert_eq!(r.touches, 0);
     assert_eq!(p.stiffness_calls.len(), 1);
 }
+
+/// The last `/tf_static` message of a run, and the markers arrays in order.
+fn scene_of(p: &Pair) -> (Option<touch_locator::msgs::TfMessage>, Vec<touch_locator::msgs::MarkerArray>) {
+    use touch_locator::driver::Output;
+    let mut tf = None;
+    let mut markers = Vec::new();
+    for (_, o) in &p.outputs {
+        match o {
+            Output::Tf(m) => tf = Some(m.clone()),
+            Output::Markers(m) => markers.push(m.clone()),
+            _ => {}
+        }
+    }
+    (tf, markers)
+}
+
+/// With `hole_tolerance` the node keeps touching once it has found the hole until it has
+/// located the centre; the hole frame and `hole_pose` are then within a millimetre of the
+/// true hole. Without it they are the touch that found the hole (anywhere in the region).
+#[test]
+fn the_hole_frame_lies_within_a_millimetre_of_the_true_hole() {
+    use touch_locator::msgs::Marker;
+    const TOLERANCE_M: f64 = 0.0008;
+    for (map, strategy, tolerance_m) in [
+        ("audio_socket", "informed", TOLERANCE_M),
+        ("audio_socket", "paper", TOLERANCE_M),
+        ("taskboard_probe", "informed", TOLERANCE_M),
+        ("taskboard_connector", "informed", TOLERANCE_M),
+        ("audio_socket", "informed", 0.0),
+        ("audio_socket", "probabilistic", TOLERANCE_M),
+    ] {
+        for seed in 1..=4 {
+            let params = NodeParams { hole_tolerance_m: tolerance_m, ..params() };
+            let (mut p, mut goal, m) = pair(map, seed, seed % 2 == 1, params);
+            goal.strategy = strategy.into();
+            p.step();
+            p.send(Input::Goal { goal, id: "scene".into() });
+            let r = p.run_until_result(300.0).expect("a result");
+            let what = format!("{map} {strategy} tolerance {tolerance_m} seed {seed}");
+            assert_eq!(r.outcome, Outcome::Succeeded.code(), "{what}: {}", r.message);
+            let n = base_from_map(&m) * Vector3::z();
+            let truth = p.arm.plant().truth().hole_center;
+            let in_plane = |q: Point3<f64>| {
+                let d = q - truth;
+                (d - n * n.dot(&d)).norm()
+            };
+            let (tf, markers) = scene_of(&p);
+            let tf = tf.expect("a /tf_static message");
+            let frame = |child: &str| {
+                tf.transforms.iter().find(|t| t.child_frame_id == child).map(|t| {
+                    let v = &t.transform.translation;
+                    Point3::new(v.x, v.y, v.z)
+                })
+            };
+            let hole = frame("touch_locator/hole").expect("the hole frame after SUCCEEDED");
+            let object = frame("touch_locator/object").expect("the object frame");
+            assert!(tf.transforms.iter().all(|t| t.header.frame_id == "fr3_link0"));
+            let pose = &r.hole_pose.pose.position;
+            assert_eq!((pose.x, pose.y, pose.z), (hole.x, hole.y, hole.z), "{what}: hole_pose is the hole frame");
+            assert_eq!(r.hole_pose.header.frame_id, "fr3_link0");
+            let touched = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
+            eprintln!(
+                "{what}: {} touches, hole frame {:.3} mm, touch that found it {:.3} mm from the true hole; {}",
+                r.touches,
+                in_plane(hole) * 1e3,
+                in_plane(touched) * 1e3,
+                r.message
+            );
+            if tolerance_m > 0.0 && strategy != "probabilistic" {
+                assert!(in_plane(hole) <= 1e-3, "{what}: hole frame {:.3} mm off", in_plane(hole) * 1e3);
+                assert!(r.message.contains("centred on it"), "{what}: {}", r.message);
+                // The object frame is the same belief: it puts the goal cell's centre at the hole frame.
+                let c = m.cell_center(m.goal_cell);
+                let goal_in_robot = object + base_from_map(&m) * Vector3::new(c.x, c.y, m.goal_region().height_m);
+                assert!(
+                    in_plane(goal_in_robot) <= 1e-3,
+                    "{what}: object frame {:.3} mm off",
+                    in_plane(goal_in_robot) * 1e3
+                );
+            } else {
+                assert_eq!(hole, touched, "{what}: without centring the hole frame is the touch that found it");
+            }
+            // Markers: cleared at the start, then one whole picture per touch and one at the end.
+            assert_eq!(markers[0].markers.len(), 1);
+            assert_eq!(markers[0].markers[0].action, Marker::DELETEALL);
+            assert_eq!(markers.len(), r.touches as usize + 2, "{what}");
+            let last = markers.last().expect("markers");
+            assert_eq!(last.markers[0].action, Marker::DELETEALL);
+            let touches: Vec<_> = last.markers.iter().filter(|k| k.ns == "touches").collect();
+            assert_eq!(touches.iter().map(|k| k.id).collect::<Vec<_>>(), (1..=r.touches as i32).collect::<Vec<_>>());
+            for ns in ["faces", "goal", "estimate"] {
+                assert_eq!(last.markers.iter().filter(|k| k.ns == ns).count(), 1, "{what}: {ns}");
+            }
+            let faces = last.markers.iter().find(|k| k.ns == "faces").expect("faces");
+            assert!(!faces.points.is_empty() && faces.points.len() == faces.colors.len());
+            assert_eq!((faces.pose.position.x, faces.pose.position.y), (object.x, object.y));
+        }
+    }
+}

@@ -1,7 +1,8 @@
 //! Recorded and replayed outputs as flat field lists, compared with a tolerance.
 
 use crate::msgs::{
-    ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, OccupancyGrid, Point, Pose, PoseStamped, Touch,
+    to_cdr, ImpedanceSetpoint, LocateHoleFeedback, LocateHoleResult, MarkerArray, OccupancyGrid, Point, Pose,
+    PoseStamped, TfMessage, Time, Touch,
 };
 
 /// Tolerance of a replayed number (m, rad, N, s): exact replays match bit for bit.
@@ -75,11 +76,48 @@ pub fn feedback(m: &LocateHoleFeedback) -> Fields {
     f
 }
 
-pub fn result(m: &LocateHoleResult) -> Fields {
+/// `with_pose`: compare `hole_pose` too (bags recorded before it existed lack it).
+pub fn result(m: &LocateHoleResult, with_pose: bool) -> Fields {
     let mut f = vec![("outcome", num(m.outcome)), ("touches", num(m.touches))];
     point(&mut f, ["hole_position.x", "hole_position.y", "hole_position.z"], &m.hole_position);
     f.extend([("elapsed_s", num(m.elapsed_s)), ("message", Value::Text(m.message.clone()))]);
+    if with_pose {
+        f.push(("hole_pose.frame_id", Value::Text(m.hole_pose.header.frame_id.clone())));
+        pose(&mut f, &m.hole_pose.pose);
+    }
     f
+}
+
+pub fn tf(m: &TfMessage) -> Fields {
+    let mut f = vec![("transforms", num(m.transforms.len() as f64))];
+    for t in &m.transforms {
+        f.push(("parent", Value::Text(t.header.frame_id.clone())));
+        f.push(("child", Value::Text(t.child_frame_id.clone())));
+        let (v, q) = (&t.transform.translation, &t.transform.rotation);
+        f.extend([("translation.x", num(v.x)), ("translation.y", num(v.y)), ("translation.z", num(v.z))]);
+        f.extend([
+            ("rotation.x", num(q.x)),
+            ("rotation.y", num(q.y)),
+            ("rotation.z", num(q.z)),
+            ("rotation.w", num(q.w)),
+        ]);
+    }
+    f
+}
+
+/// The markers by count, then by the bytes of the whole array with its stamps zeroed.
+pub fn markers(m: &MarkerArray) -> Fields {
+    let mut unstamped = m.clone();
+    for marker in &mut unstamped.markers {
+        marker.header.stamp = Time::new(0, 0);
+    }
+    let touches = m.markers.iter().filter(|k| k.ns == "touches").count();
+    let bytes = to_cdr(&unstamped).unwrap_or_default();
+    vec![
+        ("markers", num(m.markers.len() as f64)),
+        ("touches", num(touches as f64)),
+        ("data", Value::Text(format!("{:016x}", fnv(bytes.iter().copied())))),
+    ]
 }
 
 pub fn grid(m: &OccupancyGrid) -> Fields {
@@ -88,13 +126,13 @@ pub fn grid(m: &OccupancyGrid) -> Fields {
     point(&mut f, ["origin.x", "origin.y", "origin.z"], &m.info.origin.position);
     let occupied = m.data.iter().filter(|&&v| v > 0).count() as f64;
     f.push(("occupied_cells", num(occupied)));
-    f.push(("data", Value::Text(format!("{:016x}", fnv(&m.data)))));
+    f.push(("data", Value::Text(format!("{:016x}", fnv(m.data.iter().map(|&b| b as u8))))));
     f
 }
 
-/// FNV-1a of the cells: equal grids have equal text, and a mismatch prints short.
-fn fnv(data: &[i8]) -> u64 {
-    data.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b as u8)).wrapping_mul(0x100_0000_01b3))
+/// FNV-1a of the bytes: equal data have equal text, and a mismatch prints short.
+fn fnv(data: impl Iterator<Item = u8>) -> u64 {
+    data.fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
 }
 
 /// The first field that differs: `(field, expected, got)`.

@@ -10,7 +10,7 @@ use crate::driver::{Driver, DriverConfig, Input, Output};
 use crate::kinematics::Fr3Model;
 use crate::msgs::{
     from_cdr, ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleFeedbackV1, LocateHoleGoal,
-    LocateHoleResult, OccupancyGrid, PoseStamped, StringMsg, Touch, WrenchStamped,
+    LocateHoleResult, MarkerArray, OccupancyGrid, PoseStamped, StringMsg, TfMessage, Touch, WrenchStamped,
 };
 use crate::params::NodeParams;
 use serde::de::DeserializeOwned;
@@ -130,7 +130,9 @@ fn recorded_params(yaml: &str) -> Result<NodeParams, BagError> {
 }
 
 /// Keeps the driver's outputs that a bag records, as fields.
-fn collect(outputs: Vec<Output>, t: f64, produced: &mut Produced, result: &mut Option<LocateHoleResult>) {
+/// `scene`: the bag records `/tf_static`, `~/markers` and the result's `hole_pose` (bags
+/// recorded before those existed do not).
+fn collect(outputs: Vec<Output>, t: f64, scene: bool, produced: &mut Produced, result: &mut Option<LocateHoleResult>) {
     let mut push = |role: Role, f: Fields| produced.entry(role).or_default().push((t, f));
     for out in outputs {
         match out {
@@ -144,9 +146,12 @@ fn collect(outputs: Vec<Output>, t: f64, produced: &mut Produced, result: &mut O
             Output::SearchRegion(grid) => push(Role::SearchRegion, compare::grid(&grid)),
             Output::Feedback(msg) => push(Role::Feedback, compare::feedback(&msg)),
             Output::Result(msg) => {
-                push(Role::Result, compare::result(&msg));
+                push(Role::Result, compare::result(&msg, scene));
                 *result = Some(msg);
             }
+            Output::Tf(tf) if scene => push(Role::TfStatic, compare::tf(&tf)),
+            Output::Markers(m) if scene => push(Role::Markers, compare::markers(&m)),
+            Output::Tf(_) | Output::Markers(_) => {}
             Output::Accepted | Output::Rejected { .. } | Output::Record(_) | Output::Notice(_) => {}
         }
     }
@@ -190,6 +195,10 @@ pub fn decodes(role: Role, data: &[u8]) -> bool {
 }
 
 fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
+    recorded_as(role, data, true)
+}
+
+fn recorded_as(role: Role, data: &[u8], scene: bool) -> Result<Fields, BagError> {
     Ok(match role {
         Role::EquilibriumPose => compare::pose_stamped(&decode::<PoseStamped>(role, data)?),
         Role::ImpedanceSetpoint => compare::impedance_setpoint(&decode::<ImpedanceSetpoint>(role, data)?),
@@ -200,7 +209,13 @@ fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
             Ok(f) => f,
             Err(_) => decode::<LocateHoleFeedbackV1>(role, data)?.into(),
         }),
-        _ => compare::result(&decode::<LocateHoleResult>(role, data)?),
+        Role::TfStatic => compare::tf(&decode::<TfMessage>(role, data)?),
+        Role::Markers => compare::markers(&decode::<MarkerArray>(role, data)?),
+        // Bags recorded before the result had `hole_pose` hold the first six fields.
+        _ => compare::result(
+            &LocateHoleResult::from_cdr_any(data).map_err(|e| BagError::Format(format!("{role:?}: {e}")))?,
+            scene,
+        ),
     })
 }
 
@@ -208,6 +223,7 @@ fn recorded(role: Role, data: &[u8]) -> Result<Fields, BagError> {
 pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
     let (mut driver, epoch_ns) = driver_of(bag)?;
     let roles = bag.roles()?;
+    let scene = roles.values().any(|r| *r == Role::TfStatic);
     let (mut expected, mut produced) = (Produced::new(), Produced::new());
     let mut result = None;
     let mut inputs = 0;
@@ -215,11 +231,11 @@ pub fn replay(bag: &Bag) -> Result<ReplayReport, BagError> {
         let Some(&role) = roles.get(&msg.channel_id) else { continue };
         let t = now_s(epoch_ns, msg.log_ns);
         if Role::OUTPUTS.contains(&role) {
-            expected.entry(role).or_default().push((t, recorded(role, &msg.data)?));
+            expected.entry(role).or_default().push((t, recorded_as(role, &msg.data, scene)?));
         } else if let Some(input) = input(role, &msg.data)? {
             inputs += 1;
             let now = Duration::from_nanos(msg.log_ns.saturating_sub(epoch_ns));
-            collect(driver.handle(input, now), t, &mut produced, &mut result);
+            collect(driver.handle(input, now), t, scene, &mut produced, &mut result);
         }
     }
     // By role, not by type: the current pose and the equilibrium are both PoseStamped.

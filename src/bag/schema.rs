@@ -2,10 +2,49 @@
 //! dependency (transitively) after a line of 80 `=` and `MSG: pkg/Type`.
 //!
 //! The standard definitions (builtin_interfaces, std_msgs, geometry_msgs, sensor_msgs,
-//! nav_msgs) are embedded without their comments; the touch_locator_msgs ones are the files
-//! in `msg/`.
+//! nav_msgs, tf2_msgs, visualization_msgs) are embedded without their comments; the
+//! touch_locator_msgs ones are the files in `msg/`.
 
 const ACTION: &str = include_str!("../../msg/action/LocateHole.action");
+
+/// visualization_msgs/Marker (Humble to Kilted), constants kept, comments dropped.
+const MARKER: &str = "int32 ARROW=0
+int32 CUBE=1
+int32 SPHERE=2
+int32 CYLINDER=3
+int32 LINE_STRIP=4
+int32 LINE_LIST=5
+int32 CUBE_LIST=6
+int32 SPHERE_LIST=7
+int32 POINTS=8
+int32 TEXT_VIEW_FACING=9
+int32 MESH_RESOURCE=10
+int32 TRIANGLE_LIST=11
+int32 ARROW_STRIP=12
+int32 ADD=0
+int32 MODIFY=0
+int32 DELETE=2
+int32 DELETEALL=3
+std_msgs/Header header
+string ns
+int32 id
+int32 type
+int32 action
+geometry_msgs/Pose pose
+geometry_msgs/Vector3 scale
+std_msgs/ColorRGBA color
+builtin_interfaces/Duration lifetime
+bool frame_locked
+geometry_msgs/Point[] points
+std_msgs/ColorRGBA[] colors
+string texture_resource
+sensor_msgs/CompressedImage texture
+visualization_msgs/UVCoordinate[] uv_coordinates
+string text
+string mesh_resource
+visualization_msgs/MeshFile mesh_file
+bool mesh_use_embedded_materials
+";
 
 const STANDARD: &[(&str, &str)] = &[
     ("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n"),
@@ -27,6 +66,19 @@ const STANDARD: &[(&str, &str)] = &[
         "builtin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\nuint32 height\ngeometry_msgs/Pose origin\n",
     ),
     ("nav_msgs/OccupancyGrid", "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data\n"),
+    ("builtin_interfaces/Duration", "int32 sec\nuint32 nanosec\n"),
+    ("std_msgs/ColorRGBA", "float32 r\nfloat32 g\nfloat32 b\nfloat32 a\n"),
+    ("geometry_msgs/Transform", "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n"),
+    (
+        "geometry_msgs/TransformStamped",
+        "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n",
+    ),
+    ("tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"),
+    ("sensor_msgs/CompressedImage", "std_msgs/Header header\nstring format\nuint8[] data\n"),
+    ("visualization_msgs/UVCoordinate", "float32 u\nfloat32 v\n"),
+    ("visualization_msgs/MeshFile", "string filename\nuint8[] data\n"),
+    ("visualization_msgs/Marker", MARKER),
+    ("visualization_msgs/MarkerArray", "visualization_msgs/Marker[] markers\n"),
     ("touch_locator_msgs/ImpedanceSetpoint", include_str!("../../msg/msg/ImpedanceSetpoint.msg")),
     ("touch_locator_msgs/Touch", include_str!("../../msg/msg/Touch.msg")),
 ];

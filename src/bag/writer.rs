@@ -10,11 +10,14 @@ use std::io::{Seek, Write};
 pub const CHUNK_SIZE: u64 = 256 * 1024;
 
 /// The QoS rosbag2 stores per channel (`offered_qos_profiles`, its Humble integer form).
-fn qos_yaml(best_effort: bool) -> String {
+/// Latched roles (`/tf_static`, `~/markers`) are offered transient local with depth 1, so that
+/// `ros2 bag play` latches them as the node does.
+fn qos_yaml(role: Role) -> String {
     let forever = "    sec: 2147483647\n    nsec: 4294967295\n";
+    let (depth, durability) = if role.latched() { (1, 1) } else { (10, 2) };
     format!(
-        "- history: 1\n  depth: 10\n  reliability: {}\n  durability: 2\n  deadline:\n{forever}  lifespan:\n{forever}  liveliness: 1\n  liveliness_lease_duration:\n{forever}  avoid_ros_namespace_conventions: false\n",
-        if best_effort { 2 } else { 1 }
+        "- history: 1\n  depth: {depth}\n  reliability: {}\n  durability: {durability}\n  deadline:\n{forever}  lifespan:\n{forever}  liveliness: 1\n  liveliness_lease_duration:\n{forever}  avoid_ros_namespace_conventions: false\n",
+        if role.best_effort() { 2 } else { 1 }
     )
 }
 
@@ -52,7 +55,7 @@ impl<W: Write + Seek> BagWriter<W> {
             let Some(topic) = start.topics.name(role) else { continue };
             let text = schema_text(role.type_name()).map_err(|e| BagError::Format(e.to_string()))?;
             let schema = out.add_schema(role.type_name(), "ros2msg", text.as_bytes())?;
-            let qos = qos_yaml(role.best_effort());
+            let qos = qos_yaml(role);
             let metadata = BTreeMap::from([("offered_qos_profiles".to_string(), qos.clone())]);
             let id = out.add_channel(schema, topic, "cdr", &metadata)?;
             channels.push(ChannelOut { role, id, topic: topic.to_string(), qos, count: 0 });

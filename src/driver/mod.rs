@@ -18,13 +18,14 @@ pub mod maps;
 pub mod outputs;
 pub mod pose;
 pub mod record;
+pub mod scene;
 #[cfg(test)]
 mod tests;
 
 use crate::kinematics::Fr3Model;
 use crate::msgs::{
-    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, PoseStamped,
-    StringMsg, Touch, WrenchStamped,
+    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, MarkerArray, OccupancyGrid,
+    PoseStamped, StringMsg, TfMessage, Touch, WrenchStamped,
 };
 use crate::params::NodeParams;
 use crate::registration::StrategyKind;
@@ -150,6 +151,10 @@ pub enum Output {
     },
     Touch(Touch),
     SearchRegion(OccupancyGrid),
+    /// The located frames, on `/tf_static` (latched).
+    Tf(TfMessage),
+    /// The picture of the search, on `~/markers` (latched).
+    Markers(MarkerArray),
     Feedback(LocateHoleFeedback),
     /// The goal's result: the goal is over.
     Result(LocateHoleResult),
@@ -175,6 +180,8 @@ struct Running {
     recording: bool,
     /// The goal ends because the node is stopping.
     shutting_down: bool,
+    /// The touches so far, for the markers.
+    marks: Vec<scene::TouchMark>,
 }
 
 enum State {
@@ -526,11 +533,15 @@ impl Driver {
         let started = Notice::GoalStarted { map: w.goal.map.clone(), strategy, initial_guess: [g.x, g.y, g.z] };
         self.out.push(Output::Notice(started));
         let recording = !w.params.record_dir.is_empty();
-        self.state = State::Running(Box::new(Running { session, choices, recording, shutting_down: false }));
+        let running = Running { session, choices, recording, shutting_down: false, marks: Vec::new() };
+        self.state = State::Running(Box::new(running));
         self.gate = OutputGate::default();
         if recording {
             self.start_bag(&w, seed, now);
         }
+        let cleared = scene::cleared(stamp(self.config.epoch_ns, now), BASE_FRAME);
+        self.record(Role::Markers, now, &cleared, None);
+        self.out.push(Output::Markers(cleared));
         // Parameters set while the goal waited for its first pose apply from its next touch,
         // as a change during the goal does (and the bag records the change the same way).
         if self.config.params != w.params {
@@ -608,20 +619,51 @@ impl Driver {
     fn touched(&mut self, rec: &crate::session::TouchRecord, now: Duration) {
         let at = stamp(self.config.epoch_ns, now);
         let msg = touch_msg(rec, at, BASE_FRAME);
-        let Some(session) = self.session() else { return };
-        let grid = search_region_msg(session.search(), at);
+        let State::Running(run) = &mut self.state else { return };
+        run.marks.push(scene::TouchMark {
+            index: rec.index,
+            target: rec.target,
+            contact: rec.contact,
+            region: rec.region,
+        });
+        let grid = search_region_msg(run.session.search(), at, &self.config.params.object_frame);
         self.record(Role::Touches, now, &msg, Some(at));
         self.record(Role::SearchRegion, now, &grid, Some(at));
+        self.out.push(Output::Touch(msg));
+        self.out.push(Output::SearchRegion(grid));
+        self.scene(None, now);
         if matches!(&self.state, State::Running(r) if r.recording) {
             self.out.push(Output::Record(Record::Flush));
         }
-        self.out.push(Output::Touch(msg));
-        self.out.push(Output::SearchRegion(grid));
+    }
+
+    /// The markers, and the frames once the registration places the object (`hole`: the
+    /// located hole, when the goal succeeded).
+    fn scene(&mut self, hole: Option<nalgebra::Point3<f64>>, now: Duration) {
+        let at = stamp(self.config.epoch_ns, now);
+        let State::Running(run) = &self.state else { return };
+        let search = run.session.search();
+        let markers = scene::markers_msg(search, &run.marks, at, BASE_FRAME);
+        let p = &self.config.params;
+        let names = scene::FrameNames { base: BASE_FRAME, object: &p.object_frame, hole: &p.hole_frame };
+        let tf = scene::Placement::believed(search).map(|placed| scene::tf_msg(names, at, &placed, hole));
+        self.record(Role::Markers, now, &markers, None);
+        self.out.push(Output::Markers(markers));
+        if let Some(tf) = tf {
+            self.record(Role::TfStatic, now, &tf, None);
+            self.out.push(Output::Tf(tf));
+        }
     }
 
     fn finished(&mut self, r: &GoalResult, now: Duration) {
         let shutting_down = matches!(&self.state, State::Running(run) if run.shutting_down);
         let mut msg = result_msg(r);
+        let hole = r.hole_centre.filter(|_| r.outcome == GoalOutcome::Succeeded);
+        if let (Some(h), Some(session)) = (hole, self.session()) {
+            let rotation = session.search().setup().base_from_map;
+            msg.hole_pose = scene::hole_pose(BASE_FRAME, stamp(self.config.epoch_ns, now), h, &rotation);
+            self.scene(Some(h), now);
+        }
         if shutting_down && r.outcome == GoalOutcome::Canceled {
             msg.message = "the node is shutting down; the probe was retracted to the safe height".into();
         }

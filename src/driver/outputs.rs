@@ -12,7 +12,7 @@ use crate::touch::Setpoint;
 use nalgebra::Point3;
 
 /// Frame of the setpoints: the FR3's base.
-pub const BASE_FRAME: &str = "fr3_link0";
+pub use crate::params::BASE_FRAME;
 
 /// The equilibrium pose and impedance setpoint messages of a setpoint.
 pub fn setpoint_msgs(sp: &Setpoint, stamp: Time) -> (PoseStamped, ImpedanceSetpoint) {
@@ -25,7 +25,15 @@ pub fn setpoint_msgs(sp: &Setpoint, stamp: Time) -> (PoseStamped, ImpedanceSetpo
 
 /// The result of a goal that ended before its first touch.
 pub fn refusal(outcome: GoalOutcome, message: String) -> GoalResult {
-    GoalResult { outcome, message, hole_position: None, touches: 0, elapsed_s: 0.0, base_height_m: None }
+    GoalResult {
+        outcome,
+        message,
+        hole_position: None,
+        hole_centre: None,
+        touches: 0,
+        elapsed_s: 0.0,
+        base_height_m: None,
+    }
 }
 
 fn point(p: Option<Point3<f64>>) -> Point {
@@ -40,6 +48,7 @@ pub fn result_msg(r: &GoalResult) -> LocateHoleResult {
         touches: r.touches,
         elapsed_s: r.elapsed_s,
         base_height: r.base_height_m.unwrap_or(f64::NAN),
+        hole_pose: PoseStamped::default(),
     }
 }
 
@@ -71,13 +80,12 @@ pub fn touch_msg(t: &TouchRecord, stamp: Time, frame_id: &str) -> Touch {
     }
 }
 
-/// Frame of `~/search_region`: the map frame (x, y in the map plane, origin at its corner).
-pub const SEARCH_REGION_FRAME: &str = "touch_locator_map";
-
 /// The candidate region as an occupancy grid in the map frame: in the deterministic modes the
 /// cells where the first touch may have landed (100), in `probabilistic` the belief over the
 /// probe's current cell (0..100, relative to its maximum). Empty before the first touch.
-pub fn search_region_msg(search: &Search, stamp: Time) -> OccupancyGrid {
+/// `map_frame`: the object frame the node broadcasts on `/tf_static` (x, y in the map plane,
+/// origin at its corner), where RViz places the grid.
+pub fn search_region_msg(search: &Search, stamp: Time, map_frame: &str) -> OccupancyGrid {
     let map = search.map();
     let r = map.resolution_m;
     let (origin, w, h, data): (Cell, usize, usize, Vec<i8>) = match (search.belief(), search.candidates()) {
@@ -100,7 +108,7 @@ pub fn search_region_msg(search: &Search, stamp: Time) -> OccupancyGrid {
         orientation: Quaternion::default(),
     };
     OccupancyGrid {
-        header: Header::new(stamp, SEARCH_REGION_FRAME),
+        header: Header::new(stamp, map_frame),
         info: MapMetaData { map_load_time: stamp, resolution: r as f32, width: w as u32, height: h as u32, origin },
         data,
     }

@@ -26,6 +26,9 @@ pub const SHUTDOWN_TOPIC: &str = "/touch_locator/_replay/shutdown";
 /// `refused: <reason>` (only with a profile that sets stiffness by a call).
 pub const STIFFNESS_ACK_TOPIC: &str = "/touch_locator/_replay/stiffness_ack";
 
+/// Where tf2 listeners read static frames.
+pub const TF_STATIC_TOPIC: &str = "/tf_static";
+
 /// What a channel carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Role {
@@ -44,10 +47,14 @@ pub enum Role {
     Feedback,
     Result,
     StiffnessAck,
+    /// `/tf_static`: the located object's and hole's frames.
+    TfStatic,
+    /// `~/markers`: the search drawn for RViz and Foxglove.
+    Markers,
 }
 
 impl Role {
-    pub const ALL: [Role; 15] = [
+    pub const ALL: [Role; 17] = [
         Role::Wrench,
         Role::JointStates,
         Role::CurrentPose,
@@ -63,16 +70,20 @@ impl Role {
         Role::Feedback,
         Role::Result,
         Role::StiffnessAck,
+        Role::TfStatic,
+        Role::Markers,
     ];
 
     /// The outputs of the node (what replay compares).
-    pub const OUTPUTS: [Role; 6] = [
+    pub const OUTPUTS: [Role; 8] = [
         Role::EquilibriumPose,
         Role::ImpedanceSetpoint,
         Role::Touches,
         Role::SearchRegion,
         Role::Feedback,
         Role::Result,
+        Role::TfStatic,
+        Role::Markers,
     ];
 
     /// The ROS type of its messages.
@@ -90,6 +101,8 @@ impl Role {
             Role::SearchRegion => "nav_msgs/msg/OccupancyGrid",
             Role::Feedback => "touch_locator_msgs/action/LocateHole_Feedback",
             Role::Result => "touch_locator_msgs/action/LocateHole_Result",
+            Role::TfStatic => "tf2_msgs/msg/TFMessage",
+            Role::Markers => "visualization_msgs/msg/MarkerArray",
         }
     }
 
@@ -111,11 +124,19 @@ impl Role {
             Role::Feedback => "feedback",
             Role::Result => "result",
             Role::StiffnessAck => "stiffness_ack",
+            Role::TfStatic => "tf_static",
+            Role::Markers => "markers",
         }
     }
 
     pub fn from_key(key: &str) -> Option<Role> {
         Role::ALL.into_iter().find(|r| r.key() == key)
+    }
+
+    /// Whether the node publishes it transient local with depth 1, so that a late subscriber
+    /// gets the last message (as tf2's static broadcaster does).
+    pub fn latched(self) -> bool {
+        matches!(self, Role::TfStatic | Role::Markers)
     }
 
     /// Whether the node subscribes to it with best-effort (sensor) QoS.
@@ -174,6 +195,8 @@ impl Topics {
             (Role::ImpedanceSetpoint, setpoint.into()),
             (Role::Touches, touches.into()),
             (Role::SearchRegion, format!("{node}/search_region")),
+            (Role::TfStatic, TF_STATIC_TOPIC.into()),
+            (Role::Markers, format!("{node}/markers")),
             (Role::Feedback, format!("{action}/_action/feedback")),
             (Role::Result, format!("{action}/_action/result")),
         ])

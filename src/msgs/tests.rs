@@ -105,6 +105,12 @@ fn type_names_are_fully_qualified() {
         LocateHoleFeedback::TYPE_NAME,
         ImpedanceSetpoint::TYPE_NAME,
         Touch::TYPE_NAME,
+        TfMessage::TYPE_NAME,
+        TransformStamped::TYPE_NAME,
+        Marker::TYPE_NAME,
+        MarkerArray::TYPE_NAME,
+        ColorRGBA::TYPE_NAME,
+        RosDuration::TYPE_NAME,
     ] {
         let parts: Vec<_> = name.split('/').collect();
         assert!(parts.len() == 3 && ["msg", "action"].contains(&parts[1]), "{name}");
@@ -224,6 +230,32 @@ fn every_mirror_round_trips_through_cdr() {
         touches: 60,
         elapsed_s: 12.5,
         base_height: 0.019,
+        hole_pose: PoseStamped { header: header(), pose },
+    });
+    round_trip(TfMessage {
+        transforms: vec![TransformStamped {
+            header: header(),
+            child_frame_id: "touch_locator/hole".into(),
+            transform: Transform { translation: v, rotation: q },
+        }],
+    });
+    round_trip(MarkerArray {
+        markers: vec![Marker {
+            header: header(),
+            ns: "touches".into(),
+            id: 3,
+            kind: Marker::CUBE_LIST,
+            pose,
+            scale: v,
+            color: ColorRGBA { r: 0.5, g: 0.25, b: 1.0, a: 1.0 },
+            lifetime: RosDuration { sec: 1, nanosec: 5 },
+            points: vec![p, p],
+            colors: vec![ColorRGBA::default(); 2],
+            texture: CompressedImage { header: header(), format: "png".into(), data: vec![1, 2, 3] },
+            uv_coordinates: vec![UvCoordinate { u: 0.5, v: 0.25 }],
+            mesh_file: MeshFile { filename: "a.stl".into(), data: vec![9] },
+            ..Marker::default()
+        }],
     });
     round_trip(LocateHoleFeedback {
         touch: 3,

@@ -23,7 +23,7 @@ fn defaults_are_the_specs() {
     assert_eq!(p.search_params().n_d, 20);
     let decl = declarations();
     assert_eq!(decl.len(), SPECS.len());
-    assert_eq!(decl.len(), 34);
+    assert_eq!(decl.len(), 37);
     let get = |n: &str| decl.iter().find(|d| d.0 == n).map(|d| d.1.clone()).unwrap();
     assert_eq!(get("sigma_d"), Double(0.2));
     assert_eq!(get("n_d"), Integer(20));
@@ -111,6 +111,12 @@ fn refusals_give_a_reason_and_keep_the_old_value() {
         ("setpoint_topic", s("~/1x"), "is not a ROS name"),
         ("touches_topic", s("a//b"), "is not a ROS name"),
         ("stiffness_service", s("set stiffness"), "is not a ROS name"),
+        ("hole_tolerance", Double(-0.001), "out of range"),
+        ("hole_tolerance", Double(0.02), "out of range"),
+        ("object_frame", s("/touch_locator/object"), "is not a tf2 frame id"),
+        ("hole_frame", s(""), "is not a tf2 frame id"),
+        ("hole_frame", s("touch_locator/object"), "must differ"),
+        ("object_frame", s("fr3_link0"), "is the robot base frame"),
         ("no_such", Double(1.0), "no such parameter"),
     ];
     for (name, value, reason) in table {

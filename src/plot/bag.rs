@@ -32,7 +32,7 @@ pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
         match roles.get(&msg.channel_id) {
             Some(Role::Touches) => touches.push(from_cdr::<Touch>(&msg.data)?),
             Some(Role::SearchRegion) => grids.push(from_cdr::<OccupancyGrid>(&msg.data)?),
-            Some(Role::Result) => result = Some(from_cdr::<LocateHoleResult>(&msg.data)?),
+            Some(Role::Result) => result = Some(LocateHoleResult::from_cdr_any(&msg.data)?),
             _ => {}
         }
     }

@@ -10,7 +10,7 @@
 //! (ros2-client's `send_result_response` waits for the client to ask), so the loop never
 //! blocks on a client.
 
-use super::context::{action_qos, make_context, reliable_qos, resolve, sensor_qos, RosError};
+use super::context::{action_qos, latched_qos, make_context, reliable_qos, resolve, sensor_qos, RosError};
 use super::controller::StiffnessClient;
 use super::params::{make_node, ParamStore};
 use crate::bag::record::{BagEvent, BagSink};
@@ -20,8 +20,8 @@ use crate::driver::{Driver, DriverConfig, Input, Notice, Output};
 use crate::kinematics::Fr3Model;
 use crate::map::LoadBudget;
 use crate::msgs::{
-    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Outcome,
-    PoseStamped, Touch, WrenchStamped,
+    ImpedanceSetpoint, JointState, LocateHoleFeedback, LocateHoleGoal, LocateHoleResult, MarkerArray, OccupancyGrid,
+    Outcome, PoseStamped, TfMessage, Touch, WrenchStamped,
 };
 use crate::params::{NodeParams, RosArgs};
 use anyhow::{Context as _, Result};
@@ -78,6 +78,9 @@ struct Outputs {
     setpoint: Publisher<ImpedanceSetpoint>,
     touches: Publisher<Touch>,
     search_region: Publisher<OccupancyGrid>,
+    /// `/tf_static` and `~/markers`, both latched.
+    tf_static: Publisher<TfMessage>,
+    markers: Publisher<MarkerArray>,
     server: Arc<Server>,
     /// The controller's stiffness call, and where its answers go (to `Inputs::stiffness_acks`).
     stiffness: Arc<StiffnessClient>,
@@ -183,6 +186,8 @@ fn open_io(
     let (sp_topic, sp_name) = topic(node, &p.setpoint_topic, "touch_locator_msgs", "ImpedanceSetpoint")?;
     let (touches_topic, touches_name) = topic(node, &p.touches_topic, "touch_locator_msgs", "Touch")?;
     let (region_topic, _) = topic(node, "~/search_region", "nav_msgs", "OccupancyGrid")?;
+    let (tf_topic, _) = topic(node, crate::driver::record::TF_STATIC_TOPIC, "tf2_msgs", "TFMessage")?;
+    let (markers_topic, _) = topic(node, "~/markers", "visualization_msgs", "MarkerArray")?;
     let action_name = resolve(&ros.remap_name(name, "~/locate_hole"), namespace, name)?;
     let server: Arc<Server> = Arc::new(AsyncActionServer::new(
         node.create_action_server(
@@ -222,6 +227,9 @@ fn open_io(
         setpoint: node.create_publisher(&sp_topic, Some(reliable_qos(10))).map_err(dds)?,
         touches: node.create_publisher(&touches_topic, Some(reliable_qos(100))).map_err(dds)?,
         search_region: node.create_publisher(&region_topic, Some(reliable_qos(10))).map_err(dds)?,
+        // As tf2's static broadcaster: reliable, transient local, depth 1.
+        tf_static: node.create_publisher(&tf_topic, Some(latched_qos())).map_err(dds)?,
+        markers: node.create_publisher(&markers_topic, Some(latched_qos())).map_err(dds)?,
         server,
         results: std::sync::Mutex::new(Vec::new()),
         stiffness: Arc::new(StiffnessClient::open(node, &profile)?),
@@ -478,6 +486,8 @@ async fn send(
                 publish(&outputs.touches, msg, "touch");
             }
             Output::SearchRegion(grid) => publish(&outputs.search_region, grid, "search region"),
+            Output::Tf(tf) => publish(&outputs.tf_static, tf, "static transforms"),
+            Output::Markers(m) => publish(&outputs.markers, m, "markers"),
             Output::Feedback(msg) => {
                 let Some(a) = active.as_ref() else { continue };
                 if let Err(e) = outputs.server.publish_feedback(a.handle.clone(), msg).await {

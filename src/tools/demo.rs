@@ -47,6 +47,8 @@ pub struct DemoReport {
     /// Distance of `hole_position` from the true hole centre, in the map plane (m).
     pub error_m: Option<f64>,
     pub inside_true_hole: bool,
+    /// Distance of the hole frame (`hole_pose`) from the true hole centre, in the map plane (m).
+    pub frame_error_m: Option<f64>,
     pub wall_s: f64,
     /// The goal's bag, when recording.
     pub bag: Option<PathBuf>,
@@ -178,9 +180,10 @@ async fn search(opts: &DemoOptions, map: &Map, goal: crate::msgs::LocateHoleGoal
         .map(|p| Point3::new(p.point.x, p.point.y, p.point.z));
     let wall_s = started.elapsed().as_secs_f64();
     let (error_m, inside_true_hole) = judge(map, &run.result, true_hole);
+    let frame_error_m = true_hole.map(|t| in_plane(map, t, run.result.hole_pose.pose.position.into()));
     let bag = opts.record_dir.as_deref().and_then(|d| newest_bag(d, started));
     let log_file = opts.log_file.clone();
-    Ok(DemoReport { result: run.result, true_hole, error_m, inside_true_hole, wall_s, bag, log_file })
+    Ok(DemoReport { result: run.result, true_hole, error_m, inside_true_hole, frame_error_m, wall_s, bag, log_file })
 }
 
 /// The first child to exit, with its status.
@@ -250,14 +253,17 @@ fn print_touch(t: &Touch) {
 /// How far `hole_position` lies from the true hole centre in the map plane, and whether it
 /// is inside the true hole.
 fn judge(map: &Map, result: &LocateHoleResult, true_hole: Option<Point3<f64>>) -> (Option<f64>, bool) {
-    let n = base_from_map(map) * nalgebra::Vector3::z();
     let hole = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
-    let error_m = true_hole.map(|t| {
-        let d = hole - t;
-        (d - n * n.dot(&d)).norm()
-    });
+    let error_m = true_hole.map(|t| in_plane(map, t, hole));
     let radius = (map.goal_region().area_cells() as f64 * map.cell_area_m2() / std::f64::consts::PI).sqrt();
     (error_m, result.outcome == LocateHoleResult::SUCCEEDED && error_m.is_some_and(|e| e <= radius))
+}
+
+/// The distance of `p` from `truth` in the map plane (m).
+fn in_plane(map: &Map, truth: Point3<f64>, p: Point3<f64>) -> f64 {
+    let n = base_from_map(map) * nalgebra::Vector3::z();
+    let d = p - truth;
+    (d - n * n.dot(&d)).norm()
 }
 
 /// The bag the node wrote in `dir` since `since` (it is closed before the result is sent).
@@ -296,6 +302,19 @@ pub fn print_report(r: &DemoReport) {
         ),
         _ => println!("  (no ground truth received from the sim)"),
     }
+    let pose = &r.result.hole_pose.pose.position;
+    if r.result.hole_pose.header.frame_id.is_empty() || (pose.x, pose.y, pose.z) == (h.x, h.y, h.z) {
+        return print_files(r);
+    }
+    // With hole_tolerance the hole frame is the centred estimate, not the touch.
+    println!("  hole frame / hole_pose ({:.4}, {:.4}, {:.4})", pose.x, pose.y, pose.z);
+    if let Some(e) = r.frame_error_m {
+        println!("  the hole frame is {:.2} mm from the true hole centre in the map plane", e * 1000.0);
+    }
+    print_files(r)
+}
+
+fn print_files(r: &DemoReport) {
     if let Some(b) = &r.bag {
         println!("demo: bag {}", b.display());
     }
