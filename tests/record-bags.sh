@@ -26,4 +26,5 @@ record audio_socket_probabilistic --map audio_socket --seed 5 --strategy probabi
 record audio_socket_cancel --map audio_socket --seed 6 --cancel-after 3
 record audio_socket_force_limit --map audio_socket --seed 7 --fault spike@2:40
 record audio_socket_joint_missing --map audio_socket --seed 8 --fault nojoint@2:3
+record audio_socket_centred --map audio_socket --seed 9 --param hole_tolerance:=0.0008
 ls -l bags/

@@ -201,6 +201,14 @@ class Peer:
                 raise AssertionError(f"timed out after {timeout_s} s waiting for {what}")
             self.executor.spin_once(timeout_sec=0.02)
 
+    def spin_until_or_timeout(self, done, timeout_s):
+        """Spins until done() is true or timeout_s passed, without failing: done()'s value.
+        For waits whose failure a test, not the fixture, should report."""
+        deadline = time.monotonic() + timeout_s
+        while not done() and time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.02)
+        return done()
+
     def spin_for(self, seconds):
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
@@ -309,12 +317,16 @@ def rclpy_spin_once(peer):
     peer.spin_for(0.05)
 
 
-def send_goal(peer, client, goal, feedback=None, timeout_s=30.0):
-    """Waits for the server, sends one goal; the goal handle (accepted or not)."""
+def send_goal(peer, client, goal, feedback=None, timeout_s=30.0, before_send=None):
+    """Waits for the server, sends one goal; the goal handle (accepted or not).
+    `before_send()`, if given, is called right before the goal goes out (to mark what a
+    subscriber had received until then)."""
     deadline = time.monotonic() + timeout_s
     peer.spin_until(client.server_is_ready, timeout_s, "the locate_hole action server")
     # Discovery of the response writers can trail the graph by a moment.
     peer.spin_for(0.5)
+    if before_send is not None:
+        before_send()
     fut = client.send_goal_async(goal, feedback_callback=feedback)
     return peer.wait(fut, max(1.0, deadline - time.monotonic()), "the goal response")
 
@@ -330,12 +342,14 @@ def subscribe(peer, msg_type, topic, depth=1000):
     return got
 
 
-def latched(peer, msg_type, topic):
+def latched(peer, msg_type, topic, depth=1):
+    """A reliable, transient local subscription; returns the list it fills. Depth 1 (a
+    late subscriber gets the writer's last sample only) unless told."""
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
     got = []
     qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                     history=HistoryPolicy.KEEP_LAST, depth=1)
+                     history=HistoryPolicy.KEEP_LAST, depth=depth)
     peer.node.create_subscription(msg_type, topic, got.append, qos)
     return got
 
@@ -343,3 +357,47 @@ def latched(peer, msg_type, topic):
 def plane_distance(a, b):
     """Distance of two geometry_msgs Points in the map plane (identity R0: x, y)."""
     return math.hypot(a.x - b.x, a.y - b.y)
+
+
+# --- /tf_static and ~/markers -------------------------------------------------------------
+
+BASE_FRAME = "fr3_link0"  # the node's base frame
+OBJECT_FRAME = "touch_locator/object"  # the node's default object_frame
+HOLE_FRAME = "touch_locator/hole"  # the node's default hole_frame
+# visualization_msgs/Marker constants
+DELETEALL, CUBE_LIST, SPHERE = 3, 6, 2
+
+
+def markers_of(array, ns):
+    return [m for m in array.markers if m.ns == ns]
+
+
+def goal_rotation(goal):
+    """The goal's map_orientation as a unit (x, y, z, w); all zeros is identity."""
+    q = goal.map_orientation
+    v = (q.x, q.y, q.z, q.w)
+    n = math.sqrt(sum(c * c for c in v))
+    return (0.0, 0.0, 0.0, 1.0) if n == 0 else tuple(c / n for c in v)
+
+
+def assert_rotation(q, expected, what):
+    """q is a unit quaternion equal to `expected` (or its negation, the same rotation)."""
+    v = (q.x, q.y, q.z, q.w)
+    norm = math.sqrt(sum(c * c for c in v))
+    assert abs(norm - 1.0) <= 1e-9, f"{what}: {v} is not a unit quaternion (norm {norm})"
+    off = min(max(abs(a - b) for a, b in zip(v, expected)), max(abs(a + b) for a, b in zip(v, expected)))
+    assert off <= 1e-9, f"{what}: {v} is not the goal's map orientation {expected}"
+
+
+def assert_same_point(a, b, what, tol=1e-9):
+    off = max(abs(a.x - b.x), abs(a.y - b.y), abs(a.z - b.z))
+    assert off <= tol, f"{what}: ({a.x}, {a.y}, {a.z}) != ({b.x}, {b.y}, {b.z}) (off by {off})"
+
+
+def final_transforms(tf_messages):
+    """child_frame_id -> TransformStamped of the late subscriber's last /tf_static message."""
+    assert tf_messages, "a /tf_static subscriber made after the result received nothing"
+    transforms = tf_messages[-1].transforms
+    children = [t.child_frame_id for t in transforms]
+    assert len(set(children)) == len(children), f"a frame broadcast twice in one message: {children}"
+    return {t.child_frame_id: t for t in transforms}

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs a real ROS 2 peer for the interop tests, with no ROS install on the machine:
 # ROS 2 Kilted from PyPI wheels into tests/.cache/venv, the interface package msg/
-# (touch_locator_msgs) built for rclpy into tests/.cache/msgs-install, the stand-in
+# (touch_locator_msgs) built for rclpy into tests/.cache/msgs-install, the stand-ins
 # tests/interop/franka_msgs (franka_msgs, only SetCartesianStiffness) into
-# tests/.cache/franka-msgs-install, and tests/.cache/env.sh to source before running
-# Python against them.
+# tests/.cache/franka-msgs-install and tests/interop/tf2_msgs (tf2_msgs, only TFMessage: no
+# wheel carries tf2_msgs) into tests/.cache/tf2-msgs-install, and tests/.cache/env.sh to
+# source before running Python against them.
 # Idempotent: each step is skipped while its stamp matches what it was made from.
 # Needs Python 3.11 (the wheels are cp311) with its headers, pip and a C/C++ compiler;
 # fetches from PyPI, so run it outside any private network namespace.
@@ -16,6 +17,7 @@ cache=$root/tests/.cache
 venv=$cache/venv
 msgs_install=$cache/msgs-install
 franka_install=$cache/franka-msgs-install
+tf2_install=$cache/tf2-msgs-install
 python=${PYTHON:-python3}
 
 step() { printf '[interop setup] %s\n' "$*"; }
@@ -35,6 +37,7 @@ cache=$(cd "$cache" && pwd -P)
 venv=$cache/venv
 msgs_install=$cache/msgs-install
 franka_install=$cache/franka-msgs-install
+tf2_install=$cache/tf2-msgs-install
 
 # 1. The venv, from the pinned list. The stamp also names the venv's path and the base
 # interpreter, since a venv does not survive being moved or its Python being replaced.
@@ -45,7 +48,7 @@ if [ -f "$venv_stamp" ] && [ "$(cat "$venv_stamp")" = "$venv_key" ] && [ -x "$ve
   step "venv up to date ($venv)"
 else
   step "creating venv $venv from tests/interop/requirements.txt (about 420 MB, a minute or two)"
-  rm -rf "$venv" "$venv_stamp" "$cache/msgs.stamp" "$cache/franka-msgs.stamp"
+  rm -rf "$venv" "$venv_stamp" "$cache/msgs.stamp" "$cache/franka-msgs.stamp" "$cache/tf2-msgs.stamp"
   "$python" -m venv "$venv"
   # --no-deps: the list is complete, so nothing unpinned slips in; pip check proves it.
   "$venv/bin/python" -m pip install --quiet --no-deps -r tests/interop/requirements.txt
@@ -68,8 +71,9 @@ if [ "${#foreign[@]}" -gt 0 ]; then
   [ -z "$left" ] || die "unknown build-machine paths left in the venv's CMake files: $left"
 fi
 
-# 3. The interface packages built for rclpy: msg/ (touch_locator_msgs) and
-# tests/interop/franka_msgs. Each is rebuilt when its folder changes or the venv was remade.
+# 3. The interface packages built for rclpy: msg/ (touch_locator_msgs),
+# tests/interop/franka_msgs and tests/interop/tf2_msgs. Each is rebuilt when its folder
+# changes or the venv was remade.
 # build_interfaces NAME SOURCE_DIR INSTALL_DIR STAMP_NAME
 build_interfaces() {
   local name=$1 src=$2 install=$3 stamp=$cache/$4.stamp build=$cache/$4-build log=$cache/$4-build.log key
@@ -99,19 +103,20 @@ build_interfaces() {
 }
 build_interfaces touch_locator_msgs msg "$msgs_install" msgs
 build_interfaces franka_msgs tests/interop/franka_msgs "$franka_install" franka-msgs
+build_interfaces tf2_msgs tests/interop/tf2_msgs "$tf2_install" tf2-msgs
 
 # 4. env.sh. The ros_*.libs folders hold the wheels' bundled shared libraries; listing them
 # here and setting the bootstrapper's guard spares every Python start a re-exec.
 site=$venv/lib/python3.11/site-packages
-ld_path=$msgs_install/lib:$franka_install/lib:$venv/lib
+ld_path=$msgs_install/lib:$franka_install/lib:$tf2_install/lib:$venv/lib
 for d in "$site"/ros_*.libs; do [ -d "$d" ] && ld_path=$ld_path:$d; done
 cat >"$cache/env.sh.tmp" <<EOF
 # Written by tests/interop/setup.sh; source it: . tests/.cache/env.sh
 export VIRTUAL_ENV='$venv'
 export PATH='$venv/bin':\$PATH
-export PYTHONPATH='$msgs_install/lib/python3.11/site-packages:$franka_install/lib/python3.11/site-packages'\${PYTHONPATH:+:\$PYTHONPATH}
+export PYTHONPATH='$msgs_install/lib/python3.11/site-packages:$franka_install/lib/python3.11/site-packages:$tf2_install/lib/python3.11/site-packages'\${PYTHONPATH:+:\$PYTHONPATH}
 export LD_LIBRARY_PATH='$ld_path'\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}
-export AMENT_PREFIX_PATH='$msgs_install:$franka_install:$venv'
+export AMENT_PREFIX_PATH='$msgs_install:$franka_install:$tf2_install:$venv'
 export RMW_IMPLEMENTATION=rmw_fastrtps_cpp
 export _ROS_WHEELS_BOOTSTRAP_COMPLETE=1
 EOF
@@ -122,6 +127,6 @@ step "wrote tests/.cache/env.sh"
 (
   # shellcheck disable=SC1091
   . "$cache/env.sh"
-  python -c 'from touch_locator_msgs.action import LocateHole; from touch_locator_msgs.msg import ImpedanceSetpoint, Touch; from franka_msgs.srv import SetCartesianStiffness; import rclpy'
+  python -c 'from touch_locator_msgs.action import LocateHole; from touch_locator_msgs.msg import ImpedanceSetpoint, Touch; from franka_msgs.srv import SetCartesianStiffness; from tf2_msgs.msg import TFMessage; from visualization_msgs.msg import MarkerArray; import rclpy'
 ) || die "the generated types or rclpy do not import with tests/.cache/env.sh"
-step "ok: rclpy, touch_locator_msgs and franka_msgs import"
+step "ok: rclpy, touch_locator_msgs, franka_msgs, tf2_msgs and visualization_msgs import"
