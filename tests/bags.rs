@@ -74,7 +74,8 @@ fn committed_bags_record_the_frames_and_markers_and_replay_compares_them() {
         m.transforms[0].transform.translation.y -= 1e-6;
         to_cdr(&m).unwrap()
     };
-    let alters: [(Role, &str, &dyn Fn(&[u8]) -> Vec<u8>); 2] =
+    type Alter<'a> = &'a dyn Fn(&[u8]) -> Vec<u8>;
+    let alters: [(Role, &str, Alter); 2] =
         [(Role::Markers, "markers", &alter_markers), (Role::TfStatic, "tf_static", &alter_tf)];
     for (role, topic, alter) in alters {
         let channel = roles.iter().find(|(_, r)| **r == role).map(|(id, _)| *id).unwrap();
