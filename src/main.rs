@@ -237,13 +237,14 @@ struct BenchArgs {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Only these maps, comma-separated: bundled names, and map files (a path or a .yaml
-    /// name; their rows are the known, unknown and noisy scenarios, named by the file).
+    /// name; their rows are the known, unknown, noisy and prior scenarios, named by the file).
     #[arg(long, value_delimiter = ',')]
     map: Option<Vec<String>>,
     /// Only these strategies, comma-separated.
     #[arg(long, value_delimiter = ',')]
     strategy: Option<Vec<StrategyKind>>,
-    /// Only these scenarios (known, unknown, noisy, sliding, sliding_coarse), comma-separated.
+    /// Only these scenarios (known, unknown, noisy, sliding, sliding_coarse, prior_2mm,
+    /// prior_2mm_unused, prior_5mm, prior_5mm_unused), comma-separated.
     #[arg(long, value_delimiter = ',')]
     scenario: Option<Vec<String>>,
     /// Folder of the bundled maps.

@@ -199,6 +199,40 @@ ros_message! {
         "string" strategy: String,
         /// 0 = parameter `max_touches`.
         "uint32" max_touches: u32,
+        /// m: the placement is believed Gaussian around initial_guess with this σ per axis
+        /// (a camera's estimate); 0 = no prior. (Absent from goals recorded before it: 0.)
+        #[serde(default)]
+        "float64" initial_guess_sigma: f64,
+    }
+}
+
+/// `LocateHole_Goal` as bags recorded before `initial_guess_sigma` was added (no prior).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LocateHoleGoalV1 {
+    pub map: String,
+    pub initial_guess: Point,
+    pub map_orientation: Quaternion,
+    pub base_height_known: bool,
+    pub base_height: f64,
+    pub strategy: String,
+    pub max_touches: u32,
+}
+
+impl LocateHoleGoal {
+    /// Decodes a goal as any version of the node's interface wrote it.
+    pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleGoal, CdrError> {
+        from_cdr::<LocateHoleGoal>(payload).or_else(|_| {
+            from_cdr::<LocateHoleGoalV1>(payload).map(|g| LocateHoleGoal {
+                map: g.map,
+                initial_guess: g.initial_guess,
+                map_orientation: g.map_orientation,
+                base_height_known: g.base_height_known,
+                base_height: g.base_height,
+                strategy: g.strategy,
+                max_touches: g.max_touches,
+                initial_guess_sigma: 0.0,
+            })
+        })
     }
 }
 

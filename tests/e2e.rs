@@ -685,6 +685,10 @@ fn t11_invalid_goals_name_the_field() {
     assert_eq!(run.result.outcome, LocateHoleResult::INVALID_GOAL, "{}", run.result.message);
     assert!(run.result.message.contains("map_orientation"), "{}", run.result.message);
     assert_eq!(run.result.touches, 0);
+    let bad_sigma = LocateHoleGoal { initial_guess_sigma: f64::NAN, ..rig.goal.clone() };
+    let run = rig.run(&bad_sigma);
+    assert_eq!(run.result.outcome, LocateHoleResult::INVALID_GOAL, "{}", run.result.message);
+    assert!(run.result.message.contains("initial_guess_sigma"), "{}", run.result.message);
     // The node is still serving: a valid goal is accepted after the invalid ones.
     let (id, answer) = rig.rt.block_on(client::send_goal(&rig.action, &rig.goal, START_TIMEOUT)).unwrap();
     assert!(answer.accepted);

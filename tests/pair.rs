@@ -585,3 +585,20 @@ fn the_hole_frame_lies_within_a_millimetre_of_the_true_hole() {
         }
     }
 }
+
+/// A goal with a vision prior (`initial_guess_sigma`) reaches the search through the driver:
+/// the sim places the object anywhere on the map, mostly far outside a 2 mm prior, and the
+/// search still ends in the true hole (the prior narrows, it never excludes).
+#[test]
+fn a_goal_with_a_vision_prior_still_finds_a_hole_placed_far_from_it() {
+    for (strategy, seed) in [("informed", 1), ("informed", 2), ("probabilistic", 3)] {
+        let (mut p, mut goal, m) = pair("audio_socket", seed, true, params());
+        goal.strategy = strategy.into();
+        goal.initial_guess_sigma = 0.002;
+        p.step();
+        p.send(Input::Goal { goal, id: "prior".into() });
+        let r = p.run_until_result(300.0).expect("a result");
+        assert_eq!(r.outcome, Outcome::Succeeded.code(), "{strategy} seed {seed}: {}", r.message);
+        assert!(in_true_hole(&p, &m, &r), "{strategy} seed {seed}: {:?}", r.hole_position);
+    }
+}

@@ -95,7 +95,10 @@ fn input(role: Role, data: &[u8]) -> Result<Option<Input>, BagError> {
         Role::Tick => Input::Tick,
         Role::Cancel => Input::Cancel,
         Role::Shutdown => Input::Shutdown,
-        Role::Goal => Input::Goal { goal: decode::<LocateHoleGoal>(role, data)?, id: "replayed".into() },
+        Role::Goal => Input::Goal {
+            goal: LocateHoleGoal::from_cdr_any(data).map_err(|e| BagError::Format(format!("{role:?}: {e}")))?,
+            id: "replayed".into(),
+        },
         Role::Params => {
             let msg: StringMsg = decode(role, data)?;
             Input::Params(recorded_params(&msg.data)?)

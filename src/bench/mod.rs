@@ -29,6 +29,27 @@ pub struct Scenario {
     pub noise: Noise,
     /// Multiplies the spiral's δr (2 = "set 2× too coarse").
     pub delta_r_factor: f64,
+    /// The true placement: 0 = uniform over the map (the first touch anywhere); else the map
+    /// point under the initial guess is the goal give or take a Gaussian of this σ (m).
+    pub placement_sigma_m: f64,
+    /// Tell the search that σ (the goal's `initial_guess_sigma`).
+    pub use_prior: bool,
+}
+
+/// A vision-prior scenario: the placement drawn around the goal with `sigma_m`, the prior
+/// used by the search or not.
+fn prior_scenario(name: &'static str, about: &'static str, sigma_m: f64, use_prior: bool) -> Scenario {
+    Scenario {
+        name,
+        about,
+        maps: &["audio_socket", "taskboard_probe", "taskboard_connector"],
+        strategies: &[Paper, Probabilistic, Informed],
+        known_height: true,
+        noise: Noise::NONE,
+        delta_r_factor: 1.0,
+        placement_sigma_m: sigma_m,
+        use_prior,
+    }
 }
 
 use StrategyKind::*;
@@ -45,6 +66,8 @@ pub fn scenarios() -> Vec<Scenario> {
             known_height: true,
             noise: Noise::NONE,
             delta_r_factor: 1.0,
+            placement_sigma_m: 0.0,
+            use_prior: false,
         },
         Scenario {
             name: "unknown",
@@ -54,6 +77,8 @@ pub fn scenarios() -> Vec<Scenario> {
             known_height: false,
             noise: Noise::NONE,
             delta_r_factor: 1.0,
+            placement_sigma_m: 0.0,
+            use_prior: false,
         },
         Scenario {
             name: "noisy",
@@ -63,6 +88,8 @@ pub fn scenarios() -> Vec<Scenario> {
             known_height: true,
             noise: Noise { displacement_scale: 1.2, ..Noise::NONE },
             delta_r_factor: 1.0,
+            placement_sigma_m: 0.0,
+            use_prior: false,
         },
         Scenario {
             name: "sliding",
@@ -72,6 +99,8 @@ pub fn scenarios() -> Vec<Scenario> {
             known_height: true,
             noise: Noise::NONE,
             delta_r_factor: 1.0,
+            placement_sigma_m: 0.0,
+            use_prior: false,
         },
         Scenario {
             name: "sliding_coarse",
@@ -81,12 +110,24 @@ pub fn scenarios() -> Vec<Scenario> {
             known_height: true,
             noise: Noise::NONE,
             delta_r_factor: 2.0,
+            placement_sigma_m: 0.0,
+            use_prior: false,
         },
+        prior_scenario("prior_2mm", "placement ~ N(guess, 2 mm), prior used", 0.002, true),
+        prior_scenario("prior_2mm_unused", "placement ~ N(guess, 2 mm), prior not used", 0.002, false),
+        prior_scenario("prior_5mm", "placement ~ N(guess, 5 mm), prior used", 0.005, true),
+        prior_scenario("prior_5mm_unused", "placement ~ N(guess, 5 mm), prior not used", 0.005, false),
     ]
 }
 
 /// The paper's published figure for a row: (success %, mean, std, time s), if it has one.
 pub fn paper_figure(scenario: &str, map: &str, strategy: StrategyKind) -> Option<(f64, Option<f64>, Option<f64>, f64)> {
+    // The paper's searches started from a camera's estimate of the object: its published
+    // figures stand beside the rows that use a vision prior too.
+    let scenario = match scenario {
+        "prior_2mm" | "prior_5mm" => "known",
+        s => s,
+    };
     Some(match (scenario, map, strategy) {
         ("known", "audio_socket", Random) => (100.0, Some(37.37), Some(36.55), 71.0),
         ("known", "audio_socket", Paper) => (100.0, Some(5.83), Some(2.04), 11.1),
@@ -126,6 +167,9 @@ pub struct Trial {
     /// Wall-clock spent deciding (poll + observe), per decision.
     #[serde(skip)]
     pub decision_s: Vec<f64>,
+    /// Wall-clock of the probe choice alone (poll), per decision.
+    #[serde(skip)]
+    pub choice_s: Vec<f64>,
 }
 
 /// The search and the touch model of trial `trial`, before its first touch.
@@ -140,16 +184,19 @@ pub fn run_trial_setup(
     let mut rng = Rng::stream(seed, trial);
     let base_height = rng.range(-0.02, 0.02);
     let guess = Point3::new(0.45, 0.05, 0.0) + base_from_map * nalgebra::Vector3::new(0.0, 0.0, base_height + 0.03);
-    let model = TouchModel::draw(
-        map.clone(),
+    let model_rng = Rng::stream(seed ^ 0x5eed, trial);
+    let model = match scenario.placement_sigma_m {
+        s if s > 0.0 => {
+            TouchModel::draw_near_goal(map.clone(), base_from_map, guess, base_height, scenario.noise, s, model_rng)
+        }
+        _ => TouchModel::draw(map.clone(), base_from_map, guess, base_height, scenario.noise, model_rng),
+    };
+    let setup = Setup {
         base_from_map,
-        guess,
-        base_height,
-        scenario.noise,
-        Rng::stream(seed ^ 0x5eed, trial),
-    );
-    let setup =
-        Setup { base_from_map, initial_guess: guess, base_height_m: scenario.known_height.then_some(base_height) };
+        initial_guess: guess,
+        base_height_m: scenario.known_height.then_some(base_height),
+        prior_sigma_m: if scenario.use_prior { scenario.placement_sigma_m } else { 0.0 },
+    };
     let mut params = params.clone();
     params.spiral.delta_r_m *= scenario.delta_r_factor;
     let search = match Search::new(map.clone(), params, setup, rng.next_u64()) {
@@ -170,9 +217,11 @@ pub fn run_trial(
 ) -> Trial {
     let (mut search, mut model) = run_trial_setup(map, scenario, params, seed, trial);
     let mut decision_s = Vec::new();
+    let mut choice_s = Vec::new();
     loop {
         let t = Instant::now();
         let req = search.poll();
+        choice_s.push(t.elapsed().as_secs_f64());
         decision_s.push(t.elapsed().as_secs_f64());
         let obs = match &req {
             Request::Touch { target, .. } => model.touch(target),
@@ -190,6 +239,7 @@ pub fn run_trial(
                     path_m: model.travel_m + model.slide_m,
                     model_time_s: time,
                     decision_s,
+                    choice_s,
                 };
             }
         };
@@ -216,7 +266,8 @@ pub struct BenchPlan {
 
 /// The scenarios that apply to any map (a user's own file): the sliding ones are set up for
 /// one bundled map's goal.
-pub const ANY_MAP_SCENARIOS: &[&str] = &["known", "unknown", "noisy"];
+pub const ANY_MAP_SCENARIOS: &[&str] =
+    &["known", "unknown", "noisy", "prior_2mm", "prior_2mm_unused", "prior_5mm", "prior_5mm_unused"];
 
 /// Whether a `--map` entry names a file (a path, or a `.yaml` name) rather than a bundled map.
 pub fn is_map_file(name: &str) -> bool {

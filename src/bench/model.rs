@@ -58,6 +58,43 @@ impl TouchModel {
         // never cross an edge through rounding.
         let cell = |n: usize, rng: &mut Rng| (rng.below(n) as f64 + rng.range(0.05, 0.95)) * map.resolution_m;
         let p0 = Vector2::new(cell(map.width, &mut rng), cell(map.height, &mut rng));
+        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
+    }
+
+    /// As [`TouchModel::draw`], but the map point under `initial_guess` drawn from a Gaussian
+    /// of `sigma_m` per axis around the goal cell's centre (a camera's estimate of the goal),
+    /// redrawn until it lies on the map, 5 % of a cell from cell edges.
+    pub fn draw_near_goal(
+        map: Arc<Map>,
+        base_from_map: Rotation3<f64>,
+        initial_guess: Point3<f64>,
+        base_height_m: f64,
+        noise: Noise,
+        sigma_m: f64,
+        mut rng: Rng,
+    ) -> Self {
+        let centre = map.cell_center(map.goal_cell);
+        let r = map.resolution_m;
+        let p0 = loop {
+            let p = centre + Vector2::new(rng.normal(), rng.normal()) * sigma_m;
+            let (fx, fy) = (p.x / r - (p.x / r).floor(), p.y / r - (p.y / r).floor());
+            let on_map = p.x >= 0.0 && p.y >= 0.0 && p.x < map.width as f64 * r && p.y < map.height as f64 * r;
+            if on_map && (0.05..0.95).contains(&fx) && (0.05..0.95).contains(&fy) {
+                break p;
+            }
+        };
+        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
+    }
+
+    fn placed(
+        map: Arc<Map>,
+        base_from_map: Rotation3<f64>,
+        initial_guess: Point3<f64>,
+        base_height_m: f64,
+        noise: Noise,
+        rng: Rng,
+        p0: Vector2<f64>,
+    ) -> Self {
         let n = base_from_map * Vector3::z();
         let above = n.dot(&initial_guess.coords) - base_height_m;
         let map_origin = initial_guess - base_from_map * Vector3::new(p0.x, p0.y, above);

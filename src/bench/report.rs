@@ -23,6 +23,17 @@ impl RowStats {
     }
 }
 
+/// The `q` quantile by nearest rank (NaN for none).
+pub fn percentile(xs: &[f64], q: f64) -> f64 {
+    if xs.is_empty() {
+        return f64::NAN;
+    }
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
+    v[rank - 1]
+}
+
 /// One line of the table.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Row {
@@ -39,8 +50,12 @@ pub struct Row {
     pub model_time_s: RowStats,
     /// Mean wall-clock per decision (µs); varies between runs.
     pub decision_us: f64,
+    /// 99th percentile of one decision's wall-clock (µs, nearest rank); varies between runs.
+    pub decision_p99_us: f64,
     /// Max wall-clock of one decision (µs); varies between runs.
     pub decision_max_us: f64,
+    /// 99th percentile of the probe choice alone (µs; the decision without the update).
+    pub choice_p99_us: f64,
     /// Outcomes other than success, by name.
     pub failures: std::collections::BTreeMap<String, usize>,
     pub paper: Option<PaperFigure>,
@@ -80,7 +95,12 @@ impl Row {
             path_mm: f(|t| t.path_m * 1000.0),
             model_time_s: f(|t| t.model_time_s),
             decision_us: RowStats::of(&decisions).mean * 1e6,
+            decision_p99_us: percentile(&decisions, 0.99) * 1e6,
             decision_max_us: RowStats::of(&decisions).max * 1e6,
+            choice_p99_us: percentile(
+                &trials.iter().flat_map(|t| t.choice_s.iter().cloned()).collect::<Vec<_>>(),
+                0.99,
+            ) * 1e6,
             failures,
             paper: paper_figure(scenario.name, map, strategy).map(|(s, m, sd, t)| PaperFigure {
                 success_pct: s,
@@ -99,8 +119,8 @@ impl Row {
 pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Result<()> {
     writeln!(
         out,
-        "{:<15} {:<20} {:<13} {:>6} {:>8} {:>7} {:>6} {:>5} {:>6} {:>9} {:>8} {:>10}   paper (success, mean ± std, time)",
-        "scenario", "map", "strategy", "trials", "success", "mean", "std", "max", "bound", "path mm", "time s", "decide µs"
+        "{:<15} {:<20} {:<13} {:>6} {:>8} {:>7} {:>6} {:>5} {:>6} {:>9} {:>8} {:>10} {:>10}   paper (success, mean ± std, time)",
+        "scenario", "map", "strategy", "trials", "success", "mean", "std", "max", "bound", "path mm", "time s", "decide µs", "p99 µs"
     )?;
     for r in rows {
         let paper = match &r.paper {
@@ -112,7 +132,7 @@ pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Resu
         };
         writeln!(
             out,
-            "{:<15} {:<20} {:<13} {:>6} {:>7.0}% {:>7.2} {:>6.2} {:>5.0} {:>6} {:>9.1} {:>8.2} {:>10.0}   {paper}",
+            "{:<15} {:<20} {:<13} {:>6} {:>7.0}% {:>7.2} {:>6.2} {:>5.0} {:>6} {:>9.1} {:>8.2} {:>10.0} {:>10.0}   {paper}",
             r.scenario,
             r.map,
             r.strategy.as_str(),
@@ -125,7 +145,23 @@ pub fn print_table(rows: &[Row], out: &mut impl std::io::Write) -> std::io::Resu
             r.path_mm.mean,
             r.model_time_s.mean,
             r.decision_us,
+            r.decision_p99_us,
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::percentile;
+
+    #[test]
+    fn nearest_rank_percentiles() {
+        let xs: Vec<f64> = (1..=200).map(f64::from).collect();
+        assert_eq!(percentile(&xs, 0.99), 198.0);
+        assert_eq!(percentile(&xs, 0.5), 100.0);
+        assert_eq!(percentile(&[3.0], 0.99), 3.0);
+        assert_eq!(percentile(&[5.0, 1.0, 4.0], 1.0), 5.0);
+        assert!(percentile(&[], 0.99).is_nan());
+    }
 }

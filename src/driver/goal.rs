@@ -106,6 +106,9 @@ impl GoalChoices {
     }
 }
 
+/// The largest vision prior a goal may give (m): wider is no prior at all on any map.
+pub const MAX_PRIOR_SIGMA_M: f64 = 1.0;
+
 /// Validates a goal against the parameters in force, with its map already loaded.
 pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64) -> Result<GoalSpec, GoalError> {
     let q = goal.map_orientation;
@@ -126,6 +129,13 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
     }
     if goal.base_height_known && !goal.base_height.is_finite() {
         return Err(field("base_height", format!("{} is not finite", goal.base_height)));
+    }
+    let sigma = goal.initial_guess_sigma;
+    if !(sigma.is_finite() && (0.0..=MAX_PRIOR_SIGMA_M).contains(&sigma)) {
+        return Err(field(
+            "initial_guess_sigma",
+            format!("{sigma} is not a σ in metres between 0 (no prior) and {MAX_PRIOR_SIGMA_M}"),
+        ));
     }
     let search = GoalChoices::of(goal)?.search_params(p);
     search.validate()?;
@@ -154,6 +164,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
             base_from_map,
             initial_guess: guess,
             base_height_m: goal.base_height_known.then_some(goal.base_height),
+            prior_sigma_m: goal.initial_guess_sigma,
         },
         search,
         touch: p.touch_params(),
@@ -181,6 +192,7 @@ mod tests {
             base_height: 0.05,
             strategy: String::new(),
             max_touches: 0,
+            initial_guess_sigma: 0.0,
         }
     }
 
@@ -232,6 +244,9 @@ mod tests {
         check(LocateHoleGoal { base_height: 0.095, ..goal() }, "below the top face");
         check(LocateHoleGoal { base_height: f64::INFINITY, ..goal() }, "base_height");
         check(LocateHoleGoal { max_touches: 1_000_000, ..goal() }, "max_touches");
+        check(LocateHoleGoal { initial_guess_sigma: f64::NAN, ..goal() }, "initial_guess_sigma");
+        check(LocateHoleGoal { initial_guess_sigma: -0.002, ..goal() }, "initial_guess_sigma");
+        check(LocateHoleGoal { initial_guess_sigma: 2.0, ..goal() }, "initial_guess_sigma");
     }
 
     /// A goal whose controller takes stiffness by a call: the session asks for it before

@@ -222,6 +222,7 @@ fn every_mirror_round_trips_through_cdr() {
         base_height: 0.02,
         strategy: "informed".into(),
         max_touches: 60,
+        initial_guess_sigma: 0.002,
     });
     round_trip(LocateHoleResult {
         outcome: LocateHoleResult::NOT_FOUND,

@@ -30,6 +30,10 @@ fn max_of(p: &[f32]) -> f32 {
 
 /// Relative weight below which a cell no longer widens the window.
 const PRUNE_RELATIVE: f32 = 1e-12;
+/// Cell-sample products above which an update is split over the cores (about 1 ms of work).
+const PARALLEL_WORK: usize = 2_000_000;
+/// The vision prior's weight never falls below this fraction of its peak.
+pub const PRIOR_FLOOR: f32 = 1e-6;
 /// Cells within this factor of the maximum count as "most probable".
 const TIE_RELATIVE: f32 = 1e-4;
 
@@ -56,6 +60,24 @@ impl Belief {
         let mut b = Belief { x0: xmin + delta.0, y0: ymin as i32 + delta.1, w, h, p: vec![0.0; w * h] };
         for (x, y) in cells.iter() {
             b.p[(y as usize - ymin) * w + (x - xmin) as usize] = 1.0;
+        }
+        b.normalise();
+        Some(b)
+    }
+
+    /// Over `cells` shifted by `delta`, each cell weighted by the vision prior: a Gaussian of
+    /// its distance from `centre` (the cell the initial guess is believed to be over),
+    /// `sigma` cells. Weights are floored at [`PRIOR_FLOOR`] of the peak, so a placement far
+    /// out keeps a little weight and the touches can still find it.
+    pub fn with_prior(cells: &CellSet, delta: Cell, centre: Cell, sigma: f64) -> Option<Self> {
+        let mut b = Belief::uniform(cells, delta)?;
+        let k = -0.5 / (sigma * sigma);
+        for (i, v) in b.p.iter_mut().enumerate() {
+            if *v > 0.0 {
+                let (x, y) = (b.x0 - delta.0 + (i % b.w) as i32, b.y0 - delta.1 + (i / b.w) as i32);
+                let d2 = ((x - centre.0) as f64).powi(2) + ((y - centre.1) as f64).powi(2);
+                *v = ((k * d2).exp() as f32).max(PRIOR_FLOOR);
+            }
         }
         b.normalise();
         Some(b)
@@ -91,7 +113,79 @@ impl Belief {
 
     /// Moves by the commanded step `d` (cells) and conditions on landing on region `touched`.
     /// Returns the total probability before normalising (0: every hypothesis eliminated).
+    ///
+    /// Row by row: every sample's share of one output row is added while the row is in
+    /// cache, the row is conditioned on the face, and rows the face does not reach are left
+    /// at zero unread. Each cell gets the same sums in the same order as the sample-by-sample
+    /// pass ([`Belief::move_and_observe_plain`]), so the belief is bit-identical; large
+    /// windows are split over the machine's cores by rows (independent, so the result does
+    /// not depend on the split).
     pub fn move_and_observe(&mut self, map: &Map, d: (f64, f64), sigma_d: f64, n_d: u32, touched: RegionId) -> f32 {
+        let samples = Self::displacement_samples(d, sigma_d, n_d);
+        let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
+        let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
+        let (nx0, ny0) = (self.x0 + dxmin, self.y0 + dymin);
+        let nw = self.w + (dxmax - dxmin) as usize;
+        let nh = self.h + (dymax - dymin) as usize;
+        let region = &map.regions[touched].cells;
+        let mut next = vec![0f32; nw * nh];
+        let src = &*self;
+        let fill = |rows: &mut [f32], first: usize| {
+            for (i, row) in rows.chunks_mut(nw).enumerate() {
+                let y = first + i;
+                let cy = ny0 + y as i32;
+                let words: Vec<u64> = (0..nw.div_ceil(64)).map(|k| region.bits_from(nx0 + 64 * k as i32, cy)).collect();
+                if words.iter().all(|&w| w == 0) {
+                    continue;
+                }
+                for &((dx, dy), wgt) in &samples {
+                    let oy = (dy - dymin) as usize;
+                    let Some(sy) = y.checked_sub(oy).filter(|&sy| sy < src.h) else { continue };
+                    let ox = (dx - dxmin) as usize;
+                    let from = &src.p[sy * src.w..(sy + 1) * src.w];
+                    for (a, &b) in row[ox..ox + src.w].iter_mut().zip(from) {
+                        *a += wgt * b;
+                    }
+                }
+                for (chunk, bits) in row.chunks_mut(64).zip(&words) {
+                    for (j, v) in chunk.iter_mut().enumerate() {
+                        *v *= ((bits >> j) & 1) as f32;
+                    }
+                }
+            }
+        };
+        let work = nw * nh * samples.len();
+        let threads =
+            if work < PARALLEL_WORK { 1 } else { std::thread::available_parallelism().map_or(1, |n| n.get().min(8)) };
+        if threads <= 1 || nh < 2 * threads {
+            fill(&mut next, 0);
+        } else {
+            let rows_each = nh.div_ceil(threads);
+            std::thread::scope(|scope| {
+                for (k, part) in next.chunks_mut(rows_each * nw).enumerate() {
+                    let fill = &fill;
+                    scope.spawn(move || fill(part, k * rows_each));
+                }
+            });
+        }
+        *self = Belief { x0: nx0, y0: ny0, w: nw, h: nh, p: next };
+        let mass = self.normalise();
+        if mass > 0.0 {
+            self.crop();
+        }
+        mass
+    }
+
+    /// [`Belief::move_and_observe`] sample by sample over the whole window: the definition,
+    /// kept as the reference the fast pass is tested against.
+    pub fn move_and_observe_plain(
+        &mut self,
+        map: &Map,
+        d: (f64, f64),
+        sigma_d: f64,
+        n_d: u32,
+        touched: RegionId,
+    ) -> f32 {
         let samples = Self::displacement_samples(d, sigma_d, n_d);
         let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
         let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
@@ -251,6 +345,37 @@ mod tests {
             let db = (d.0 as f64 - c.0).powi(2) + (d.1 as f64 - c.1).powi(2);
             da.total_cmp(&db)
         })
+    }
+
+    /// The row-wise (and threaded) update against the sample-by-sample definition: the same
+    /// bits, on the bundled maps, from first-touch beliefs on every face and after a second
+    /// move, with moves of every direction and length.
+    #[test]
+    fn the_row_wise_update_is_the_plain_one_bit_for_bit() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        let mut rng = crate::rng::Rng::new(5);
+        for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
+            let map = Map::load(root.join(format!("{name}.yaml"))).unwrap();
+            for start in 0..map.regions.len() {
+                let Some(b0) = Belief::uniform(&map.regions[start].cells, (0, 0)) else { continue };
+                for case in 0..6 {
+                    let mut fast = b0.clone();
+                    let mut plain = b0.clone();
+                    for _ in 0..2 {
+                        let d = (rng.range(-150.0, 150.0), rng.range(-150.0, 150.0));
+                        let (sigma, n) = (rng.range(0.0, 0.4), 1 + rng.below(30) as u32);
+                        let face = rng.below(map.regions.len());
+                        let a = fast.move_and_observe(&map, d, sigma, n, face);
+                        let b = plain.move_and_observe_plain(&map, d, sigma, n, face);
+                        assert_eq!(a.to_bits(), b.to_bits(), "{name} start {start} case {case}: mass");
+                        assert_eq!(fast, plain, "{name} start {start} case {case}: belief");
+                        if a <= 0.0 {
+                            break;
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Random windows (off-map origins, rings whose centroid is not tied, single peaks,

@@ -34,7 +34,15 @@ pub(super) enum Next {
 const NO_HYPOTHESIS: &str = "no hypothesis left to choose a probe from";
 
 /// The strategy's choice of the next move.
-pub(super) fn choose(mode: &mut Mode, rng: &mut Rng, map: &Map, params: &SearchParams, at: Cell) -> Next {
+/// `prior`: the vision prior's rings, weighting `informed`'s hypotheses ([`informed::PriorRing`]).
+pub(super) fn choose(
+    mode: &mut Mode,
+    rng: &mut Rng,
+    map: &Map,
+    params: &SearchParams,
+    at: Cell,
+    prior: Option<&[informed::PriorRing]>,
+) -> Next {
     let goal = map.goal_cell;
     let aim = |p: Cell| (goal.0 - p.0, goal.1 - p.1);
     let inconsistent = Next::Stop(Outcome::Inconsistent, NO_HYPOTHESIS);
@@ -43,7 +51,7 @@ pub(super) fn choose(mode: &mut Mode, rng: &mut Rng, map: &Map, params: &SearchP
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
             if params.strategy == StrategyKind::Informed {
-                match informed::choose(map, hyps, rng, &params.informed) {
+                match informed::choose_weighted(map, hyps, rng, &params.informed, prior) {
                     Some(s) => Next::Touch(s.delta, phase),
                     None => inconsistent,
                 }
@@ -88,10 +96,19 @@ pub(super) fn choose(mode: &mut Mode, rng: &mut Rng, map: &Map, params: &SearchP
 }
 
 /// After Alg. 2 (or at once with a known base height) the belief takes over.
-pub(super) fn promote_belief(hyps: &mut Option<Hypotheses>, belief: &mut Option<Belief>, at: Cell) {
+/// `prior`: the vision prior, `(centre cell, σ in cells)`, weighting the first belief.
+pub(super) fn promote_belief(
+    hyps: &mut Option<Hypotheses>,
+    belief: &mut Option<Belief>,
+    at: Cell,
+    prior: Option<(Cell, f64)>,
+) {
     if let Some(h) = hyps {
         if h.is_resolved() {
-            *belief = Belief::uniform(&h.list[0].cells, at);
+            *belief = match prior {
+                Some((centre, sigma)) => Belief::with_prior(&h.list[0].cells, at, centre, sigma),
+                None => Belief::uniform(&h.list[0].cells, at),
+            };
         }
     }
 }

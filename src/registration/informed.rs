@@ -26,7 +26,7 @@
 //! base height apart score well because they split the hypotheses.
 
 use super::hypotheses::Hypotheses;
-use crate::map::{Cell, Map};
+use crate::map::{Cell, CellSet, Map};
 use crate::rng::Rng;
 
 /// Tuning of the lookahead.
@@ -69,6 +69,19 @@ pub struct Scored {
 
 /// Chooses the next offset from the first touch (map cells); None if no hypothesis is left.
 pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedParams) -> Option<Scored> {
+    choose_weighted(map, hyps, rng, params, None)
+}
+
+/// [`choose`] with the hypotheses' cells weighted by a vision prior's rings (`None`: every
+/// cell alike, exactly [`choose`]): an outcome's probability is its share of the prior's mass,
+/// and its cost-to-go counts the cells the weights make effective ([`score_weighted`]).
+pub fn choose_weighted(
+    map: &Map,
+    hyps: &Hypotheses,
+    rng: &mut Rng,
+    params: &InformedParams,
+    prior: Option<&[PriorRing]>,
+) -> Option<Scored> {
     let total = hyps.count();
     if total == 0 {
         return None;
@@ -90,11 +103,19 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedPara
     deltas.sort_unstable();
     deltas.dedup();
     let goal_cells = map.goal_region().area_cells().max(1) as f64;
-    let counts = Counts::of(hyps);
-    let mut scored: Vec<Scored> =
-        deltas.into_iter().map(|d| score(map, hyps, &counts, d, goal_cells, params.alpha)).collect();
+    let mut scored: Vec<Scored> = match prior {
+        None => {
+            let counts = Counts::of(hyps);
+            deltas.into_iter().map(|d| score(map, hyps, &counts, d, goal_cells, params.alpha)).collect()
+        }
+        Some(rings) => {
+            let pieces = Pieces::of(hyps, rings);
+            deltas.into_iter().map(|d| score_weighted(map, hyps, &pieces, d, goal_cells, params.alpha)).collect()
+        }
+    };
     scored.sort_by(|a, b| a.expected_cost.total_cmp(&b.expected_cost).then(b.p_goal.total_cmp(&a.p_goal)));
-    if params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1 {
+    if prior.is_none() && params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1
+    {
         // Second step for the best few: the expected cost with the best reply to each outcome.
         let mut best: Option<Scored> = None;
         for s in scored.iter().take(params.lookahead_top) {
@@ -262,4 +283,112 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
         i = j;
     }
     Scored { delta, expected_cost: cost, p_goal: goal_hits as f64 / total as f64 }
+}
+
+/// One ring of a vision prior: the map cells at a range of distances from the believed goal
+/// cell, and the Gaussian's weight at the ring's middle.
+#[derive(Debug, Clone)]
+pub struct PriorRing {
+    pub cells: CellSet,
+    pub weight: f64,
+}
+
+/// Rings one σ wide out to `sigmas` σ around `centre` (σ in cells): each ring costs the
+/// scoring one more pass, so they are few.
+pub fn prior_rings(map: &Map, centre: Cell, sigma: f64, sigmas: f64) -> Vec<PriorRing> {
+    let n = sigmas.ceil().max(1.0) as usize;
+    let ring_of = |x: usize, y: usize| {
+        let d = (x as f64 - centre.0 as f64).hypot(y as f64 - centre.1 as f64) / sigma;
+        (d <= sigmas).then(|| (d as usize).min(n - 1))
+    };
+    (0..n)
+        .map(|k| {
+            let mid = k as f64 + 0.5;
+            let cells = CellSet::from_fn(map.width, map.height, false, |x, y| ring_of(x, y) == Some(k));
+            PriorRing { cells, weight: (-0.5 * mid * mid).exp() }
+        })
+        .collect()
+}
+
+/// Each hypothesis's cells split by ring, once per decision: (hypothesis, cells, weight, count).
+pub struct Pieces {
+    list: Vec<(usize, CellSet, f64, usize)>,
+    mass: f64,
+}
+
+impl Pieces {
+    pub fn of(hyps: &Hypotheses, rings: &[PriorRing]) -> Pieces {
+        let mut list = Vec::new();
+        let mut mass = 0.0;
+        for (i, h) in hyps.list.iter().enumerate() {
+            for ring in rings {
+                let mut cells = h.cells.clone();
+                cells.intersect(&ring.cells);
+                let n = cells.count();
+                if n > 0 {
+                    mass += ring.weight * n as f64;
+                    list.push((i, cells, ring.weight, n));
+                }
+            }
+        }
+        Pieces { list, mass }
+    }
+}
+
+/// [`score`] with weighted cells: an outcome of mass W (Σ weight · cells) and Σ weight² · cells
+/// = Q has probability W / total and costs as `W² / Q` cells would (the weights' effective
+/// number: the cell count when they are equal).
+pub fn score_weighted(
+    map: &Map,
+    hyps: &Hypotheses,
+    pieces: &Pieces,
+    delta: Cell,
+    goal_cells: f64,
+    alpha: f64,
+) -> Scored {
+    // (height relative to the first touch, mass, mass of squared weights, every cell in the goal)
+    let mut outcomes: Vec<(f64, f64, f64, bool)> = Vec::new();
+    let mut goal_mass = 0.0;
+    for (i, cells, w, count) in &pieces.list {
+        let h0 = map.regions[hyps.list[*i].region0].height_m;
+        let mut rest = *count;
+        for (r, region) in map.regions.iter().enumerate() {
+            if r == map.base {
+                continue;
+            }
+            let n = cells.count_shifted(&region.cells, delta);
+            rest -= n;
+            if n > 0 {
+                outcomes.push((region.height_m - h0, w * n as f64, w * w * n as f64, r == map.goal));
+                if r == map.goal {
+                    goal_mass += w * n as f64;
+                }
+            }
+        }
+        if rest > 0 {
+            let base = map.base;
+            outcomes.push((map.regions[base].height_m - h0, w * rest as f64, w * w * rest as f64, base == map.goal));
+        }
+    }
+    outcomes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let merge_within = map.height_tolerance_m * 0.5;
+    let mut cost = 0.0;
+    let mut i = 0;
+    while i < outcomes.len() {
+        let (key, mut m, mut q, mut all_goal) = outcomes[i];
+        let mut j = i + 1;
+        while j < outcomes.len() && outcomes[j].0 - key <= merge_within {
+            m += outcomes[j].1;
+            q += outcomes[j].2;
+            all_goal &= outcomes[j].3;
+            j += 1;
+        }
+        if !all_goal && q > 0.0 {
+            let n_eff = m * m / q;
+            let t = 1.0 + alpha * (n_eff.max(goal_cells) / goal_cells).log2();
+            cost += m / pieces.mass * t;
+        }
+        i = j;
+    }
+    Scored { delta, expected_cost: cost, p_goal: goal_mass / pieces.mass }
 }

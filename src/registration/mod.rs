@@ -38,6 +38,9 @@ pub struct Setup {
     pub initial_guess: Point3<f64>,
     /// z₀ along the normal, when known.
     pub base_height_m: Option<f64>,
+    /// The vision prior (m, 0 = none): the map point under `initial_guess` is believed to be
+    /// the goal point p_g give or take a Gaussian of this σ per axis ([`Search`] docs).
+    pub prior_sigma_m: f64,
 }
 
 /// What the search is doing, as shown in action feedback.
@@ -149,6 +152,12 @@ pub struct Search {
     finished: Option<Finish>,
     /// The touch that read the goal, while centring on it (`hole_tolerance`).
     found: Option<Point3<f64>>,
+    /// With a vision prior in the deterministic modes: every hypothesis, observed alongside
+    /// the ones within the prior's trust region that the probe choice works on; they take
+    /// over should the touches rule out the whole trust region.
+    outside_prior: Option<Hypotheses>,
+    /// The prior's weights over the trust region, for `informed` (dropped with it).
+    prior_rings: Option<Vec<informed::PriorRing>>,
 }
 
 impl Search {
@@ -180,6 +189,8 @@ impl Search {
             last_region: None,
             finished: None,
             found: None,
+            outside_prior: None,
+            prior_rings: None,
         })
     }
 
@@ -300,7 +311,7 @@ impl Search {
 
     fn next_move(&mut self) -> Result<Request, Finish> {
         let map = self.map.clone();
-        match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at) {
+        match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at, self.prior_rings.as_deref()) {
             Next::Touch(delta, phase) => Ok(self.request_touch(delta, phase)),
             Next::Slide(delta) => {
                 let req = Request::Slide { to: self.target_of(delta) };
@@ -401,8 +412,23 @@ impl Search {
             );
             return;
         }
+        let prior = self.prior_cells();
+        // `paper` stays the published algorithm: the prior is ours.
+        let informed = self.params.strategy == StrategyKind::Informed;
         match &mut self.mode {
-            Mode::Discrete { hyps: h } | Mode::Random { hyps: h, .. } => *h = hyps,
+            Mode::Discrete { hyps: h } => {
+                *h = hyps;
+                if let (Some((centre, sigma)), Some(all), true) = (prior, h.as_ref(), informed) {
+                    let near = within_prior(&map, all, centre, sigma);
+                    if near.count() > 0 {
+                        self.prior_rings = Some(informed::prior_rings(&map, centre, sigma, PRIOR_TRUST_SIGMAS));
+                        if near.count() < all.count() {
+                            self.outside_prior = h.replace(near);
+                        }
+                    }
+                }
+            }
+            Mode::Random { hyps: h, .. } => *h = hyps,
             Mode::Sweep { hyps: h, sweep } => {
                 *h = hyps;
                 sweep.observed((0, 0), false);
@@ -410,17 +436,27 @@ impl Search {
             }
             Mode::Probabilistic { hyps: h, belief } => {
                 *h = hyps;
-                promote_belief(h, belief, (0, 0));
+                promote_belief(h, belief, (0, 0), prior);
             }
         }
     }
 
     fn update(&mut self, prev_at: Cell, delta: Cell, z: f64, slid: bool) {
         let map = self.map.clone();
+        let prior = self.prior_cells();
         let params = &self.params;
         match &mut self.mode {
             Mode::Discrete { hyps: Some(h) } => {
                 h.observe(&map, delta, z);
+                if let Some(all) = &mut self.outside_prior {
+                    all.observe(&map, delta, z);
+                    // The touches rule out the prior's trust region: the rest takes over.
+                    if h.is_empty() {
+                        *h = std::mem::replace(all, Hypotheses { list: Vec::new() });
+                        self.outside_prior = None;
+                        self.prior_rings = None;
+                    }
+                }
             }
             Mode::Probabilistic { hyps, belief } => match belief {
                 Some(b) => {
@@ -440,7 +476,7 @@ impl Search {
                     if let Some(h) = hyps {
                         h.observe(&map, delta, z);
                     }
-                    promote_belief(hyps, belief, delta);
+                    promote_belief(hyps, belief, delta, prior);
                 }
             },
             Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {
@@ -541,6 +577,12 @@ impl Search {
             Mode::Probabilistic { belief, .. } => belief.as_ref(),
             _ => None,
         }
+    }
+
+    /// The vision prior in cells: the goal cell and σ, when the setup has one.
+    fn prior_cells(&self) -> Option<(Cell, f64)> {
+        let sigma = self.setup.prior_sigma_m / self.map.resolution_m;
+        (sigma > 0.0 && sigma.is_finite()).then_some((self.map.goal_cell, sigma))
     }
 
     /// Whether this search centres on the goal once found: `hole_tolerance` > 0 and a
@@ -660,6 +702,24 @@ impl Search {
         let z0 = self.base_height()?;
         Some(t + self.normal * (z0 - self.normal.dot(&t.coords)))
     }
+}
+
+/// How many σ of the vision prior the deterministic modes' trust region reaches: a placement
+/// further out has a chance of 2·10⁻⁴ (a 2-D Gaussian), and is still found if it is the true one.
+pub const PRIOR_TRUST_SIGMAS: f64 = 4.0;
+
+/// The hypotheses' cells within [`PRIOR_TRUST_SIGMAS`] σ of `centre` (cells).
+fn within_prior(map: &Map, all: &Hypotheses, centre: Cell, sigma: f64) -> Hypotheses {
+    let r = PRIOR_TRUST_SIGMAS * sigma;
+    let disc = CellSet::from_fn(map.width, map.height, false, |x, y| {
+        (x as f64 - centre.0 as f64).hypot(y as f64 - centre.1 as f64) <= r
+    });
+    let mut near = all.clone();
+    for h in &mut near.list {
+        h.cells.intersect(&disc);
+    }
+    near.list.retain(|h| h.cells.count() > 0);
+    near
 }
 
 #[cfg(test)]

@@ -31,7 +31,12 @@ fn world_with(map: &Arc<Map>, params: SearchParams, known: bool, noise: Noise, s
     let guess = Point3::new(0.5, -0.1, 0.0) + r0 * Vector3::new(0.0, 0.0, base_height + 0.03);
     let model = TouchModel::draw(map.clone(), r0, guess, base_height, noise, crate::rng::Rng::stream(77, seed));
     let true_p0 = map.cell_of(model.map_point(&guess).xy());
-    let setup = Setup { base_from_map: r0, initial_guess: guess, base_height_m: known.then_some(base_height) };
+    let setup = Setup {
+        base_from_map: r0,
+        initial_guess: guess,
+        base_height_m: known.then_some(base_height),
+        prior_sigma_m: 0.0,
+    };
     World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
 }
 
@@ -381,6 +386,87 @@ fn the_believed_map_origin_puts_the_goal_cell_at_the_estimate() {
                 let at = o + r0 * Vector3::new(c.x, c.y, s.map().goal_region().height_m);
                 assert!((at - e).norm() < 1e-9, "{name} {strategy}: {at} vs {e}");
             });
+        }
+    }
+}
+
+/// A world whose true placement is the goal give or take `truth_sigma_m`, the search told
+/// `prior_sigma_m` (0: no prior).
+fn prior_world(map: &Arc<Map>, strategy: StrategyKind, truth_sigma_m: f64, prior_sigma_m: f64, seed: u64) -> World {
+    let r0 = map.base_from_map.unwrap_or_else(Rotation3::identity);
+    let base_height = 0.01;
+    let guess = Point3::new(0.5, -0.1, 0.0) + r0 * Vector3::new(0.0, 0.0, base_height + 0.03);
+    let rng = crate::rng::Rng::stream(91, seed);
+    let model = TouchModel::draw_near_goal(map.clone(), r0, guess, base_height, Noise::NONE, truth_sigma_m, rng);
+    let true_p0 = map.cell_of(model.map_point(&guess).xy());
+    let setup = Setup { base_from_map: r0, initial_guess: guess, base_height_m: Some(base_height), prior_sigma_m };
+    let params = SearchParams { strategy, ..SearchParams::default() };
+    World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
+}
+
+#[test]
+fn the_vision_prior_never_loses_the_hole_and_pays_on_a_wide_first_set() {
+    for name in MAPS {
+        let map = bundled(name);
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+            let (mut with, mut without) = (0u32, 0u32);
+            for seed in 0..20 {
+                for (prior, total) in [(0.002, &mut with), (0.0, &mut without)] {
+                    let mut w = prior_world(&map, strategy, 0.002, prior, seed);
+                    let f = run(&mut w, |_, _| {});
+                    assert_eq!(
+                        f.outcome,
+                        Outcome::Succeeded,
+                        "{name} {strategy} prior {prior} seed {seed}: {}",
+                        f.message
+                    );
+                    assert_eq!(w.model.last_region(), Some(map.goal));
+                    *total += f.touches;
+                }
+            }
+            eprintln!(
+                "{name} {strategy}: {:.2} touches with the 2 mm prior, {:.2} without",
+                with as f64 / 20.0,
+                without as f64 / 20.0
+            );
+            if strategy == StrategyKind::Paper {
+                assert_eq!(with, without, "{name}: paper is the published algorithm, which has no prior");
+            } else if name == "audio_socket" {
+                // Where the first touch leaves a wide S_s the prior pays; on the task board's
+                // maps the searches are near their bound with or without it (the bench's
+                // `prior_*` rows have the 100-trial figures).
+                assert!(with < without, "{name} {strategy}: the prior did not save touches ({with} vs {without})");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_placement_outside_the_prior_is_still_found() {
+    // The search is told 1 mm, the object lies anywhere within about 10 mm: most placements are
+    // outside the deterministic modes' trust region (4 σ), which the touches rule out, and the
+    // rest of S_s takes over; the probabilistic belief keeps a floor of weight everywhere.
+    for name in MAPS {
+        let map = bundled(name);
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+            let mut outside = 0;
+            for seed in 0..12 {
+                let mut w = prior_world(&map, strategy, 0.01, 0.001, seed);
+                let goal = map.goal_cell;
+                let far = (w.true_p0.0 - goal.0) as f64 * map.resolution_m;
+                let far = far.hypot((w.true_p0.1 - goal.1) as f64 * map.resolution_m);
+                outside += usize::from(far > PRIOR_TRUST_SIGMAS * 0.001);
+                let f = run(&mut w, |_, _| {});
+                assert_eq!(
+                    f.outcome,
+                    Outcome::Succeeded,
+                    "{name} {strategy} seed {seed} ({:.1} mm out): {}",
+                    far * 1e3,
+                    f.message
+                );
+                assert_eq!(w.model.last_region(), Some(map.goal), "{name} {strategy} seed {seed}");
+            }
+            assert!(outside >= 6, "{name}: only {outside} of 12 placements outside the trust region");
         }
     }
 }

@@ -273,6 +273,7 @@ pub fn sim_goal(map: &Map, map_name: &str, base_height_known: bool) -> Result<(L
         base_height: if base_height_known { z0 } else { 0.0 },
         strategy: String::new(),
         max_touches: 0,
+        initial_guess_sigma: 0.0,
     };
     Ok((goal, z0))
 }
