@@ -37,6 +37,16 @@ pub const PRIOR_FLOOR: f32 = 1e-6;
 /// Cells within this factor of the maximum count as "most probable".
 const TIE_RELATIVE: f32 = 1e-4;
 
+/// The window after a move: the smallest sample offsets, the new origin and size.
+struct Spread {
+    dxmin: i32,
+    dymin: i32,
+    nx0: i32,
+    ny0: i32,
+    nw: usize,
+    nh: usize,
+}
+
 /// Probability over the probe's current cell.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Belief {
@@ -122,11 +132,7 @@ impl Belief {
     /// not depend on the split).
     pub fn move_and_observe(&mut self, map: &Map, d: (f64, f64), sigma_d: f64, n_d: u32, touched: RegionId) -> f32 {
         let samples = Self::displacement_samples(d, sigma_d, n_d);
-        let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
-        let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
-        let (nx0, ny0) = (self.x0 + dxmin, self.y0 + dymin);
-        let nw = self.w + (dxmax - dxmin) as usize;
-        let nh = self.h + (dymax - dymin) as usize;
+        let Spread { dxmin, dymin, nx0, ny0, nw, nh } = self.spread(&samples);
         let region = &map.regions[touched].cells;
         let mut next = vec![0f32; nw * nh];
         let src = &*self;
@@ -168,12 +174,7 @@ impl Belief {
                 }
             });
         }
-        *self = Belief { x0: nx0, y0: ny0, w: nw, h: nh, p: next };
-        let mass = self.normalise();
-        if mass > 0.0 {
-            self.crop();
-        }
-        mass
+        self.replace(nx0, ny0, nw, nh, next)
     }
 
     /// [`Belief::move_and_observe`] sample by sample over the whole window: the definition,
@@ -187,11 +188,7 @@ impl Belief {
         touched: RegionId,
     ) -> f32 {
         let samples = Self::displacement_samples(d, sigma_d, n_d);
-        let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
-        let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
-        let (nx0, ny0) = (self.x0 + dxmin, self.y0 + dymin);
-        let nw = self.w + (dxmax - dxmin) as usize;
-        let nh = self.h + (dymax - dymin) as usize;
+        let Spread { dxmin, dymin, nx0, ny0, nw, nh } = self.spread(&samples);
         let mut next = vec![0f32; nw * nh];
         for &((dx, dy), wgt) in &samples {
             let ox = (dx - dxmin) as usize;
@@ -215,7 +212,26 @@ impl Belief {
                 }
             }
         }
-        *self = Belief { x0: nx0, y0: ny0, w: nw, h: nh, p: next };
+        self.replace(nx0, ny0, nw, nh, next)
+    }
+
+    /// The window a move by `samples` spreads the belief over.
+    fn spread(&self, samples: &[(Cell, f32)]) -> Spread {
+        let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
+        let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
+        Spread {
+            dxmin,
+            dymin,
+            nx0: self.x0 + dxmin,
+            ny0: self.y0 + dymin,
+            nw: self.w + (dxmax - dxmin) as usize,
+            nh: self.h + (dymax - dymin) as usize,
+        }
+    }
+
+    /// Takes the moved and conditioned window, normalised and cropped; the mass before.
+    fn replace(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>) -> f32 {
+        *self = Belief { x0, y0, w, h, p };
         let mass = self.normalise();
         if mass > 0.0 {
             self.crop();
