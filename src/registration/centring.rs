@@ -14,8 +14,10 @@
 //! from the region's radius to a tolerance a third of it costs three or four touches.
 
 use super::hypotheses::Hypotheses;
+use super::{Mode, Outcome, Phase, Request, Search};
 use crate::map::{Cell, Map};
 use crate::rng::Rng;
+use nalgebra::{Point3, Vector3};
 
 /// Hypothesis cells sampled as move origins.
 const ORIGINS: usize = 16;
@@ -110,4 +112,85 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng) -> Option<Cell> {
         }
     }
     best.filter(|(e, _)| *e > 1e-9).map(|(_, d)| d)
+}
+
+/// The centring phase of a [`Search`].
+impl Search {
+    /// Whether this search centres on the goal once found: `hole_tolerance` > 0 and a
+    /// deterministic mode that registers by touching (`paper`, `informed`; [`centring`]).
+    pub(super) fn centres(&self) -> bool {
+        self.params.hole_tolerance_m > 0.0 && matches!(self.mode, Mode::Discrete { .. })
+    }
+
+    /// The goal point under the centroid of S_s and how far (m) any hypothesis left puts it
+    /// from there; `None` when no hypothesis is left.
+    fn centred(&self) -> Option<(Point3<f64>, f64)> {
+        let ((cx, cy), far) = spread(self.hyps()?)?;
+        let r = self.map.resolution_m;
+        let goal = self.map.goal_cell;
+        let t = self.setup.initial_guess
+            + self.setup.base_from_map * Vector3::new((goal.0 as f64 - cx) * r, (goal.1 as f64 - cy) * r, 0.0);
+        let z_goal = self.base_height()? + self.map.goal_region().height_m;
+        Some((t + self.normal * (z_goal - self.normal.dot(&t.coords)), far * r))
+    }
+
+    /// After a centring touch (or the one that found the goal): done when S_s is within the
+    /// tolerance. Should the touches contradict every hypothesis, the goal was still found:
+    /// the touch that read it stands as the hole, and the message says centring failed.
+    pub(super) fn centring_observed(&mut self, found: Point3<f64>) {
+        let tol = self.params.hole_tolerance_m;
+        let name = self.map.goal_region().name.clone();
+        match self.centred() {
+            Some((centre, spread)) if spread <= tol => {
+                let msg = format!(
+                    "touched the goal region `{name}` and centred on it to {:.2} mm after {} touches",
+                    spread * 1e3,
+                    self.touches
+                );
+                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
+            }
+            Some(_) => {}
+            None => {
+                let msg = format!(
+                    "touched the goal region `{name}` after {} touches; centring failed (the touches around it fit \
+                     no placement), so the hole is the touch that found it",
+                    self.touches
+                );
+                self.finish(Outcome::Succeeded, Some(found), msg);
+            }
+        }
+    }
+
+    /// The next centring touch, or the end when the budget is spent or no move helps.
+    pub(super) fn centring_move(&mut self, found: Point3<f64>) -> Request {
+        let name = self.map.goal_region().name.clone();
+        let Some((centre, spread)) = self.centred() else {
+            return self.finish(Outcome::Succeeded, Some(found), format!("touched the goal region `{name}`"));
+        };
+        let stop = |why: &str| {
+            format!(
+                "touched the goal region `{name}` after {} touches; centred to {:.2} mm, not the {:.2} mm of \
+                 hole_tolerance: {why}",
+                self.touches,
+                spread * 1e3,
+                self.params.hole_tolerance_m * 1e3
+            )
+        };
+        if self.touches >= self.params.max_touches {
+            let msg = stop(&format!("the touch budget of {} is spent", self.params.max_touches));
+            return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
+        }
+        let map = self.map.clone();
+        let delta = match &self.mode {
+            Mode::Discrete { hyps: Some(h) } => choose(&map, h, &mut self.rng),
+            _ => None,
+        };
+        match delta {
+            Some(d) => self.request_touch(d, Phase::Registration),
+            None => {
+                let msg = stop("no touch tells the placements left apart");
+                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg)
+            }
+        }
+    }
 }

@@ -11,6 +11,9 @@
 
 mod belief;
 pub mod centring;
+mod prior;
+use prior::within_prior;
+pub use prior::PRIOR_TRUST_SIGMAS;
 mod choice;
 mod hypotheses;
 pub mod informed;
@@ -579,90 +582,6 @@ impl Search {
         }
     }
 
-    /// The vision prior in cells: the goal cell and σ, when the setup has one.
-    fn prior_cells(&self) -> Option<(Cell, f64)> {
-        let sigma = self.setup.prior_sigma_m / self.map.resolution_m;
-        (sigma > 0.0 && sigma.is_finite()).then_some((self.map.goal_cell, sigma))
-    }
-
-    /// Whether this search centres on the goal once found: `hole_tolerance` > 0 and a
-    /// deterministic mode that registers by touching (`paper`, `informed`; [`centring`]).
-    fn centres(&self) -> bool {
-        self.params.hole_tolerance_m > 0.0 && matches!(self.mode, Mode::Discrete { .. })
-    }
-
-    /// The goal point under the centroid of S_s and how far (m) any hypothesis left puts it
-    /// from there; `None` when no hypothesis is left.
-    fn centred(&self) -> Option<(Point3<f64>, f64)> {
-        let ((cx, cy), far) = centring::spread(self.hyps()?)?;
-        let r = self.map.resolution_m;
-        let goal = self.map.goal_cell;
-        let t = self.setup.initial_guess
-            + self.setup.base_from_map * Vector3::new((goal.0 as f64 - cx) * r, (goal.1 as f64 - cy) * r, 0.0);
-        let z_goal = self.base_height()? + self.map.goal_region().height_m;
-        Some((t + self.normal * (z_goal - self.normal.dot(&t.coords)), far * r))
-    }
-
-    /// After a centring touch (or the one that found the goal): done when S_s is within the
-    /// tolerance. Should the touches contradict every hypothesis, the goal was still found:
-    /// the touch that read it stands as the hole, and the message says centring failed.
-    fn centring_observed(&mut self, found: Point3<f64>) {
-        let tol = self.params.hole_tolerance_m;
-        let name = self.map.goal_region().name.clone();
-        match self.centred() {
-            Some((centre, spread)) if spread <= tol => {
-                let msg = format!(
-                    "touched the goal region `{name}` and centred on it to {:.2} mm after {} touches",
-                    spread * 1e3,
-                    self.touches
-                );
-                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
-            }
-            Some(_) => {}
-            None => {
-                let msg = format!(
-                    "touched the goal region `{name}` after {} touches; centring failed (the touches around it fit \
-                     no placement), so the hole is the touch that found it",
-                    self.touches
-                );
-                self.finish(Outcome::Succeeded, Some(found), msg);
-            }
-        }
-    }
-
-    /// The next centring touch, or the end when the budget is spent or no move helps.
-    fn centring_move(&mut self, found: Point3<f64>) -> Request {
-        let name = self.map.goal_region().name.clone();
-        let Some((centre, spread)) = self.centred() else {
-            return self.finish(Outcome::Succeeded, Some(found), format!("touched the goal region `{name}`"));
-        };
-        let stop = |why: &str| {
-            format!(
-                "touched the goal region `{name}` after {} touches; centred to {:.2} mm, not the {:.2} mm of \
-                 hole_tolerance: {why}",
-                self.touches,
-                spread * 1e3,
-                self.params.hole_tolerance_m * 1e3
-            )
-        };
-        if self.touches >= self.params.max_touches {
-            let msg = stop(&format!("the touch budget of {} is spent", self.params.max_touches));
-            return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
-        }
-        let map = self.map.clone();
-        let delta = match &self.mode {
-            Mode::Discrete { hyps: Some(h) } => centring::choose(&map, h, &mut self.rng),
-            _ => None,
-        };
-        match delta {
-            Some(d) => self.request_touch(d, Phase::Registration),
-            None => {
-                let msg = stop("no touch tells the placements left apart");
-                self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg)
-            }
-        }
-    }
-
     /// The map cell believed under offset (0, 0), the first touch's point: the largest
     /// hypothesis's centre in the deterministic modes, the belief's estimate moved back by
     /// the probe's offset in `probabilistic`.
@@ -702,24 +621,6 @@ impl Search {
         let z0 = self.base_height()?;
         Some(t + self.normal * (z0 - self.normal.dot(&t.coords)))
     }
-}
-
-/// How many σ of the vision prior the deterministic modes' trust region reaches: a placement
-/// further out has a chance of 2·10⁻⁴ (a 2-D Gaussian), and is still found if it is the true one.
-pub const PRIOR_TRUST_SIGMAS: f64 = 4.0;
-
-/// The hypotheses' cells within [`PRIOR_TRUST_SIGMAS`] σ of `centre` (cells).
-fn within_prior(map: &Map, all: &Hypotheses, centre: Cell, sigma: f64) -> Hypotheses {
-    let r = PRIOR_TRUST_SIGMAS * sigma;
-    let disc = CellSet::from_fn(map.width, map.height, false, |x, y| {
-        (x as f64 - centre.0 as f64).hypot(y as f64 - centre.1 as f64) <= r
-    });
-    let mut near = all.clone();
-    for h in &mut near.list {
-        h.cells.intersect(&disc);
-    }
-    near.list.retain(|h| h.cells.count() > 0);
-    near
 }
 
 #[cfg(test)]
