@@ -271,6 +271,12 @@ struct BenchArgs {
     /// Informed: look two touches ahead below this many candidate cells (0: never).
     #[arg(long)]
     lookahead_below: Option<usize>,
+    /// Probabilistic: the belief's cells no finer than this (m; 0 = the map's own cells).
+    #[arg(long)]
+    belief_resolution: Option<f64>,
+    /// Probabilistic: most cells the belief holds before its grid coarsens.
+    #[arg(long)]
+    belief_max_cells: Option<usize>,
 }
 
 fn main() -> Result<()> {
@@ -523,6 +529,12 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     }
     if let Some(c) = args.candidates {
         params.informed.candidates = c;
+    }
+    if let Some(r) = args.belief_resolution {
+        params.belief_resolution_m = r;
+    }
+    if let Some(n) = args.belief_max_cells {
+        params.belief_max_cells = n;
     }
     params.validate()?;
     let plan = BenchPlan {

@@ -82,19 +82,20 @@ pub fn touch_msg(t: &TouchRecord, stamp: Time, frame_id: &str) -> Touch {
 
 /// The candidate region as an occupancy grid in the map frame: in the deterministic modes the
 /// cells where the first touch may have landed (100), in `probabilistic` the belief over the
-/// probe's current cell (0..100, relative to its maximum). Empty before the first touch.
+/// probe's current cell (0..100, relative to its maximum), on the belief's own grid (its
+/// cells may be blocks of map cells on a fine map). Empty before the first touch.
 /// `map_frame`: the object frame the node broadcasts on `/tf_static` (x, y in the map plane,
 /// origin at its corner), where RViz places the grid.
 pub fn search_region_msg(search: &Search, stamp: Time, map_frame: &str) -> OccupancyGrid {
     let map = search.map();
-    let r = map.resolution_m;
+    let mut r = map.resolution_m;
     let (origin, w, h, data): (Cell, usize, usize, Vec<i8>) = match (search.belief(), search.candidates()) {
         (Some(b), _) => {
-            let ((x0, y0), w, h) = b.window();
-            let cells: Vec<f32> = (0..h * w).map(|i| b.prob((x0 + (i % w) as i32, y0 + (i / w) as i32))).collect();
+            let (origin, cell, w, h, cells) = b.grid();
+            r *= cell as f64;
             let max = cells.iter().cloned().fold(0.0f32, f32::max);
             let scale = if max > 0.0 { 100.0 / max } else { 0.0 };
-            ((x0, y0), w, h, cells.iter().map(|&v| (v * scale).round() as i8).collect())
+            (origin, w, h, cells.iter().map(|&v| (v * scale).round() as i8).collect())
         }
         (None, Some(hyps)) => {
             let (w, h) = (map.width, map.height);
@@ -104,7 +105,7 @@ pub fn search_region_msg(search: &Search, stamp: Time, map_frame: &str) -> Occup
         (None, None) => ((0, 0), 0, 0, Vec::new()),
     };
     let origin = Pose {
-        position: Point { x: origin.0 as f64 * r, y: origin.1 as f64 * r, z: 0.0 },
+        position: Point { x: origin.0 as f64 * map.resolution_m, y: origin.1 as f64 * map.resolution_m, z: 0.0 },
         orientation: Quaternion::default(),
     };
     OccupancyGrid {

@@ -285,6 +285,18 @@ impl CellSet {
         Some((ymin, ymax))
     }
 
+    /// The first and last on-grid columns of row `y` that hold a cell, or `None`.
+    pub fn col_span_of_row(&self, y: usize) -> Option<(i32, i32)> {
+        let tail_mask = self.tail_mask();
+        let row = self.words.get(y * self.words_per_row..(y + 1) * self.words_per_row)?;
+        let word = |i: usize| if i + 1 == row.len() { row[i] & tail_mask } else { row[i] };
+        let first = (0..row.len()).find(|&i| word(i) != 0)?;
+        let last = (0..row.len()).rev().find(|&i| word(i) != 0)?;
+        let a = first * 64 + word(first).trailing_zeros() as usize;
+        let b = last * 64 + 63 - word(last).leading_zeros() as usize;
+        Some((a as i32, b as i32))
+    }
+
     /// Every on-grid cell of the set, row by row.
     pub fn iter(&self) -> impl Iterator<Item = Cell> + '_ {
         let tail_mask = self.tail_mask();

@@ -12,6 +12,26 @@
 //! the union of the N_d shifted regions of Eq. 9 weighted as in Eq. 10. The estimate p_e is
 //! the most probable cell (ties: the one nearest the centroid of the tied cells, which makes
 //! σ_d → 0 the deterministic algorithm).
+//!
+//! **Scale.** The window grows with every long move (each one widens it by about
+//! 4.9 σ_d ‖d‖ along the move, and positions off the map are on the base plane, so the
+//! table keeps them): on the 400² audio socket it reaches 4.3 M cells, on the same socket
+//! drawn at 4096² 170 M, and the update costs N_d multiply-adds per cell. The belief is
+//! therefore kept on a grid of `scale` × `scale` map cells, `scale` a power of two
+//! ([`BeliefGrid`]): no finer than [`SearchParams::belief_resolution_m`](super::SearchParams)
+//! (0.1 mm: a map drawn finer, as a CAD export at 25 µm or 10 µm, gives its fine cells to
+//! the likelihood and to the deterministic strategies, while the belief, which a move spreads
+//! over millimetres, is not kept finer than the bundled maps' own cells), and with at most
+//! [`SearchParams::belief_max_cells`](super::SearchParams) cells (8 M): before a
+//! move whose window would exceed the budget the belief's cells are merged in 2×2 blocks
+//! (their masses added), and once it would fit at half the scale in a quarter of the budget
+//! each cell is split back into four (its mass shared). On a coarse grid a belief cell stands
+//! for the probe anywhere in its `scale²` map cells, so the likelihood of landing on face
+//! `t` is the share of those cells in `S_t` (exactly `[q ∈ S_t]` at scale 1), and a move is
+//! by the samples in whole belief cells, the commanded step's remainder moving the grid's
+//! origin so that the nominal sample stays exact. A window within the budget is never
+//! coarsened, and at scale 1 the update is the definition bit for bit; the budget trades
+//! a search's resolution, while the belief is wide, for a bounded cost per touch.
 
 use crate::map::{Cell, CellSet, Map, RegionId};
 
@@ -28,6 +48,22 @@ fn max_of(p: &[f32]) -> f32 {
     lanes.iter().chain(rest).fold(0f32, |m, &v| if v > m { v } else { m })
 }
 
+/// The sum in f64, eight lanes at a time (lanes added in order, then the rest).
+fn sum_of(p: &[f32]) -> f64 {
+    let mut lanes = [0f64; 8];
+    let chunks = p.chunks_exact(8);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (l, &v) in lanes.iter_mut().zip(c) {
+            *l += v as f64;
+        }
+    }
+    lanes.iter().sum::<f64>() + rest.iter().map(|&v| v as f64).sum::<f64>()
+}
+
+/// Columns of the window an update sums at a time (`STRIP` floats of every source row a
+/// sample reads stay in the second-level cache while the rows below read them again).
+const STRIP: usize = 1024;
 /// Relative weight below which a cell no longer widens the window.
 const PRUNE_RELATIVE: f32 = 1e-12;
 /// Cell-sample products above which an update is split over the cores (about 1 ms of work).
@@ -48,28 +84,198 @@ struct Spread {
 }
 
 /// Probability over the probe's current cell.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Belief {
+    /// The map cell at the corner of belief cell (0, 0); a multiple of `scale`.
     x0: i32,
     y0: i32,
+    /// Map cells of the commanded moves a coarse grid has not applied yet (under half a
+    /// belief cell): the probe is `carry` further than its belief cell says.
+    carry: Cell,
+    /// Map cells per belief cell along x and y (a power of two; 1 = the map's cells).
+    scale: i32,
+    /// Most belief cells before the scale doubles.
+    budget: usize,
+    /// The finest scale the belief is kept at.
+    min_scale: i32,
     w: usize,
     h: usize,
     p: Vec<f32>,
+    /// The faces' shares on the coarse grids used so far (derived from the map).
+    cover: Vec<Coverage>,
+}
+
+impl PartialEq for Belief {
+    fn eq(&self, o: &Self) -> bool {
+        (self.x0, self.y0, self.carry, self.scale, self.budget, self.min_scale, self.w, self.h)
+            == (o.x0, o.y0, o.carry, o.scale, o.budget, o.min_scale, o.w, o.h)
+            && self.p == o.p
+    }
+}
+
+/// One face's share of every belief cell of a coarse grid aligned with the map (cell
+/// `(X, Y)` is map cells `[sX, sX + s) × [sY, sY + s)`), the outside at the face's fill.
+#[derive(Debug, Clone)]
+struct Coverage {
+    region: RegionId,
+    scale: i32,
+    w: usize,
+    h: usize,
+    fill: f32,
+    share: Vec<f32>,
+}
+
+impl Coverage {
+    fn new(map: &Map, region: RegionId, scale: i32) -> Self {
+        let set = &map.regions[region].cells;
+        let s = scale as usize;
+        let (w, h) = (map.width.div_ceil(s), map.height.div_ceil(s));
+        let mut share = vec![0f32; w * h];
+        let mut counts = Vec::new();
+        for (y, row) in share.chunks_mut(w.max(1)).enumerate() {
+            shares(set, 0, (y * s) as i32, w, s, &mut counts, row);
+        }
+        // Off the grid every bit reads as the set's fill value.
+        let fill = (set.bits_from(0, -1) & 1) as f32;
+        Coverage { region, scale, w, h, fill, share }
+    }
+
+    /// The shares of the `out.len()` cells from coarse cell `(x, y)`; false when all are 0.
+    fn row(&self, x: i32, y: i32, out: &mut [f32]) -> bool {
+        if y < 0 || y as usize >= self.h {
+            out.fill(self.fill);
+            return self.fill > 0.0;
+        }
+        let src = &self.share[y as usize * self.w..(y as usize + 1) * self.w];
+        let (a, b) =
+            ((-x).clamp(0, out.len() as i32) as usize, (self.w as i32 - x).clamp(0, out.len() as i32) as usize);
+        out[..a].fill(self.fill);
+        if a < b {
+            out[a..b].copy_from_slice(&src[(x + a as i32) as usize..(x + b as i32) as usize]);
+        }
+        out[b.max(a)..].fill(self.fill);
+        (self.fill > 0.0 && (a > 0 || b < out.len())) || out[a..b.max(a)].iter().any(|&v| v != 0.0)
+    }
+}
+
+/// Adds, for `n` belief cells of `s` map cells each starting at map cell `(x, y)`, how many
+/// of the `s` cells of row `y` lie in `set` (off the grid: its fill value).
+fn add_counts(set: &CellSet, x: i32, y: i32, n: usize, s: usize, out: &mut [u32]) {
+    if s >= 64 {
+        for (i, o) in out.iter_mut().enumerate().take(n) {
+            for k in 0..s / 64 {
+                *o += set.bits_from(x + (i * s + 64 * k) as i32, y).count_ones();
+            }
+        }
+        return;
+    }
+    let per = 64 / s;
+    let mask = (1u64 << s) - 1;
+    for (k, chunk) in out[..n].chunks_mut(per).enumerate() {
+        let word = set.bits_from(x + 64 * k as i32, y);
+        if word == 0 {
+            continue;
+        }
+        if word == u64::MAX {
+            chunk.iter_mut().for_each(|o| *o += s as u32);
+            continue;
+        }
+        for (g, o) in chunk.iter_mut().enumerate() {
+            *o += ((word >> (g * s)) & mask).count_ones();
+        }
+    }
+}
+
+/// The share of each of `n` belief cells (`s` × `s` map cells, the first at map cell
+/// `(x, y)`) that lies in `set`, into `out`; false when every share is 0.
+fn shares(set: &CellSet, x: i32, y: i32, n: usize, s: usize, counts: &mut Vec<u32>, out: &mut [f32]) -> bool {
+    if s == 1 {
+        let mut any = false;
+        for (k, chunk) in out[..n].chunks_mut(64).enumerate() {
+            let bits = set.bits_from(x + 64 * k as i32, y);
+            any |= bits != 0;
+            match bits {
+                0 => chunk.fill(0.0),
+                u64::MAX => chunk.fill(1.0),
+                _ => chunk.iter_mut().enumerate().for_each(|(j, o)| *o = ((bits >> j) & 1) as f32),
+            }
+        }
+        return any;
+    }
+    counts.clear();
+    counts.resize(n, 0);
+    for j in 0..s {
+        add_counts(set, x, y + j as i32, n, s, counts);
+    }
+    let area = (s * s) as f32;
+    let mut any = false;
+    for (o, &c) in out.iter_mut().zip(counts.iter()) {
+        any |= c != 0;
+        *o = c as f32 / area;
+    }
+    any
+}
+
+/// How fine a belief's grid may be and how many cells it may hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeliefGrid {
+    /// The finest scale (map cells per belief cell, a power of two).
+    pub min_scale: i32,
+    /// Most belief cells before the scale doubles.
+    pub max_cells: usize,
+}
+
+impl BeliefGrid {
+    /// Map cells, unbounded: the definition.
+    pub const EXACT: BeliefGrid = BeliefGrid { min_scale: 1, max_cells: usize::MAX };
+
+    /// For a map of `map_resolution_m`: belief cells no finer than `resolution_m` (the
+    /// largest power of two of map cells within it; 1 when the map is coarser), at most
+    /// `max_cells` of them.
+    pub fn new(map_resolution_m: f64, resolution_m: f64, max_cells: usize) -> Self {
+        let mut s = 1i32;
+        while s < 1 << 20 && (2 * s) as f64 * map_resolution_m <= resolution_m * (1.0 + 1e-9) {
+            s *= 2;
+        }
+        BeliefGrid { min_scale: s, max_cells }
+    }
+}
+
+/// The smallest power of two from `from` at which a `w` × `h` window (map cells) grown by
+/// `grow` map cells along each axis fits in `budget` cells.
+fn scale_for(w: usize, h: usize, grow: (usize, usize), budget: usize, from: i32) -> i32 {
+    let mut s = from.max(1) as usize;
+    while s < 1 << 20
+        && (w.div_ceil(s) + grow.0.div_ceil(s)).saturating_mul(h.div_ceil(s) + grow.1.div_ceil(s)) > budget
+    {
+        s *= 2;
+    }
+    s as i32
 }
 
 impl Belief {
-    /// Uniform over `cells` shifted by `delta`.
-    pub fn uniform(cells: &CellSet, delta: Cell) -> Option<Self> {
+    /// Uniform over `cells` shifted by `delta`, on the finest grid `grid` allows.
+    pub fn uniform(cells: &CellSet, delta: Cell, grid: BeliefGrid) -> Option<Self> {
+        let BeliefGrid { min_scale, max_cells: budget } = grid;
         let (ymin, ymax) = cells.row_span()?;
         let (mut xmin, mut xmax) = (i32::MAX, i32::MIN);
-        for (x, _) in cells.iter() {
-            xmin = xmin.min(x);
-            xmax = xmax.max(x);
+        for y in ymin..=ymax {
+            if let Some((a, b)) = cells.col_span_of_row(y) {
+                xmin = xmin.min(a);
+                xmax = xmax.max(b);
+            }
         }
-        let (w, h) = ((xmax - xmin + 1) as usize, ymax - ymin + 1);
-        let mut b = Belief { x0: xmin + delta.0, y0: ymin as i32 + delta.1, w, h, p: vec![0.0; w * h] };
-        for (x, y) in cells.iter() {
-            b.p[(y as usize - ymin) * w + (x - xmin) as usize] = 1.0;
+        let (fw, fh) = ((xmax - xmin + 1) as usize, ymax - ymin + 1);
+        let s = scale_for(fw + 1, fh + 1, (0, 0), budget, min_scale);
+        // The grid's corner: the window's, down to a multiple of the scale.
+        let (x0, y0) = ((xmin + delta.0).div_euclid(s) * s, (ymin as i32 + delta.1).div_euclid(s) * s);
+        let (w, h) = (((xmax + delta.0 - x0) / s + 1) as usize, ((ymax as i32 + delta.1 - y0) / s + 1) as usize);
+        let mut b =
+            Belief { x0, y0, carry: (0, 0), scale: s, budget, min_scale, w, h, p: vec![0.0; w * h], cover: Vec::new() };
+        let mut counts = Vec::new();
+        for (y, row) in b.p.chunks_mut(w).enumerate() {
+            let (sx, sy) = (x0 - delta.0, y0 - delta.1 + s * y as i32);
+            shares(cells, sx, sy, w, s as usize, &mut counts, row);
         }
         b.normalise();
         Some(b)
@@ -79,22 +285,27 @@ impl Belief {
     /// its distance from `centre` (the cell the initial guess is believed to be over),
     /// `sigma` cells. Weights are floored at [`PRIOR_FLOOR`] of the peak, so a placement far
     /// out keeps a little weight and the touches can still find it.
-    pub fn with_prior(cells: &CellSet, delta: Cell, centre: Cell, sigma: f64) -> Option<Self> {
-        let mut b = Belief::uniform(cells, delta)?;
+    /// On a coarse grid each belief cell is weighted at its centre.
+    pub fn with_prior(cells: &CellSet, delta: Cell, centre: Cell, sigma: f64, grid: BeliefGrid) -> Option<Self> {
+        let mut b = Belief::uniform(cells, delta, grid)?;
         let k = -0.5 / (sigma * sigma);
+        let (s, half) = (b.scale, (b.scale - 1) as f64 / 2.0);
         for (i, v) in b.p.iter_mut().enumerate() {
             if *v > 0.0 {
-                let (x, y) = (b.x0 - delta.0 + (i % b.w) as i32, b.y0 - delta.1 + (i / b.w) as i32);
-                let d2 = ((x - centre.0) as f64).powi(2) + ((y - centre.1) as f64).powi(2);
-                *v = ((k * d2).exp() as f32).max(PRIOR_FLOOR);
+                let x = (b.x0 - delta.0 + s * (i % b.w) as i32 - centre.0) as f64 + half;
+                let y = (b.y0 - delta.1 + s * (i / b.w) as i32 - centre.1) as f64 + half;
+                let wgt = ((k * (x.powi(2) + y.powi(2))).exp() as f32).max(PRIOR_FLOOR);
+                *v = if s == 1 { wgt } else { *v * wgt };
             }
         }
         b.normalise();
         Some(b)
     }
 
+    /// Scales to a total of 1 (the total summed row by row, each row by [`sum_of`]); the
+    /// total before.
     fn normalise(&mut self) -> f32 {
-        let s: f64 = self.p.iter().map(|&v| v as f64).sum();
+        let s: f64 = self.p.chunks(self.w.max(1)).map(sum_of).sum();
         if s > 0.0 {
             let k = (1.0 / s) as f32;
             self.p.iter_mut().for_each(|v| *v *= k);
@@ -121,41 +332,145 @@ impl Belief {
         out
     }
 
-    /// Moves by the commanded step `d` (cells) and conditions on landing on region `touched`.
-    /// Returns the total probability before normalising (0: every hypothesis eliminated).
+    /// The samples of a move by `d` (map cells) in whole cells of this belief's grid, and the
+    /// carry after it: the commanded step plus the carry so far, less the nominal sample's
+    /// whole cells (0 at scale 1).
+    fn grid_samples(&self, d: (f64, f64), sigma_d: f64, n_d: u32) -> (Vec<(Cell, f32)>, Cell) {
+        let samples = Self::displacement_samples(d, sigma_d, n_d);
+        let (s, c) = (self.scale, self.carry);
+        if s == 1 && c == (0, 0) {
+            return (samples, (0, 0));
+        }
+        let cells = |v: i32| (v as f64 / s as f64).round() as i32;
+        let total = (d.0.round() as i32 + c.0, d.1.round() as i32 + c.1);
+        let carry = (total.0 - s * cells(total.0), total.1 - s * cells(total.1));
+        let mut out: Vec<(Cell, f32)> = Vec::with_capacity(samples.len());
+        for ((dx, dy), w) in samples {
+            let k = (cells(dx + c.0 - carry.0), cells(dy + c.1 - carry.1));
+            match out.iter_mut().find(|(k0, _)| *k0 == k) {
+                Some((_, w0)) => *w0 += w,
+                None => out.push((k, w)),
+            }
+        }
+        (out, carry)
+    }
+
+    /// The coverage of face `region` on this belief's grid, built the first time.
+    fn coverage(&mut self, map: &Map, region: RegionId) -> usize {
+        let s = self.scale;
+        match self.cover.iter().position(|c| c.region == region && c.scale == s) {
+            Some(i) => i,
+            None => {
+                self.cover.push(Coverage::new(map, region, s));
+                self.cover.len() - 1
+            }
+        }
+    }
+
+    /// Merges or splits cells until a move by `d` keeps the window within the budget (and
+    /// the grid is as fine as that allows, with room to spare).
+    fn rescale_for(&mut self, d: (f64, f64), sigma_d: f64) {
+        let reach = |v: f64| (2.0 * 2.45 * sigma_d * v.abs()).ceil() as usize + 2;
+        let grow = (reach(d.0), reach(d.1));
+        let fits = |b: &Belief, s: i32, budget: usize| {
+            let (fw, fh) = (b.w * b.scale as usize, b.h * b.scale as usize);
+            scale_for(fw, fh, grow, budget, 1) <= s
+        };
+        while !fits(self, self.scale, self.budget) && self.scale < 1 << 20 {
+            self.coarsen();
+        }
+        while self.scale > self.min_scale && fits(self, self.scale / 2, self.budget / 4) {
+            self.refine();
+        }
+    }
+
+    /// Twice the scale: each 2×2 block of cells becomes one, with their mass (the grid's
+    /// corner moving down to a multiple of the new scale).
+    fn coarsen(&mut self) {
+        let s2 = self.scale * 2;
+        let (x0, y0) = (self.x0.div_euclid(s2) * s2, self.y0.div_euclid(s2) * s2);
+        let (ox, oy) = (((self.x0 - x0) / self.scale) as usize, ((self.y0 - y0) / self.scale) as usize);
+        let (w, h) = ((self.w + ox).div_ceil(2), (self.h + oy).div_ceil(2));
+        let mut p = vec![0f32; w * h];
+        for (y, row) in self.p.chunks(self.w).enumerate() {
+            let out = &mut p[((y + oy) / 2) * w..((y + oy) / 2 + 1) * w];
+            for (x, &v) in row.iter().enumerate() {
+                out[(x + ox) / 2] += v;
+            }
+        }
+        (self.x0, self.y0, self.scale, self.w, self.h, self.p) = (x0, y0, s2, w, h, p);
+    }
+
+    /// Half the scale: each cell becomes four, sharing its mass.
+    fn refine(&mut self) {
+        let (w, h) = (self.w * 2, self.h * 2);
+        let mut p = Vec::with_capacity(w * h);
+        for row in self.p.chunks(self.w) {
+            let start = p.len();
+            p.extend(row.iter().flat_map(|&v| [0.25 * v, 0.25 * v]));
+            p.extend_from_within(start..start + w);
+        }
+        (self.scale, self.w, self.h, self.p) = (self.scale / 2, w, h, p);
+    }
+
+    /// Moves by the commanded step `d` (map cells) and conditions on landing on region
+    /// `touched`. Returns the total probability before normalising (0: every hypothesis
+    /// eliminated).
     ///
     /// Row by row: every sample's share of one output row is added while the row is in
     /// cache, the row is conditioned on the face, and rows the face does not reach are left
-    /// at zero unread. Each cell gets the same sums in the same order as the sample-by-sample
-    /// pass ([`Belief::move_and_observe_plain`]), so the belief is bit-identical; large
-    /// windows are split over the machine's cores by rows (independent, so the result does
-    /// not depend on the split).
+    /// at zero unread. At scale 1 each cell gets the same sums in the same order as the
+    /// sample-by-sample pass ([`Belief::move_and_observe_plain`]), so the belief is
+    /// bit-identical; large windows are split over the machine's cores by rows
+    /// (independent, so the result does not depend on the split).
     pub fn move_and_observe(&mut self, map: &Map, d: (f64, f64), sigma_d: f64, n_d: u32, touched: RegionId) -> f32 {
-        let samples = Self::displacement_samples(d, sigma_d, n_d);
+        self.rescale_for(d, sigma_d);
+        let (samples, carry) = self.grid_samples(d, sigma_d, n_d);
         let Spread { dxmin, dymin, nx0, ny0, nw, nh } = self.spread(&samples);
+        let s = self.scale as usize;
+        let cover = if s > 1 { Some(self.coverage(map, touched)) } else { None };
         let region = &map.regions[touched].cells;
         let mut next = vec![0f32; nw * nh];
         let src = &*self;
         let fill = |rows: &mut [f32], first: usize| {
-            for (i, row) in rows.chunks_mut(nw).enumerate() {
-                let y = first + i;
-                let cy = ny0 + y as i32;
-                let words: Vec<u64> = (0..nw.div_ceil(64)).map(|k| region.bits_from(nx0 + 64 * k as i32, cy)).collect();
-                if words.iter().all(|&w| w == 0) {
-                    continue;
-                }
-                for &((dx, dy), wgt) in &samples {
-                    let oy = (dy - dymin) as usize;
-                    let Some(sy) = y.checked_sub(oy).filter(|&sy| sy < src.h) else { continue };
-                    let ox = (dx - dxmin) as usize;
-                    let from = &src.p[sy * src.w..(sy + 1) * src.w];
-                    for (a, &b) in row[ox..ox + src.w].iter_mut().zip(from) {
-                        *a += wgt * b;
+            // Each row first holds its cells' shares of the face; rows with none stay 0.
+            let mut counts = Vec::new();
+            let live: Vec<bool> = rows
+                .chunks_mut(nw)
+                .enumerate()
+                .map(|(i, row)| match cover {
+                    Some(k) => src.cover[k].row(nx0 / s as i32, ny0 / s as i32 + (first + i) as i32, row),
+                    None => shares(region, nx0, ny0 + ((first + i) * s) as i32, nw, s, &mut counts, row),
+                })
+                .collect();
+            // Strip by strip, so the source rows a strip reads stay in cache between the
+            // output rows that read them again.
+            let mut acc = [0f32; STRIP];
+            for x0 in (0..nw).step_by(STRIP) {
+                let x1 = (x0 + STRIP).min(nw);
+                for (i, row) in rows.chunks_mut(nw).enumerate() {
+                    let out = &mut row[x0..x1];
+                    if !live[i] || out.iter().all(|&v| v == 0.0) {
+                        continue;
                     }
-                }
-                for (chunk, bits) in row.chunks_mut(64).zip(&words) {
-                    for (j, v) in chunk.iter_mut().enumerate() {
-                        *v *= ((bits >> j) & 1) as f32;
+                    let y = first + i;
+                    let acc = &mut acc[..x1 - x0];
+                    acc.fill(0.0);
+                    for &((dx, dy), wgt) in &samples {
+                        let oy = (dy - dymin) as usize;
+                        let Some(sy) = y.checked_sub(oy).filter(|&sy| sy < src.h) else { continue };
+                        let ox = (dx - dxmin) as usize;
+                        let (a, b) = (x0.max(ox), x1.min(ox + src.w));
+                        if a >= b {
+                            continue;
+                        }
+                        let from = &src.p[sy * src.w + a - ox..sy * src.w + b - ox];
+                        for (t, &v) in acc[a - x0..b - x0].iter_mut().zip(from) {
+                            *t += wgt * v;
+                        }
+                    }
+                    for (o, &t) in out.iter_mut().zip(acc.iter()) {
+                        *o *= t;
                     }
                 }
             }
@@ -174,11 +489,13 @@ impl Belief {
                 }
             });
         }
+        self.carry = carry;
         self.replace(nx0, ny0, nw, nh, next)
     }
 
     /// [`Belief::move_and_observe`] sample by sample over the whole window: the definition,
-    /// kept as the reference the fast pass is tested against.
+    /// kept as the reference the fast pass is tested against. Map cells only: the belief
+    /// must be at scale 1 (as it is while it fits its budget), and it is never rescaled.
     pub fn move_and_observe_plain(
         &mut self,
         map: &Map,
@@ -188,6 +505,7 @@ impl Belief {
         touched: RegionId,
     ) -> f32 {
         let samples = Self::displacement_samples(d, sigma_d, n_d);
+        debug_assert!(self.scale == 1 && self.carry == (0, 0), "the plain update is on map cells only");
         let Spread { dxmin, dymin, nx0, ny0, nw, nh } = self.spread(&samples);
         let mut next = vec![0f32; nw * nh];
         for &((dx, dy), wgt) in &samples {
@@ -215,15 +533,15 @@ impl Belief {
         self.replace(nx0, ny0, nw, nh, next)
     }
 
-    /// The window a move by `samples` spreads the belief over.
+    /// The window a move by `samples` (grid cells) spreads the belief over.
     fn spread(&self, samples: &[(Cell, f32)]) -> Spread {
         let (dxmin, dxmax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.0), a.1.max(c.0)));
         let (dymin, dymax) = samples.iter().fold((i32::MAX, i32::MIN), |a, (c, _)| (a.0.min(c.1), a.1.max(c.1)));
         Spread {
             dxmin,
             dymin,
-            nx0: self.x0 + dxmin,
-            ny0: self.y0 + dymin,
+            nx0: self.x0 + dxmin * self.scale,
+            ny0: self.y0 + dymin * self.scale,
             nw: self.w + (dxmax - dxmin) as usize,
             nh: self.h + (dymax - dymin) as usize,
         }
@@ -231,7 +549,7 @@ impl Belief {
 
     /// Takes the moved and conditioned window, normalised and cropped; the mass before.
     fn replace(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>) -> f32 {
-        *self = Belief { x0, y0, w, h, p };
+        (self.x0, self.y0, self.w, self.h, self.p) = (x0, y0, w, h, p);
         let mass = self.normalise();
         if mass > 0.0 {
             self.crop();
@@ -239,22 +557,30 @@ impl Belief {
         mass
     }
 
-    /// Shrinks the window to the cells that still carry weight.
+    /// Shrinks the window to the cells that still carry weight: the rows whose largest
+    /// value is above the floor, and in them the columns from the first such cell of any row
+    /// to the last (each row scanned from its ends only).
     fn crop(&mut self) {
-        let max = self.p.iter().cloned().fold(0.0f32, f32::max);
-        let floor = max * PRUNE_RELATIVE;
-        let (mut xmin, mut xmax, mut ymin, mut ymax) = (usize::MAX, 0, usize::MAX, 0);
-        for y in 0..self.h {
-            for x in 0..self.w {
-                if self.p[y * self.w + x] > floor {
-                    xmin = xmin.min(x);
-                    xmax = xmax.max(x);
-                    ymin = ymin.min(y);
-                    ymax = ymax.max(y);
-                }
+        let row_max: Vec<f32> = self.p.chunks(self.w).map(max_of).collect();
+        let floor = max_of(&row_max) * PRUNE_RELATIVE;
+        let Some(ymin) = row_max.iter().position(|&m| m > floor) else { return };
+        let ymax = row_max.iter().rposition(|&m| m > floor).unwrap_or(ymin);
+        let (mut xmin, mut xmax) = (usize::MAX, 0);
+        for (y, row) in self.p.chunks(self.w).enumerate().take(ymax + 1).skip(ymin) {
+            if row_max[y] <= floor {
+                continue;
+            }
+            if let Some(a) = row[..xmin.min(self.w)].iter().position(|&v| v > floor) {
+                xmin = a;
+            }
+            if let Some(b) = row[xmax..].iter().rposition(|&v| v > floor) {
+                xmax += b;
             }
         }
         if xmin == usize::MAX {
+            return;
+        }
+        if (xmin, ymin, xmax + 1, ymax + 1) == (0, 0, self.w, self.h) {
             return;
         }
         let (w, h) = (xmax - xmin + 1, ymax - ymin + 1);
@@ -262,47 +588,71 @@ impl Belief {
         for y in ymin..=ymax {
             p.extend_from_slice(&self.p[y * self.w + xmin..y * self.w + xmax + 1]);
         }
-        *self = Belief { x0: self.x0 + xmin as i32, y0: self.y0 + ymin as i32, w, h, p };
+        let s = self.scale;
+        (self.x0, self.y0, self.w, self.h, self.p) = (self.x0 + s * xmin as i32, self.y0 + s * ymin as i32, w, h, p);
     }
 
     /// p_e: the most probable current cell. Row by row, the centroid of the tied cells summed
     /// in integers (exactly the cell-by-cell f64 sum: every partial sum is an integer
     /// below 2⁵³), the nearest tied cell then by a second pass only when the centroid's own
-    /// cell is not tied (ties in distance: the first in row order).
+    /// cell is not tied (ties in distance: the first in row order). On a coarse grid, the map
+    /// cell at the centre of the most probable belief cell.
     pub fn estimate(&self) -> Option<Cell> {
-        let max = max_of(&self.p);
+        let s = self.scale;
+        // Grid coordinates: map cells at scale 1, belief cells from the window's corner else.
+        let (bx, by) = if s == 1 { (self.x0, self.y0) } else { (0, 0) };
+        let at = |c: Cell| -> f32 {
+            let (x, y) = (c.0 - bx, c.1 - by);
+            if x < 0 || y < 0 || x as usize >= self.w || y as usize >= self.h {
+                return 0.0;
+            }
+            self.p[y as usize * self.w + x as usize]
+        };
+        let row_max: Vec<f32> = self.p.chunks(self.w).map(max_of).collect();
+        let max = max_of(&row_max);
         if max <= 0.0 {
             return None;
         }
         let tie = max * (1.0 - TIE_RELATIVE);
         let (mut sx, mut sy, mut n) = (0i64, 0i64, 0i64);
         for (y, row) in self.p.chunks(self.w).enumerate() {
+            if row_max[y] < tie {
+                continue;
+            }
             let (mut row_x, mut row_n) = (0i64, 0i64);
             for (x, &v) in row.iter().enumerate() {
                 let hit = i64::from(v >= tie);
                 row_x += hit * x as i64;
                 row_n += hit;
             }
-            sx += row_x + row_n * i64::from(self.x0);
-            sy += row_n * (y as i64 + i64::from(self.y0));
+            sx += row_x + row_n * i64::from(bx);
+            sy += row_n * (y as i64 + i64::from(by));
             n += row_n;
         }
         let c = (sx as f64 / n as f64, sy as f64 / n as f64);
+        let c0 = self.carry;
+        let to_map = |g: Cell| {
+            if s == 1 {
+                (g.0 + c0.0, g.1 + c0.1)
+            } else {
+                (self.x0 + s * g.0 + s / 2 + c0.0, self.y0 + s * g.1 + s / 2 + c0.1)
+            }
+        };
         // As Algorithm 1's GetPoint: the centroid itself when it is one of the tied cells.
         let rc = (c.0.round() as i32, c.1.round() as i32);
-        if self.prob(rc) >= tie {
-            return Some(rc);
+        if at(rc) >= tie {
+            return Some(to_map(rc));
         }
         let mut best: Option<(f64, Cell)> = None;
         for (y, row) in self.p.chunks(self.w).enumerate() {
-            let cy = self.y0 + y as i32;
+            let cy = by + y as i32;
             let dy2 = (cy as f64 - c.1).powi(2);
-            if best.is_some_and(|(d, _)| dy2 > d) {
+            if row_max[y] < tie || best.is_some_and(|(d, _)| dy2 > d) {
                 continue;
             }
             for (x, &v) in row.iter().enumerate() {
                 if v >= tie {
-                    let cell = (self.x0 + x as i32, cy);
+                    let cell = (bx + x as i32, cy);
                     let d = (cell.0 as f64 - c.0).powi(2) + dy2;
                     if best.is_none_or(|(bd, _)| d < bd) {
                         best = Some((d, cell));
@@ -310,28 +660,44 @@ impl Belief {
                 }
             }
         }
-        best.map(|(_, cell)| cell)
+        best.map(|(_, cell)| to_map(cell))
     }
 
-    /// Cells that still carry weight (the support of S_s).
+    /// Map cells that still carry weight (the support of S_s; a belief cell counts for its
+    /// `scale²` map cells).
     pub fn support_cells(&self) -> usize {
         let max = self.p.iter().cloned().fold(0.0f32, f32::max);
         let floor = max * PRUNE_RELATIVE;
-        self.p.iter().filter(|&&v| v > floor && v > 0.0).count()
+        let s = self.scale as usize;
+        self.p.iter().filter(|&&v| v > floor && v > 0.0).count() * s * s
     }
 
-    /// Probability of a current cell.
+    /// Probability of the probe being in map cell `c` (a belief cell's mass shared evenly
+    /// among its map cells).
     pub fn prob(&self, c: Cell) -> f32 {
-        let (x, y) = (c.0 - self.x0, c.1 - self.y0);
+        let s = self.scale;
+        let (x, y) = ((c.0 - self.carry.0 - self.x0).div_euclid(s), (c.1 - self.carry.1 - self.y0).div_euclid(s));
         if x < 0 || y < 0 || x as usize >= self.w || y as usize >= self.h {
             return 0.0;
         }
-        self.p[y as usize * self.w + x as usize]
+        let v = self.p[y as usize * self.w + x as usize];
+        if s == 1 {
+            v
+        } else {
+            v / (s * s) as f32
+        }
     }
 
-    /// Window origin and size (cells), for plots.
+    /// Window origin and size in map cells, for plots.
     pub fn window(&self) -> (Cell, usize, usize) {
-        ((self.x0, self.y0), self.w, self.h)
+        let s = self.scale as usize;
+        ((self.x0 + self.carry.0, self.y0 + self.carry.1), self.w * s, self.h * s)
+    }
+
+    /// The belief's own grid: the map cell at its corner, map cells per belief cell, its
+    /// width and height in belief cells and their probabilities, row by row.
+    pub fn grid(&self) -> (Cell, usize, usize, usize, &[f32]) {
+        ((self.x0 + self.carry.0, self.y0 + self.carry.1), self.scale as usize, self.w, self.h, &self.p)
     }
 }
 
@@ -373,7 +739,7 @@ mod tests {
         for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
             let map = Map::load(root.join(format!("{name}.yaml"))).unwrap();
             for start in 0..map.regions.len() {
-                let Some(b0) = Belief::uniform(&map.regions[start].cells, (0, 0)) else { continue };
+                let Some(b0) = Belief::uniform(&map.regions[start].cells, (0, 0), BeliefGrid::EXACT) else { continue };
                 for case in 0..6 {
                     let mut fast = b0.clone();
                     let mut plain = b0.clone();
@@ -388,6 +754,105 @@ mod tests {
                         if a <= 0.0 {
                             break;
                         }
+                    }
+                }
+            }
+        }
+    }
+
+    /// On a coarse grid every displacement sample lands within half a belief cell of where
+    /// it would on the map's cells, the carry holding the rest, over a chain of moves (no
+    /// drift: the nominal step is exact).
+    #[test]
+    fn coarse_moves_keep_each_sample_within_half_a_cell() {
+        let map = Map::load(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml")).unwrap();
+        let mut rng = crate::rng::Rng::new(3);
+        for s in [2, 4, 8, 16] {
+            let grid = BeliefGrid { min_scale: s, max_cells: usize::MAX };
+            let mut b = Belief::uniform(&map.regions[map.goal].cells, (0, 0), grid).unwrap();
+            assert_eq!(b.scale, s);
+            assert_eq!((b.x0 % s, b.y0 % s), (0, 0), "the grid is aligned with the map");
+            let (mut commanded, mut applied) = ((0i64, 0i64), (0i64, 0i64));
+            for k in 0..30 {
+                let d = (rng.range(-90.0, 90.0), rng.range(-90.0, 90.0));
+                let (sigma, n) = (rng.range(0.0, 0.3), 1 + rng.below(25) as u32);
+                let (fine, c0) = (Belief::displacement_samples(d, sigma, n), b.carry);
+                let (coarse, c1) = b.grid_samples(d, sigma, n);
+                let total: f32 = coarse.iter().map(|(_, w)| w).sum();
+                assert!((total - 1.0).abs() < 1e-5, "scale {s} move {k}: weights sum to {total}");
+                for ((dx, dy), _) in &fine {
+                    let best = coarse
+                        .iter()
+                        .map(|((kx, ky), _)| (s * kx + c1.0 - dx - c0.0).abs().max((s * ky + c1.1 - dy - c0.1).abs()))
+                        .min()
+                        .unwrap();
+                    assert!(best <= s / 2, "scale {s} move {k}: sample ({dx}, {dy}) is {best} cells off");
+                }
+                assert!(c1.0.abs() <= s / 2 && c1.1.abs() <= s / 2, "scale {s} move {k}: carry {c1:?}");
+                b.carry = c1;
+                commanded = (commanded.0 + d.0.round() as i64, commanded.1 + d.1.round() as i64);
+                let nominal = (d.0.round() as i32 + c0.0 - c1.0, d.1.round() as i32 + c0.1 - c1.1);
+                applied = (applied.0 + nominal.0 as i64, applied.1 + nominal.1 as i64);
+                assert_eq!((nominal.0 % s, nominal.1 % s), (0, 0), "scale {s} move {k}: whole cells");
+            }
+            let c = b.carry;
+            assert_eq!((applied.0 + c.0 as i64, applied.1 + c.1 as i64), commanded, "scale {s}: no drift");
+        }
+    }
+
+    /// Merging and splitting cells keep the mass and the grid aligned, and a single peak's
+    /// estimate stays in the peak's cell.
+    #[test]
+    fn coarsening_and_refining_keep_mass_and_the_peak() {
+        let map = Map::load(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml")).unwrap();
+        let b0 = Belief::uniform(&map.regions[map.goal].cells, (-37, 11), BeliefGrid::EXACT).unwrap();
+        let mut rng = crate::rng::Rng::new(4);
+        for case in 0..20 {
+            let mut b = b0.clone();
+            let peak = (b.x0 + rng.below(b.w) as i32, b.y0 + rng.below(b.h) as i32);
+            b.p.iter_mut().for_each(|v| *v *= 0.5);
+            let i = (peak.1 - b.y0) as usize * b.w + (peak.0 - b.x0) as usize;
+            b.p[i] = 1.0;
+            b.normalise();
+            let mass = |b: &Belief| b.p.iter().map(|&v| v as f64).sum::<f64>();
+            for step in 0..4 {
+                b.coarsen();
+                let s = b.scale;
+                assert_eq!((b.x0.rem_euclid(s), b.y0.rem_euclid(s)), (0, 0), "case {case} step {step}");
+                assert!((mass(&b) - 1.0).abs() < 1e-5, "case {case} step {step}: mass {}", mass(&b));
+                let e = b.estimate().unwrap();
+                assert!((e.0 - peak.0).abs() < s && (e.1 - peak.1).abs() < s, "case {case}: {e:?} vs {peak:?} at {s}");
+                assert!(b.prob(peak) > 0.0);
+            }
+            while b.scale > 1 {
+                b.refine();
+                assert!((mass(&b) - 1.0).abs() < 1e-5, "case {case}: mass after refining");
+            }
+            assert!(b.support_cells() >= b0.support_cells());
+        }
+    }
+
+    /// A face's cached coverage on an aligned coarse grid reads as its shares counted from
+    /// the map's bits, on and off the map, at every scale.
+    #[test]
+    fn cached_coverage_is_the_counted_shares() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        let mut rng = crate::rng::Rng::new(8);
+        for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
+            let map = Map::load(root.join(format!("{name}.yaml"))).unwrap();
+            for region in 0..map.regions.len() {
+                for s in [2usize, 4, 8, 64, 128] {
+                    let cov = Coverage::new(&map, region, s as i32);
+                    for _ in 0..40 {
+                        let n = 1 + rng.below(600 / s + 3);
+                        let x = rng.below(2 * map.width / s + 8) as i32 - (map.width / s) as i32 - 4;
+                        let y = rng.below(2 * map.height / s + 8) as i32 - (map.height / s) as i32 - 4;
+                        let (mut a, mut b, mut counts) = (vec![9f32; n], vec![7f32; n], Vec::new());
+                        let any_a = cov.row(x, y, &mut a);
+                        let any_b =
+                            shares(&map.regions[region].cells, x * s as i32, y * s as i32, n, s, &mut counts, &mut b);
+                        assert_eq!(a, b, "{name} region {region} scale {s} at ({x}, {y}) n {n}");
+                        assert_eq!(any_a, any_b, "{name} region {region} scale {s} at ({x}, {y}) n {n}");
                     }
                 }
             }
@@ -416,7 +881,18 @@ mod tests {
                     }
                 })
                 .collect();
-            let b = Belief { x0, y0, w, h, p };
+            let b = Belief {
+                x0,
+                y0,
+                carry: (0, 0),
+                scale: 1,
+                budget: usize::MAX,
+                min_scale: 1,
+                w,
+                h,
+                p,
+                cover: Vec::new(),
+            };
             assert_eq!(b.estimate(), estimate_cell_by_cell(&b), "case {case}: {w}x{h} at ({x0}, {y0})");
         }
     }

@@ -102,12 +102,13 @@ pub(super) fn promote_belief(
     belief: &mut Option<Belief>,
     at: Cell,
     prior: Option<(Cell, f64)>,
+    grid: BeliefGrid,
 ) {
     if let Some(h) = hyps {
         if h.is_resolved() {
             *belief = match prior {
-                Some((centre, sigma)) => Belief::with_prior(&h.list[0].cells, at, centre, sigma),
-                None => Belief::uniform(&h.list[0].cells, at),
+                Some((centre, sigma)) => Belief::with_prior(&h.list[0].cells, at, centre, sigma, grid),
+                None => Belief::uniform(&h.list[0].cells, at, grid),
             };
         }
     }

@@ -20,7 +20,7 @@ pub mod informed;
 mod params;
 mod sweep;
 
-pub use belief::Belief;
+pub use belief::{Belief, BeliefGrid};
 pub use choice::paper_point;
 use choice::{choose, promote_belief, Mode, Next};
 pub use hypotheses::{Hypotheses, Hypothesis};
@@ -439,7 +439,7 @@ impl Search {
             }
             Mode::Probabilistic { hyps: h, belief } => {
                 *h = hyps;
-                promote_belief(h, belief, (0, 0), prior);
+                promote_belief(h, belief, (0, 0), prior, self.params.belief_grid(map.resolution_m));
             }
         }
     }
@@ -479,7 +479,7 @@ impl Search {
                     if let Some(h) = hyps {
                         h.observe(&map, delta, z);
                     }
-                    promote_belief(hyps, belief, delta, prior);
+                    promote_belief(hyps, belief, delta, prior, params.belief_grid(map.resolution_m));
                 }
             },
             Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {

@@ -125,7 +125,15 @@ pub struct SearchParams {
     /// Once a touch finds the goal region, keep touching until the goal point is located to
     /// this (m), in the deterministic modes ([`super::centring`]); 0 = stop at that touch.
     pub hole_tolerance_m: f64,
+    /// `probabilistic`: the belief's cells are no finer than this (m; a power of two of the
+    /// map's cells, the map's own when it is coarser), [`super::Belief`].
+    pub belief_resolution_m: f64,
+    /// `probabilistic`: most cells the belief holds before its grid coarsens.
+    pub belief_max_cells: usize,
 }
+
+/// The belief's default budget (cells).
+pub const BELIEF_MAX_CELLS: usize = 1 << 23;
 
 impl Default for SearchParams {
     fn default() -> Self {
@@ -140,6 +148,8 @@ impl Default for SearchParams {
             spiral: SpiralParams::default(),
             random_grid_m: 0.0002,
             hole_tolerance_m: 0.0,
+            belief_resolution_m: 1e-4,
+            belief_max_cells: BELIEF_MAX_CELLS,
         }
     }
 }
@@ -163,6 +173,11 @@ pub mod tunable {
 }
 
 impl SearchParams {
+    /// The probabilistic belief's grid on a map of `map_resolution_m`.
+    pub fn belief_grid(&self, map_resolution_m: f64) -> super::BeliefGrid {
+        super::BeliefGrid::new(map_resolution_m, self.belief_resolution_m, self.belief_max_cells)
+    }
+
     /// Checks every range; the first violation is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         use tunable::*;
@@ -179,6 +194,13 @@ impl SearchParams {
         MAX_RADIUS.real(self.spiral.max_radius_m)?;
         RANDOM_GRID.real(self.random_grid_m)?;
         HOLE_TOLERANCE.real(self.hole_tolerance_m)?;
+        if !(self.belief_resolution_m.is_finite() && self.belief_resolution_m >= 0.0) || self.belief_max_cells < 1024 {
+            let reason = format!(
+                "need a finite resolution ≥ 0 m and at least 1024 cells, got {} m and {} cells",
+                self.belief_resolution_m, self.belief_max_cells
+            );
+            return Err(ParamError { name: "belief", reason });
+        }
         Ok(())
     }
 }

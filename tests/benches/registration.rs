@@ -5,7 +5,7 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
 use touch_locator::map::Map;
-use touch_locator::registration::{informed, Belief, Hypotheses, InformedParams};
+use touch_locator::registration::{informed, Belief, BeliefGrid, Hypotheses, InformedParams};
 use touch_locator::rng::Rng;
 
 fn audio_socket() -> Map {
@@ -23,7 +23,7 @@ fn benches(c: &mut Criterion) {
         b.iter_batched(|| first.clone(), |mut h| h.observe(&map, (-60, 35), housing), BatchSize::SmallInput)
     });
 
-    let belief = Belief::uniform(&first.list[0].cells, (0, 0)).expect("non-empty");
+    let belief = Belief::uniform(&first.list[0].cells, (0, 0), BeliefGrid::EXACT).expect("non-empty");
     let housing_id = map.classify_height(housing).expect("housing face");
     c.bench_function("probabilistic update N_d=20 (400x400, S_s = table)", |b| {
         b.iter_batched(

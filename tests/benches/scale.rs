@@ -1,8 +1,9 @@
 //! How the registration core's cost grows with the map (issue 16): the audio_socket map drawn
 //! at 400², 1600² and 4096² cells (the same 40 mm square at 0.1, 0.025 and 0.00977 mm per
 //! cell, generated from maps/audio_socket.yaml, no large file in git). For each size: load,
-//! one deterministic update, one probabilistic update (σ_d = 0.2, N_d = 20), one `informed` decision and
-//! one `probabilistic` decision (the belief's estimate), from the largest candidate set (a
+//! one deterministic update, one probabilistic update (σ_d = 0.2, N_d = 20; on the search's
+//! belief grid, and on the map's own cells), one `informed` decision and one `probabilistic`
+//! decision (the belief's estimate), from the largest candidate set (a
 //! first touch on the table); then the process's peak RSS so far (VmHWM: sizes run smallest
 //! first, so each figure is that size's peak).
 //!     cargo bench --bench scale
@@ -11,7 +12,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
 use std::time::Duration;
 use touch_locator::map::Map;
-use touch_locator::registration::{informed, Belief, Hypotheses, InformedParams};
+use touch_locator::registration::{informed, Belief, BeliefGrid, Hypotheses, InformedParams, SearchParams};
 use touch_locator::rng::Rng;
 
 const SIDE_M: f64 = 0.04;
@@ -47,15 +48,25 @@ fn benches(c: &mut Criterion) {
         group.bench_function("deterministic update", |b| {
             b.iter_batched(|| first.clone(), |mut h| h.observe(&map, delta, housing), BatchSize::LargeInput)
         });
-        let belief = Belief::uniform(&first.list[0].cells, (0, 0)).expect("non-empty");
+        // The belief on the grid the search uses (0.1 mm cells at most, 8 M of them), and on
+        // the map's own cells for comparison.
+        let grid = SearchParams::default().belief_grid(map.resolution_m);
+        let belief = Belief::uniform(&first.list[0].cells, (0, 0), grid).expect("non-empty");
+        let exact = Belief::uniform(&first.list[0].cells, (0, 0), BeliefGrid::EXACT).expect("non-empty");
         let housing_id = map.classify_height(housing).expect("housing face");
-        group.bench_function("probabilistic update N_d=20", |b| {
-            b.iter_batched(
-                || belief.clone(),
-                |mut p| p.move_and_observe(&map, (delta.0 as f64, delta.1 as f64), 0.2, 20, housing_id),
-                BatchSize::LargeInput,
-            )
-        });
+        for (name, b0) in [("probabilistic update N_d=20", &belief), ("probabilistic update N_d=20, map cells", &exact)]
+        {
+            if side == 400 && name.ends_with("map cells") {
+                continue; // the same grid at 400²
+            }
+            group.bench_function(name, |b| {
+                b.iter_batched(
+                    || b0.clone(),
+                    |mut p| p.move_and_observe(&map, (delta.0 as f64, delta.1 as f64), 0.2, 20, housing_id),
+                    BatchSize::LargeInput,
+                )
+            });
+        }
         let params = InformedParams::default();
         group.bench_function("informed decision", |b| {
             let mut rng = Rng::new(1);
