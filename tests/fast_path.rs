@@ -1,5 +1,5 @@
 //! The sparse shift paths of `CellSet` (issue 16's acceleration) change no answer: on every
-//! bundled map, every strategy in the known, unknown-height and noisy scenarios gives the
+//! bundled map, every strategy in the known, unknown-height, noisy and prior scenarios gives the
 //! same outcome and the same touches per trial with them as with the plain word-by-word
 //! paths. One test in its own binary: the switch is process-wide.
 
@@ -14,8 +14,8 @@ const TRIALS: u64 = 6;
 fn sparse_and_plain_shift_paths_give_the_same_searches() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
     let scenarios: Vec<_> =
-        scenarios().into_iter().filter(|s| ["known", "unknown", "noisy"].contains(&s.name)).collect();
-    assert_eq!(scenarios.len(), 3);
+        scenarios().into_iter().filter(|s| ["known", "unknown", "noisy", "prior_2mm"].contains(&s.name)).collect();
+    assert_eq!(scenarios.len(), 4);
     let mut compared = 0;
     for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
         let map = Arc::new(Map::load(root.join(format!("{name}.yaml"))).unwrap());
@@ -41,5 +41,5 @@ fn sparse_and_plain_shift_paths_give_the_same_searches() {
         }
     }
     set_sparse_shifts(true);
-    assert_eq!(compared, 3 * 3 * StrategyKind::ALL.len() * TRIALS as usize);
+    assert_eq!(compared, 3 * 4 * StrategyKind::ALL.len() * TRIALS as usize);
 }

@@ -114,6 +114,22 @@ impl CellSet {
         self.words[y * self.words_per_row + x / 64] |= 1 << (x % 64);
     }
 
+    /// Adds the cells `x0..=x1` of row `y`, clipped to the grid.
+    pub fn insert_span(&mut self, y: usize, x0: i64, x1: i64) {
+        let (a, b) = (x0.max(0), x1.min(self.width as i64 - 1));
+        if y >= self.height || a > b {
+            return;
+        }
+        self.spans = None;
+        let (a, b) = (a as usize, b as usize);
+        let row = &mut self.words[y * self.words_per_row..(y + 1) * self.words_per_row];
+        for (w, word) in row.iter_mut().enumerate().take(b / 64 + 1).skip(a / 64) {
+            let lo = if w == a / 64 { a % 64 } else { 0 };
+            let hi = if w == b / 64 { b % 64 } else { 63 };
+            *word |= (!0u64 >> (63 - (hi - lo))) << lo;
+        }
+    }
+
     /// Whether the (possibly off-grid) cell is in the set.
     pub fn contains(&self, cell: Cell) -> bool {
         let (x, y) = cell;
@@ -239,8 +255,13 @@ impl CellSet {
         let wpr = self.words_per_row;
         let mut n = 0;
         for (y, row) in self.words.chunks(wpr).enumerate() {
+            // An indexed set's own span bounds the words too (a small set on a big grid).
+            let (a, b) = self.spans.as_ref().map_or((0, wpr - 1), |s| (s[y].0 as usize, s[y].1 as usize));
+            if a > b {
+                continue;
+            }
             let Some(lane) = ShiftLane::new(region, y as i64 + shift.1 as i64, shift.0) else { continue };
-            let (lo, hi) = lane.span;
+            let (lo, hi) = (lane.span.0.max(a), lane.span.1.min(b));
             for (w, &word) in row.iter().enumerate().take(hi + 1).skip(lo) {
                 let mine = if w == wpr - 1 { word & tail_mask } else { word };
                 n += (mine & lane.bits(w)).count_ones() as usize;
@@ -643,9 +664,40 @@ mod tests {
                 set.count_shifted_plain(&region, shift),
                 "count {w}x{h} shift {shift:?}"
             );
+            // A sparse set with its own row index (as the vision prior's ring pieces are).
+            let band =
+                CellSet::from_fn(w, h, false, |x, y| set.contains((x as i32, y as i32)) && y % 7 < 3 && x > w / 3);
+            assert_eq!(
+                band.clone().indexed().count_shifted(&region, shift),
+                band.count_shifted_plain(&region, shift),
+                "indexed count {w}x{h} shift {shift:?}"
+            );
             let (mut fast, mut plain) = (set.clone(), set.clone());
             assert_eq!(fast.retain_shifted(&region, shift), plain.retain_shifted_plain(&region, shift));
             assert_eq!(fast, plain, "retain {w}x{h} shift {shift:?}");
+        }
+    }
+
+    /// A span inserted word by word is the cells inserted one by one, clipped to the grid.
+    #[test]
+    fn insert_span_is_cell_by_cell() {
+        let mut rng = crate::rng::Rng::new(17);
+        for case in 0..300 {
+            let (w, h) = (1 + rng.below(300), 1 + rng.below(8));
+            let (mut fast, mut plain) = (CellSet::empty(w, h, false), CellSet::empty(w, h, false));
+            for _ in 0..3 {
+                let y = rng.below(h + 1);
+                let x0 = rng.below(w + 40) as i64 - 20;
+                let x1 = x0 + rng.below(200) as i64 - 10;
+                fast.insert_span(y, x0, x1);
+                for x in x0.max(0)..=x1.min(w as i64 - 1) {
+                    if y < h {
+                        plain.insert(x as usize, y);
+                    }
+                }
+            }
+            assert_eq!(fast, plain, "case {case}: {w}x{h}");
+            assert_eq!(fast.count(), plain.count());
         }
     }
 

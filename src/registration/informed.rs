@@ -59,6 +59,26 @@ impl Default for InformedParams {
     }
 }
 
+/// Candidate-cells products (hypothesis cells × candidates) from which a decision's scoring
+/// is split over the cores.
+const PARALLEL_CELLS: usize = 4_000_000;
+
+/// `f` of every item, in order; over the machine's cores (contiguous chunks, scoped threads)
+/// when `heavy`.
+fn par_map<T: Sync, R: Send>(items: &[T], heavy: bool, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = if heavy { std::thread::available_parallelism().map_or(1, |n| n.get().min(8)) } else { 1 };
+    if threads <= 1 || items.len() < 2 {
+        return items.iter().map(f).collect();
+    }
+    let each = items.len().div_ceil(threads);
+    std::thread::scope(|scope| {
+        let f = &f;
+        let parts: Vec<_> =
+            items.chunks(each).map(|part| scope.spawn(move || part.iter().map(f).collect::<Vec<R>>())).collect();
+        parts.into_iter().flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+    })
+}
+
 /// A scored move.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scored {
@@ -103,14 +123,17 @@ pub fn choose_weighted(
     deltas.sort_unstable();
     deltas.dedup();
     let goal_cells = map.goal_region().area_cells().max(1) as f64;
+    // Each candidate's score is independent of the others: large decisions are split over
+    // the cores, the scores kept in candidate order (the same choice on any machine).
+    let heavy = total.saturating_mul(deltas.len()) >= PARALLEL_CELLS;
     let mut scored: Vec<Scored> = match prior {
         None => {
             let counts = Counts::of(hyps);
-            deltas.into_iter().map(|d| score(map, hyps, &counts, d, goal_cells, params.alpha)).collect()
+            par_map(&deltas, heavy, |&d| score(map, hyps, &counts, d, goal_cells, params.alpha))
         }
         Some(rings) => {
             let pieces = Pieces::of(hyps, rings);
-            deltas.into_iter().map(|d| score_weighted(map, hyps, &pieces, d, goal_cells, params.alpha)).collect()
+            par_map(&deltas, heavy, |&d| score_weighted(map, hyps, &pieces, d, goal_cells, params.alpha))
         }
     };
     scored.sort_by(|a, b| a.expected_cost.total_cmp(&b.expected_cost).then(b.p_goal.total_cmp(&a.p_goal)));
@@ -296,15 +319,29 @@ pub struct PriorRing {
 /// Rings one σ wide out to `sigmas` σ around `centre` (σ in cells): each ring costs the
 /// scoring one more pass, so they are few.
 pub fn prior_rings(map: &Map, centre: Cell, sigma: f64, sigmas: f64) -> Vec<PriorRing> {
+    use super::prior::{band, reach_by_row};
     let n = sigmas.ceil().max(1.0) as usize;
-    let ring_of = |x: usize, y: usize| {
-        let d = (x as f64 - centre.0 as f64).hypot(y as f64 - centre.1 as f64) / sigma;
-        (d <= sigmas).then(|| (d as usize).min(n - 1))
+    let (w, h, cx) = (map.width, map.height, centre.0 as i64);
+    // Ring k holds the cells with ⌊d/σ⌋ = k (the last ring also the rest out to `sigmas`):
+    // per row, |x − cx| between the reach of ⌊d/σ⌋ ≤ k − 1 and that of ⌊d/σ⌋ ≤ k.
+    let outer = reach_by_row(w, h, centre, |d| d / sigma <= sigmas);
+    let upto = |k: usize| -> Vec<Option<i64>> {
+        let r = reach_by_row(w, h, centre, |d| ((d / sigma) as usize) <= k);
+        r.iter()
+            .zip(&outer)
+            .map(|(a, o)| match (a, o) {
+                (Some(a), Some(o)) => Some(*a.min(o)),
+                _ => None,
+            })
+            .collect()
     };
+    let mut inner = vec![None; h];
     (0..n)
         .map(|k| {
             let mid = k as f64 + 0.5;
-            let cells = CellSet::from_fn(map.width, map.height, false, |x, y| ring_of(x, y) == Some(k));
+            let edge = if k + 1 == n { outer.clone() } else { upto(k) };
+            let cells = band(w, h, cx, &inner, &edge);
+            inner = edge;
             PriorRing { cells, weight: (-0.5 * mid * mid).exp() }
         })
         .collect()
@@ -327,7 +364,8 @@ impl Pieces {
                 let n = cells.count();
                 if n > 0 {
                     mass += ring.weight * n as f64;
-                    list.push((i, cells, ring.weight, n));
+                    // Indexed: a ring is a thin band of the map, counted many times a decision.
+                    list.push((i, cells.indexed(), ring.weight, n));
                 }
             }
         }
