@@ -216,6 +216,9 @@ fn shares(set: &CellSet, x: i32, y: i32, n: usize, s: usize, counts: &mut Vec<u3
     any
 }
 
+/// The coarsest grid: 2¹⁵ map cells a side, so a cell's count of map cells (2³⁰) fits a u32.
+const MAX_SCALE: i32 = 1 << 15;
+
 /// How fine a belief's grid may be and how many cells it may hold.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BeliefGrid {
@@ -234,7 +237,7 @@ impl BeliefGrid {
     /// `max_cells` of them.
     pub fn new(map_resolution_m: f64, resolution_m: f64, max_cells: usize) -> Self {
         let mut s = 1i32;
-        while s < 1 << 20 && (2 * s) as f64 * map_resolution_m <= resolution_m * (1.0 + 1e-9) {
+        while s < MAX_SCALE && (2 * s) as f64 * map_resolution_m <= resolution_m * (1.0 + 1e-9) {
             s *= 2;
         }
         BeliefGrid { min_scale: s, max_cells }
@@ -245,7 +248,7 @@ impl BeliefGrid {
 /// `grow` map cells along each axis fits in `budget` cells.
 fn scale_for(w: usize, h: usize, grow: (usize, usize), budget: usize, from: i32) -> i32 {
     let mut s = from.max(1) as usize;
-    while s < 1 << 20
+    while s < MAX_SCALE as usize
         && (w.div_ceil(s) + grow.0.div_ceil(s)).saturating_mul(h.div_ceil(s) + grow.1.div_ceil(s)) > budget
     {
         s *= 2;
@@ -376,7 +379,7 @@ impl Belief {
             let (fw, fh) = (b.w * b.scale as usize, b.h * b.scale as usize);
             scale_for(fw, fh, grow, budget, 1) <= s
         };
-        while !fits(self, self.scale, self.budget) && self.scale < 1 << 20 {
+        while !fits(self, self.scale, self.budget) && self.scale < MAX_SCALE {
             self.coarsen();
         }
         while self.scale > self.min_scale && fits(self, self.scale / 2, self.budget / 4) {

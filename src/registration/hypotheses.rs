@@ -36,7 +36,11 @@ impl Hypotheses {
         let list = match known_base_m {
             Some(z0) => {
                 let r = map.classify_height(z_first_m - z0)?;
-                vec![Hypothesis { region0: r, base_height_m: z0, cells: map.regions[r].cells.clone().with_fill(false) }]
+                vec![Hypothesis {
+                    region0: r,
+                    base_height_m: z0,
+                    cells: map.regions[r].cells.clone().with_fill(false).indexed(),
+                }]
             }
             None => map
                 .regions
@@ -46,7 +50,7 @@ impl Hypotheses {
                 .map(|(i, r)| Hypothesis {
                     region0: i,
                     base_height_m: z_first_m - r.height_m,
-                    cells: r.cells.clone().with_fill(false),
+                    cells: r.cells.clone().with_fill(false).indexed(),
                 })
                 .collect(),
         };
@@ -64,6 +68,12 @@ impl Hypotheses {
         }
         let mut counts = left.iter();
         self.list.retain(|_| counts.next().is_some_and(|&n| n > 0));
+        // Indexed again (a touch changes the sets): the next decision counts each against
+        // every face many times, and skips the rows and words a set no longer holds.
+        for h in &mut self.list {
+            let cells = std::mem::replace(&mut h.cells, CellSet::empty(0, 0, false));
+            h.cells = cells.indexed();
+        }
         left.iter().sum()
     }
 
