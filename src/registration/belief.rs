@@ -435,7 +435,7 @@ impl Belief {
         let region = &map.regions[touched].cells;
         let mut next = vec![0f32; nw * nh];
         let src = &*self;
-        let fill = |rows: &mut [f32], first: usize| {
+        let fill = |rows: &mut [f32], first: usize| -> Vec<(f64, f32)> {
             // Each row first holds its cells' shares of the face; rows with none stay 0.
             let mut counts = Vec::new();
             let live: Vec<bool> = rows
@@ -477,23 +477,33 @@ impl Belief {
                     }
                 }
             }
+            // Each row's sum and largest value, for the normalisation and the crop.
+            rows.chunks(nw)
+                .zip(&live)
+                .map(|(row, &l)| if l { (sum_of(row), max_of(row)) } else { (0.0, 0.0) })
+                .collect()
         };
         let work = nw * nh * samples.len();
         let threads =
             if work < PARALLEL_WORK { 1 } else { std::thread::available_parallelism().map_or(1, |n| n.get().min(8)) };
-        if threads <= 1 || nh < 2 * threads {
-            fill(&mut next, 0);
+        let stats = if threads <= 1 || nh < 2 * threads {
+            fill(&mut next, 0)
         } else {
             let rows_each = nh.div_ceil(threads);
             std::thread::scope(|scope| {
-                for (k, part) in next.chunks_mut(rows_each * nw).enumerate() {
-                    let fill = &fill;
-                    scope.spawn(move || fill(part, k * rows_each));
-                }
-            });
-        }
+                let parts: Vec<_> = next
+                    .chunks_mut(rows_each * nw)
+                    .enumerate()
+                    .map(|(k, part)| {
+                        let fill = &fill;
+                        scope.spawn(move || fill(part, k * rows_each))
+                    })
+                    .collect();
+                parts.into_iter().flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+            })
+        };
         self.carry = carry;
-        self.replace(nx0, ny0, nw, nh, next)
+        self.finish(nx0, ny0, nw, nh, next, &stats)
     }
 
     /// [`Belief::move_and_observe`] sample by sample over the whole window: the definition,
@@ -552,47 +562,61 @@ impl Belief {
 
     /// Takes the moved and conditioned window, normalised and cropped; the mass before.
     fn replace(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>) -> f32 {
-        (self.x0, self.y0, self.w, self.h, self.p) = (x0, y0, w, h, p);
-        let mass = self.normalise();
-        if mass > 0.0 {
-            self.crop();
-        }
-        mass
+        let stats: Vec<(f64, f32)> = p.chunks(w.max(1)).map(|row| (sum_of(row), max_of(row))).collect();
+        self.finish(x0, y0, w, h, p, &stats)
     }
 
-    /// Shrinks the window to the cells that still carry weight: the rows whose largest
-    /// value is above the floor, and in them the columns from the first such cell of any row
-    /// to the last (each row scanned from its ends only).
-    fn crop(&mut self) {
-        let row_max: Vec<f32> = self.p.chunks(self.w).map(max_of).collect();
+    /// [`Belief::replace`] with each row's sum and largest value known: normalised as
+    /// [`Belief::normalise`] does (the rows' sums added in order), then shrunk to the cells
+    /// that still carry weight (the rows whose largest value is above the floor, and in them
+    /// the columns from the first such cell of any row to the last, each row scanned from
+    /// its ends only), the scaling done once over what is kept. The mass before.
+    fn finish(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>, stats: &[(f64, f32)]) -> f32 {
+        (self.x0, self.y0, self.w, self.h, self.p) = (x0, y0, w, h, p);
+        let total: f64 = stats.iter().map(|s| s.0).sum();
+        if total <= 0.0 {
+            return total as f32;
+        }
+        let k = (1.0 / total) as f32;
+        if total as f32 <= 0.0 {
+            self.p.iter_mut().for_each(|v| *v *= k);
+            return total as f32;
+        }
+        // A positive factor keeps the order: the largest scaled value is the largest scaled.
+        let row_max: Vec<f32> = stats.iter().map(|s| s.1 * k).collect();
         let floor = max_of(&row_max) * PRUNE_RELATIVE;
-        let Some(ymin) = row_max.iter().position(|&m| m > floor) else { return };
-        let ymax = row_max.iter().rposition(|&m| m > floor).unwrap_or(ymin);
+        let ymin = row_max.iter().position(|&m| m > floor);
+        let ymax = row_max.iter().rposition(|&m| m > floor);
         let (mut xmin, mut xmax) = (usize::MAX, 0);
-        for (y, row) in self.p.chunks(self.w).enumerate().take(ymax + 1).skip(ymin) {
-            if row_max[y] <= floor {
-                continue;
-            }
-            if let Some(a) = row[..xmin.min(self.w)].iter().position(|&v| v > floor) {
-                xmin = a;
-            }
-            if let Some(b) = row[xmax..].iter().rposition(|&v| v > floor) {
-                xmax += b;
+        if let (Some(ymin), Some(ymax)) = (ymin, ymax) {
+            for (y, row) in self.p.chunks(self.w).enumerate().take(ymax + 1).skip(ymin) {
+                if row_max[y] <= floor {
+                    continue;
+                }
+                if let Some(a) = row[..xmin.min(self.w)].iter().position(|&v| v * k > floor) {
+                    xmin = a;
+                }
+                if let Some(b) = row[xmax..].iter().rposition(|&v| v * k > floor) {
+                    xmax += b;
+                }
             }
         }
-        if xmin == usize::MAX {
-            return;
-        }
+        let (Some(ymin), Some(ymax), true) = (ymin, ymax, xmin != usize::MAX) else {
+            self.p.iter_mut().for_each(|v| *v *= k);
+            return total as f32;
+        };
         if (xmin, ymin, xmax + 1, ymax + 1) == (0, 0, self.w, self.h) {
-            return;
+            self.p.iter_mut().for_each(|v| *v *= k);
+            return total as f32;
         }
         let (w, h) = (xmax - xmin + 1, ymax - ymin + 1);
         let mut p = Vec::with_capacity(w * h);
         for y in ymin..=ymax {
-            p.extend_from_slice(&self.p[y * self.w + xmin..y * self.w + xmax + 1]);
+            p.extend(self.p[y * self.w + xmin..y * self.w + xmax + 1].iter().map(|&v| v * k));
         }
         let s = self.scale;
         (self.x0, self.y0, self.w, self.h, self.p) = (self.x0 + s * xmin as i32, self.y0 + s * ymin as i32, w, h, p);
+        total as f32
     }
 
     /// p_e: the most probable current cell. Row by row, the centroid of the tied cells summed
