@@ -10,6 +10,7 @@
 //! height along the map normal `n = R₀ e_z` (Eq. 4). Whole cells keep the elimination exact.
 
 mod belief;
+mod belief_grid;
 pub mod centring;
 mod prior;
 use prior::within_prior;
@@ -20,7 +21,8 @@ pub mod informed;
 mod params;
 mod sweep;
 
-pub use belief::{Belief, BeliefGrid};
+pub use belief::Belief;
+pub use belief_grid::BeliefGrid;
 pub use choice::paper_point;
 use choice::{choose, promote_belief, Mode, Next};
 pub use hypotheses::{Hypotheses, Hypothesis};

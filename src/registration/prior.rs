@@ -88,16 +88,16 @@ impl Search {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::{bundled, MAPS};
     use super::*;
 
     /// The disc and the rings built span by span are the cell-by-cell definitions, on every
     /// bundled map, for centres and σ on and off the map's cells.
     #[test]
     fn spans_are_the_cell_by_cell_disc_and_rings() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
         let mut rng = crate::rng::Rng::new(21);
-        for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
-            let map = Map::load(root.join(format!("{name}.yaml"))).unwrap();
+        for name in MAPS {
+            let map = bundled(name);
             for case in 0..12 {
                 let centre = (rng.below(map.width) as i32, rng.below(map.height) as i32);
                 let sigma = [0.5, 1.0, 7.3, 20.0, 55.5, 300.0][case % 6] * rng.range(0.8, 1.2);

@@ -7,12 +7,12 @@ use crate::map::Map;
 use nalgebra::{Point3, Rotation3, Vector3};
 use std::path::Path;
 
-fn bundled(name: &str) -> Arc<Map> {
+pub(super) fn bundled(name: &str) -> Arc<Map> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps").join(format!("{name}.yaml"));
     Arc::new(Map::load(&path).unwrap())
 }
 
-const MAPS: [&str; 3] = ["audio_socket", "taskboard_probe", "taskboard_connector"];
+pub(super) const MAPS: [&str; 3] = ["audio_socket", "taskboard_probe", "taskboard_connector"];
 
 struct World {
     search: Search,
