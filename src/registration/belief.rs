@@ -35,6 +35,9 @@
 
 use super::belief_grid::{scale_for, shares, BeliefGrid, Coverage, MAX_SCALE};
 use crate::map::{Cell, CellSet, Map, RegionId};
+use kernel::{par_rows, Sweep};
+
+mod kernel;
 
 /// The largest value (0 for none), eight lanes at a time.
 fn max_of(p: &[f32]) -> f32 {
@@ -62,17 +65,40 @@ fn sum_of(p: &[f32]) -> f64 {
     lanes.iter().sum::<f64>() + rest.iter().map(|&v| v as f64).sum::<f64>()
 }
 
-/// Columns of the window an update sums at a time (`STRIP` floats of every source row a
-/// sample reads stay in the second-level cache while the rows below read them again).
-const STRIP: usize = 1024;
+/// [`sum_of`] and [`max_of`] in one pass (the same sum: the same lanes in the same order).
+fn sum_and_max(p: &[f32]) -> (f64, f32) {
+    let (mut sums, mut maxes) = ([0f64; 8], [0f32; 8]);
+    let chunks = p.chunks_exact(8);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for ((l, m), &v) in sums.iter_mut().zip(maxes.iter_mut()).zip(c) {
+            *l += v as f64;
+            *m = if v > *m { v } else { *m };
+        }
+    }
+    let sum = sums.iter().sum::<f64>() + rest.iter().map(|&v| v as f64).sum::<f64>();
+    (sum, maxes.iter().chain(rest).fold(0f32, |m, &v| if v > m { v } else { m }))
+}
+
 /// Relative weight below which a cell no longer widens the window.
 const PRUNE_RELATIVE: f32 = 1e-12;
 /// Cell-sample products above which an update is split over the cores (about 1 ms of work).
 const PARALLEL_WORK: usize = 2_000_000;
+/// Rows of the window a core takes at a time while the face's shares are filled in.
+const BAND: usize = 16;
 /// The vision prior's weight never falls below this fraction of its peak.
 pub const PRIOR_FLOOR: f32 = 1e-6;
 /// Cells within this factor of the maximum count as "most probable".
 const TIE_RELATIVE: f32 = 1e-4;
+
+/// The cores to split `work` cell operations over.
+fn threads_for(work: usize) -> usize {
+    if work < PARALLEL_WORK {
+        1
+    } else {
+        std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
+    }
+}
 
 /// The window after a move: the smallest sample offsets, the new origin and size.
 struct Spread {
@@ -104,6 +130,29 @@ pub struct Belief {
     p: Vec<f32>,
     /// The faces' shares on the coarse grids used so far (derived from the map).
     cover: Vec<Coverage>,
+    /// A window's worth of memory from an earlier update, for the next one.
+    spare: Spare,
+}
+
+/// Memory kept for reuse: a window of 4 M cells is 16 MB, and fresh memory of that size
+/// costs a page fault every 4 KB on first write. Its content is stale (every use writes each
+/// cell before reading it), and a clone of the belief does not take it.
+#[derive(Debug, Default)]
+struct Spare(Vec<f32>);
+
+impl Clone for Spare {
+    fn clone(&self) -> Self {
+        Spare(Vec::new())
+    }
+}
+
+impl Spare {
+    /// A buffer of `n` cells, each to be written before it is read.
+    fn take(&mut self, n: usize) -> Vec<f32> {
+        let mut v = std::mem::take(&mut self.0);
+        v.resize(n, 0.0);
+        v
+    }
 }
 
 impl PartialEq for Belief {
@@ -131,8 +180,19 @@ impl Belief {
         // The grid's corner: the window's, down to a multiple of the scale.
         let (x0, y0) = ((xmin + delta.0).div_euclid(s) * s, (ymin as i32 + delta.1).div_euclid(s) * s);
         let (w, h) = (((xmax + delta.0 - x0) / s + 1) as usize, ((ymax as i32 + delta.1 - y0) / s + 1) as usize);
-        let mut b =
-            Belief { x0, y0, carry: (0, 0), scale: s, budget, min_scale, w, h, p: vec![0.0; w * h], cover: Vec::new() };
+        let mut b = Belief {
+            x0,
+            y0,
+            carry: (0, 0),
+            scale: s,
+            budget,
+            min_scale,
+            w,
+            h,
+            p: vec![0.0; w * h],
+            cover: Vec::new(),
+            spare: Spare::default(),
+        };
         let mut counts = Vec::new();
         for (y, row) in b.p.chunks_mut(w).enumerate() {
             let (sx, sy) = (x0 - delta.0, y0 - delta.1 + s * y as i32);
@@ -278,12 +338,14 @@ impl Belief {
     /// `touched`. Returns the total probability before normalising (0: every hypothesis
     /// eliminated).
     ///
-    /// Row by row: every sample's share of one output row is added while the row is in
-    /// cache, the row is conditioned on the face, and rows the face does not reach are left
-    /// at zero unread. At scale 1 each cell gets the same sums in the same order as the
-    /// sample-by-sample pass ([`Belief::move_and_observe_plain`]), so the belief is
-    /// bit-identical; large windows are split over the machine's cores by rows
-    /// (independent, so the result does not depend on the split).
+    /// Row by row: each row first holds the face's shares, the samples' sums are added to
+    /// it while it is in cache ([`kernel`]: in registers, blocks the face does not reach
+    /// skipped), and rows the face does not reach are left at zero unread. At scale 1 each
+    /// cell gets the same sums in the same order as the sample-by-sample pass
+    /// ([`Belief::move_and_observe_plain`]), so the belief is bit-identical. Large windows
+    /// are split over the machine's cores in bands of rows (independent, so the result does
+    /// not depend on the split), and the memory of the window before is kept for the next
+    /// update.
     pub fn move_and_observe(&mut self, map: &Map, d: (f64, f64), sigma_d: f64, n_d: u32, touched: RegionId) -> f32 {
         self.rescale_for(d, sigma_d);
         let (samples, carry) = self.grid_samples(d, sigma_d, n_d);
@@ -291,75 +353,33 @@ impl Belief {
         let s = self.scale as usize;
         let cover = if s > 1 { Some(self.coverage(map, touched)) } else { None };
         let region = &map.regions[touched].cells;
-        let mut next = vec![0f32; nw * nh];
-        let src = &*self;
-        let fill = |rows: &mut [f32], first: usize| -> Vec<(f64, f32)> {
-            // Each row first holds its cells' shares of the face; rows with none stay 0.
+        // Every row of `next` is written (the face's shares) before it is read.
+        let mut next = self.spare.take(nw * nh);
+        let threads = threads_for(nw * nh * samples.len());
+        let sweep = Sweep {
+            src: &self.p,
+            w: self.w,
+            samples: samples.iter().map(|&((dx, dy), w)| ((dx - dxmin) as usize, (dy - dymin) as usize, w)).collect(),
+            nw,
+        };
+        // Bands of rows dealt out to the cores in turn (so that a face covering one part of
+        // the window still spreads its work), each row first holding its cells' shares of
+        // the face (rows with none stay 0 and are not summed), then the samples' sums, then
+        // its sum and largest value (for the normalisation and the crop).
+        let bands: Vec<usize> = (0..nh).step_by(BAND).chain([nh]).collect();
+        let stats = par_rows(&mut next, nw, &bands, threads, |rows, first| {
             let mut counts = Vec::new();
             let live: Vec<bool> = rows
                 .chunks_mut(nw)
                 .enumerate()
                 .map(|(i, row)| match cover {
-                    Some(k) => src.cover[k].row(nx0 / s as i32, ny0 / s as i32 + (first + i) as i32, row),
+                    Some(k) => self.cover[k].row(nx0 / s as i32, ny0 / s as i32 + (first + i) as i32, row),
                     None => shares(region, nx0, ny0 + ((first + i) * s) as i32, nw, s, &mut counts, row),
                 })
                 .collect();
-            // Strip by strip, so the source rows a strip reads stay in cache between the
-            // output rows that read them again.
-            let mut acc = [0f32; STRIP];
-            for x0 in (0..nw).step_by(STRIP) {
-                let x1 = (x0 + STRIP).min(nw);
-                for (i, row) in rows.chunks_mut(nw).enumerate() {
-                    let out = &mut row[x0..x1];
-                    if !live[i] || out.iter().all(|&v| v == 0.0) {
-                        continue;
-                    }
-                    let y = first + i;
-                    let acc = &mut acc[..x1 - x0];
-                    acc.fill(0.0);
-                    for &((dx, dy), wgt) in &samples {
-                        let oy = (dy - dymin) as usize;
-                        let Some(sy) = y.checked_sub(oy).filter(|&sy| sy < src.h) else { continue };
-                        let ox = (dx - dxmin) as usize;
-                        let (a, b) = (x0.max(ox), x1.min(ox + src.w));
-                        if a >= b {
-                            continue;
-                        }
-                        let from = &src.p[sy * src.w + a - ox..sy * src.w + b - ox];
-                        for (t, &v) in acc[a - x0..b - x0].iter_mut().zip(from) {
-                            *t += wgt * v;
-                        }
-                    }
-                    for (o, &t) in out.iter_mut().zip(acc.iter()) {
-                        *o *= t;
-                    }
-                }
-            }
-            // Each row's sum and largest value, for the normalisation and the crop.
-            rows.chunks(nw)
-                .zip(&live)
-                .map(|(row, &l)| if l { (sum_of(row), max_of(row)) } else { (0.0, 0.0) })
-                .collect()
-        };
-        let work = nw * nh * samples.len();
-        let threads =
-            if work < PARALLEL_WORK { 1 } else { std::thread::available_parallelism().map_or(1, |n| n.get().min(8)) };
-        let stats = if threads <= 1 || nh < 2 * threads {
-            fill(&mut next, 0)
-        } else {
-            let rows_each = nh.div_ceil(threads);
-            std::thread::scope(|scope| {
-                let parts: Vec<_> = next
-                    .chunks_mut(rows_each * nw)
-                    .enumerate()
-                    .map(|(k, part)| {
-                        let fill = &fill;
-                        scope.spawn(move || fill(part, k * rows_each))
-                    })
-                    .collect();
-                parts.into_iter().flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
-            })
-        };
+            sweep.run(rows, first, &live);
+            rows.chunks(nw).zip(&live).map(|(row, &l)| if l { sum_and_max(row) } else { (0.0, 0.0) }).collect()
+        });
         self.carry = carry;
         self.finish(nx0, ny0, nw, nh, next, &stats)
     }
@@ -420,7 +440,7 @@ impl Belief {
 
     /// Takes the moved and conditioned window, normalised and cropped; the mass before.
     fn replace(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>) -> f32 {
-        let stats: Vec<(f64, f32)> = p.chunks(w.max(1)).map(|row| (sum_of(row), max_of(row))).collect();
+        let stats: Vec<(f64, f32)> = p.chunks(w.max(1)).map(sum_and_max).collect();
         self.finish(x0, y0, w, h, p, &stats)
     }
 
@@ -430,14 +450,25 @@ impl Belief {
     /// the columns from the first such cell of any row to the last, each row scanned from
     /// its ends only), the scaling done once over what is kept. The mass before.
     fn finish(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>, stats: &[(f64, f32)]) -> f32 {
-        (self.x0, self.y0, self.w, self.h, self.p) = (x0, y0, w, h, p);
+        let old = std::mem::replace(&mut self.p, p);
+        (self.x0, self.y0, self.w, self.h) = (x0, y0, w, h);
         let total: f64 = stats.iter().map(|s| s.0).sum();
+        let threads = threads_for(w * h * 4);
+        let scale_all = |p: &mut Vec<f32>, k: f32| {
+            let bands: Vec<usize> = (0..h).step_by(BAND).chain([h]).collect();
+            par_rows(p, w, &bands, threads, |rows, _| {
+                rows.iter_mut().for_each(|v| *v *= k);
+                Vec::<()>::new()
+            });
+        };
         if total <= 0.0 {
+            self.spare = Spare(old);
             return total as f32;
         }
         let k = (1.0 / total) as f32;
         if total as f32 <= 0.0 {
-            self.p.iter_mut().for_each(|v| *v *= k);
+            scale_all(&mut self.p, k);
+            self.spare = Spare(old);
             return total as f32;
         }
         // A positive factor keeps the order: the largest scaled value is the largest scaled.
@@ -460,20 +491,30 @@ impl Belief {
             }
         }
         let (Some(ymin), Some(ymax), true) = (ymin, ymax, xmin != usize::MAX) else {
-            self.p.iter_mut().for_each(|v| *v *= k);
+            scale_all(&mut self.p, k);
+            self.spare = Spare(old);
             return total as f32;
         };
         if (xmin, ymin, xmax + 1, ymax + 1) == (0, 0, self.w, self.h) {
-            self.p.iter_mut().for_each(|v| *v *= k);
+            scale_all(&mut self.p, k);
+            self.spare = Spare(old);
             return total as f32;
         }
-        let (w, h) = (xmax - xmin + 1, ymax - ymin + 1);
-        let mut p = Vec::with_capacity(w * h);
-        for y in ymin..=ymax {
-            p.extend(self.p[y * self.w + xmin..y * self.w + xmax + 1].iter().map(|&v| v * k));
-        }
+        // The kept cells, scaled, into the memory the source window held (every cell written).
+        let (cw, ch) = (xmax - xmin + 1, ymax - ymin + 1);
+        let mut kept = Spare(old).take(cw * ch);
+        let from = &self.p;
+        let bands: Vec<usize> = (0..ch).step_by(BAND).chain([ch]).collect();
+        par_rows(&mut kept, cw, &bands, threads_for(cw * ch * 4), |rows, first| {
+            for (i, row) in rows.chunks_mut(cw).enumerate() {
+                let at = (ymin + first + i) * w + xmin;
+                row.iter_mut().zip(&from[at..at + cw]).for_each(|(o, &v)| *o = v * k);
+            }
+            Vec::<()>::new()
+        });
         let s = self.scale;
-        (self.x0, self.y0, self.w, self.h, self.p) = (self.x0 + s * xmin as i32, self.y0 + s * ymin as i32, w, h, p);
+        self.spare = Spare(std::mem::replace(&mut self.p, kept));
+        (self.x0, self.y0, self.w, self.h) = (self.x0 + s * xmin as i32, self.y0 + s * ymin as i32, cw, ch);
         total as f32
     }
 

@@ -150,8 +150,19 @@ fn the_row_wise_estimate_is_the_cell_by_cell_one() {
                 }
             })
             .collect();
-        let b =
-            Belief { x0, y0, carry: (0, 0), scale: 1, budget: usize::MAX, min_scale: 1, w, h, p, cover: Vec::new() };
+        let b = Belief {
+            x0,
+            y0,
+            carry: (0, 0),
+            scale: 1,
+            budget: usize::MAX,
+            min_scale: 1,
+            w,
+            h,
+            p,
+            cover: Vec::new(),
+            spare: Spare::default(),
+        };
         assert_eq!(b.estimate(), estimate_cell_by_cell(&b), "case {case}: {w}x{h} at ({x0}, {y0})");
     }
 }
