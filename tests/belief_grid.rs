@@ -1,43 +1,74 @@
-//! The probabilistic belief's grid (issue 16): on the bundled maps (0.1 mm cells, windows
-//! within the budget) the search's default grid is the map's own cells, so every trial gives
-//! the same outcome and touches as the unbounded definition; on a map drawn 4× finer the
-//! belief is kept at 0.1 mm and within its budget, and the search still finds the hole.
+//! The probabilistic belief's grid (issue 16): on the bundled maps (0.1 mm cells) the
+//! search's default grid is the map's own cells, and every trial whose belief stays within
+//! the budget gives the same outcome and touches as the unbounded definition; the trials
+//! whose belief grows wider are counted, and still succeed as often. On a map drawn 4× finer
+//! the belief is kept at 0.1 mm and within its budget, and the search still finds the hole.
 
 use std::path::Path;
 use std::sync::Arc;
-use touch_locator::bench::{run_trial, run_trial_setup, scenarios, MotionModel};
+use touch_locator::bench::{run_trial_setup, scenarios, Scenario};
 use touch_locator::map::Map;
 use touch_locator::registration::{Outcome, Request, SearchParams, StrategyKind};
 
-const TRIALS: u64 = 10;
+const TRIALS: u64 = 30;
 
 fn exact(params: &SearchParams) -> SearchParams {
     SearchParams { belief_resolution_m: 0.0, belief_max_cells: usize::MAX, ..params.clone() }
 }
 
+/// One bench trial: its outcome, touches, and the most cells its belief held.
+fn trial(map: &Arc<Map>, scenario: &Scenario, params: &SearchParams, k: u64) -> (Outcome, u32, usize) {
+    let (mut search, mut model) = run_trial_setup(map, scenario, params, 1, k);
+    let mut most = 0usize;
+    loop {
+        let obs = match search.poll() {
+            Request::Touch { target, .. } => model.touch(&target),
+            Request::Slide { to } => model.slide(&to),
+            Request::Finished(f) => return (f.outcome, f.touches, most),
+        };
+        search.observe(obs).unwrap();
+        if let Some(b) = search.belief() {
+            let (_, _, w, h, _) = b.grid();
+            most = most.max(w * h);
+        }
+    }
+}
+
 #[test]
-fn on_the_bundled_maps_the_default_grid_is_the_definition() {
+fn on_the_bundled_maps_the_default_grid_is_the_definition_within_its_budget() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
     let names = ["known", "unknown", "noisy", "prior_2mm"];
     let scenarios: Vec<_> = scenarios().into_iter().filter(|s| names.contains(&s.name)).collect();
     assert_eq!(scenarios.len(), names.len());
+    let params = SearchParams { strategy: StrategyKind::Probabilistic, ..SearchParams::default() };
+    let (mut within, mut wider, mut wider_succeeded) = (0, 0, 0);
     for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
         let map = Arc::new(Map::load(root.join(format!("{name}.yaml"))).unwrap());
-        let grid = SearchParams::default().belief_grid(map.resolution_m);
+        let grid = params.belief_grid(map.resolution_m);
         assert_eq!(grid.min_scale, 1, "{name}: 0.1 mm maps keep their cells");
         for scenario in &scenarios {
-            let params = SearchParams { strategy: StrategyKind::Probabilistic, ..SearchParams::default() };
-            let run = |p: &SearchParams| -> Vec<(String, u32)> {
-                (0..TRIALS)
-                    .map(|k| {
-                        let t = run_trial(&map, scenario, p, 1, k, &MotionModel::default());
-                        (format!("{:?}", t.outcome), t.touches)
-                    })
-                    .collect()
-            };
-            assert_eq!(run(&params), run(&exact(&params)), "{name}, {}", scenario.name);
+            for k in 0..TRIALS {
+                let (outcome, touches, most) = trial(&map, scenario, &exact(&params), k);
+                let bounded = trial(&map, scenario, &params, k);
+                if most <= params.belief_max_cells {
+                    within += 1;
+                    assert_eq!((bounded.0, bounded.1), (outcome, touches), "{name}, {}, trial {k}", scenario.name);
+                } else {
+                    wider += 1;
+                    wider_succeeded += usize::from(bounded.0 == Outcome::Succeeded);
+                    assert!(
+                        bounded.2 <= params.belief_max_cells,
+                        "{name}, {}, trial {k}: {} cells",
+                        scenario.name,
+                        bounded.2
+                    );
+                }
+            }
         }
     }
+    eprintln!("{within} trials within the budget (the same), {wider} wider ({wider_succeeded} succeeded)");
+    assert!(within >= 100, "most trials fit the budget: {within} of {}", within + wider);
+    assert_eq!(wider_succeeded, wider, "the trials whose belief was coarsened still succeed");
 }
 
 #[test]

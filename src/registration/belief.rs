@@ -22,7 +22,7 @@
 //! (0.1 mm: a map drawn finer, as a CAD export at 25 µm or 10 µm, gives its fine cells to
 //! the likelihood and to the deterministic strategies, while the belief, which a move spreads
 //! over millimetres, is not kept finer than the bundled maps' own cells), and with at most
-//! [`SearchParams::belief_max_cells`](super::SearchParams) cells (8 M): before a
+//! [`SearchParams::belief_max_cells`](super::SearchParams) cells (4 M): before a
 //! move whose window would exceed the budget the belief's cells are merged in 2×2 blocks
 //! (their masses added), and once it would fit at half the scale in a quarter of the budget
 //! each cell is split back into four (its mass shared). On a coarse grid a belief cell stands

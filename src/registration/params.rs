@@ -132,8 +132,12 @@ pub struct SearchParams {
     pub belief_max_cells: usize,
 }
 
-/// The belief's default budget (cells).
-pub const BELIEF_MAX_CELLS: usize = 1 << 23;
+/// The belief's default budget (cells): 4 M, 16 MB of f32. An update costs N_d
+/// multiply-adds a cell and is bound by memory (a 4 M-cell update is about 12 ms on the 2
+/// cores of the CI machine), so this keeps a decision within 20 ms. The widest beliefs of
+/// the bundled maps' bench (8 M cells, audio_socket with the displacement 20 % off) then
+/// hold 0.2 mm cells while they are that wide.
+pub const BELIEF_MAX_CELLS: usize = 1 << 22;
 
 impl Default for SearchParams {
     fn default() -> Self {

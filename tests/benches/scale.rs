@@ -48,7 +48,7 @@ fn benches(c: &mut Criterion) {
         group.bench_function("deterministic update", |b| {
             b.iter_batched(|| first.clone(), |mut h| h.observe(&map, delta, housing), BatchSize::LargeInput)
         });
-        // The belief on the grid the search uses (0.1 mm cells at most, 8 M of them), and on
+        // The belief on the grid the search uses (0.1 mm cells at most, 4 M of them), and on
         // the map's own cells for comparison.
         let grid = SearchParams::default().belief_grid(map.resolution_m);
         let belief = Belief::uniform(&first.list[0].cells, (0, 0), grid).expect("non-empty");
