@@ -247,9 +247,32 @@ impl CellSet {
     /// How many cells `p` of this set have `p + shift` in `region` (the count of
     /// [`retain_shifted`](Self::retain_shifted) without changing the set). Sparse for a
     /// region whose outside is empty, as `retain_shifted` is.
+    ///
+    /// The informed strategies' hottest loop: where the CPU has the `popcnt` instruction
+    /// (not part of baseline x86-64) it is compiled with it, one instruction a word instead
+    /// of a dozen; the count is the same integer either way.
     pub fn count_shifted(&self, region: &CellSet, shift: Cell) -> usize {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("popcnt") {
+                // SAFETY: the CPU has POPCNT (checked just above); the function is plain safe
+                // Rust compiled for it.
+                return unsafe { self.count_shifted_popcnt(region, shift) };
+            }
+        }
+        self.count_shifted_in(region, shift)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "popcnt")]
+    fn count_shifted_popcnt(&self, region: &CellSet, shift: Cell) -> usize {
+        self.count_shifted_in(region, shift)
+    }
+
+    #[inline(always)]
+    fn count_shifted_in(&self, region: &CellSet, shift: Cell) -> usize {
         if !sparse_for(self, region) {
-            return self.count_shifted_plain(region, shift);
+            return self.count_shifted_plain_in(region, shift);
         }
         let tail_mask = self.tail_mask();
         let wpr = self.words_per_row;
@@ -262,9 +285,36 @@ impl CellSet {
             }
             let Some(lane) = ShiftLane::new(region, y as i64 + shift.1 as i64, shift.0) else { continue };
             let (lo, hi) = (lane.span.0.max(a), lane.span.1.min(b));
-            for (w, &word) in row.iter().enumerate().take(hi + 1).skip(lo) {
+            if lo > hi {
+                continue;
+            }
+            // The words whose two region words are both on the region's row, the last word
+            // (its tail masked) left to the edge loop.
+            let (q, len) = (lane.q, lane.src.len() as i64);
+            let inner_lo = (lo as i64).max(-q);
+            let inner_hi = (hi as i64).min(len - 2 - q).min(wpr as i64 - 2);
+            let inner = if inner_lo <= inner_hi { Some((inner_lo as usize, inner_hi as usize)) } else { None };
+            let (left, right) = match inner {
+                Some((a, b)) => (lo..a, b + 1..hi + 1),
+                None => (lo..hi + 1, 0..0),
+            };
+            for w in left.chain(right) {
+                let word = row.get(w).copied().unwrap_or(0);
                 let mine = if w == wpr - 1 { word & tail_mask } else { word };
                 n += (mine & lane.bits(w)).count_ones() as usize;
+            }
+            if let Some((a, b)) = inner {
+                let mine = &row[a..=b];
+                let src = &lane.src[(a as i64 + q) as usize..=(b as i64 + q + 1) as usize];
+                n += if lane.r == 0 {
+                    mine.iter().zip(src).map(|(&m, &s)| (m & s).count_ones() as usize).sum::<usize>()
+                } else {
+                    let r = lane.r;
+                    mine.iter()
+                        .zip(src.windows(2))
+                        .map(|(&m, s)| (m & ((s[0] >> r) | (s[1] << (64 - r)))).count_ones() as usize)
+                        .sum::<usize>()
+                };
             }
         }
         n
@@ -272,6 +322,11 @@ impl CellSet {
 
     /// [`Self::count_shifted`] word by word over every row, for any region.
     pub fn count_shifted_plain(&self, region: &CellSet, shift: Cell) -> usize {
+        self.count_shifted_plain_in(region, shift)
+    }
+
+    #[inline(always)]
+    fn count_shifted_plain_in(&self, region: &CellSet, shift: Cell) -> usize {
         let tail_mask = self.tail_mask();
         let wpr = self.words_per_row;
         let mut window = ShiftWindow::new(region, shift.0);

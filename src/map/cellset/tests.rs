@@ -58,11 +58,14 @@ fn sparse_shifted_paths_equal_the_plain_ones() {
         let region = if case % 2 == 0 { region.indexed() } else { region };
         let mut span = |n: usize| rng.below(4 * n + 2) as i32 - 2 * n as i32 - 1;
         let shift = (span(w), span(h));
-        assert_eq!(
-            set.count_shifted(&region, shift),
-            set.count_shifted_plain(&region, shift),
-            "count {w}x{h} shift {shift:?}"
-        );
+        // And the same rows by whole words (the word-aligned path).
+        for shift in [shift, (shift.0 / 64 * 64, shift.1)] {
+            assert_eq!(
+                set.count_shifted(&region, shift),
+                set.count_shifted_plain(&region, shift),
+                "count {w}x{h} shift {shift:?}"
+            );
+        }
         // A sparse set with its own row index (as the vision prior's ring pieces are).
         let band = CellSet::from_fn(w, h, false, |x, y| set.contains((x as i32, y as i32)) && y % 7 < 3 && x > w / 3);
         assert_eq!(
