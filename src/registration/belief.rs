@@ -84,7 +84,7 @@ fn sum_and_max(p: &[f32]) -> (f64, f32) {
 const PRUNE_RELATIVE: f32 = 1e-12;
 /// Cell-sample products above which an update is split over the cores (about 1 ms of work).
 const PARALLEL_WORK: usize = 2_000_000;
-/// Rows of the window a core takes at a time while the face's shares are filled in.
+/// Rows of the window a core takes at a time.
 const BAND: usize = 16;
 /// The vision prior's weight never falls below this fraction of its peak.
 pub const PRIOR_FLOOR: f32 = 1e-6;
@@ -98,6 +98,11 @@ fn threads_for(work: usize) -> usize {
     } else {
         std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
     }
+}
+
+/// Bands of [`BAND`] rows out of `rows`: their bounds, from 0 to `rows`.
+fn bands(rows: usize) -> Vec<usize> {
+    (0..rows).step_by(BAND).chain([rows]).collect()
 }
 
 /// The window after a move: the smallest sample offsets, the new origin and size.
@@ -366,8 +371,7 @@ impl Belief {
         // the window still spreads its work), each row first holding its cells' shares of
         // the face (rows with none stay 0 and are not summed), then the samples' sums, then
         // its sum and largest value (for the normalisation and the crop).
-        let bands: Vec<usize> = (0..nh).step_by(BAND).chain([nh]).collect();
-        let stats = par_rows(&mut next, nw, &bands, threads, |rows, first| {
+        let stats = par_rows(&mut next, nw, &bands(nh), threads, |rows, first| {
             let mut counts = Vec::new();
             let live: Vec<bool> = rows
                 .chunks_mut(nw)
@@ -450,62 +454,26 @@ impl Belief {
     /// the columns from the first such cell of any row to the last, each row scanned from
     /// its ends only), the scaling done once over what is kept. The mass before.
     fn finish(&mut self, x0: i32, y0: i32, w: usize, h: usize, p: Vec<f32>, stats: &[(f64, f32)]) -> f32 {
-        let old = std::mem::replace(&mut self.p, p);
+        // The window before becomes spare memory (the crop's destination, or the next update's).
+        self.spare = Spare(std::mem::replace(&mut self.p, p));
         (self.x0, self.y0, self.w, self.h) = (x0, y0, w, h);
         let total: f64 = stats.iter().map(|s| s.0).sum();
-        let threads = threads_for(w * h * 4);
-        let scale_all = |p: &mut Vec<f32>, k: f32| {
-            let bands: Vec<usize> = (0..h).step_by(BAND).chain([h]).collect();
-            par_rows(p, w, &bands, threads, |rows, _| {
-                rows.iter_mut().for_each(|v| *v *= k);
-                Vec::<()>::new()
-            });
-        };
         if total <= 0.0 {
-            self.spare = Spare(old);
             return total as f32;
         }
         let k = (1.0 / total) as f32;
-        if total as f32 <= 0.0 {
-            scale_all(&mut self.p, k);
-            self.spare = Spare(old);
-            return total as f32;
-        }
-        // A positive factor keeps the order: the largest scaled value is the largest scaled.
-        let row_max: Vec<f32> = stats.iter().map(|s| s.1 * k).collect();
-        let floor = max_of(&row_max) * PRUNE_RELATIVE;
-        let ymin = row_max.iter().position(|&m| m > floor);
-        let ymax = row_max.iter().rposition(|&m| m > floor);
-        let (mut xmin, mut xmax) = (usize::MAX, 0);
-        if let (Some(ymin), Some(ymax)) = (ymin, ymax) {
-            for (y, row) in self.p.chunks(self.w).enumerate().take(ymax + 1).skip(ymin) {
-                if row_max[y] <= floor {
-                    continue;
-                }
-                if let Some(a) = row[..xmin.min(self.w)].iter().position(|&v| v * k > floor) {
-                    xmin = a;
-                }
-                if let Some(b) = row[xmax..].iter().rposition(|&v| v * k > floor) {
-                    xmax += b;
-                }
-            }
-        }
-        let (Some(ymin), Some(ymax), true) = (ymin, ymax, xmin != usize::MAX) else {
-            scale_all(&mut self.p, k);
-            self.spare = Spare(old);
+        let crop = if total as f32 > 0.0 { self.crop(stats, k) } else { None };
+        let Some((xmin, ymin, cw, ch)) = crop else {
+            par_rows(&mut self.p, w, &bands(h), threads_for(w * h * 4), |rows, _| {
+                rows.iter_mut().for_each(|v| *v *= k);
+                Vec::<()>::new()
+            });
             return total as f32;
         };
-        if (xmin, ymin, xmax + 1, ymax + 1) == (0, 0, self.w, self.h) {
-            scale_all(&mut self.p, k);
-            self.spare = Spare(old);
-            return total as f32;
-        }
-        // The kept cells, scaled, into the memory the source window held (every cell written).
-        let (cw, ch) = (xmax - xmin + 1, ymax - ymin + 1);
-        let mut kept = Spare(old).take(cw * ch);
+        // The kept cells, scaled, into spare memory (every cell written).
+        let mut kept = self.spare.take(cw * ch);
         let from = &self.p;
-        let bands: Vec<usize> = (0..ch).step_by(BAND).chain([ch]).collect();
-        par_rows(&mut kept, cw, &bands, threads_for(cw * ch * 4), |rows, first| {
+        par_rows(&mut kept, cw, &bands(ch), threads_for(cw * ch * 4), |rows, first| {
             for (i, row) in rows.chunks_mut(cw).enumerate() {
                 let at = (ymin + first + i) * w + xmin;
                 row.iter_mut().zip(&from[at..at + cw]).for_each(|(o, &v)| *o = v * k);
@@ -516,6 +484,30 @@ impl Belief {
         self.spare = Spare(std::mem::replace(&mut self.p, kept));
         (self.x0, self.y0, self.w, self.h) = (self.x0 + s * xmin as i32, self.y0 + s * ymin as i32, cw, ch);
         total as f32
+    }
+
+    /// The cells that still carry weight once scaled by `k` (`xmin, ymin, width, height`),
+    /// from the rows' largest values: `None` when that is the whole window or nothing.
+    fn crop(&self, stats: &[(f64, f32)], k: f32) -> Option<(usize, usize, usize, usize)> {
+        // A positive factor keeps the order: the largest scaled value is the largest scaled.
+        let row_max: Vec<f32> = stats.iter().map(|s| s.1 * k).collect();
+        let floor = max_of(&row_max) * PRUNE_RELATIVE;
+        let ymin = row_max.iter().position(|&m| m > floor)?;
+        let ymax = row_max.iter().rposition(|&m| m > floor)?;
+        let (mut xmin, mut xmax) = (usize::MAX, 0);
+        for (y, row) in self.p.chunks(self.w).enumerate().take(ymax + 1).skip(ymin) {
+            if row_max[y] <= floor {
+                continue;
+            }
+            if let Some(a) = row[..xmin.min(self.w)].iter().position(|&v| v * k > floor) {
+                xmin = a;
+            }
+            if let Some(b) = row[xmax..].iter().rposition(|&v| v * k > floor) {
+                xmax += b;
+            }
+        }
+        let whole = (xmin, ymin, xmax + 1, ymax + 1) == (0, 0, self.w, self.h);
+        (xmin != usize::MAX && !whole).then(|| (xmin, ymin, xmax - xmin + 1, ymax - ymin + 1))
     }
 
     /// p_e: the most probable current cell. Row by row, the centroid of the tied cells summed
