@@ -364,7 +364,12 @@ async fn pump(
                 Ok((msg, _)) => Arrival::Input(Input::CurrentPose(msg)),
                 Err(e) => { warn!("current pose unreadable: {e:?}"); Arrival::Nothing }
             },
-            _ = async { (&mut preload.as_mut().expect("guarded").task).await }, if preload.is_some() => Arrival::MapLoaded,
+            _ = async {
+                match preload.as_mut() {
+                    Some(p) => (&mut p.task).await,
+                    None => std::future::pending().await,
+                }
+            }, if preload.is_some() => Arrival::MapLoaded,
             _ = tick.tick() => Arrival::Input(Input::Tick),
             Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {
                 Some(goal) => Arrival::Goal(g, goal),
