@@ -11,7 +11,7 @@ touch_locator:
     sigma_d: 0.2
     # Number of displacement lengths sampled, N_d. Range: integer 1..=200.
     n_d: 20
-    # Default probe-choice strategy of a goal (a goal's `strategy` field overrides it). Range: one of random, paper, probabilistic, informed, spiral, combined.
+    # Default probe-choice strategy of a goal (a goal's `strategy` field overrides it). Range: one of random, paper, probabilistic, informed, spiral, combined, robust.
     strategy: informed
     # Default touch budget of a goal (a goal's `max_touches` field overrides it). Range: integer 1..=100000.
     max_touches: 60

@@ -31,15 +31,19 @@ fn a_map_file_outside_maps_is_benched_and_named_by_its_path() {
         .map(|r| (r["scenario"].as_str().unwrap().to_string(), r["map"].as_str().unwrap().to_string()))
         .collect();
     let file = mine.display().to_string();
-    // known, unknown, noisy and the vision-prior ones apply to any map; the bundled map keeps
-    // its own scenarios.
-    for sc in ["known", "unknown", "noisy", "prior_2mm", "prior_2mm_unused", "prior_5mm", "prior_5mm_unused"] {
+    // known, unknown, the noise models and the vision-prior ones apply to any map; the
+    // bundled map keeps its own scenarios.
+    let any = ["known", "unknown", "noisy", "noisy_085", "noisy_position", "noisy_scale", "prior_2mm"];
+    for sc in any.into_iter().chain(["prior_2mm_unused", "prior_5mm", "prior_5mm_unused"]) {
         assert!(named.contains(&(sc.to_string(), file.clone())), "{sc}: {named:?}");
     }
     assert!(named.contains(&("known".into(), "taskboard_probe".into())), "{named:?}");
     assert!(!named.iter().any(|(sc, m)| sc.starts_with("sliding") && *m == file), "{named:?}");
     for r in rows {
-        assert_eq!(r["success_rate"].as_f64(), Some(1.0), "{r}");
+        // `informed` is exact: the noise models may break it (that is `robust`'s job).
+        if !r["scenario"].as_str().unwrap().starts_with("noisy") {
+            assert_eq!(r["success_rate"].as_f64(), Some(1.0), "{r}");
+        }
         let (p99, max) = (r["decision_p99_us"].as_f64().unwrap(), r["decision_max_us"].as_f64().unwrap());
         assert!(p99 > 0.0 && p99 <= max, "{r}");
     }

@@ -43,12 +43,27 @@ fn prior_scenario(name: &'static str, about: &'static str, sigma_m: f64, use_pri
         name,
         about,
         maps: &["audio_socket", "taskboard_probe", "taskboard_connector"],
-        strategies: &[Paper, Probabilistic, Informed],
+        strategies: &[Paper, Probabilistic, Informed, Robust],
         known_height: true,
         noise: Noise::NONE,
         delta_r_factor: 1.0,
         placement_sigma_m: sigma_m,
         use_prior,
+    }
+}
+
+/// A noise scenario: every map, known height, the first touch uniform over the map.
+fn noisy_scenario(name: &'static str, about: &'static str, noise: Noise) -> Scenario {
+    Scenario {
+        name,
+        about,
+        maps: &["audio_socket", "taskboard_probe", "taskboard_connector"],
+        strategies: &[Paper, Probabilistic, Informed, Robust],
+        known_height: true,
+        noise,
+        delta_r_factor: 1.0,
+        placement_sigma_m: 0.0,
+        use_prior: false,
     }
 }
 
@@ -62,7 +77,7 @@ pub fn scenarios() -> Vec<Scenario> {
             name: "known",
             about: "known base height, exact touches",
             maps: all_maps,
-            strategies: &[Random, Paper, Probabilistic, Informed],
+            strategies: &[Random, Paper, Probabilistic, Informed, Robust],
             known_height: true,
             noise: Noise::NONE,
             delta_r_factor: 1.0,
@@ -73,24 +88,33 @@ pub fn scenarios() -> Vec<Scenario> {
             name: "unknown",
             about: "unknown base height (Alg. 2 first)",
             maps: &["audio_socket", "taskboard_probe"],
-            strategies: &[Paper, Probabilistic, Informed],
+            strategies: &[Paper, Probabilistic, Informed, Robust],
             known_height: false,
             noise: Noise::NONE,
             delta_r_factor: 1.0,
             placement_sigma_m: 0.0,
             use_prior: false,
         },
-        Scenario {
-            name: "noisy",
-            about: "robot moves 1.2x the commanded displacement, registration assumes 1.0x",
-            maps: &["audio_socket"],
-            strategies: &[Paper, Probabilistic, Informed],
-            known_height: true,
-            noise: Noise { displacement_scale: 1.2, ..Noise::NONE },
-            delta_r_factor: 1.0,
-            placement_sigma_m: 0.0,
-            use_prior: false,
-        },
+        noisy_scenario(
+            "noisy",
+            "robot moves 1.2x the commanded displacement, registration assumes 1.0x",
+            Noise { displacement_scale: 1.2, ..Noise::NONE },
+        ),
+        noisy_scenario(
+            "noisy_085",
+            "robot moves 0.85x the commanded displacement",
+            Noise { displacement_scale: 0.85, ..Noise::NONE },
+        ),
+        noisy_scenario(
+            "noisy_position",
+            "every touch 0.3 mm off (1 sigma per axis)",
+            Noise { position_sigma_m: 0.0003, ..Noise::NONE },
+        ),
+        noisy_scenario(
+            "noisy_scale",
+            "the object 1.05x its map in the plane",
+            Noise { map_scale: 1.05, ..Noise::NONE },
+        ),
         Scenario {
             name: "sliding",
             about: "spiral vs combined, sliding in contact",
@@ -266,8 +290,18 @@ pub struct BenchPlan {
 
 /// The scenarios that apply to any map (a user's own file): the sliding ones are set up for
 /// one bundled map's goal.
-pub const ANY_MAP_SCENARIOS: &[&str] =
-    &["known", "unknown", "noisy", "prior_2mm", "prior_2mm_unused", "prior_5mm", "prior_5mm_unused"];
+pub const ANY_MAP_SCENARIOS: &[&str] = &[
+    "known",
+    "unknown",
+    "noisy",
+    "noisy_085",
+    "noisy_position",
+    "noisy_scale",
+    "prior_2mm",
+    "prior_2mm_unused",
+    "prior_5mm",
+    "prior_5mm_unused",
+];
 
 /// Whether a `--map` entry names a file (a path, or a `.yaml` name) rather than a bundled map.
 pub fn is_map_file(name: &str) -> bool {

@@ -3,7 +3,8 @@
 //! The true placement is drawn so that the first touch, at the initial guess, lands
 //! uniformly anywhere in the map's extent. Touches are exact by default; the noise options
 //! are lateral position noise σ, the paper's commanded-displacement error (the robot moves
-//! `scale ×` the commanded displacement while registration assumes ×1), and height noise.
+//! `scale ×` the commanded displacement while registration assumes ×1), height noise, and
+//! an object larger or smaller than its map (a map drawn at the wrong scale).
 
 use crate::map::{Map, RegionId};
 use crate::registration::Observation;
@@ -20,10 +21,14 @@ pub struct Noise {
     pub displacement_scale: f64,
     /// Noise of the measured contact height, 1σ (m).
     pub height_sigma_m: f64,
+    /// The object is the map scaled by this in the map plane (about the map's origin; the
+    /// heights as drawn).
+    pub map_scale: f64,
 }
 
 impl Noise {
-    pub const NONE: Noise = Noise { position_sigma_m: 0.0, displacement_scale: 1.0, height_sigma_m: 0.0 };
+    pub const NONE: Noise =
+        Noise { position_sigma_m: 0.0, displacement_scale: 1.0, height_sigma_m: 0.0, map_scale: 1.0 };
 }
 
 /// The object where it really is.
@@ -97,7 +102,8 @@ impl TouchModel {
     ) -> Self {
         let n = base_from_map * Vector3::z();
         let above = n.dot(&initial_guess.coords) - base_height_m;
-        let map_origin = initial_guess - base_from_map * Vector3::new(p0.x, p0.y, above);
+        let k = noise.map_scale;
+        let map_origin = initial_guess - base_from_map * Vector3::new(p0.x * k, p0.y * k, above);
         TouchModel {
             map,
             base_from_map,
@@ -116,9 +122,12 @@ impl TouchModel {
         self.base_from_map * Vector3::z()
     }
 
-    /// True map point under a robot-frame point.
+    /// True map point under a robot-frame point (the object's point divided by the map's
+    /// scale error in the plane).
     pub fn map_point(&self, p: &Point3<f64>) -> Vector3<f64> {
-        self.base_from_map.inverse() * (p - self.map_origin)
+        let m = self.base_from_map.inverse() * (p - self.map_origin);
+        let k = self.noise.map_scale;
+        Vector3::new(m.x / k, m.y / k, m.z)
     }
 
     /// Where the robot really goes when commanded to `target`.
@@ -186,7 +195,8 @@ impl TouchModel {
     /// The true goal point (robot frame, on the goal face).
     pub fn true_goal(&self) -> Point3<f64> {
         let c = self.map.cell_center(self.map.goal_cell);
-        self.map_origin + self.base_from_map * Vector3::new(c.x, c.y, self.map.goal_region().height_m)
+        let k = self.noise.map_scale;
+        self.map_origin + self.base_from_map * Vector3::new(c.x * k, c.y * k, self.map.goal_region().height_m)
     }
 }
 

@@ -528,6 +528,14 @@ impl CellSet {
         self.set_tail_bits();
     }
 
+    /// The cells of `self` that are not in `other`.
+    pub fn subtract(&mut self, other: &CellSet) {
+        for (a, b) in self.words.iter_mut().zip(&other.words) {
+            *a &= !b;
+        }
+        self.set_tail_bits();
+    }
+
     /// Whether every cell of `self` is in `other`.
     pub fn is_subset_of(&self, other: &CellSet) -> bool {
         let t = self.tail_mask();

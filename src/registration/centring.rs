@@ -64,7 +64,7 @@ fn entropy(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
     let mut total = 0usize;
     for h in &hyps.list {
         for r in &map.regions {
-            let n = h.cells.count_shifted(&r.cells, delta);
+            let n = h.cells.count_shifted(&r.cells, h.shift(delta));
             if n == 0 {
                 continue;
             }

@@ -50,7 +50,7 @@ pub(super) fn choose(
         Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
-            if params.strategy == StrategyKind::Informed {
+            if matches!(params.strategy, StrategyKind::Informed | StrategyKind::Robust) {
                 match informed::choose_weighted(map, hyps, rng, &params.informed, prior) {
                     Some(s) => Next::Touch(s.delta, phase),
                     None => inconsistent,

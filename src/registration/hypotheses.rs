@@ -20,6 +20,31 @@ pub struct Hypothesis {
     pub base_height_m: f64,
     /// Cells where the first touch may have landed.
     pub cells: CellSet,
+    /// The arm moves `scale ×` the commanded offset on the object (1: exactly; `robust`'s
+    /// hypotheses of a displacement or map-scale error, [`super::robust`]).
+    pub scale: f64,
+    /// Touches this hypothesis may still not fit: a cell a touch rules out passes to the
+    /// hypothesis like this one with one fewer (0: ruled out for good).
+    pub mismatches_left: u8,
+    /// Prior weight, for the probe choice (1 unless `robust` says otherwise).
+    pub weight: f64,
+}
+
+impl Hypothesis {
+    /// An exact hypothesis (scale 1, no mismatch allowed, weight 1).
+    pub fn exact(region0: RegionId, base_height_m: f64, cells: CellSet) -> Self {
+        Hypothesis { region0, base_height_m, cells, scale: 1.0, mismatches_left: 0, weight: 1.0 }
+    }
+
+    /// Where a touch commanded at offset `delta` lands under this hypothesis, from its
+    /// first touch (map cells).
+    pub fn shift(&self, delta: Cell) -> Cell {
+        if self.scale == 1.0 {
+            delta
+        } else {
+            ((delta.0 as f64 * self.scale).round() as i32, (delta.1 as f64 * self.scale).round() as i32)
+        }
+    }
 }
 
 /// All surviving hypotheses.
@@ -36,35 +61,62 @@ impl Hypotheses {
         let list = match known_base_m {
             Some(z0) => {
                 let r = map.classify_height(z_first_m - z0)?;
-                vec![Hypothesis {
-                    region0: r,
-                    base_height_m: z0,
-                    cells: map.regions[r].cells.clone().with_fill(false).indexed(),
-                }]
+                vec![Hypothesis::exact(r, z0, map.regions[r].cells.clone().with_fill(false).indexed())]
             }
             None => map
                 .regions
                 .iter()
                 .enumerate()
                 .filter(|(_, r)| r.area_cells() > 0)
-                .map(|(i, r)| Hypothesis {
-                    region0: i,
-                    base_height_m: z_first_m - r.height_m,
-                    cells: r.cells.clone().with_fill(false).indexed(),
-                })
+                .map(|(i, r)| Hypothesis::exact(i, z_first_m - r.height_m, r.cells.clone().with_fill(false).indexed()))
                 .collect(),
         };
         Some(Hypotheses { list })
     }
 
     /// Applies a touch at offset `delta` with normal height `z_m`; returns the cells left.
+    /// A hypothesis with mismatches left passes the cells the touch rules out to its
+    /// sibling with one fewer (the same first face, base height and scale), made if need be.
     pub fn observe(&mut self, map: &Map, delta: Cell, z_m: f64) -> usize {
         let mut left = Vec::with_capacity(self.list.len());
-        for h in &mut self.list {
-            left.push(match map.classify_height(z_m - h.base_height_m) {
-                Some(r) => h.cells.retain_shifted(&map.regions[r].cells, delta),
-                None => 0,
-            });
+        let mut passed: Vec<(usize, CellSet)> = Vec::new();
+        for (i, h) in self.list.iter_mut().enumerate() {
+            let before = (h.mismatches_left > 0).then(|| h.cells.clone());
+            let n = match map.classify_height(z_m - h.base_height_m) {
+                Some(r) => h.cells.retain_shifted(&map.regions[r].cells, h.shift(delta)),
+                None => {
+                    h.cells.intersect(&CellSet::empty(h.cells.width(), h.cells.height(), false));
+                    0
+                }
+            };
+            if let Some(mut lost) = before {
+                lost.subtract(&h.cells);
+                if !lost.is_empty() {
+                    passed.push((i, lost));
+                }
+            }
+            left.push(n);
+        }
+        for (i, lost) in passed {
+            let h = &self.list[i];
+            let key = (h.region0, h.scale.to_bits(), h.mismatches_left - 1);
+            let n = lost.count();
+            match self.list.iter().position(|s| (s.region0, s.scale.to_bits(), s.mismatches_left) == key) {
+                Some(j) => {
+                    self.list[j].cells.union_with(&lost);
+                    left[j] = self.list[j].cells.count();
+                }
+                None => {
+                    let sibling = Hypothesis {
+                        cells: lost,
+                        mismatches_left: key.2,
+                        weight: h.weight * super::robust::MISMATCH_WEIGHT,
+                        ..h.clone()
+                    };
+                    self.list.push(sibling);
+                    left.push(n);
+                }
+            }
         }
         let mut counts = left.iter();
         self.list.retain(|_| counts.next().is_some_and(|&n| n > 0));
@@ -74,7 +126,7 @@ impl Hypotheses {
             let cells = std::mem::replace(&mut h.cells, CellSet::empty(0, 0, false));
             h.cells = cells.indexed();
         }
-        left.iter().sum()
+        self.count()
     }
 
     /// A touch that found no surface at all: consistent with no cell (the base plane is
@@ -93,7 +145,12 @@ impl Hypotheses {
 
     /// One base height left (Alg. 2 done).
     pub fn is_resolved(&self) -> bool {
-        self.list.len() == 1
+        self.list.first().is_some_and(|a| self.list.iter().all(|h| h.base_height_m == a.base_height_m))
+    }
+
+    /// Whether the probe choice must weigh the hypotheses (some prior weight is not 1).
+    pub fn weighted(&self) -> bool {
+        self.list.iter().any(|h| h.weight != 1.0)
     }
 
     /// Whether every surviving hypothesis reads normal height `z_m` as the goal face.

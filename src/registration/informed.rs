@@ -107,18 +107,19 @@ pub fn choose_weighted(
         return None;
     }
     let sample = sample_cells(hyps, total, params.candidates, rng);
-    let mut deltas: Vec<Cell> = sample.iter().map(|h| (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1)).collect();
+    let mut deltas: Vec<Cell> = sample.iter().map(|&(h, s)| aim(map.goal_cell, h, s)).collect();
     // A hypothesis sent to a random cell of the goal instead of p_g: the goal disc then
     // covers a different part of an elongated candidate set.
     let goal_region = &map.goal_region().cells;
     let n_goal = goal_region.count();
-    for h in sample.iter().take(params.explore) {
+    for &(h, s) in sample.iter().take(params.explore) {
         if let Some(c) = goal_region.nth(rng.below(n_goal.max(1))) {
-            deltas.push((c.0 - h.0, c.1 - h.1));
+            deltas.push(aim(c, h, s));
         }
     }
-    if let Some(p) = super::paper_point(&hyps.list[largest(hyps)].cells) {
-        deltas.push((map.goal_cell.0 - p.0, map.goal_cell.1 - p.1));
+    let big = &hyps.list[largest(hyps)];
+    if let Some(p) = super::paper_point(&big.cells) {
+        deltas.push(aim(map.goal_cell, p, big.scale));
     }
     deltas.sort_unstable();
     deltas.dedup();
@@ -126,19 +127,16 @@ pub fn choose_weighted(
     // Each candidate's score is independent of the others: large decisions are split over
     // the cores, the scores kept in candidate order (the same choice on any machine).
     let heavy = total.saturating_mul(deltas.len()) >= PARALLEL_CELLS;
-    let mut scored: Vec<Scored> = match prior {
-        None => {
-            let counts = Counts::of(hyps);
-            par_map(&deltas, heavy, |&d| score(map, hyps, &counts, d, goal_cells, params.alpha))
-        }
-        Some(rings) => {
-            let pieces = Pieces::of(hyps, rings);
-            par_map(&deltas, heavy, |&d| score_weighted(map, hyps, &pieces, d, goal_cells, params.alpha))
-        }
+    let weighted = prior.is_some() || hyps.weighted();
+    let mut scored: Vec<Scored> = if weighted {
+        let pieces = Pieces::of(hyps, prior);
+        par_map(&deltas, heavy, |&d| score_weighted(map, hyps, &pieces, d, goal_cells, params.alpha))
+    } else {
+        let counts = Counts::of(hyps);
+        par_map(&deltas, heavy, |&d| score(map, hyps, &counts, d, goal_cells, params.alpha))
     };
     scored.sort_by(|a, b| a.expected_cost.total_cmp(&b.expected_cost).then(b.p_goal.total_cmp(&a.p_goal)));
-    if prior.is_none() && params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1
-    {
+    if !weighted && params.lookahead_below_cells > 0 && total <= params.lookahead_below_cells && scored.len() > 1 {
         // Second step for the best few: the expected cost with the best reply to each outcome.
         let mut best: Option<Scored> = None;
         for s in scored.iter().take(params.lookahead_top) {
@@ -171,7 +169,8 @@ fn two_step(
         let mut all_goal = true;
         for (i, r) in members {
             let mut h = hyps.list[i].clone();
-            h.cells.retain_shifted(&map.regions[r].cells, delta);
+            let shift = h.shift(delta);
+            h.cells.retain_shifted(&map.regions[r].cells, shift);
             all_goal &= r == map.goal;
             if !h.cells.is_empty() {
                 sub.list.push(h);
@@ -186,10 +185,7 @@ fn two_step(
         let counts = Counts::of(&sub);
         let reply = sample
             .iter()
-            .map(|h| {
-                score(map, &sub, &counts, (map.goal_cell.0 - h.0, map.goal_cell.1 - h.1), goal_cells, params.alpha)
-                    .expected_cost
-            })
+            .map(|&(h, s)| score(map, &sub, &counts, aim(map.goal_cell, h, s), goal_cells, params.alpha).expected_cost)
             .fold(f64::INFINITY, f64::min);
         cost += n as f64 / total as f64
             * (1.0 + reply.min(1.0 + params.alpha * ((n as f64).max(goal_cells) / goal_cells).log2()));
@@ -203,7 +199,7 @@ fn outcome_groups(map: &Map, hyps: &Hypotheses, delta: Cell) -> Vec<(f64, Vec<(u
     for (i, h) in hyps.list.iter().enumerate() {
         let h0 = map.regions[h.region0].height_m;
         for (r, region) in map.regions.iter().enumerate() {
-            if h.cells.count_shifted(&region.cells, delta) > 0 {
+            if h.cells.count_shifted(&region.cells, h.shift(delta)) > 0 {
                 pairs.push((region.height_m - h0, i, r));
             }
         }
@@ -223,12 +219,24 @@ fn largest(hyps: &Hypotheses) -> usize {
     (0..hyps.list.len()).max_by_key(|&i| hyps.list[i].cells.count()).unwrap_or(0)
 }
 
+/// The commanded offset that puts `target` under the probe if the first touch was at `from`
+/// and the arm moves `scale ×` what it is told.
+fn aim(target: Cell, from: Cell, scale: f64) -> Cell {
+    let d = (target.0 - from.0, target.1 - from.1);
+    if scale == 1.0 {
+        d
+    } else {
+        ((d.0 as f64 / scale).round() as i32, (d.1 as f64 / scale).round() as i32)
+    }
+}
+
 /// K cells drawn uniformly from all hypotheses' cells (all of them when there are few),
-/// in the order of the hypotheses and, within each, row order; found by rank a word at a
-/// time ([`crate::map::CellSet::select`]), not by walking every cell.
-fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<Cell> {
+/// each with its hypothesis's scale, in the order of the hypotheses and, within each, row
+/// order; found by rank a word at a time ([`crate::map::CellSet::select`]), not by walking
+/// every cell.
+fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<(Cell, f64)> {
     if total <= k {
-        return hyps.list.iter().flat_map(|h| h.cells.iter()).collect();
+        return hyps.list.iter().flat_map(|h| h.cells.iter().map(|c| (c, h.scale))).collect();
     }
     let mut picks: Vec<usize> = (0..k).map(|_| rng.below(total)).collect();
     picks.sort_unstable();
@@ -239,7 +247,9 @@ fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec
         let from = picks.partition_point(|&p| p < offset);
         let to = picks.partition_point(|&p| p < offset + n);
         let ranks: Vec<usize> = picks[from..to].iter().map(|&p| p - offset).collect();
-        h.cells.select(&ranks, &mut out);
+        let mut cells = Vec::with_capacity(ranks.len());
+        h.cells.select(&ranks, &mut cells);
+        out.extend(cells.into_iter().map(|c| (c, h.scale)));
         offset += n;
     }
     out
@@ -268,12 +278,13 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
     let mut goal_hits = 0usize;
     for (h, &n_h) in hyps.list.iter().zip(&counts.each) {
         let h0 = map.regions[h.region0].height_m;
+        let shift = h.shift(delta);
         let mut rest = n_h;
         for (r, region) in map.regions.iter().enumerate() {
             if r == map.base {
                 continue;
             }
-            let n = h.cells.count_shifted(&region.cells, delta);
+            let n = h.cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
                 outcomes.push((region.height_m - h0, n, r == map.goal));
@@ -354,18 +365,27 @@ pub struct Pieces {
 }
 
 impl Pieces {
-    pub fn of(hyps: &Hypotheses, rings: &[PriorRing]) -> Pieces {
+    /// Each hypothesis's cells split by the rings, a piece weighing the ring's weight times
+    /// the hypothesis's; without rings, one piece per hypothesis.
+    pub fn of(hyps: &Hypotheses, rings: Option<&[PriorRing]>) -> Pieces {
         let mut list = Vec::new();
         let mut mass = 0.0;
         for (i, h) in hyps.list.iter().enumerate() {
+            let Some(rings) = rings else {
+                let n = h.cells.count();
+                mass += h.weight * n as f64;
+                list.push((i, h.cells.clone(), h.weight, n));
+                continue;
+            };
             for ring in rings {
                 let mut cells = h.cells.clone();
                 cells.intersect(&ring.cells);
                 let n = cells.count();
                 if n > 0 {
-                    mass += ring.weight * n as f64;
+                    let w = ring.weight * h.weight;
+                    mass += w * n as f64;
                     // Indexed: a ring is a thin band of the map, counted many times a decision.
-                    list.push((i, cells.indexed(), ring.weight, n));
+                    list.push((i, cells.indexed(), w, n));
                 }
             }
         }
@@ -389,12 +409,13 @@ pub fn score_weighted(
     let mut goal_mass = 0.0;
     for (i, cells, w, count) in &pieces.list {
         let h0 = map.regions[hyps.list[*i].region0].height_m;
+        let shift = hyps.list[*i].shift(delta);
         let mut rest = *count;
         for (r, region) in map.regions.iter().enumerate() {
             if r == map.base {
                 continue;
             }
-            let n = cells.count_shifted(&region.cells, delta);
+            let n = cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
                 outcomes.push((region.height_m - h0, w * n as f64, w * w * n as f64, r == map.goal));

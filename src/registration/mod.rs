@@ -19,6 +19,7 @@ mod choice;
 mod hypotheses;
 pub mod informed;
 mod params;
+pub mod robust;
 mod sweep;
 
 pub use belief::Belief;
@@ -163,6 +164,9 @@ pub struct Search {
     outside_prior: Option<Hypotheses>,
     /// The prior's weights over the trust region, for `informed` (dropped with it).
     prior_rings: Option<Vec<informed::PriorRing>>,
+    /// `robust`: the hypotheses of every displacement scale with misses to spare, observed
+    /// alongside; they take over once the touches rule out every exact one ([`robust`]).
+    fallback: Option<Hypotheses>,
 }
 
 impl Search {
@@ -171,7 +175,7 @@ impl Search {
         params.validate()?;
         let normal = setup.base_from_map * Vector3::z();
         let mode = match params.strategy {
-            StrategyKind::Paper | StrategyKind::Informed => Mode::Discrete { hyps: None },
+            StrategyKind::Paper | StrategyKind::Informed | StrategyKind::Robust => Mode::Discrete { hyps: None },
             StrategyKind::Probabilistic => Mode::Probabilistic { hyps: None, belief: None },
             StrategyKind::Random => Mode::Random { order: Vec::new(), next: 0, hyps: None },
             StrategyKind::Spiral | StrategyKind::Combined => Mode::Sweep {
@@ -196,6 +200,7 @@ impl Search {
             found: None,
             outside_prior: None,
             prior_rings: None,
+            fallback: None,
         })
     }
 
@@ -419,7 +424,10 @@ impl Search {
         }
         let prior = self.prior_cells();
         // `paper` stays the published algorithm: the prior is ours.
-        let informed = self.params.strategy == StrategyKind::Informed;
+        let informed = matches!(self.params.strategy, StrategyKind::Informed | StrategyKind::Robust);
+        if let (StrategyKind::Robust, Some(all)) = (self.params.strategy, &hyps) {
+            self.fallback = Some(robust::spread(all, self.params.sigma_d, self.params.n_d));
+        }
         match &mut self.mode {
             Mode::Discrete { hyps: h } => {
                 *h = hyps;
@@ -459,6 +467,16 @@ impl Search {
                     if h.is_empty() {
                         *h = std::mem::replace(all, Hypotheses { list: Vec::new() });
                         self.outside_prior = None;
+                        self.prior_rings = None;
+                    }
+                }
+                if let Some(spread) = &mut self.fallback {
+                    spread.observe(&map, delta, z);
+                    // The exact hypotheses are ruled out (or explain the touches only by
+                    // luck): the scaled and missed ones go on.
+                    if self.outside_prior.is_none() && robust::takes_over(h, spread) {
+                        *h = std::mem::replace(spread, Hypotheses { list: Vec::new() });
+                        self.fallback = None;
                         self.prior_rings = None;
                     }
                 }
@@ -534,7 +552,9 @@ impl Search {
         let mut best: Option<f64> = None;
         for h in &hyps.list {
             // Regions are sorted by height: the first one hit from the top is this hypothesis's highest.
-            if let Some(r) = self.map.regions.iter().rev().find(|r| h.cells.count_shifted(&r.cells, *delta) > 0) {
+            if let Some(r) =
+                self.map.regions.iter().rev().find(|r| h.cells.count_shifted(&r.cells, h.shift(*delta)) > 0)
+            {
                 let z = h.base_height_m + r.height_m;
                 best = Some(best.map_or(z, |b: f64| b.max(z)));
             }

@@ -20,20 +20,25 @@ pub enum StrategyKind {
     Spiral,
     /// The spiral with registration updates (Eq. 12) and a jump by Eq. 2 (Sec. 4.3).
     Combined,
+    /// `informed`'s probe choice over `probabilistic`'s belief (σ_d, N_d), touches that do
+    /// not fit the map weighed rather than ruled out ([`super::robust`]).
+    Robust,
 }
 
 impl StrategyKind {
-    pub const ALL: [StrategyKind; 6] = [
+    pub const ALL: [StrategyKind; 7] = [
         StrategyKind::Random,
         StrategyKind::Paper,
         StrategyKind::Probabilistic,
         StrategyKind::Informed,
         StrategyKind::Spiral,
         StrategyKind::Combined,
+        StrategyKind::Robust,
     ];
 
     /// Every strategy's name, in the order of [`StrategyKind::ALL`].
-    pub const NAMES: [&'static str; 6] = ["random", "paper", "probabilistic", "informed", "spiral", "combined"];
+    pub const NAMES: [&'static str; 7] =
+        ["random", "paper", "probabilistic", "informed", "spiral", "combined", "robust"];
 
     pub fn as_str(self) -> &'static str {
         match self {
@@ -43,6 +48,7 @@ impl StrategyKind {
             StrategyKind::Random => "random",
             StrategyKind::Spiral => "spiral",
             StrategyKind::Combined => "combined",
+            StrategyKind::Robust => "robust",
         }
     }
 

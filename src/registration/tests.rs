@@ -113,7 +113,8 @@ fn informed_keeps_the_true_point_and_never_grows_the_set() {
 fn every_touching_strategy_finds_the_hole_on_every_map_without_noise() {
     for name in MAPS {
         let map = bundled(name);
-        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic, StrategyKind::Robust]
+        {
             for seed in 100..115 {
                 let mut w = world(&map, strategy, true, Noise::NONE, seed);
                 let f = run(&mut w, |_, _| {});
@@ -128,7 +129,8 @@ fn every_touching_strategy_finds_the_hole_on_every_map_without_noise() {
 fn unknown_base_height_is_estimated_and_the_hole_found() {
     for name in ["audio_socket", "taskboard_probe"] {
         let map = bundled(name);
-        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic] {
+        for strategy in [StrategyKind::Paper, StrategyKind::Informed, StrategyKind::Probabilistic, StrategyKind::Robust]
+        {
             for seed in 0..12 {
                 let mut w = world(&map, strategy, false, Noise::NONE, seed);
                 let mut phases = Vec::new();
@@ -193,6 +195,60 @@ fn probabilistic_survives_the_displacement_error_that_breaks_deterministic() {
     }
     assert!(ok[1] >= trials - 1, "probabilistic succeeded {} of {trials}", ok[1]);
     assert!(ok[1] > ok[0], "deterministic {} vs probabilistic {}", ok[0], ok[1]);
+}
+
+/// `robust` on exact touches: the true first-touch point is never ruled out (it stays in
+/// the candidates at every step, before and after the scaled hypotheses take over), and
+/// every search ends in the hole.
+#[test]
+fn robust_keeps_the_true_point_on_exact_touches() {
+    for name in MAPS {
+        let map = bundled(name);
+        for seed in 0..15 {
+            let mut w = world(&map, StrategyKind::Robust, true, Noise::NONE, seed);
+            let p0 = w.true_p0;
+            let f = run(&mut w, |s, _| {
+                let Some(cur) = candidate_union(s) else { return };
+                assert!(cur.contains(p0), "{name} seed {seed}: the true point was ruled out");
+            });
+            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
+            assert_eq!(w.model.last_region(), Some(map.goal), "{name} seed {seed}");
+        }
+    }
+}
+
+/// The errors of a real cell (the arm's displacement 1.2× and 0.85× the commanded one, the
+/// part 5 % larger than its map, every touch 0.3 mm off): `robust` ends every search in the
+/// hole, and `informed`, which rules the truth out, fails some of those with the
+/// displacement errors.
+#[test]
+fn robust_survives_the_errors_that_break_informed() {
+    let noises = [
+        ("x1.2", Noise { displacement_scale: 1.2, ..Noise::NONE }, true),
+        ("x0.85", Noise { displacement_scale: 0.85, ..Noise::NONE }, true),
+        ("map x1.05", Noise { map_scale: 1.05, ..Noise::NONE }, false),
+        ("0.3 mm", Noise { position_sigma_m: 0.0003, ..Noise::NONE }, false),
+    ];
+    let trials = 20;
+    for name in ["audio_socket", "taskboard_connector"] {
+        let map = bundled(name);
+        for (label, noise, breaks_informed) in noises {
+            let mut ok = [0; 2];
+            for seed in 0..trials {
+                for (i, st) in [StrategyKind::Informed, StrategyKind::Robust].into_iter().enumerate() {
+                    let mut w = world(&map, st, true, noise, seed);
+                    let f = run(&mut w, |_, _| {});
+                    if f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal) {
+                        ok[i] += 1;
+                    }
+                }
+            }
+            assert_eq!(ok[1], trials, "{name} {label}: robust succeeded {} of {trials}", ok[1]);
+            if breaks_informed {
+                assert!(ok[0] < trials, "{name} {label}: informed succeeded every time; the test shows nothing");
+            }
+        }
+    }
 }
 
 #[test]
