@@ -131,6 +131,19 @@ fn searches_succeed_inside_the_true_hole_on_every_map_with_gentle_contacts() {
     assert!(mean <= 1.0, "audio_socket: {mean:.2} s per touch at the default motion parameters");
 }
 
+/// A goal may ask for `robust` by name: the driver runs it like any touching strategy and
+/// it ends in the true hole.
+#[test]
+fn a_robust_goal_succeeds_inside_the_true_hole() {
+    for map in ["audio_socket", "taskboard_connector"] {
+        for seed in 1..=2 {
+            let r = run(map, "robust", true, seed, None, false);
+            assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{map} seed {seed}: {}", r.result.message);
+            assert!(r.inside_true_hole, "{map} seed {seed}: {:?} not in the true hole", r.result.hole_position);
+        }
+    }
+}
+
 #[test]
 fn unknown_base_height_is_estimated_in_the_loop() {
     for map in ["audio_socket", "taskboard_probe"] {

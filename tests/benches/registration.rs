@@ -1,11 +1,13 @@
 //! Criterion benchmarks of the registration core on the 400×400 audio_socket map: one
 //! deterministic elimination step, one probabilistic update (N_d = 20), one `informed`
-//! decision. Each starts from the largest candidate set (a first touch on the table).
+//! decision, one `robust` decision. Each starts from the largest candidate set (a first
+//! touch on the table); `robust`'s from every scale hypothesis at once over that set, the
+//! most any of its decisions can face (after the take-over every set is a part of it).
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
 use touch_locator::map::Map;
-use touch_locator::registration::{informed, Belief, BeliefGrid, Hypotheses, InformedParams};
+use touch_locator::registration::{informed, robust, Belief, BeliefGrid, Hypotheses, InformedParams};
 use touch_locator::rng::Rng;
 
 fn audio_socket() -> Map {
@@ -38,6 +40,11 @@ fn benches(c: &mut Criterion) {
     c.bench_function("informed decision (400x400, S_s = table)", |b| {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&map, &first, &mut rng, &params))
+    });
+    let every_scale = robust::spread(&first, 0.2, 20);
+    c.bench_function("robust decision, 21 scales (400x400, S_s = table)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&map, &every_scale, &mut rng, &params))
     });
     unknown.list.retain(|h| h.cells.count() > 0);
     c.bench_function("informed decision, unknown base height (3 hypotheses)", |b| {
