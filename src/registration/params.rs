@@ -20,8 +20,9 @@ pub enum StrategyKind {
     Spiral,
     /// The spiral with registration updates (Eq. 12) and a jump by Eq. 2 (Sec. 4.3).
     Combined,
-    /// `informed`'s probe choice over `probabilistic`'s belief (σ_d, N_d), touches that do
-    /// not fit the map weighed rather than ruled out ([`super::robust`]).
+    /// `informed`'s probe choice over hypotheses of a systematic displacement scale (σ_d,
+    /// N_d) and one touch that does not fit, taking over once the exact ones are ruled out
+    /// ([`super::robust`]).
     Robust,
 }
 
