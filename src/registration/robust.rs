@@ -21,8 +21,8 @@
 //! touches while the exact hypotheses explain them best, because the true placement is
 //! never ruled out. The other hypotheses are updated alongside at every touch (a shifted
 //! AND per face, microseconds), and take over the moment the touches rule out every exact
-//! one, or earlier once their weighted cells outnumber the exact ones a hundred to one
-//! ([`SWITCH_ODDS`]: on exact data that happens in a few searches, and costs them a
+//! one, or earlier once the other scales' weighted cells outnumber the exact ones a hundred
+//! to one ([`SWITCH_ODDS`]: on exact data that happens in a few searches, and costs them a
 //! touch or two); the probe choice then weighs every
 //! (scale, cell) pair by its hypothesis's weight ([`super::informed::score_weighted`]),
 //! moves aim the goal at a cell under that cell's scale, and the search goes on where
@@ -34,18 +34,22 @@ use super::hypotheses::{Hypotheses, Hypothesis};
 pub const MISMATCHES: u8 = 1;
 /// Weight of a cell that has missed a touch, against one that has not.
 pub const MISMATCH_WEIGHT: f64 = 0.1;
-/// The other hypotheses take over early once their weighted cells outnumber the exact
-/// ones by `1 / SWITCH_ODDS` (a touch pattern that the exact ones explain only by luck).
+/// The other scales take over early once their weighted cells outnumber the exact ones by
+/// `1 / SWITCH_ODDS` (a touch pattern that the exact ones explain only by luck).
 pub const SWITCH_ODDS: f64 = 0.01;
 
 /// Whether `spread` should take over from the exact hypotheses `exact` now: they are all
-/// ruled out, or the other hypotheses' weighted cells (the scaled and the missed ones; the
-/// copy of the exact ones in `spread` not counted) outweigh them by `1 / SWITCH_ODDS`.
+/// ruled out, or the weighted cells of the other scales outweigh them by `1 / SWITCH_ODDS`.
+/// Cells that have missed a touch do not count: while an exact hypothesis explains every
+/// touch nothing says a touch was off, and they grow with every placement a touch rules out
+/// (a whole base height at once, when it is unknown), so counting them would switch
+/// searches on exact data (9 of 100 on audio_socket with an unknown base height, 0.57
+/// touches on the mean).
 pub fn takes_over(exact: &Hypotheses, spread: &Hypotheses) -> bool {
     let other: f64 = spread
         .list
         .iter()
-        .filter(|h| !(h.scale == 1.0 && h.mismatches_left == MISMATCHES))
+        .filter(|h| h.scale != 1.0 && h.mismatches_left == MISMATCHES)
         .map(|h| h.weight * h.cells.count() as f64)
         .sum();
     exact.is_empty() || other * SWITCH_ODDS > exact.count() as f64
@@ -123,6 +127,28 @@ mod tests {
         let mut e = exact.clone();
         e.observe(&map, (0, 0), z0 + map.regions[base].height_m);
         assert!(e.is_empty());
+    }
+
+    /// Missed cells, however many, do not make the other hypotheses take over while an
+    /// exact one explains every touch; cells of another scale do.
+    #[test]
+    fn only_other_scales_outweigh_the_exact_hypotheses() {
+        let map = bundled("audio_socket");
+        let exact = Hypotheses::after_first_touch(&map, map.regions[map.base].height_m, Some(0.0)).expect("hyps");
+        let n = exact.count();
+        let mut few = exact.clone();
+        let keep: Vec<_> = few.list[0].cells.iter().take(10).collect();
+        few.list[0].cells =
+            crate::map::CellSet::from_fn(map.width, map.height, false, |x, y| keep.contains(&(x as i32, y as i32)));
+        let with = |scale: f64, mismatches_left: u8| Hypotheses {
+            list: vec![Hypothesis { scale, mismatches_left, weight: 1.0, ..exact.list[0].clone() }],
+        };
+        assert!(n as f64 * SWITCH_ODDS > 10.0, "the table holds enough cells");
+        assert!(!takes_over(&few, &with(1.0, 0)), "missed cells of scale 1");
+        assert!(!takes_over(&few, &with(1.2, 0)), "missed cells of another scale");
+        assert!(!takes_over(&few, &with(1.0, MISMATCHES)), "the exact ones' own copy");
+        assert!(takes_over(&few, &with(1.2, MISMATCHES)), "another scale, no miss");
+        assert!(takes_over(&Hypotheses { list: Vec::new() }, &with(1.0, 0)), "exact ones all ruled out");
     }
 
     /// Under a scale, a touch lands at the scaled offset: the hypothesis of the true scale
