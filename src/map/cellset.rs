@@ -38,9 +38,25 @@ pub struct CellSet {
     words: Vec<u64>,
     /// Value of every cell outside the grid.
     fill: bool,
-    /// Per row, the first and last word holding a cell (`(1, 0)`: none), for a set that
-    /// does not change (a map's regions, [`CellSet::indexed`]); every change drops it.
-    spans: Option<std::sync::Arc<[(u32, u32)]>>,
+    /// For a set that does not change (a map's regions, [`CellSet::indexed`]): per row, the
+    /// first and last word holding a cell; every change drops it.
+    spans: Option<std::sync::Arc<Spans>>,
+}
+
+/// [`CellSet::indexed`]'s index.
+#[derive(Debug)]
+struct Spans {
+    /// Per row, the first and last word holding a cell (`(1, 0)`: none).
+    words: Vec<(u32, u32)>,
+    /// The first and last row holding a cell (`(1, 0)`: none).
+    rows: (usize, usize),
+}
+
+impl std::ops::Index<usize> for Spans {
+    type Output = (u32, u32);
+    fn index(&self, y: usize) -> &(u32, u32) {
+        &self.words[y]
+    }
 }
 
 /// Sets are equal by their cells (and grid and fill); an index does not count.
@@ -277,7 +293,18 @@ impl CellSet {
         let tail_mask = self.tail_mask();
         let wpr = self.words_per_row;
         let mut n = 0;
-        for (y, row) in self.words.chunks(wpr).enumerate() {
+        // Only the rows both sets can hold (indexed sets know theirs): the others count 0.
+        let rows = |set: &CellSet| {
+            set.spans.as_ref().map_or((0, set.height as i64 - 1), |s| (s.rows.0 as i64, s.rows.1 as i64))
+        };
+        let (mine, theirs) = (rows(self), rows(region));
+        let y0 = mine.0.max(theirs.0 - shift.1 as i64).max(0);
+        let y1 = mine.1.min(theirs.1 - shift.1 as i64).min(self.height as i64 - 1);
+        if y0 > y1 {
+            return 0;
+        }
+        let (y0, y1) = (y0 as usize, y1 as usize);
+        for (y, row) in self.words.chunks(wpr).enumerate().take(y1 + 1).skip(y0) {
             // An indexed set's own span bounds the words too (a small set on a big grid).
             let (a, b) = self.spans.as_ref().map_or((0, wpr - 1), |s| (s[y].0 as usize, s[y].1 as usize));
             if a > b {
@@ -500,7 +527,7 @@ impl CellSet {
     /// until the set changes, so that shifting it onto another set skips the empty words
     /// without looking for them (a map's regions are indexed when the map loads).
     pub fn indexed(mut self) -> CellSet {
-        let spans: Vec<(u32, u32)> = self
+        let words: Vec<(u32, u32)> = self
             .words
             .chunks(self.words_per_row)
             .map(|row| match (row.iter().position(|&w| w != 0), row.iter().rposition(|&w| w != 0)) {
@@ -508,7 +535,10 @@ impl CellSet {
                 _ => (1, 0),
             })
             .collect();
-        self.spans = Some(spans.into());
+        let first = words.iter().position(|&(a, b)| a <= b);
+        let last = words.iter().rposition(|&(a, b)| a <= b);
+        let rows = first.zip(last).unwrap_or((1, 0));
+        self.spans = Some(std::sync::Arc::new(Spans { words, rows }));
         self
     }
 

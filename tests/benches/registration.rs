@@ -2,7 +2,9 @@
 //! deterministic elimination step, one probabilistic update (N_d = 20), one `informed`
 //! decision, one `robust` decision. Each starts from the largest candidate set (a first
 //! touch on the table); `robust`'s from every scale hypothesis at once over that set, the
-//! most any of its decisions can face (after the take-over every set is a part of it).
+//! largest any of its decisions on that map can face (after the take-over every set is a
+//! part of it); and one on taskboard_connector (more faces), its scales split by a touch
+//! into cells with and without a miss to spare.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
@@ -10,13 +12,13 @@ use touch_locator::map::Map;
 use touch_locator::registration::{informed, robust, Belief, BeliefGrid, Hypotheses, InformedParams};
 use touch_locator::rng::Rng;
 
-fn audio_socket() -> Map {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/audio_socket.yaml");
+fn bundled(name: &str) -> Map {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("maps/{name}.yaml"));
     Map::load(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn benches(c: &mut Criterion) {
-    let map = audio_socket();
+    let map = bundled("audio_socket");
     // First touch on the table (z = 0 with the base plane at 0): S_s = every table cell.
     let first = Hypotheses::after_first_touch(&map, 0.0, Some(0.0)).expect("table touch");
     let housing = map.regions.iter().find(|r| r.name == "housing").expect("housing").height_m;
@@ -45,6 +47,19 @@ fn benches(c: &mut Criterion) {
     c.bench_function("robust decision, 21 scales (400x400, S_s = table)", |b| {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&map, &every_scale, &mut rng, &params))
+    });
+    // The task board: more faces (a count per face per candidate), and after the take-over
+    // each scale's cells split between those with a miss to spare and those without.
+    let board = bundled("taskboard_connector");
+    let base = board.regions[board.base].height_m;
+    let on_base = Hypotheses::after_first_touch(&board, base, Some(0.0)).expect("base touch");
+    let mut board_scales = robust::spread(&on_base, 0.2, 20);
+    let top = (0..board.regions.len()).max_by_key(|&r| if r == board.base { 0 } else { board.regions[r].area_cells() });
+    let top = board.regions[top.expect("a face")].height_m;
+    board_scales.observe(&board, (40, -30), top);
+    c.bench_function("robust decision, 21 scales x 2 miss levels (taskboard_connector, S_s = base)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&board, &board_scales, &mut rng, &params))
     });
     unknown.list.retain(|h| h.cells.count() > 0);
     c.bench_function("informed decision, unknown base height (3 hypotheses)", |b| {

@@ -73,6 +73,16 @@ fn sparse_shifted_paths_equal_the_plain_ones() {
             band.count_shifted_plain(&region, shift),
             "indexed count {w}x{h} shift {shift:?}"
         );
+        // Both indexed and each holding a few rows only: the rows neither can hold are
+        // skipped, which must change no count (nor for an empty set).
+        let (lo, hi) = (rng.below(h), rng.below(h));
+        let strip = CellSet::from_fn(w, h, false, |x, y| set.contains((x as i32, y as i32)) && y >= lo && y <= hi);
+        let indexed = region.clone().indexed();
+        assert_eq!(
+            strip.clone().indexed().count_shifted(&indexed, shift),
+            strip.count_shifted_plain(&region, shift),
+            "row-bounded count {w}x{h} rows {lo}..={hi} shift {shift:?}"
+        );
         let (mut fast, mut plain) = (set.clone(), set.clone());
         assert_eq!(fast.retain_shifted(&region, shift), plain.retain_shifted_plain(&region, shift));
         assert_eq!(fast, plain, "retain {w}x{h} shift {shift:?}");
