@@ -165,6 +165,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
             initial_guess: guess,
             base_height_m: goal.base_height_known.then_some(goal.base_height),
             prior_sigma_m: goal.initial_guess_sigma,
+            yaw_uncertainty_rad: 0.0,
         },
         search,
         touch: p.touch_params(),

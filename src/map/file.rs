@@ -542,6 +542,7 @@ fn assemble(
         goal_cell,
         height_tolerance_m: tolerance,
         base_from_map,
+        symmetry: std::sync::OnceLock::new(),
     })
 }
 

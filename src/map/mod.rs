@@ -61,6 +61,9 @@ pub struct Map {
     pub height_tolerance_m: f64,
     /// The object's usual orientation in the robot frame (R₀), if the map file gives one.
     pub base_from_map: Option<Rotation3<f64>>,
+    /// The map's rotational symmetry, worked out the first time a search asks
+    /// (`registration::yaw::symmetry`).
+    pub(crate) symmetry: std::sync::OnceLock<u32>,
 }
 
 impl Map {

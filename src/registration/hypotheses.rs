@@ -23,6 +23,9 @@ pub struct Hypothesis {
     /// The arm moves `scale ×` the commanded offset on the object (1: exactly; `robust`'s
     /// hypotheses of a displacement or map-scale error, [`super::robust`]).
     pub scale: f64,
+    /// The object's yaw about the map normal against the given orientation (rad; 0 when it
+    /// is known, [`super::yaw`]): a commanded offset δ lands at `R(−yaw)·δ` on the object.
+    pub yaw: f64,
     /// Touches this hypothesis may still not fit: a cell a touch rules out passes to the
     /// hypothesis like this one with one fewer (0: ruled out for good).
     pub mismatches_left: u8,
@@ -33,16 +36,35 @@ pub struct Hypothesis {
 impl Hypothesis {
     /// An exact hypothesis (scale 1, no mismatch allowed, weight 1).
     pub fn exact(region0: RegionId, base_height_m: f64, cells: CellSet) -> Self {
-        Hypothesis { region0, base_height_m, cells, scale: 1.0, mismatches_left: 0, weight: 1.0 }
+        Hypothesis { region0, base_height_m, cells, scale: 1.0, yaw: 0.0, mismatches_left: 0, weight: 1.0 }
     }
 
     /// Where a touch commanded at offset `delta` lands under this hypothesis, from its
     /// first touch (map cells).
     pub fn shift(&self, delta: Cell) -> Cell {
-        if self.scale == 1.0 {
-            delta
+        let (x, y) = (delta.0 as f64, delta.1 as f64);
+        if self.yaw != 0.0 {
+            let (s, c) = self.yaw.sin_cos();
+            (((c * x + s * y) * self.scale).round() as i32, ((c * y - s * x) * self.scale).round() as i32)
+        } else if self.scale != 1.0 {
+            ((x * self.scale).round() as i32, (y * self.scale).round() as i32)
         } else {
-            ((delta.0 as f64 * self.scale).round() as i32, (delta.1 as f64 * self.scale).round() as i32)
+            delta
+        }
+    }
+
+    /// The commanded offset that puts map cell `target` under the probe when the first touch
+    /// was at `from` (the inverse of [`Hypothesis::shift`], to the nearest cell).
+    pub fn aim(&self, target: Cell, from: Cell) -> Cell {
+        let d = (target.0 - from.0, target.1 - from.1);
+        let (x, y) = (d.0 as f64, d.1 as f64);
+        if self.yaw != 0.0 {
+            let (s, c) = self.yaw.sin_cos();
+            (((c * x - s * y) / self.scale).round() as i32, ((s * x + c * y) / self.scale).round() as i32)
+        } else if self.scale != 1.0 {
+            ((x / self.scale).round() as i32, (y / self.scale).round() as i32)
+        } else {
+            d
         }
     }
 }
@@ -99,9 +121,13 @@ impl Hypotheses {
         }
         for (i, lost) in passed {
             let h = &self.list[i];
-            let key = (h.region0, h.scale.to_bits(), h.mismatches_left - 1);
+            let key = (h.region0, h.scale.to_bits(), h.yaw.to_bits(), h.mismatches_left - 1);
             let n = lost.count();
-            match self.list.iter().position(|s| (s.region0, s.scale.to_bits(), s.mismatches_left) == key) {
+            match self
+                .list
+                .iter()
+                .position(|s| (s.region0, s.scale.to_bits(), s.yaw.to_bits(), s.mismatches_left) == key)
+            {
                 Some(j) => {
                     self.list[j].cells.union_with(&lost);
                     left[j] = self.list[j].cells.count();
@@ -109,7 +135,7 @@ impl Hypotheses {
                 None => {
                     let sibling = Hypothesis {
                         cells: lost,
-                        mismatches_left: key.2,
+                        mismatches_left: key.3,
                         weight: h.weight * super::robust::MISMATCH_WEIGHT,
                         ..h.clone()
                     };

@@ -107,19 +107,19 @@ pub fn choose_weighted(
         return None;
     }
     let sample = sample_cells(hyps, total, params.candidates, rng);
-    let mut deltas: Vec<Cell> = sample.iter().map(|&(h, s)| aim(map.goal_cell, h, s)).collect();
+    let mut deltas: Vec<Cell> = sample.iter().map(|&(c, i)| hyps.list[i].aim(map.goal_cell, c)).collect();
     // A hypothesis sent to a random cell of the goal instead of p_g: the goal disc then
     // covers a different part of an elongated candidate set.
     let goal_region = &map.goal_region().cells;
     let n_goal = goal_region.count();
-    for &(h, s) in sample.iter().take(params.explore) {
+    for &(from, i) in sample.iter().take(params.explore) {
         if let Some(c) = goal_region.nth(rng.below(n_goal.max(1))) {
-            deltas.push(aim(c, h, s));
+            deltas.push(hyps.list[i].aim(c, from));
         }
     }
     let big = &hyps.list[largest(hyps)];
     if let Some(p) = super::paper_point(&big.cells) {
-        deltas.push(aim(map.goal_cell, p, big.scale));
+        deltas.push(big.aim(map.goal_cell, p));
     }
     deltas.sort_unstable();
     deltas.dedup();
@@ -185,7 +185,9 @@ fn two_step(
         let counts = Counts::of(&sub);
         let reply = sample
             .iter()
-            .map(|&(h, s)| score(map, &sub, &counts, aim(map.goal_cell, h, s), goal_cells, params.alpha).expected_cost)
+            .map(|&(c, i)| {
+                score(map, &sub, &counts, sub.list[i].aim(map.goal_cell, c), goal_cells, params.alpha).expected_cost
+            })
             .fold(f64::INFINITY, f64::min);
         cost += n as f64 / total as f64
             * (1.0 + reply.min(1.0 + params.alpha * ((n as f64).max(goal_cells) / goal_cells).log2()));
@@ -219,37 +221,26 @@ fn largest(hyps: &Hypotheses) -> usize {
     (0..hyps.list.len()).max_by_key(|&i| hyps.list[i].cells.count()).unwrap_or(0)
 }
 
-/// The commanded offset that puts `target` under the probe if the first touch was at `from`
-/// and the arm moves `scale ×` what it is told.
-fn aim(target: Cell, from: Cell, scale: f64) -> Cell {
-    let d = (target.0 - from.0, target.1 - from.1);
-    if scale == 1.0 {
-        d
-    } else {
-        ((d.0 as f64 / scale).round() as i32, (d.1 as f64 / scale).round() as i32)
-    }
-}
-
 /// K cells drawn uniformly from all hypotheses' cells (all of them when there are few),
-/// each with its hypothesis's scale, in the order of the hypotheses and, within each, row
+/// each with its hypothesis's index, in the order of the hypotheses and, within each, row
 /// order; found by rank a word at a time ([`crate::map::CellSet::select`]), not by walking
 /// every cell.
-fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<(Cell, f64)> {
+fn sample_cells(hyps: &Hypotheses, total: usize, k: usize, rng: &mut Rng) -> Vec<(Cell, usize)> {
     if total <= k {
-        return hyps.list.iter().flat_map(|h| h.cells.iter().map(|c| (c, h.scale))).collect();
+        return hyps.list.iter().enumerate().flat_map(|(i, h)| h.cells.iter().map(move |c| (c, i))).collect();
     }
     let mut picks: Vec<usize> = (0..k).map(|_| rng.below(total)).collect();
     picks.sort_unstable();
     let mut out = Vec::with_capacity(k);
     let mut offset = 0;
-    for h in &hyps.list {
+    for (i, h) in hyps.list.iter().enumerate() {
         let n = h.cells.count();
         let from = picks.partition_point(|&p| p < offset);
         let to = picks.partition_point(|&p| p < offset + n);
         let ranks: Vec<usize> = picks[from..to].iter().map(|&p| p - offset).collect();
         let mut cells = Vec::with_capacity(ranks.len());
         h.cells.select(&ranks, &mut cells);
-        out.extend(cells.into_iter().map(|c| (c, h.scale)));
+        out.extend(cells.into_iter().map(|c| (c, i)));
         offset += n;
     }
     out

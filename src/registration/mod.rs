@@ -21,6 +21,7 @@ pub mod informed;
 mod params;
 pub mod robust;
 mod sweep;
+pub mod yaw;
 
 pub use belief::Belief;
 pub use belief_grid::BeliefGrid;
@@ -47,6 +48,9 @@ pub struct Setup {
     /// The vision prior (m, 0 = none): the map point under `initial_guess` is believed to be
     /// the goal point p_g give or take a Gaussian of this σ per axis ([`Search`] docs).
     pub prior_sigma_m: f64,
+    /// Half-range of the object's yaw about the map normal around `base_from_map`'s (rad, 0 =
+    /// known exactly): `informed` and `robust` search (placement, yaw) pairs ([`yaw`]).
+    pub yaw_uncertainty_rad: f64,
 }
 
 /// What the search is doing, as shown in action feedback.
@@ -425,8 +429,16 @@ impl Search {
         let prior = self.prior_cells();
         // `paper` stays the published algorithm: the prior is ours.
         let informed = matches!(self.params.strategy, StrategyKind::Informed | StrategyKind::Robust);
+        // The yaws to search (only 0 when the yaw is known or the map round, [`yaw`]).
+        let yaws = if informed { yaw::yaws(&map, self.setup.yaw_uncertainty_rad) } else { vec![0.0] };
+        let hyps = match hyps {
+            Some(all) if yaws.len() > 1 => Some(yaw::spread(&all, &yaws)),
+            other => other,
+        };
         if let (StrategyKind::Robust, Some(all)) = (self.params.strategy, &hyps) {
-            self.fallback = Some(robust::spread(all, self.params.sigma_d, self.params.n_d));
+            // Under yaw hypotheses, a miss each but no scales: the product would be thousands.
+            let (sigma_d, n_d) = if yaws.len() > 1 { (0.0, 1) } else { (self.params.sigma_d, self.params.n_d) };
+            self.fallback = Some(robust::spread(all, sigma_d, n_d));
         }
         match &mut self.mode {
             Mode::Discrete { hyps: h } => {
@@ -594,6 +606,13 @@ impl Search {
     /// The current candidate set (first-touch cells), for deterministic modes.
     pub fn candidates(&self) -> Option<&Hypotheses> {
         self.hyps()
+    }
+
+    /// The object's yaw against the given orientation that the surviving hypotheses say
+    /// (rad, each weighed by its cells), and the least and greatest yaw among them; all 0
+    /// when the yaw is not searched, `None` before the first touch or with no hypothesis left.
+    pub fn yaw_estimate(&self) -> Option<(f64, f64, f64)> {
+        yaw::estimate(self.hyps()?)
     }
 
     /// The belief, in probabilistic mode.

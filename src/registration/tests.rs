@@ -36,6 +36,7 @@ fn world_with(map: &Arc<Map>, params: SearchParams, known: bool, noise: Noise, s
         initial_guess: guess,
         base_height_m: known.then_some(base_height),
         prior_sigma_m: 0.0,
+        yaw_uncertainty_rad: 0.0,
     };
     World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
 }
@@ -215,6 +216,55 @@ fn robust_keeps_the_true_point_on_exact_touches() {
             assert_eq!(w.model.last_region(), Some(map.goal), "{name} seed {seed}");
         }
     }
+}
+
+/// The object turned `yaw_deg` about the map normal against the orientation the search is
+/// given; the search told `told_deg` of yaw uncertainty.
+fn yawed_world(map: &Arc<Map>, strategy: StrategyKind, yaw_deg: f64, told_deg: f64, seed: u64) -> World {
+    let r0 = map.base_from_map.unwrap_or_else(Rotation3::identity);
+    let base_height = 0.0;
+    let guess = Point3::new(0.5, -0.1, 0.0) + r0 * Vector3::new(0.0, 0.0, 0.03);
+    let truth = r0 * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw_deg.to_radians());
+    let model =
+        TouchModel::draw(map.clone(), truth, guess, base_height, Noise::NONE, crate::rng::Rng::stream(78, seed));
+    let true_p0 = map.cell_of(model.map_point(&guess).xy());
+    let setup = Setup {
+        base_from_map: r0,
+        initial_guess: guess,
+        base_height_m: Some(base_height),
+        prior_sigma_m: 0.0,
+        yaw_uncertainty_rad: told_deg.to_radians(),
+    };
+    let params = SearchParams { strategy, ..SearchParams::default() };
+    World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
+}
+
+/// A task board turned 8° off its given orientation: told ±10°, `informed` and `robust`
+/// end in the hole, and the true yaw lies within the yaws still left (give or take a step);
+/// told nothing, `informed` rules the true placement out in some of the same searches.
+#[test]
+fn a_turned_object_is_found_when_the_yaw_is_searched() {
+    let map = bundled("taskboard_connector");
+    let step = yaw::yaw_step(&map);
+    let mut broken = 0;
+    for seed in 0..10 {
+        for strategy in [StrategyKind::Informed, StrategyKind::Robust] {
+            let mut w = yawed_world(&map, strategy, 8.0, 10.0, seed);
+            let f = run(&mut w, |_, _| {});
+            assert_eq!(f.outcome, Outcome::Succeeded, "{strategy} seed {seed}: {}", f.message);
+            assert_eq!(w.model.last_region(), Some(map.goal), "{strategy} seed {seed}");
+            let (yaw, lo, hi) = w.search.yaw_estimate().expect("hypotheses left");
+            let truth = 8f64.to_radians();
+            assert!(lo - step <= truth && truth <= hi + step, "{strategy} seed {seed}: yaws {lo}..{hi} left, true 8°");
+            assert!((lo..=hi).contains(&yaw), "{strategy} seed {seed}: estimate {yaw} outside {lo}..{hi}");
+        }
+        let mut w = yawed_world(&map, StrategyKind::Informed, 8.0, 0.0, seed);
+        let f = run(&mut w, |_, _| {});
+        if f.outcome != Outcome::Succeeded || w.model.last_region() != Some(map.goal) {
+            broken += 1;
+        }
+    }
+    assert!(broken > 0, "an 8° yaw broke no search that ignores it: the test shows nothing");
 }
 
 /// The errors of a real cell (the arm's displacement 1.2× and 0.85× the commanded one, the
@@ -455,7 +505,13 @@ fn prior_world(map: &Arc<Map>, strategy: StrategyKind, truth_sigma_m: f64, prior
     let rng = crate::rng::Rng::stream(91, seed);
     let model = TouchModel::draw_near_goal(map.clone(), r0, guess, base_height, Noise::NONE, truth_sigma_m, rng);
     let true_p0 = map.cell_of(model.map_point(&guess).xy());
-    let setup = Setup { base_from_map: r0, initial_guess: guess, base_height_m: Some(base_height), prior_sigma_m };
+    let setup = Setup {
+        base_from_map: r0,
+        initial_guess: guess,
+        base_height_m: Some(base_height),
+        prior_sigma_m,
+        yaw_uncertainty_rad: 0.0,
+    };
     let params = SearchParams { strategy, ..SearchParams::default() };
     World { search: Search::new(map.clone(), params, setup, seed).unwrap(), model, true_p0, base_height }
 }
