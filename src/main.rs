@@ -244,8 +244,8 @@ struct BenchArgs {
     #[arg(long, value_delimiter = ',')]
     strategy: Option<Vec<StrategyKind>>,
     /// Only these scenarios (known, unknown, noisy, noisy_085, noisy_position, noisy_scale,
-    /// sliding, sliding_coarse, prior_2mm, prior_2mm_unused, prior_5mm, prior_5mm_unused),
-    /// comma-separated.
+    /// yaw_5, yaw_5_unknown, yaw_20, sliding, sliding_coarse, prior_2mm, prior_2mm_unused,
+    /// prior_5mm, prior_5mm_unused), comma-separated.
     #[arg(long, value_delimiter = ',')]
     scenario: Option<Vec<String>>,
     /// Folder of the bundled maps.

@@ -33,15 +33,18 @@ fn a_map_file_outside_maps_is_benched_and_named_by_its_path() {
     let file = mine.display().to_string();
     // known, unknown, the noise models and the vision-prior ones apply to any map; the
     // bundled map keeps its own scenarios.
-    let any = ["known", "unknown", "noisy", "noisy_085", "noisy_position", "noisy_scale", "prior_2mm"];
+    let any =
+        ["known", "unknown", "noisy", "noisy_085", "noisy_position", "noisy_scale", "yaw_5", "yaw_20", "prior_2mm"];
     for sc in any.into_iter().chain(["prior_2mm_unused", "prior_5mm", "prior_5mm_unused"]) {
         assert!(named.contains(&(sc.to_string(), file.clone())), "{sc}: {named:?}");
     }
     assert!(named.contains(&("known".into(), "taskboard_probe".into())), "{named:?}");
     assert!(!named.iter().any(|(sc, m)| sc.starts_with("sliding") && *m == file), "{named:?}");
     for r in rows {
-        // `informed` is exact: the noise models may break it (that is `robust`'s job).
-        if !r["scenario"].as_str().unwrap().starts_with("noisy") {
+        // `informed` is exact: the noise models may break it (that is `robust`'s job), and so
+        // may a yaw it is not told of.
+        let sc = r["scenario"].as_str().unwrap();
+        if !sc.starts_with("noisy") && sc != "yaw_5_unknown" {
             assert_eq!(r["success_rate"].as_f64(), Some(1.0), "{r}");
         }
         let (p99, max) = (r["decision_p99_us"].as_f64().unwrap(), r["decision_max_us"].as_f64().unwrap());

@@ -34,6 +34,8 @@ pub struct Scenario {
     pub placement_sigma_m: f64,
     /// Tell the search that σ (the goal's `initial_guess_sigma`).
     pub use_prior: bool,
+    /// The yaw half-range the search is told (rad, the goal's `yaw_uncertainty`).
+    pub yaw_uncertainty_rad: f64,
 }
 
 /// A vision-prior scenario: the placement drawn around the goal with `sigma_m`, the prior
@@ -49,6 +51,19 @@ fn prior_scenario(name: &'static str, about: &'static str, sigma_m: f64, use_pri
         delta_r_factor: 1.0,
         placement_sigma_m: sigma_m,
         use_prior,
+        yaw_uncertainty_rad: 0.0,
+    }
+}
+
+/// A yaw scenario: the object turned by a yaw uniform within `±range_deg` of the given
+/// orientation on every map, the search told that range (or told 0: `told` false).
+fn yaw_scenario(name: &'static str, about: &'static str, range_deg: f64, told: bool) -> Scenario {
+    let range = range_deg.to_radians();
+    Scenario {
+        noise: Noise { yaw_range_rad: range, ..Noise::NONE },
+        strategies: &[Informed, Robust],
+        yaw_uncertainty_rad: if told { range } else { 0.0 },
+        ..noisy_scenario(name, about, Noise::NONE)
     }
 }
 
@@ -64,6 +79,7 @@ fn noisy_scenario(name: &'static str, about: &'static str, noise: Noise) -> Scen
         delta_r_factor: 1.0,
         placement_sigma_m: 0.0,
         use_prior: false,
+        yaw_uncertainty_rad: 0.0,
     }
 }
 
@@ -83,6 +99,7 @@ pub fn scenarios() -> Vec<Scenario> {
             delta_r_factor: 1.0,
             placement_sigma_m: 0.0,
             use_prior: false,
+            yaw_uncertainty_rad: 0.0,
         },
         Scenario {
             name: "unknown",
@@ -94,6 +111,7 @@ pub fn scenarios() -> Vec<Scenario> {
             delta_r_factor: 1.0,
             placement_sigma_m: 0.0,
             use_prior: false,
+            yaw_uncertainty_rad: 0.0,
         },
         noisy_scenario(
             "noisy",
@@ -115,6 +133,9 @@ pub fn scenarios() -> Vec<Scenario> {
             "the object 1.05x its map in the plane",
             Noise { map_scale: 1.05, ..Noise::NONE },
         ),
+        yaw_scenario("yaw_5", "object turned within +-5 deg, the search told +-5 deg", 5.0, true),
+        yaw_scenario("yaw_5_unknown", "object turned within +-5 deg, the search told 0", 5.0, false),
+        yaw_scenario("yaw_20", "object turned within +-20 deg, the search told +-20 deg", 20.0, true),
         Scenario {
             name: "sliding",
             about: "spiral vs combined, sliding in contact",
@@ -125,6 +146,7 @@ pub fn scenarios() -> Vec<Scenario> {
             delta_r_factor: 1.0,
             placement_sigma_m: 0.0,
             use_prior: false,
+            yaw_uncertainty_rad: 0.0,
         },
         Scenario {
             name: "sliding_coarse",
@@ -136,6 +158,7 @@ pub fn scenarios() -> Vec<Scenario> {
             delta_r_factor: 2.0,
             placement_sigma_m: 0.0,
             use_prior: false,
+            yaw_uncertainty_rad: 0.0,
         },
         prior_scenario("prior_2mm", "placement ~ N(guess, 2 mm), prior used", 0.002, true),
         prior_scenario("prior_2mm_unused", "placement ~ N(guess, 2 mm), prior not used", 0.002, false),
@@ -194,6 +217,9 @@ pub struct Trial {
     /// Wall-clock of the probe choice alone (poll), per decision.
     #[serde(skip)]
     pub choice_s: Vec<f64>,
+    /// The search's yaw estimate minus the object's true yaw at the end (rad), in the yaw
+    /// scenarios.
+    pub yaw_error_rad: Option<f64>,
 }
 
 /// The search and the touch model of trial `trial`, before its first touch.
@@ -220,6 +246,7 @@ pub fn run_trial_setup(
         initial_guess: guess,
         base_height_m: scenario.known_height.then_some(base_height),
         prior_sigma_m: if scenario.use_prior { scenario.placement_sigma_m } else { 0.0 },
+        yaw_uncertainty_rad: scenario.yaw_uncertainty_rad,
     };
     let mut params = params.clone();
     params.spiral.delta_r_m *= scenario.delta_r_factor;
@@ -256,7 +283,9 @@ pub fn run_trial(
                 let time = touches as f64 * (2.0 * motion.lift_m / motion.approach_speed_mps)
                     + model.travel_m / motion.travel_speed_mps
                     + model.slide_m / motion.slide_speed_mps;
+                let yaw_error_rad = yaw_error(map, scenario, search.yaw_estimate(), model.yaw_rad);
                 return Trial {
+                    yaw_error_rad,
                     succeeded,
                     outcome: f.outcome,
                     touches,
@@ -275,6 +304,21 @@ pub fn run_trial(
             *last += t.elapsed().as_secs_f64();
         }
     }
+}
+
+/// The estimated minus the true yaw, to the nearest turn the map cannot tell from none
+/// (360°/k for symmetry order k); `None` outside the yaw scenarios or on a round map.
+fn yaw_error(map: &Map, scenario: &Scenario, estimate: Option<(f64, f64, f64)>, truth: f64) -> Option<f64> {
+    if scenario.noise.yaw_range_rad <= 0.0 {
+        return None;
+    }
+    let order = crate::registration::yaw::symmetry(map);
+    if order == crate::registration::yaw::ROUND {
+        return None;
+    }
+    let period = std::f64::consts::TAU / order as f64;
+    let e = estimate?.0 - truth;
+    Some(e - period * (e / period).round())
 }
 
 /// What to run.
@@ -297,6 +341,9 @@ pub const ANY_MAP_SCENARIOS: &[&str] = &[
     "noisy_085",
     "noisy_position",
     "noisy_scale",
+    "yaw_5",
+    "yaw_5_unknown",
+    "yaw_20",
     "prior_2mm",
     "prior_2mm_unused",
     "prior_5mm",

@@ -24,11 +24,19 @@ pub struct Noise {
     /// The object is the map scaled by this in the map plane (about the map's origin; the
     /// heights as drawn).
     pub map_scale: f64,
+    /// The object is turned about the map normal by a yaw drawn uniformly within ± this
+    /// (rad) against the orientation the search is given, a new one every trial.
+    pub yaw_range_rad: f64,
 }
 
 impl Noise {
-    pub const NONE: Noise =
-        Noise { position_sigma_m: 0.0, displacement_scale: 1.0, height_sigma_m: 0.0, map_scale: 1.0 };
+    pub const NONE: Noise = Noise {
+        position_sigma_m: 0.0,
+        displacement_scale: 1.0,
+        height_sigma_m: 0.0,
+        map_scale: 1.0,
+        yaw_range_rad: 0.0,
+    };
 }
 
 /// The object where it really is.
@@ -46,6 +54,8 @@ pub struct TouchModel {
     /// Lateral distance moved, touches and slides (m).
     pub travel_m: f64,
     pub slide_m: f64,
+    /// The object's true yaw against the given orientation (rad, [`Noise::yaw_range_rad`]).
+    pub yaw_rad: f64,
 }
 
 impl TouchModel {
@@ -100,6 +110,12 @@ impl TouchModel {
         rng: Rng,
         p0: Vector2<f64>,
     ) -> Self {
+        // Drawn after the placement, so that a trial's first touch is the same with and
+        // without a yaw error.
+        let mut rng = rng;
+        let yaw_rad =
+            if noise.yaw_range_rad > 0.0 { rng.range(-noise.yaw_range_rad, noise.yaw_range_rad) } else { 0.0 };
+        let base_from_map = base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw_rad);
         let n = base_from_map * Vector3::z();
         let above = n.dot(&initial_guess.coords) - base_height_m;
         let k = noise.map_scale;
@@ -115,6 +131,7 @@ impl TouchModel {
             last_region: None,
             travel_m: 0.0,
             slide_m: 0.0,
+            yaw_rad,
         }
     }
 

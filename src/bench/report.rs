@@ -66,6 +66,8 @@ pub struct Row {
     pub touches_per_trial: Vec<u32>,
     /// Whether each trial succeeded, in trial order.
     pub succeeded_per_trial: Vec<bool>,
+    /// Yaw scenarios: the largest |estimated − true yaw| (degrees) of a successful trial.
+    pub yaw_error_max_deg: Option<f64>,
 }
 
 /// The paper's Table 1 entry.
@@ -111,6 +113,12 @@ impl Row {
             touch_lower_bound: None,
             touches_per_trial: trials.iter().map(|t| t.touches).collect(),
             succeeded_per_trial: trials.iter().map(|t| t.succeeded).collect(),
+            yaw_error_max_deg: trials
+                .iter()
+                .filter(|t| t.succeeded)
+                .filter_map(|t| t.yaw_error_rad)
+                .map(|e| e.abs().to_degrees())
+                .reduce(f64::max),
         }
     }
 }

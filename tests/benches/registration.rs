@@ -9,7 +9,7 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
 use touch_locator::map::Map;
-use touch_locator::registration::{informed, robust, Belief, BeliefGrid, Hypotheses, InformedParams};
+use touch_locator::registration::{informed, robust, yaw, Belief, BeliefGrid, Hypotheses, InformedParams};
 use touch_locator::rng::Rng;
 
 fn bundled(name: &str) -> Map {
@@ -60,6 +60,16 @@ fn benches(c: &mut Criterion) {
     c.bench_function("robust decision, 21 scales x 2 miss levels (taskboard_connector, S_s = base)", |b| {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&board, &board_scales, &mut rng, &params))
+    });
+    // Yaw: the symmetry test (once per map), and a decision over ±5° of yaws on the task
+    // board's base (101 yaws), its largest set.
+    c.bench_function("yaw symmetry (400x400 audio_socket: round)", |b| b.iter(|| yaw::find_symmetry(&map)));
+    c.bench_function("yaw symmetry (400x400 taskboard_connector: none)", |b| b.iter(|| yaw::find_symmetry(&board)));
+    let yaws = yaw::yaws(&board, 5f64.to_radians());
+    let every_yaw = yaw::spread(&on_base, &yaws);
+    c.bench_function("informed decision over +-5 deg of yaw (taskboard_connector, S_s = base)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&board, &every_yaw, &mut rng, &params))
     });
     unknown.list.retain(|h| h.cells.count() > 0);
     c.bench_function("informed decision, unknown base height (3 hypotheses)", |b| {
