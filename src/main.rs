@@ -390,7 +390,7 @@ fn run_bench_latency(args: BenchLatencyArgs) -> Result<()> {
     let opts = latency::LatencyOptions {
         contacts: args.contacts,
         force_n: args.force,
-        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        maps_dir: touch_locator::ros::resource::find_resource(&args.maps_dir),
         node_params: args.params,
         timeout: std::time::Duration::from_secs_f64(args.timeout_s),
     };
@@ -404,7 +404,7 @@ fn run_demo(args: DemoArgs) -> Result<()> {
     ensure_private_netns("the demo")?;
     let opts = demo::DemoOptions {
         map: args.map,
-        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        maps_dir: touch_locator::ros::resource::find_resource(&args.maps_dir),
         strategy: args.strategy,
         seed: args.seed,
         unknown_height: args.unknown_height,
@@ -436,7 +436,7 @@ fn run_soak(args: SoakArgs) -> Result<()> {
     let opts = soak::SoakOptions {
         goals: args.goals,
         seed: args.seed,
-        maps_dir: touch_locator::ros::node::find_resource(&args.maps_dir),
+        maps_dir: touch_locator::ros::resource::find_resource(&args.maps_dir),
         out_dir: args.out,
         hog: args.hog,
     };
@@ -481,7 +481,7 @@ fn run_node(args: NodeArgs) -> Result<()> {
     if !ros.user_args.is_empty() {
         bail!("unexpected arguments {:?}: ROS arguments go after --ros-args", ros.user_args);
     }
-    let urdf = touch_locator::ros::node::find_resource(&args.urdf);
+    let urdf = touch_locator::ros::resource::find_resource(&args.urdf);
     let cli = touch_locator::ros::node::NodeOptionsCli { ros, urdf, force_loopback: args.loopback };
     runtime()?.block_on(touch_locator::ros::node::run_node(cli, shutdown_signal()))
 }

@@ -42,31 +42,34 @@ impl Hypothesis {
     /// Where a touch commanded at offset `delta` lands under this hypothesis, from its
     /// first touch (map cells).
     pub fn shift(&self, delta: Cell) -> Cell {
-        let (x, y) = (delta.0 as f64, delta.1 as f64);
-        if self.yaw != 0.0 {
-            let (s, c) = self.yaw.sin_cos();
-            (((c * x + s * y) * self.scale).round() as i32, ((c * y - s * x) * self.scale).round() as i32)
-        } else if self.scale != 1.0 {
-            ((x * self.scale).round() as i32, (y * self.scale).round() as i32)
-        } else {
-            delta
+        if self.scale == 1.0 && self.yaw == 0.0 {
+            return delta;
         }
+        turned(delta, -self.yaw, |v| v * self.scale)
     }
 
     /// The commanded offset that puts map cell `target` under the probe when the first touch
     /// was at `from` (the inverse of [`Hypothesis::shift`], to the nearest cell).
     pub fn aim(&self, target: Cell, from: Cell) -> Cell {
         let d = (target.0 - from.0, target.1 - from.1);
-        let (x, y) = (d.0 as f64, d.1 as f64);
-        if self.yaw != 0.0 {
-            let (s, c) = self.yaw.sin_cos();
-            (((c * x - s * y) / self.scale).round() as i32, ((s * x + c * y) / self.scale).round() as i32)
-        } else if self.scale != 1.0 {
-            ((x / self.scale).round() as i32, (y / self.scale).round() as i32)
-        } else {
-            d
+        if self.scale == 1.0 && self.yaw == 0.0 {
+            return d;
         }
+        turned(d, self.yaw, |v| v / self.scale)
     }
+
+    /// What tells this hypothesis from another one apart from its misses left.
+    fn kind(&self) -> (RegionId, u64, u64) {
+        (self.region0, self.scale.to_bits(), self.yaw.to_bits())
+    }
+}
+
+/// `d` turned by `angle`, then each axis through `f`, to the nearest cell (no trigonometry
+/// for angle 0: the scale alone, as exactly as without a turn).
+fn turned(d: Cell, angle: f64, f: impl Fn(f64) -> f64) -> Cell {
+    let (s, c) = if angle == 0.0 { (0.0, 1.0) } else { angle.sin_cos() };
+    let (x, y) = (d.0 as f64, d.1 as f64);
+    (f(c * x - s * y).round() as i32, f(s * x + c * y).round() as i32)
 }
 
 /// All surviving hypotheses.
@@ -121,13 +124,9 @@ impl Hypotheses {
         }
         for (i, lost) in passed {
             let h = &self.list[i];
-            let key = (h.region0, h.scale.to_bits(), h.yaw.to_bits(), h.mismatches_left - 1);
+            let key = (h.kind(), h.mismatches_left - 1);
             let n = lost.count();
-            match self
-                .list
-                .iter()
-                .position(|s| (s.region0, s.scale.to_bits(), s.yaw.to_bits(), s.mismatches_left) == key)
-            {
+            match self.list.iter().position(|s| (s.kind(), s.mismatches_left) == key) {
                 Some(j) => {
                     self.list[j].cells.union_with(&lost);
                     left[j] = self.list[j].cells.count();
@@ -135,7 +134,7 @@ impl Hypotheses {
                 None => {
                     let sibling = Hypothesis {
                         cells: lost,
-                        mismatches_left: key.3,
+                        mismatches_left: key.1,
                         weight: h.weight * super::robust::MISMATCH_WEIGHT,
                         ..h.clone()
                     };

@@ -5,8 +5,8 @@
 //! frame) lands at `R(−θ)·δ` on the object, while a hypothesis's cells (where the first touch
 //! may have landed, in the object's own frame) and the map's faces stay as they are. So a
 //! yaw hypothesis is an exact hypothesis with its own `yaw` ([`super::Hypothesis::shift`]):
-//! no rotated copy of the map, nothing to precompute at load, and every touch eliminates
-//! (placement, yaw) pairs with the same shifted AND.
+//! no rotated copy of the map, and every touch eliminates (placement, yaw) pairs with the
+//! same shifted AND.
 //!
 //! The yaws are evenly spaced over the range, 0 among them, at most [`yaw_step`] apart: a
 //! step at which the map's farthest point from the first touch (its diagonal) moves by at most

@@ -6,3 +6,4 @@ pub mod controller;
 pub mod graph;
 pub mod node;
 pub mod params;
+pub mod resource;

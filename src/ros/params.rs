@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use tracing::info;
 
 /// The parameters from the defaults, `--params-file`s and `-p` overrides, in that order.
-/// The map folders resolve as bundled files do ([`super::node::find_resource`]): `maps`
+/// The map folders resolve as bundled files do ([`super::resource::find_resource`]): `maps`
 /// is the current directory's, else the install's share folder's, else the source tree's.
 pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsError> {
     let mut params = NodeParams::default();
@@ -25,7 +25,7 @@ pub fn initial_params(ros: &RosArgs, node: &str) -> Result<NodeParams, ParamsErr
 }
 
 fn bundled(dir: &str) -> String {
-    super::node::find_resource(std::path::Path::new(dir)).display().to_string()
+    super::resource::find_resource(std::path::Path::new(dir)).display().to_string()
 }
 
 /// The parameters as `ros2 param set` changes them: validated there, picked up by the loop.

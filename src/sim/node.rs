@@ -221,10 +221,10 @@ pub enum SimError {
     Option { field: &'static str, reason: String },
 }
 
-/// `config/fr3.urdf` as [`crate::ros::node::find_resource`] finds it (the current
+/// `config/fr3.urdf` as [`crate::ros::resource::find_resource`] finds it (the current
 /// directory, the install's share folder, the source tree).
 pub fn default_urdf_path() -> PathBuf {
-    crate::ros::node::find_resource(Path::new("config/fr3.urdf"))
+    crate::ros::resource::find_resource(Path::new("config/fr3.urdf"))
 }
 
 /// The map's orientation in the robot frame (R₀): the map file's, else the identity.
