@@ -315,7 +315,12 @@ async fn pump(
         if stopping.is_some() && !driver.busy() {
             break;
         }
+        // In order, not at random: a cancel or goal before the sensors, and every sample
+        // that came in before the tick that checks their age. A long decision (a yaw
+        // search's) holds the loop; the samples that arrived meanwhile are read first, so
+        // the hold does not look like a sensor gap.
         let arrival = tokio::select! {
+            biased;
             _ = &mut stop, if stopping.is_none() => {
                 stopping = Some(tokio::time::Instant::now() + SHUTDOWN_WAIT);
                 if !driver.busy() { break }
@@ -327,6 +332,19 @@ async fn pump(
             _ = tokio::time::sleep_until(stopping.unwrap_or_else(tokio::time::Instant::now)), if stopping.is_some() => {
                 warn!("stopping: the retract did not end within {SHUTDOWN_WAIT:?}; the arm holds");
                 break
+            }
+            Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {
+                Some(goal) => Arrival::Goal(g, goal),
+                None => { warn!("goal vanished before it was read"); Arrival::Nothing }
+            },
+            Some(c) = inputs.cancels.recv() => cancel_arrival(&outputs.server, c, active.as_ref()).await,
+            Some((call, answer)) = inputs.stiffness_acks.recv() => {
+                if call == outputs.stiffness_calls.load(std::sync::atomic::Ordering::Acquire) {
+                    Arrival::Input(Input::StiffnessAck(answer))
+                } else {
+                    warn!("a late answer to stiffness call {call}, an earlier one than the last, dropped: {answer:?}");
+                    Arrival::Nothing
+                }
             }
             Some(w) = wrenches.next() => match w {
                 Ok((msg, _)) => Arrival::Input(Input::Wrench(msg)),
@@ -347,19 +365,6 @@ async fn pump(
                 }
             }, if preload.is_some() => Arrival::MapLoaded,
             _ = tick.tick() => Arrival::Input(Input::Tick),
-            Some(g) = inputs.goals.recv() => match outputs.server.get_new_goal(g.clone()) {
-                Some(goal) => Arrival::Goal(g, goal),
-                None => { warn!("goal vanished before it was read"); Arrival::Nothing }
-            },
-            Some(c) = inputs.cancels.recv() => cancel_arrival(&outputs.server, c, active.as_ref()).await,
-            Some((call, answer)) = inputs.stiffness_acks.recv() => {
-                if call == outputs.stiffness_calls.load(std::sync::atomic::Ordering::Acquire) {
-                    Arrival::Input(Input::StiffnessAck(answer))
-                } else {
-                    warn!("a late answer to stiffness call {call}, an earlier one than the last, dropped: {answer:?}");
-                    Arrival::Nothing
-                }
-            }
         };
         let at = clock();
         if let Some(p) = store.changed_since(&mut params_seen) {
