@@ -203,6 +203,10 @@ ros_message! {
         /// (a camera's estimate); 0 = no prior. (Absent from goals recorded before it: 0.)
         #[serde(default)]
         "float64" initial_guess_sigma: f64,
+        /// rad: half-range of the object's yaw about the map normal around
+        /// `map_orientation`'s; 0 = known. (Absent from goals recorded before it: 0.)
+        #[serde(default)]
+        "float64" yaw_uncertainty: f64,
     }
 }
 
@@ -218,21 +222,53 @@ pub struct LocateHoleGoalV1 {
     pub max_touches: u32,
 }
 
+/// `LocateHole_Goal` as bags recorded before `yaw_uncertainty` was added (yaw known).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LocateHoleGoalV2 {
+    pub map: String,
+    pub initial_guess: Point,
+    pub map_orientation: Quaternion,
+    pub base_height_known: bool,
+    pub base_height: f64,
+    pub strategy: String,
+    pub max_touches: u32,
+    pub initial_guess_sigma: f64,
+}
+
+impl From<LocateHoleGoalV1> for LocateHoleGoal {
+    fn from(g: LocateHoleGoalV1) -> Self {
+        LocateHoleGoal {
+            map: g.map,
+            initial_guess: g.initial_guess,
+            map_orientation: g.map_orientation,
+            base_height_known: g.base_height_known,
+            base_height: g.base_height,
+            strategy: g.strategy,
+            max_touches: g.max_touches,
+            ..LocateHoleGoal::default()
+        }
+    }
+}
+
 impl LocateHoleGoal {
-    /// Decodes a goal as any version of the node's interface wrote it.
+    /// Decodes a goal as any version of the node's interface wrote it (the newest first: an
+    /// older payload is too short for it).
     pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleGoal, CdrError> {
-        from_cdr::<LocateHoleGoal>(payload).or_else(|_| {
-            from_cdr::<LocateHoleGoalV1>(payload).map(|g| LocateHoleGoal {
-                map: g.map,
-                initial_guess: g.initial_guess,
-                map_orientation: g.map_orientation,
-                base_height_known: g.base_height_known,
-                base_height: g.base_height,
-                strategy: g.strategy,
-                max_touches: g.max_touches,
-                initial_guess_sigma: 0.0,
+        from_cdr::<LocateHoleGoal>(payload)
+            .or_else(|_| {
+                from_cdr::<LocateHoleGoalV2>(payload).map(|g| LocateHoleGoal {
+                    map: g.map,
+                    initial_guess: g.initial_guess,
+                    map_orientation: g.map_orientation,
+                    base_height_known: g.base_height_known,
+                    base_height: g.base_height,
+                    strategy: g.strategy,
+                    max_touches: g.max_touches,
+                    initial_guess_sigma: g.initial_guess_sigma,
+                    yaw_uncertainty: 0.0,
+                })
             })
-        })
+            .or_else(|_| from_cdr::<LocateHoleGoalV1>(payload).map(Into::into))
     }
 }
 
@@ -250,6 +286,13 @@ ros_message! {
         "float64" base_height: f64,
         /// Robot frame: the hole as a pose, `hole_position` with the map's orientation.
         "geometry_msgs/PoseStamped" hole_pose: PoseStamped,
+        /// rad: the object's yaw about the map normal against `map_orientation`'s, as the
+        /// search estimated it (0 when the goal gave none to search).
+        #[serde(default)]
+        "float64" map_yaw: f64,
+        /// rad: every yaw still consistent with the touches lies within `map_yaw` ± this.
+        #[serde(default)]
+        "float64" map_yaw_spread: f64,
     }
 }
 
@@ -265,10 +308,38 @@ pub struct LocateHoleResultV1 {
     pub base_height: f64,
 }
 
+/// `LocateHole_Result` as bags recorded before `map_yaw` was added (read back with yaw 0).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LocateHoleResultV2 {
+    pub outcome: u8,
+    pub message: String,
+    pub hole_position: Point,
+    pub touches: u32,
+    pub elapsed_s: f64,
+    pub base_height: f64,
+    pub hole_pose: PoseStamped,
+}
+
 impl LocateHoleResult {
-    /// Decodes a result as any version of the node wrote it (before `hole_pose`, too).
+    /// Decodes a result as any version of the node wrote it (before `hole_pose` and
+    /// `map_yaw`, too; the newest first: an older payload is too short for it).
     pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleResult, CdrError> {
-        from_cdr::<LocateHoleResult>(payload).or_else(|_| from_cdr::<LocateHoleResultV1>(payload).map(Into::into))
+        from_cdr::<LocateHoleResult>(payload)
+            .or_else(|_| {
+                from_cdr::<LocateHoleResultV2>(payload).map(|r| LocateHoleResult {
+                    hole_pose: r.hole_pose,
+                    ..LocateHoleResultV1 {
+                        outcome: r.outcome,
+                        message: r.message,
+                        hole_position: r.hole_position,
+                        touches: r.touches,
+                        elapsed_s: r.elapsed_s,
+                        base_height: r.base_height,
+                    }
+                    .into()
+                })
+            })
+            .or_else(|_| from_cdr::<LocateHoleResultV1>(payload).map(Into::into))
     }
 }
 

@@ -49,6 +49,10 @@ pub struct GoalResult {
     pub touches: u32,
     pub elapsed_s: f64,
     pub base_height_m: Option<f64>,
+    /// The object's yaw against the goal's orientation and its spread (rad, the result's
+    /// `map_yaw`, `map_yaw_spread`; 0 when no yaw was searched).
+    pub map_yaw_rad: f64,
+    pub map_yaw_spread_rad: f64,
 }
 
 /// One completed touch (the `~/touches` message).
@@ -458,12 +462,15 @@ impl Session {
             touches: f.touches,
             elapsed_s: now_s - self.started_s,
             base_height_m: f.base_height_m,
+            map_yaw_rad: f.yaw_rad,
+            map_yaw_spread_rad: f.yaw_spread_rad,
         };
         self.finished = Some(r.clone());
         events.push(SessionEvent::Finished(r));
     }
 
     fn finish(&mut self, outcome: GoalOutcome, message: String, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let (map_yaw_rad, map_yaw_spread_rad) = self.search.yaw_result();
         let r = GoalResult {
             outcome,
             message,
@@ -472,6 +479,8 @@ impl Session {
             touches: self.search.touches(),
             elapsed_s: now_s - self.started_s,
             base_height_m: self.search.base_height(),
+            map_yaw_rad,
+            map_yaw_spread_rad,
         };
         self.finished = Some(r.clone());
         events.push(SessionEvent::Finished(r));

@@ -823,3 +823,31 @@ fn t21_fzi_compliance_profile_sets_stiffness_through_its_parameters() {
 fn t22_crisp_profile_sets_stiffness_through_its_parameters() {
     profile_search(32, "crisp");
 }
+
+/// The sim turns the connector board 4° about its normal, unknown to the node (seed 105:
+/// one where the turn moves an edge under a touch). The node's default goal, the yaw taken
+/// as known, ends INCONSISTENT: the search needed the yaw. The same goal with
+/// `yaw_uncertainty` 10° ends SUCCEEDED in the true hole, the true yaw within
+/// `map_yaw ± map_yaw_spread` and the feedback counting the yaw hypotheses.
+#[test]
+fn t23_a_turned_object_needs_and_gets_a_yaw_range() {
+    let yaw = 4f64.to_radians();
+    let arg = yaw.to_string();
+    let spec = RigSpec { seed: 105, sim_args: &["--yaw-error", &arg], ..RigSpec::new(33, "taskboard_connector") };
+    let mut rig = Rig::start(spec);
+    let known = rig.run(&rig.goal.clone());
+    assert_eq!(known.result.outcome, LocateHoleResult::INCONSISTENT, "told 0: {}", known.result.message);
+    assert!(known.feedback.iter().all(|f| f.yaw_hypotheses == 0), "no yaw searched, none counted");
+    let goal = LocateHoleGoal { yaw_uncertainty: 10f64.to_radians(), ..rig.goal.clone() };
+    let run = rig.run(&goal);
+    rig.check_alive();
+    let r = &run.result;
+    rig.assert_in_true_hole(r);
+    assert!(
+        (r.map_yaw - yaw).abs() <= r.map_yaw_spread,
+        "true yaw 4° outside {:.2}° ± {:.2}°",
+        r.map_yaw.to_degrees(),
+        r.map_yaw_spread.to_degrees()
+    );
+    assert!(run.feedback.iter().all(|f| f.yaw_hypotheses > 1), "{:?}", run.feedback);
+}

@@ -615,3 +615,62 @@ fn a_goal_with_a_vision_prior_still_finds_a_hole_placed_far_from_it() {
         assert!(in_true_hole(&p, &m, &r), "{strategy} seed {seed}: {:?}", r.hole_position);
     }
 }
+
+/// A goal's `yaw_uncertainty` reaches the search through the driver. The sim turns the
+/// connector board 4° about its normal: told ±10°, the search ends in the true hole with
+/// the yaw in `map_yaw ± map_yaw_spread`, the hole pose turned by it, and the feedback
+/// counting the yaws left (the whole grid at first, never more later); told 0 (the same
+/// placement), the touches
+/// stop fitting the map and it ends INCONSISTENT. (Seeds 105 and 118 are the two of 80 on
+/// the task boards where 4° moves an edge under a touch: mostly a 4° turn goes unnoticed,
+/// the touches lying close to where the search starts.)
+#[test]
+fn a_turned_object_is_found_through_the_driver_when_the_goal_gives_a_yaw_range() {
+    use touch_locator::driver::Output;
+    let yaw = 4f64.to_radians();
+    for seed in [105, 118] {
+        let mk = || {
+            let sim = SimOptions {
+                seed,
+                yaw_error_rad: yaw,
+                ..SimOptions::for_map(map_path("taskboard_connector")).unwrap()
+            };
+            let m = Map::load(map_path("taskboard_connector")).unwrap();
+            let (goal, _) = sim_goal(&m, "taskboard_connector", true).unwrap();
+            (Pair::new(&sim, params()).unwrap(), goal, m)
+        };
+        let (mut p, mut goal, m) = mk();
+        goal.yaw_uncertainty = 10f64.to_radians();
+        p.step();
+        p.send(Input::Goal { goal, id: "yaw".into() });
+        let r = p.run_until_result(300.0).expect("a result");
+        assert_eq!(r.outcome, Outcome::Succeeded.code(), "seed {seed}: {}", r.message);
+        assert!(in_true_hole(&p, &m, &r), "seed {seed}: {:?}", r.hole_position);
+        assert!(
+            (r.map_yaw - yaw).abs() <= r.map_yaw_spread && r.map_yaw_spread < 20f64.to_radians(),
+            "seed {seed}: true yaw 4° outside {:.2}° ± {:.2}°",
+            r.map_yaw.to_degrees(),
+            r.map_yaw_spread.to_degrees()
+        );
+        // The hole pose is the nominal orientation turned by map_yaw about the normal.
+        let q = r.hole_pose.pose.orientation;
+        let got = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z));
+        let nominal = nalgebra::UnitQuaternion::from_rotation_matrix(&base_from_map(&m));
+        assert!((got.angle_to(&nominal) - r.map_yaw.abs()).abs() < 1e-6, "hole_pose not turned by map_yaw");
+        let left: Vec<u32> = p
+            .outputs
+            .iter()
+            .filter_map(|(_, o)| if let Output::Feedback(f) = o { Some(f.yaw_hypotheses) } else { None })
+            .collect();
+        let grid = touch_locator::registration::yaw::yaws(&m, 10f64.to_radians()).len() as u32;
+        assert!(left.first().is_some_and(|&n| n == grid), "seed {seed}: feedback yaws {left:?}, grid {grid}");
+        assert!(left.windows(2).all(|w| w[1] <= w[0]), "seed {seed}: {left:?}");
+
+        let (mut p, goal, _) = mk();
+        p.step();
+        p.send(Input::Goal { goal, id: "no yaw".into() });
+        let r = p.run_until_result(300.0).expect("a result");
+        assert_eq!(r.outcome, Outcome::Inconsistent.code(), "seed {seed}, told 0: {}", r.message);
+        assert_eq!((r.map_yaw, r.map_yaw_spread), (0.0, 0.0));
+    }
+}

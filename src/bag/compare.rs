@@ -81,6 +81,8 @@ pub fn result(m: &LocateHoleResult, with_pose: bool) -> Fields {
     let mut f = vec![("outcome", num(m.outcome)), ("touches", num(m.touches))];
     point(&mut f, ["hole_position.x", "hole_position.y", "hole_position.z"], &m.hole_position);
     f.extend([("elapsed_s", num(m.elapsed_s)), ("message", Value::Text(m.message.clone()))]);
+    // 0 in bags recorded before they were added, as a replay without a yaw to search gives.
+    f.extend([("map_yaw", num(m.map_yaw)), ("map_yaw_spread", num(m.map_yaw_spread))]);
     if with_pose {
         f.push(("hole_pose.frame_id", Value::Text(m.hole_pose.header.frame_id.clone())));
         pose(&mut f, &m.hole_pose.pose);

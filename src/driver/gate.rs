@@ -102,6 +102,8 @@ mod tests {
             touches: 0,
             elapsed_s: 0.0,
             base_height_m: None,
+            map_yaw_rad: 0.0,
+            map_yaw_spread_rad: 0.0,
         })
     }
 

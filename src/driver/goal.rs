@@ -4,7 +4,7 @@
 use crate::map::{Map, MapError};
 use crate::msgs::LocateHoleGoal;
 use crate::params::NodeParams;
-use crate::registration::{ParamError, SearchParams, Setup, StrategyKind};
+use crate::registration::{yaw, ParamError, SearchParams, Setup, StrategyKind};
 use crate::session::{GoalOutcome, GoalSpec, StartError};
 use nalgebra::{Point3, Rotation3, UnitQuaternion, Vector3};
 use std::sync::Arc;
@@ -109,6 +109,44 @@ impl GoalChoices {
 /// The largest vision prior a goal may give (m): wider is no prior at all on any map.
 pub const MAX_PRIOR_SIGMA_M: f64 = 1.0;
 
+/// The most yaw hypotheses a goal may ask for: 1 001 yaws (±28° on a 400² map at one cell
+/// per step at its diagonal) hold every decision within a second and the search within a
+/// few hundred MB; a wider range fits a smaller map, or none is needed (a round map).
+pub const MAX_YAWS: usize = 1001;
+
+/// A goal's `yaw_uncertainty`: a half-range in [0, π], searched by the strategies that can
+/// (`informed`, `robust`), within [`MAX_YAWS`] on this map. A map whose symmetry makes the
+/// yaw irrelevant takes any range with any strategy.
+fn yaw_admitted(range: f64, map: &Map, strategy: StrategyKind) -> Result<(), GoalError> {
+    if !(range.is_finite() && (0.0..=std::f64::consts::PI).contains(&range)) {
+        return Err(field(
+            "yaw_uncertainty",
+            format!("{range} is not a half-range in radians between 0 (known) and π"),
+        ));
+    }
+    let yaws = yaw::yaws(map, range).len();
+    if yaws > 1 && !matches!(strategy, StrategyKind::Informed | StrategyKind::Robust) {
+        return Err(field(
+            "yaw_uncertainty",
+            format!(
+                "{range} rad: strategy `{}` does not search the yaw; use `informed` or `robust`, or 0",
+                strategy.as_str()
+            ),
+        ));
+    }
+    if yaws > MAX_YAWS {
+        return Err(field(
+            "yaw_uncertainty",
+            format!(
+                "{range} rad is {yaws} yaw hypotheses on `{}` (one every {:.3}°), more than {MAX_YAWS}: narrow it",
+                map.name,
+                yaw::yaw_step(map).to_degrees()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Validates a goal against the parameters in force, with its map already loaded.
 pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64) -> Result<GoalSpec, GoalError> {
     let q = goal.map_orientation;
@@ -139,6 +177,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
     }
     let search = GoalChoices::of(goal)?.search_params(p);
     search.validate()?;
+    yaw_admitted(goal.yaw_uncertainty, &map, search.strategy)?;
     let normal = base_from_map * Vector3::z();
     if goal.base_height_known {
         let top = goal.base_height + map.top_height_m();
@@ -165,7 +204,7 @@ pub fn goal_spec(goal: &LocateHoleGoal, p: &NodeParams, map: Arc<Map>, seed: u64
             initial_guess: guess,
             base_height_m: goal.base_height_known.then_some(goal.base_height),
             prior_sigma_m: goal.initial_guess_sigma,
-            yaw_uncertainty_rad: 0.0,
+            yaw_uncertainty_rad: goal.yaw_uncertainty,
         },
         search,
         touch: p.touch_params(),
@@ -194,6 +233,7 @@ mod tests {
             strategy: String::new(),
             max_touches: 0,
             initial_guess_sigma: 0.0,
+            yaw_uncertainty: 0.0,
         }
     }
 
@@ -248,6 +288,27 @@ mod tests {
         check(LocateHoleGoal { initial_guess_sigma: f64::NAN, ..goal() }, "initial_guess_sigma");
         check(LocateHoleGoal { initial_guess_sigma: -0.002, ..goal() }, "initial_guess_sigma");
         check(LocateHoleGoal { initial_guess_sigma: 2.0, ..goal() }, "initial_guess_sigma");
+        let board = || LocateHoleGoal { map: "taskboard_connector".into(), ..goal() };
+        for bad in [f64::NAN, -0.1, 4.0, f64::INFINITY] {
+            check(LocateHoleGoal { yaw_uncertainty: bad, ..board() }, "yaw_uncertainty");
+        }
+        check(LocateHoleGoal { yaw_uncertainty: 0.1, strategy: "paper".into(), ..board() }, "does not search the yaw");
+        check(LocateHoleGoal { yaw_uncertainty: 1.0, ..board() }, "narrow it");
+    }
+
+    /// A yaw range reaches the search; a round map takes one with any strategy (it has no
+    /// yaw to search), and a board takes one with the strategies that search it.
+    #[test]
+    fn a_yaw_range_is_admitted_where_it_can_be_searched() {
+        let p = params();
+        let mut maps = FileMaps::default();
+        let board = LocateHoleGoal { map: "taskboard_connector".into(), yaw_uncertainty: 0.17, ..goal() };
+        for strategy in ["", "informed", "robust"] {
+            let spec = spec_of(&LocateHoleGoal { strategy: strategy.into(), ..board.clone() }, &p, &mut maps).unwrap();
+            assert_eq!(spec.setup.yaw_uncertainty_rad, 0.17);
+        }
+        let round = LocateHoleGoal { yaw_uncertainty: std::f64::consts::PI, strategy: "paper".into(), ..goal() };
+        assert_eq!(spec_of(&round, &p, &mut maps).unwrap().setup.yaw_uncertainty_rad, std::f64::consts::PI);
     }
 
     /// A goal whose controller takes stiffness by a call: the session asks for it before

@@ -660,7 +660,7 @@ impl Driver {
         let mut msg = result_msg(r);
         let hole = r.hole_centre.filter(|_| r.outcome == GoalOutcome::Succeeded);
         if let (Some(h), Some(session)) = (hole, self.session()) {
-            let rotation = session.search().setup().base_from_map;
+            let rotation = crate::registration::yaw::turned(&session.search().setup().base_from_map, r.map_yaw_rad);
             msg.hole_pose = scene::hole_pose(BASE_FRAME, stamp(self.config.epoch_ns, now), h, &rotation);
             self.scene(Some(h), now);
         }

@@ -33,6 +33,8 @@ pub fn refusal(outcome: GoalOutcome, message: String) -> GoalResult {
         touches: 0,
         elapsed_s: 0.0,
         base_height_m: None,
+        map_yaw_rad: 0.0,
+        map_yaw_spread_rad: 0.0,
     }
 }
 
@@ -49,6 +51,8 @@ pub fn result_msg(r: &GoalResult) -> LocateHoleResult {
         elapsed_s: r.elapsed_s,
         base_height: r.base_height_m.unwrap_or(f64::NAN),
         hole_pose: PoseStamped::default(),
+        map_yaw: r.map_yaw_rad,
+        map_yaw_spread: r.map_yaw_spread_rad,
     }
 }
 
@@ -60,6 +64,7 @@ pub fn feedback_msg(p: &Progress, sensor_pauses: u32) -> LocateHoleFeedback {
         region: p.last_region.map_or(-1, |r| r as i32),
         candidate_area: p.candidate_area_m2,
         estimate: point(p.estimate),
+        yaw_hypotheses: p.yaw_hypotheses,
         sensor_pauses,
         ..LocateHoleFeedback::default()
     }

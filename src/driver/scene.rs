@@ -68,7 +68,7 @@ pub struct Placement {
 impl Placement {
     /// The registration's belief now, `None` before it has one.
     pub fn believed(search: &Search) -> Option<Placement> {
-        Some(Placement { origin: search.map_origin()?, rotation: search.setup().base_from_map })
+        Some(Placement { origin: search.map_origin()?, rotation: search.map_rotation() })
     }
 
     fn pose(&self) -> Pose {

@@ -223,6 +223,7 @@ fn every_mirror_round_trips_through_cdr() {
         strategy: "informed".into(),
         max_touches: 60,
         initial_guess_sigma: 0.002,
+        yaw_uncertainty: 0.17,
     });
     round_trip(LocateHoleResult {
         outcome: LocateHoleResult::NOT_FOUND,
@@ -232,6 +233,8 @@ fn every_mirror_round_trips_through_cdr() {
         elapsed_s: 12.5,
         base_height: 0.019,
         hole_pose: PoseStamped { header: header(), pose },
+        map_yaw: -0.05,
+        map_yaw_spread: 0.002,
     });
     round_trip(TfMessage {
         transforms: vec![TransformStamped {
@@ -363,4 +366,62 @@ fn nalgebra_conversions_round_trip() {
     assert!(bad.to_isometry().is_err());
     let wrench = Wrench { force: Vector3 { x: 0.0, y: 0.0, z: 5.0 }, torque: Vector3::default() };
     assert_eq!(wrench.to_vectors().0, NVector3::new(0.0, 0.0, 5.0));
+}
+
+/// Goals and results as every earlier version of the interface wrote them (bags keep them)
+/// decode with the fields added since at 0, and the newest is read as itself.
+#[test]
+fn goals_and_results_of_every_version_decode() {
+    let p = Point { x: 0.5, y: -0.25, z: 0.125 };
+    let q = Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 };
+    let v1 = LocateHoleGoalV1 {
+        map: "audio_socket".into(),
+        initial_guess: p,
+        map_orientation: q,
+        base_height_known: true,
+        base_height: 0.02,
+        strategy: "robust".into(),
+        max_touches: 60,
+    };
+    let v2 = LocateHoleGoalV2 {
+        map: v1.map.clone(),
+        initial_guess: p,
+        map_orientation: q,
+        base_height_known: true,
+        base_height: 0.02,
+        strategy: v1.strategy.clone(),
+        max_touches: 60,
+        initial_guess_sigma: 0.003,
+    };
+    let newest = LocateHoleGoal { initial_guess_sigma: 0.003, yaw_uncertainty: 0.1, ..v1.clone().into() };
+    let decoded = |bytes: Vec<u8>| LocateHoleGoal::from_cdr_any(&bytes).unwrap();
+    assert_eq!(decoded(to_cdr(&v1).unwrap()), LocateHoleGoal { ..v1.clone().into() });
+    assert_eq!(decoded(to_cdr(&v2).unwrap()), LocateHoleGoal { yaw_uncertainty: 0.0, ..newest.clone() });
+    assert_eq!(decoded(to_cdr(&newest).unwrap()), newest);
+    assert_eq!(decoded(to_cdr(&v1).unwrap()).initial_guess_sigma, 0.0);
+
+    let r1 = LocateHoleResultV1 {
+        outcome: LocateHoleResult::SUCCEEDED,
+        message: "touched".into(),
+        hole_position: p,
+        touches: 7,
+        elapsed_s: 3.5,
+        base_height: 0.02,
+    };
+    let hole_pose = PoseStamped { header: header(), pose: Pose { position: p, orientation: q } };
+    let r2 = LocateHoleResultV2 {
+        outcome: r1.outcome,
+        message: r1.message.clone(),
+        hole_position: p,
+        touches: 7,
+        elapsed_s: 3.5,
+        base_height: 0.02,
+        hole_pose: hole_pose.clone(),
+    };
+    let newest =
+        LocateHoleResult { hole_pose: hole_pose.clone(), map_yaw: 0.07, map_yaw_spread: 0.01, ..r1.clone().into() };
+    let decoded = |bytes: Vec<u8>| LocateHoleResult::from_cdr_any(&bytes).unwrap();
+    assert_eq!(decoded(to_cdr(&r1).unwrap()), r1.clone().into());
+    assert_eq!(decoded(to_cdr(&r2).unwrap()), LocateHoleResult { map_yaw: 0.0, map_yaw_spread: 0.0, ..newest.clone() });
+    assert_eq!(decoded(to_cdr(&newest).unwrap()), newest);
 }

@@ -118,6 +118,9 @@ pub struct Finish {
     pub touches: u32,
     /// z₀ used (estimated when it was unknown).
     pub base_height_m: Option<f64>,
+    /// The object's yaw against the given orientation and its spread ([`Search::yaw_result`]).
+    pub yaw_rad: f64,
+    pub yaw_spread_rad: f64,
     pub message: String,
 }
 
@@ -131,6 +134,8 @@ pub struct Progress {
     pub candidate_area_m2: f64,
     /// The believed goal point, robot frame, at the goal face's height.
     pub estimate: Option<Point3<f64>>,
+    /// Distinct yaws among the surviving hypotheses; 0 when no yaw is searched.
+    pub yaw_hypotheses: u32,
 }
 
 /// Misuse of the sans-IO interface (a bug in the driver, never a panic).
@@ -171,6 +176,8 @@ pub struct Search {
     /// `robust`: the hypotheses of every displacement scale with misses to spare, observed
     /// alongside; they take over once the touches rule out every exact one ([`robust`]).
     fallback: Option<Hypotheses>,
+    /// Yaw hypotheses were spread at the first touch (a range given, the map not round).
+    yaw_searched: bool,
 }
 
 impl Search {
@@ -205,6 +212,7 @@ impl Search {
             outside_prior: None,
             prior_rings: None,
             fallback: None,
+            yaw_searched: false,
         })
     }
 
@@ -253,10 +261,7 @@ impl Search {
         if self.touches >= self.params.max_touches && !self.sliding() {
             return self.finish(Outcome::NotFound, None, format!("touch budget of {} spent", self.params.max_touches));
         }
-        match self.next_move() {
-            Ok(req) => req,
-            Err(f) => Request::Finished(f),
-        }
+        self.next_move()
     }
 
     fn sliding(&self) -> bool {
@@ -281,17 +286,31 @@ impl Search {
         message: String,
     ) -> Request {
         self.found = None;
+        Request::Finished(self.finished_with(outcome, hole, centre, message))
+    }
+
+    /// Ends the search: no request in flight from now on.
+    fn finished_with(
+        &mut self,
+        outcome: Outcome,
+        hole: Option<Point3<f64>>,
+        centre: Option<Point3<f64>>,
+        message: String,
+    ) -> Finish {
+        let (yaw_rad, yaw_spread_rad) = self.yaw_result();
         let f = Finish {
             outcome,
             hole_position: hole,
             hole_centre: centre,
             touches: self.touches,
             base_height_m: self.base_height(),
+            yaw_rad,
+            yaw_spread_rad,
             message,
         };
         self.finished = Some(f.clone());
         self.pending = None;
-        Request::Finished(f)
+        f
     }
 
     /// The lowest and highest base height still possible (equal once known or resolved).
@@ -323,31 +342,17 @@ impl Search {
         }
     }
 
-    fn next_move(&mut self) -> Result<Request, Finish> {
+    fn next_move(&mut self) -> Request {
         let map = self.map.clone();
         match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at, self.prior_rings.as_deref()) {
-            Next::Touch(delta, phase) => Ok(self.request_touch(delta, phase)),
+            Next::Touch(delta, phase) => self.request_touch(delta, phase),
             Next::Slide(delta) => {
                 let req = Request::Slide { to: self.target_of(delta) };
                 self.pending = Some((delta, req.clone()));
-                Ok(req)
+                req
             }
-            Next::Stop(outcome, why) => Err(self.finish_struct(outcome, why)),
+            Next::Stop(outcome, why) => Request::Finished(self.finished_with(outcome, None, None, why.into())),
         }
-    }
-
-    fn finish_struct(&mut self, outcome: Outcome, message: &str) -> Finish {
-        let f = Finish {
-            outcome,
-            hole_position: None,
-            hole_centre: None,
-            touches: self.touches,
-            base_height_m: self.base_height(),
-            message: message.into(),
-        };
-        self.finished = Some(f.clone());
-        self.pending = None;
-        f
     }
 
     /// Feeds back the result of the request in flight.
@@ -431,6 +436,7 @@ impl Search {
         let informed = matches!(self.params.strategy, StrategyKind::Informed | StrategyKind::Robust);
         // The yaws to search (only 0 when the yaw is known or the map round, [`yaw`]).
         let yaws = if informed { yaw::yaws(&map, self.setup.yaw_uncertainty_rad) } else { vec![0.0] };
+        self.yaw_searched = yaws.len() > 1;
         let hyps = match hyps {
             Some(all) if yaws.len() > 1 => Some(yaw::spread(&all, &yaws)),
             other => other,
@@ -592,6 +598,10 @@ impl Search {
             last_region: self.last_region,
             candidate_area_m2: area,
             estimate: self.estimate(),
+            yaw_hypotheses: match (self.yaw_searched, self.hyps()) {
+                (true, Some(h)) => yaw::count(h) as u32,
+                _ => 0,
+            },
         }
     }
 
@@ -615,6 +625,20 @@ impl Search {
         yaw::estimate(self.hyps()?)
     }
 
+    /// The result's `map_yaw` and `map_yaw_spread` (rad): the weighted yaw of the surviving
+    /// hypotheses, and how far the farthest of them lies from it plus half a step of the yaw
+    /// grid (the true yaw may lie between two). `(0, 0)` when no yaw was searched (known,
+    /// or a round map), `(0, range)` with no hypothesis left.
+    pub fn yaw_result(&self) -> (f64, f64) {
+        if !self.yaw_searched {
+            return (0.0, 0.0);
+        }
+        match self.yaw_estimate() {
+            Some((yaw, lo, hi)) => (yaw, (hi - yaw).max(yaw - lo) + yaw::yaw_step(&self.map) / 2.0),
+            None => (0.0, self.setup.yaw_uncertainty_rad),
+        }
+    }
+
     /// The belief, in probabilistic mode.
     pub fn belief(&self) -> Option<&Belief> {
         match &self.mode {
@@ -624,27 +648,37 @@ impl Search {
     }
 
     /// The map cell believed under offset (0, 0), the first touch's point: the largest
-    /// hypothesis's centre in the deterministic modes, the belief's estimate moved back by
-    /// the probe's offset in `probabilistic`.
-    fn believed_first_cell(&self) -> Option<Cell> {
+    /// hypothesis's centre in the deterministic modes (with that hypothesis), the belief's
+    /// estimate moved back by the probe's offset in `probabilistic`.
+    fn believed_first(&self) -> Option<(Cell, Option<&Hypothesis>)> {
         match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => {
                 let pe = b.estimate()?;
-                Some((pe.0 - self.at.0, pe.1 - self.at.1))
+                Some(((pe.0 - self.at.0, pe.1 - self.at.1), None))
             }
             _ => {
-                let h = self.hyps()?;
-                let best = h.list.iter().max_by_key(|x| x.cells.count())?;
-                paper_point(&best.cells)
+                let best = self.largest_hypothesis()?;
+                Some((paper_point(&best.cells)?, Some(best)))
             }
         }
+    }
+
+    fn largest_hypothesis(&self) -> Option<&Hypothesis> {
+        self.hyps()?.list.iter().max_by_key(|x| x.cells.count())
+    }
+
+    /// The believed orientation of the map frame in the robot frame: R₀
+    /// ([`Setup::base_from_map`]) turned about the normal by the largest hypothesis's yaw.
+    pub fn map_rotation(&self) -> Rotation3<f64> {
+        yaw::turned(&self.setup.base_from_map, self.largest_hypothesis().map_or(0.0, |h| h.yaw))
     }
 
     /// Believed goal point in the robot frame.
     pub fn estimate(&self) -> Option<Point3<f64>> {
         let goal = self.map.goal_cell;
-        let p = self.believed_first_cell()?;
-        let t = self.target_of((goal.0 - p.0, goal.1 - p.1));
+        let (p, best) = self.believed_first()?;
+        // The largest hypothesis's own aim: its yaw and scale (plain for the belief).
+        let t = self.target_of(best.map_or((goal.0 - p.0, goal.1 - p.1), |h| h.aim(goal, p)));
         let z_goal = self.base_height()? + self.map.goal_region().height_m;
         Some(t + self.normal * (z_goal - self.normal.dot(&t.coords)))
     }
@@ -654,11 +688,11 @@ impl Search {
     /// ([`Setup::base_from_map`]). The same belief as [`Search::estimate`]: the goal cell's
     /// centre at the goal face's height lies at the estimate.
     pub fn map_origin(&self) -> Option<Point3<f64>> {
-        let p = self.believed_first_cell()?;
+        let (p, _) = self.believed_first()?;
         let r = self.map.resolution_m;
         // The first touch landed at the centre of cell p, at offset (0, 0).
         let corner = Vector3::new(-(p.0 as f64 + 0.5) * r, -(p.1 as f64 + 0.5) * r, 0.0);
-        let t = self.setup.initial_guess + self.setup.base_from_map * corner;
+        let t = self.setup.initial_guess + self.map_rotation() * corner;
         let z0 = self.base_height()?;
         Some(t + self.normal * (z0 - self.normal.dot(&t.coords)))
     }

@@ -20,6 +20,7 @@
 
 use super::hypotheses::{Hypotheses, Hypothesis};
 use crate::map::Map;
+use nalgebra::{Rotation3, Vector3};
 
 /// Largest spacing of the yaw hypotheses (rad): one cell at the map's diagonal.
 pub fn yaw_step(map: &Map) -> f64 {
@@ -98,6 +99,23 @@ pub fn yaws(map: &Map, range: f64) -> Vec<f64> {
 pub fn spread(exact: &Hypotheses, yaws: &[f64]) -> Hypotheses {
     let list = exact.list.iter().flat_map(|h| yaws.iter().map(move |&yaw| Hypothesis { yaw, ..h.clone() })).collect();
     Hypotheses { list }
+}
+
+/// `base_from_map` turned about the map normal (its z) by `yaw`: the orientation of an
+/// object turned by that yaw. Itself, bit for bit, at 0.
+pub fn turned(base_from_map: &Rotation3<f64>, yaw: f64) -> Rotation3<f64> {
+    if yaw == 0.0 {
+        return *base_from_map;
+    }
+    base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
+}
+
+/// How many distinct yaws the hypotheses that hold cells have.
+pub fn count(hyps: &Hypotheses) -> usize {
+    let mut yaws: Vec<u64> = hyps.list.iter().filter(|h| h.cells.count() > 0).map(|h| h.yaw.to_bits()).collect();
+    yaws.sort_unstable();
+    yaws.dedup();
+    yaws.len()
 }
 
 /// The yaw the surviving hypotheses say (each weighed by its cells) and the least and

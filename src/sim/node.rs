@@ -274,6 +274,7 @@ pub fn sim_goal(map: &Map, map_name: &str, base_height_known: bool) -> Result<(L
         strategy: String::new(),
         max_touches: 0,
         initial_guess_sigma: 0.0,
+        yaw_uncertainty: 0.0,
     };
     Ok((goal, z0))
 }

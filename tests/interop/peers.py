@@ -173,9 +173,9 @@ def node_args(binary, params=()):
     return args
 
 
-def sim_args(binary, seed, base_height, map_name="audio_socket"):
+def sim_args(binary, seed, base_height, map_name="audio_socket", extra=()):
     return [binary, "sim", "--map", map_name, "--maps-dir", MAPS_DIR, "--seed", seed,
-            "--base-height", repr(float(base_height)), "--urdf", URDF]
+            "--base-height", repr(float(base_height)), "--urdf", URDF, *extra]
 
 
 # --- An rclpy peer ----------------------------------------------------------------------

@@ -133,7 +133,8 @@ def test_impedance_setpoint_cdr_is_exact():
 
 
 def test_locate_hole_goal_cdr():
-    goal = LocateHole.Goal(map="audio_socket", strategy="combined", max_touches=40, initial_guess_sigma=0.002)
+    goal = LocateHole.Goal(map="audio_socket", strategy="combined", max_touches=40, initial_guess_sigma=0.002,
+                           yaw_uncertainty=0.17)
     goal.initial_guess.x, goal.initial_guess.y, goal.initial_guess.z = 0.5, 0.05, 0.2
     goal.map_orientation.w = 1.0
     goal.base_height_known, goal.base_height = True, 0.012
@@ -141,7 +142,7 @@ def test_locate_hole_goal_cdr():
         Cdr().string("audio_socket")
         .prim("d", 0.5, 0.05, 0.2, 0.0, 0.0, 0.0, 1.0)
         .prim("?", True).prim("d", 0.012)
-        .string("combined").prim("I", 40).prim("d", 0.002)
+        .string("combined").prim("I", 40).prim("d", 0.002, 0.17)
     )
     data = serialize_message(goal)
     assert data[:4] == b"\x00\x01\x00\x00"
