@@ -49,6 +49,8 @@ touch_locator:
     delta_min: 0.0005
     # Once a touch finds the goal region, keep touching until the hole's centre is located to this, then report it as the hole frame and hole_pose (paper, informed; read when a goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the goal region, up to its radius from the centre. Range: [0, 0.01] m.
     hole_tolerance: 0.0
+    # With a goal's yaw_uncertainty: once a touch finds the goal region, keep touching until the object's yaw is known to ± this (map_yaw_spread; informed, robust; read when a goal starts). 0 = stop at that touch: map_yaw is then what the search's touches told. Range: [0, 0.5] rad.
+    yaw_tolerance: 0.0
     # Directory of the bundled maps, resolved against the working directory. Range: a path.
     maps_dir: maps
     # Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir. Range: a list of one or more paths.

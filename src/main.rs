@@ -244,7 +244,7 @@ struct BenchArgs {
     #[arg(long, value_delimiter = ',')]
     strategy: Option<Vec<StrategyKind>>,
     /// Only these scenarios (known, unknown, noisy, noisy_085, noisy_position, noisy_scale,
-    /// yaw_5, yaw_5_unknown, yaw_20, sliding, sliding_coarse, prior_2mm, prior_2mm_unused,
+    /// yaw_5, yaw_5_unknown, yaw_20, yaw_20_still, sliding, sliding_coarse, prior_2mm, prior_2mm_unused,
     /// prior_5mm, prior_5mm_unused), comma-separated.
     #[arg(long, value_delimiter = ',')]
     scenario: Option<Vec<String>>,
@@ -272,6 +272,10 @@ struct BenchArgs {
     /// Informed: look two touches ahead below this many candidate cells (0: never).
     #[arg(long)]
     lookahead_below: Option<usize>,
+    /// The yaw scenarios: once the hole is found, touch on until the yaw is known to ± this
+    /// (degrees; the node's `yaw_tolerance`, in rad there). 0 = stop at the hole.
+    #[arg(long, default_value_t = 0.0)]
+    yaw_tolerance_deg: f64,
     /// Probabilistic: the belief's cells no finer than this (m; 0 = the map's own cells).
     #[arg(long)]
     belief_resolution: Option<f64>,
@@ -525,6 +529,7 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     if let Some(l) = args.lookahead_below {
         params.informed.lookahead_below_cells = l;
     }
+    params.yaw_tolerance_rad = args.yaw_tolerance_deg.to_radians();
     if let Some(e) = args.explore {
         params.informed.explore = e;
     }

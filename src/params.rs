@@ -303,6 +303,10 @@ node_params! {
     /// goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the
     /// goal region, up to its radius from the centre.
     hole_tolerance_m: f64 = SearchParams::default().hole_tolerance_m, search::HOLE_TOLERANCE;
+    /// With a goal's yaw_uncertainty: once a touch finds the goal region, keep touching until
+    /// the object's yaw is known to ± this (map_yaw_spread; informed, robust; read when a goal
+    /// starts). 0 = stop at that touch: map_yaw is then what the search's touches told.
+    yaw_tolerance_rad: f64 = SearchParams::default().yaw_tolerance_rad, search::YAW_TOLERANCE;
     /// Directory of the bundled maps, resolved against the working directory.
     maps_dir: String = "maps".into(), node::MAPS_DIR;
     /// Directories a goal's `map` path may name a file in (symlinks resolved), besides maps_dir.
@@ -460,6 +464,7 @@ impl NodeParams {
                 ..SpiralParams::default()
             },
             hole_tolerance_m: self.hole_tolerance_m,
+            yaw_tolerance_rad: self.yaw_tolerance_rad,
             ..SearchParams::default()
         }
     }

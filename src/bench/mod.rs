@@ -58,11 +58,15 @@ fn prior_scenario(name: &'static str, about: &'static str, sigma_m: f64, use_pri
 /// A yaw scenario: the object turned by a yaw uniform within `±range_deg` of the given
 /// orientation on every map, the search told that range (or told 0: `told` false).
 fn yaw_scenario(name: &'static str, about: &'static str, range_deg: f64, told: bool) -> Scenario {
-    let range = range_deg.to_radians();
+    turned_scenario(name, about, range_deg, if told { range_deg } else { 0.0 })
+}
+
+/// The object turned uniformly within ±`range_deg`, the search told ±`told_deg`.
+fn turned_scenario(name: &'static str, about: &'static str, range_deg: f64, told_deg: f64) -> Scenario {
     Scenario {
-        noise: Noise { yaw_range_rad: range, ..Noise::NONE },
+        noise: Noise { yaw_range_rad: range_deg.to_radians(), ..Noise::NONE },
         strategies: &[Informed, Robust],
-        yaw_uncertainty_rad: if told { range } else { 0.0 },
+        yaw_uncertainty_rad: told_deg.to_radians(),
         ..noisy_scenario(name, about, Noise::NONE)
     }
 }
@@ -136,6 +140,7 @@ pub fn scenarios() -> Vec<Scenario> {
         yaw_scenario("yaw_5", "object turned within +-5 deg, the search told +-5 deg", 5.0, true),
         yaw_scenario("yaw_5_unknown", "object turned within +-5 deg, the search told 0", 5.0, false),
         yaw_scenario("yaw_20", "object turned within +-20 deg, the search told +-20 deg", 20.0, true),
+        turned_scenario("yaw_20_still", "object not turned, the search told +-20 deg (what telling costs)", 0.0, 20.0),
         Scenario {
             name: "sliding",
             about: "spiral vs combined, sliding in contact",
@@ -278,7 +283,10 @@ pub fn run_trial(
             Request::Touch { target, .. } => model.touch(target),
             Request::Slide { to } => model.slide(to),
             Request::Finished(f) => {
-                let succeeded = f.outcome == Outcome::Succeeded && model.last_region() == Some(map.goal);
+                // The touch the search reports as the hole truly in the goal (the last one, but
+                // for centring or yaw touches after it).
+                let found = f.hole_position.and_then(|p| model.region_of_contact(&p));
+                let succeeded = f.outcome == Outcome::Succeeded && found == Some(map.goal);
                 let touches = f.touches;
                 let time = touches as f64 * (2.0 * motion.lift_m / motion.approach_speed_mps)
                     + model.travel_m / motion.travel_speed_mps
@@ -344,6 +352,7 @@ pub const ANY_MAP_SCENARIOS: &[&str] = &[
     "yaw_5",
     "yaw_5_unknown",
     "yaw_20",
+    "yaw_20_still",
     "prior_2mm",
     "prior_2mm_unused",
     "prior_5mm",

@@ -9,7 +9,7 @@
 use crate::map::{Map, RegionId};
 use crate::registration::Observation;
 use crate::rng::Rng;
-use nalgebra::{Point3, Rotation3, Vector2, Vector3};
+use nalgebra::{Point3, Rotation2, Rotation3, Vector2, Vector3};
 use std::sync::Arc;
 
 /// Disturbances of the touch model.
@@ -51,11 +51,36 @@ pub struct TouchModel {
     /// Actual position of the probe (robot frame), after the last request.
     at: Point3<f64>,
     last_region: Option<RegionId>,
+    /// Every contact as measured, with its true region.
+    contacts: Vec<(Point3<f64>, RegionId)>,
     /// Lateral distance moved, touches and slides (m).
     pub travel_m: f64,
     pub slide_m: f64,
     /// The object's true yaw against the given orientation (rad, [`Noise::yaw_range_rad`]).
     pub yaw_rad: f64,
+}
+
+/// A uniform point of the map, kept 5 % of a cell away from cell edges so that whole-cell
+/// offsets never cross an edge through rounding.
+fn uniform_point(map: &Map, rng: &mut Rng) -> Vector2<f64> {
+    let cell = |n: usize, rng: &mut Rng| (rng.below(n) as f64 + rng.range(0.05, 0.95)) * map.resolution_m;
+    let x = cell(map.width, rng);
+    Vector2::new(x, cell(map.height, rng))
+}
+
+/// Whether a first touch at map point `p0` of an object turned by `yaw` lies on the map as
+/// the search lays it. A round map searches no yaw (a turn about the goal maps it onto
+/// itself), so it places the touch at `p0` turned about the goal point: a point near a corner
+/// of the map's square may turn off it, where no hypothesis is (as a first touch off the map
+/// is for any search). Every other map keeps its hypotheses in the object's own frame.
+fn first_touch_on_map(map: &Map, p0: Vector2<f64>, yaw: f64) -> bool {
+    if yaw == 0.0 || crate::registration::yaw::symmetry(map) != crate::registration::yaw::ROUND {
+        return true;
+    }
+    let g = map.cell_center(map.goal_cell);
+    let turned = g + Rotation2::new(yaw) * (p0 - g);
+    let r = map.resolution_m;
+    turned.x >= 0.0 && turned.y >= 0.0 && turned.x < map.width as f64 * r && turned.y < map.height as f64 * r
 }
 
 impl TouchModel {
@@ -69,10 +94,7 @@ impl TouchModel {
         noise: Noise,
         mut rng: Rng,
     ) -> Self {
-        // A uniform point, kept 5 % of a cell away from cell edges so that whole-cell offsets
-        // never cross an edge through rounding.
-        let cell = |n: usize, rng: &mut Rng| (rng.below(n) as f64 + rng.range(0.05, 0.95)) * map.resolution_m;
-        let p0 = Vector2::new(cell(map.width, &mut rng), cell(map.height, &mut rng));
+        let p0 = uniform_point(&map, &mut rng);
         Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
     }
 
@@ -113,8 +135,15 @@ impl TouchModel {
         // Drawn after the placement, so that a trial's first touch is the same with and
         // without a yaw error.
         let mut rng = rng;
-        let yaw_rad =
-            if noise.yaw_range_rad > 0.0 { rng.range(-noise.yaw_range_rad, noise.yaw_range_rad) } else { 0.0 };
+        let mut p0 = p0;
+        let yaw_rad = loop {
+            let yaw =
+                if noise.yaw_range_rad > 0.0 { rng.range(-noise.yaw_range_rad, noise.yaw_range_rad) } else { 0.0 };
+            if first_touch_on_map(&map, p0, yaw) {
+                break yaw;
+            }
+            p0 = uniform_point(&map, &mut rng);
+        };
         let base_from_map = base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw_rad);
         let n = base_from_map * Vector3::z();
         let above = n.dot(&initial_guess.coords) - base_height_m;
@@ -129,6 +158,7 @@ impl TouchModel {
             rng,
             at: initial_guess,
             last_region: None,
+            contacts: Vec::new(),
             travel_m: 0.0,
             slide_m: 0.0,
             yaw_rad,
@@ -180,7 +210,9 @@ impl TouchModel {
         let (contact, region) = self.surface_below(&p);
         self.at = contact;
         self.last_region = Some(region);
-        Observation::Contact(self.measured(contact))
+        let measured = self.measured(contact);
+        self.contacts.push((measured, region));
+        Observation::Contact(measured)
     }
 
     /// A slide in contact to above `target`; stops where the probe drops into the goal.
@@ -198,10 +230,17 @@ impl TouchModel {
                 self.slide_m += len * i as f64 / steps as f64;
                 self.at = contact;
                 self.last_region = Some(region);
-                return Observation::Contact(self.measured(contact));
+                let measured = self.measured(contact);
+                self.contacts.push((measured, region));
+                return Observation::Contact(measured);
             }
         }
         unreachable!("the loop returns at its last step")
+    }
+
+    /// The true region of the contact measured at `p` (the last such), if one was.
+    pub fn region_of_contact(&self, p: &Point3<f64>) -> Option<RegionId> {
+        self.contacts.iter().rev().find(|(c, _)| c == p).map(|&(_, r)| r)
     }
 
     /// The true region of the last contact.

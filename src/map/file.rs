@@ -543,6 +543,7 @@ fn assemble(
         height_tolerance_m: tolerance,
         base_from_map,
         symmetry: std::sync::OnceLock::new(),
+        near: std::sync::OnceLock::new(),
     })
 }
 

@@ -64,6 +64,8 @@ pub struct Map {
     /// The map's rotational symmetry, worked out the first time a search asks
     /// (`registration::yaw::symmetry`).
     pub(crate) symmetry: std::sync::OnceLock<u32>,
+    /// Every region grown by a cell ([`Map::near_regions`]), made the first time asked.
+    pub(crate) near: std::sync::OnceLock<Vec<CellSet>>,
 }
 
 impl Map {
@@ -96,6 +98,26 @@ impl Map {
         } else {
             maps_dir.join(format!("{name_or_path}.yaml"))
         }
+    }
+
+    /// Every region's cells grown by one cell (its 8 neighbours), indexed like
+    /// `regions`: where a touch may land under a hypothesis off the grid by up to a cell
+    /// (the object turned by a yaw between two of the hypotheses', [`crate::registration::yaw`]).
+    /// Made once per map: about 10 ms for a 400² map of 7 faces.
+    pub fn near_regions(&self) -> &[CellSet] {
+        self.near.get_or_init(|| {
+            self.regions
+                .iter()
+                .map(|r| {
+                    let c = &r.cells;
+                    CellSet::from_fn(self.width, self.height, c.contains((-1, -1)), |x, y| {
+                        let (x, y) = (x as i32, y as i32);
+                        (-1..=1).any(|dy| (-1..=1).any(|dx| c.contains((x + dx, y + dy))))
+                    })
+                    .indexed()
+                })
+                .collect()
+        })
     }
 
     /// Region at a cell; off-grid cells are the base plane.

@@ -286,3 +286,25 @@ fn a_large_map_with_a_detailed_polygon_loads() {
     .unwrap_err();
     assert_eq!(e.field(), Some("regions[0].shape.polygon.points"), "{e}");
 }
+
+/// A region grown by a cell holds its own cells and every cell touching one of them (the
+/// diagonals too), nothing farther; the base plane's fill (off-grid = base) stays.
+#[test]
+fn near_regions_grow_every_face_by_one_cell() {
+    let map = bundled("audio_socket");
+    let near = map.near_regions();
+    assert_eq!(near.len(), map.regions.len());
+    for (r, grown) in map.regions.iter().zip(near) {
+        assert!(r.cells.is_subset_of(grown), "{} not inside its grown set", r.name);
+        assert_eq!(grown.contains((-1, -1)), r.cells.contains((-1, -1)), "{}: fill", r.name);
+    }
+    let hole = &map.regions[map.goal];
+    let grown = &near[map.goal];
+    // The hole's cells along the row through its centre, and the cells one and two past them.
+    let (gx, gy) = map.goal_cell;
+    let last = (gx..).take_while(|&x| hole.cells.contains((x, gy))).last().unwrap();
+    assert!(grown.contains((last + 1, gy)) && !grown.contains((last + 2, gy)));
+    assert!(grown.contains((last + 1, gy + 1)), "a diagonal neighbour of the rim");
+    let (top, _) = (gy..).map(|y| (y, hole.cells.contains((gx, y)))).take_while(|&(_, inside)| inside).last().unwrap();
+    assert!(grown.contains((gx, top + 1)) && !grown.contains((gx, top + 2)));
+}

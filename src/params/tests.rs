@@ -23,8 +23,9 @@ fn defaults_are_the_specs() {
     assert_eq!(p.search_params().n_d, 20);
     let decl = declarations();
     assert_eq!(decl.len(), SPECS.len());
-    assert_eq!(decl.len(), 37);
+    assert_eq!(decl.len(), 38);
     let get = |n: &str| decl.iter().find(|d| d.0 == n).map(|d| d.1.clone()).unwrap();
+    assert_eq!(get("yaw_tolerance"), Double(0.0));
     assert_eq!(get("sigma_d"), Double(0.2));
     assert_eq!(get("n_d"), Integer(20));
     assert_eq!(get("strategy"), s("informed"));
@@ -113,6 +114,8 @@ fn refusals_give_a_reason_and_keep_the_old_value() {
         ("stiffness_service", s("set stiffness"), "is not a ROS name"),
         ("hole_tolerance", Double(-0.001), "out of range"),
         ("hole_tolerance", Double(0.02), "out of range"),
+        ("yaw_tolerance", Double(-0.01), "out of range"),
+        ("yaw_tolerance", Double(0.6), "out of range"),
         ("object_frame", s("/touch_locator/object"), "is not a tf2 frame id"),
         ("hole_frame", s(""), "is not a tf2 frame id"),
         ("hole_frame", s("touch_locator/object"), "must differ"),

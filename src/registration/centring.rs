@@ -57,12 +57,15 @@ fn rim(map: &Map) -> Vec<Cell> {
         .collect()
 }
 
-/// Entropy (bits) of the faces the hypotheses read after moving to `delta`, faces at the same
-/// height (within the map's tolerance) counted as one outcome.
-fn entropy(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
-    let mut outcomes: Vec<(f64, usize)> = Vec::new();
-    let mut total = 0usize;
-    for h in &hyps.list {
+/// What the hypotheses would read after moving to `delta`, by outcome: faces at the same
+/// height (within the map's tolerance) are one outcome, as the height sensor tells them.
+/// Each outcome lists `(hypothesis index, cells)` of the hypotheses landing on it.
+pub(super) fn outcomes(map: &Map, hyps: &Hypotheses, delta: Cell) -> Vec<Vec<(usize, usize)>> {
+    let mut outcomes: Vec<(f64, Vec<(usize, usize)>)> = Vec::new();
+    for (i, h) in hyps.list.iter().enumerate() {
+        if h.cells.count() == 0 {
+            continue;
+        }
         for r in &map.regions {
             let n = h.cells.count_shifted(&r.cells, h.shift(delta));
             if n == 0 {
@@ -70,18 +73,24 @@ fn entropy(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
             }
             let z = h.base_height_m + r.height_m;
             match outcomes.iter_mut().find(|(oz, _)| (oz - z).abs() <= map.height_tolerance_m) {
-                Some(o) => o.1 += n,
-                None => outcomes.push((z, n)),
+                Some(o) => o.1.push((i, n)),
+                None => outcomes.push((z, vec![(i, n)])),
             }
-            total += n;
         }
     }
+    outcomes.into_iter().map(|(_, o)| o).collect()
+}
+
+/// Entropy (bits) of the faces the hypotheses read after moving to `delta` ([`outcomes`]).
+fn entropy(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
+    let sizes: Vec<usize> = outcomes(map, hyps, delta).iter().map(|o| o.iter().map(|&(_, n)| n).sum()).collect();
+    let total: usize = sizes.iter().sum();
     if total == 0 {
         return 0.0;
     }
-    outcomes
+    sizes
         .iter()
-        .map(|&(_, n)| {
+        .map(|&n| {
             let p = n as f64 / total as f64;
             -p * p.log2()
         })
@@ -116,22 +125,38 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng) -> Option<Cell> {
 
 /// The centring phase of a [`Search`].
 impl Search {
-    /// Whether this search centres on the goal once found: `hole_tolerance` > 0 and a
-    /// deterministic mode that registers by touching (`paper`, `informed`; [`centring`]).
+    /// Whether this search goes on once the goal is found: `hole_tolerance` > 0, or
+    /// `yaw_tolerance` > 0 with the yaw searched, in a deterministic mode that registers by
+    /// touching (`paper`, `informed`, `robust`; [`centring`]).
     pub(super) fn centres(&self) -> bool {
-        self.params.hole_tolerance_m > 0.0 && matches!(self.mode, Mode::Discrete { .. })
+        (self.params.hole_tolerance_m > 0.0 || self.refines_yaw()) && matches!(self.mode, Mode::Discrete { .. })
+    }
+
+    fn refines_yaw(&self) -> bool {
+        self.params.yaw_tolerance_rad > 0.0 && self.yaw_searched
     }
 
     /// The goal point under the centroid of S_s and how far (m) any hypothesis left puts it
-    /// from there; `None` when no hypothesis is left.
+    /// from there; `None` when no hypothesis is left. Under yaw hypotheses each cell sends
+    /// the probe to the goal along its own hypothesis's turn.
     fn centred(&self) -> Option<(Point3<f64>, f64)> {
-        let ((cx, cy), far) = spread(self.hyps()?)?;
+        let hyps = self.hyps()?;
         let r = self.map.resolution_m;
         let goal = self.map.goal_cell;
-        let t = self.setup.initial_guess
-            + self.setup.base_from_map * Vector3::new((goal.0 as f64 - cx) * r, (goal.1 as f64 - cy) * r, 0.0);
+        let (offset, far) = if self.yaw_searched {
+            turned_spread(hyps, goal)?
+        } else {
+            let ((cx, cy), far) = spread(hyps)?;
+            ((goal.0 as f64 - cx, goal.1 as f64 - cy), far)
+        };
+        let t = self.setup.initial_guess + self.setup.base_from_map * Vector3::new(offset.0 * r, offset.1 * r, 0.0);
         let z_goal = self.base_height()? + self.map.goal_region().height_m;
         Some((t + self.normal * (z_goal - self.normal.dot(&t.coords)), far * r))
+    }
+
+    /// Whether the yaw is known well enough to stop (always, when it is not refined).
+    fn yaw_settled(&self) -> bool {
+        !self.refines_yaw() || self.yaw_result().1 <= self.params.yaw_tolerance_rad
     }
 
     /// After a centring touch (or the one that found the goal): done when S_s is within the
@@ -141,12 +166,12 @@ impl Search {
         let tol = self.params.hole_tolerance_m;
         let name = self.map.goal_region().name.clone();
         match self.centred() {
-            Some((centre, spread)) if spread <= tol => {
-                let msg = format!(
-                    "touched the goal region `{name}` and centred on it to {:.2} mm after {} touches",
-                    spread * 1e3,
-                    self.touches
-                );
+            Some((centre, spread)) if spread <= tol || tol == 0.0 => {
+                if !self.yaw_settled() {
+                    return;
+                }
+                let msg = self.located(&name, spread);
+                let centre = if tol > 0.0 { centre } else { found };
                 self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
             }
             Some(_) => {}
@@ -161,36 +186,90 @@ impl Search {
         }
     }
 
+    /// The success message: what was found and to what.
+    fn located(&self, name: &str, spread_m: f64) -> String {
+        let mut what = Vec::new();
+        if self.params.hole_tolerance_m > 0.0 {
+            what.push(format!("centred on it to {:.2} mm", spread_m * 1e3));
+        }
+        if self.refines_yaw() {
+            what.push(format!("found its yaw to ±{:.2}°", self.yaw_result().1.to_degrees()));
+        }
+        format!("touched the goal region `{name}` and {} after {} touches", what.join(" and "), self.touches)
+    }
+
+    /// The message of a search that found the goal but stopped short of a tolerance.
+    fn short_of(&self, name: &str, spread_m: f64, why: &str) -> String {
+        let mut short = Vec::new();
+        if self.params.hole_tolerance_m > 0.0 && spread_m > self.params.hole_tolerance_m {
+            short.push(format!(
+                "centred to {:.2} mm, not the {:.2} mm of hole_tolerance",
+                spread_m * 1e3,
+                self.params.hole_tolerance_m * 1e3
+            ));
+        }
+        if !self.yaw_settled() {
+            short.push(format!(
+                "the yaw to ±{:.2}°, not the ±{:.2}° of yaw_tolerance",
+                self.yaw_result().1.to_degrees(),
+                self.params.yaw_tolerance_rad.to_degrees()
+            ));
+        }
+        format!("touched the goal region `{name}` after {} touches; {}: {why}", self.touches, short.join(", "))
+    }
+
     /// The next centring touch, or the end when the budget is spent or no move helps.
     pub(super) fn centring_move(&mut self, found: Point3<f64>) -> Request {
         let name = self.map.goal_region().name.clone();
         let Some((centre, spread)) = self.centred() else {
             return self.finish(Outcome::Succeeded, Some(found), format!("touched the goal region `{name}`"));
         };
-        let stop = |why: &str| {
-            format!(
-                "touched the goal region `{name}` after {} touches; centred to {:.2} mm, not the {:.2} mm of \
-                 hole_tolerance: {why}",
-                self.touches,
-                spread * 1e3,
-                self.params.hole_tolerance_m * 1e3
-            )
-        };
+        let centre = if self.params.hole_tolerance_m > 0.0 { centre } else { found };
         if self.touches >= self.params.max_touches {
-            let msg = stop(&format!("the touch budget of {} is spent", self.params.max_touches));
+            let msg =
+                self.short_of(&name, spread, &format!("the touch budget of {} is spent", self.params.max_touches));
             return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
         }
         let map = self.map.clone();
+        let yaw_first = !self.yaw_settled();
         let delta = match &self.mode {
+            Mode::Discrete { hyps: Some(h) } if yaw_first => super::yaw::refine(&map, h, &mut self.rng),
             Mode::Discrete { hyps: Some(h) } => choose(&map, h, &mut self.rng),
             _ => None,
         };
         match delta {
             Some(d) => self.request_touch(d, Phase::Registration),
             None => {
-                let msg = stop("no touch tells the placements left apart");
+                let msg = self.short_of(&name, spread, "no touch tells the placements left apart");
                 self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg)
             }
         }
     }
+}
+
+/// Under yaw hypotheses: the commanded offset (cells, from the first touch) that puts the
+/// probe on the goal point, averaged over every cell left (each along its hypothesis's turn
+/// and scale), and the farthest any cell's offset lies from that average.
+fn turned_spread(hyps: &Hypotheses, goal: Cell) -> Option<((f64, f64), f64)> {
+    let offsets = || {
+        hyps.list.iter().flat_map(move |h| {
+            let (s, c) = h.yaw.sin_cos();
+            h.cells.iter().map(move |(x, y)| {
+                let (dx, dy) = ((goal.0 - x) as f64, (goal.1 - y) as f64);
+                ((c * dx - s * dy) / h.scale, (s * dx + c * dy) / h.scale)
+            })
+        })
+    };
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
+    for (x, y) in offsets() {
+        sx += x;
+        sy += y;
+        n += 1;
+    }
+    if n == 0 {
+        return None;
+    }
+    let m = (sx / n as f64, sy / n as f64);
+    let far = offsets().map(|(x, y)| (x - m.0).hypot(y - m.1)).fold(0.0, f64::max);
+    Some((m, far))
 }

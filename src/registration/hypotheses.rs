@@ -31,12 +31,16 @@ pub struct Hypothesis {
     pub mismatches_left: u8,
     /// Prior weight, for the probe choice (1 unless `robust` says otherwise).
     pub weight: f64,
+    /// A touch may land a cell off the face this hypothesis puts under it and still fit
+    /// ([`Map::near_regions`]): the object is turned by a yaw off the hypotheses' grid, so
+    /// its touches fall between cells.
+    pub near: bool,
 }
 
 impl Hypothesis {
     /// An exact hypothesis (scale 1, no mismatch allowed, weight 1).
     pub fn exact(region0: RegionId, base_height_m: f64, cells: CellSet) -> Self {
-        Hypothesis { region0, base_height_m, cells, scale: 1.0, yaw: 0.0, mismatches_left: 0, weight: 1.0 }
+        Hypothesis { region0, base_height_m, cells, scale: 1.0, yaw: 0.0, mismatches_left: 0, weight: 1.0, near: false }
     }
 
     /// Where a touch commanded at offset `delta` lands under this hypothesis, from its
@@ -108,6 +112,7 @@ impl Hypotheses {
         for (i, h) in self.list.iter_mut().enumerate() {
             let before = (h.mismatches_left > 0).then(|| h.cells.clone());
             let n = match map.classify_height(z_m - h.base_height_m) {
+                Some(r) if h.near => h.cells.retain_shifted(&map.near_regions()[r], h.shift(delta)),
                 Some(r) => h.cells.retain_shifted(&map.regions[r].cells, h.shift(delta)),
                 None => {
                     h.cells.intersect(&CellSet::empty(h.cells.width(), h.cells.height(), false));

@@ -437,6 +437,18 @@ impl Search {
         // The yaws to search (only 0 when the yaw is known or the map round, [`yaw`]).
         let yaws = if informed { yaw::yaws(&map, self.setup.yaw_uncertainty_rad) } else { vec![0.0] };
         self.yaw_searched = yaws.len() > 1;
+        // A turned object's touches fall between the cells (the yaws are a grid, and a round
+        // map's turn is searched not at all): a touch fits a face a cell away, the first too.
+        let hyps = match hyps {
+            Some(mut all) if informed && self.setup.yaw_uncertainty_rad > 0.0 => {
+                for h in &mut all.list {
+                    h.near = true;
+                    h.cells = map.near_regions()[h.region0].clone().with_fill(false).indexed();
+                }
+                Some(all)
+            }
+            other => other,
+        };
         let hyps = match hyps {
             Some(all) if yaws.len() > 1 => Some(yaw::spread(&all, &yaws)),
             other => other,
@@ -570,10 +582,13 @@ impl Search {
         let mut best: Option<f64> = None;
         for h in &hyps.list {
             // Regions are sorted by height: the first one hit from the top is this hypothesis's highest.
-            if let Some(r) =
-                self.map.regions.iter().rev().find(|r| h.cells.count_shifted(&r.cells, h.shift(*delta)) > 0)
-            {
-                let z = h.base_height_m + r.height_m;
+            // A hypothesis that forgives a cell may meet a face a cell away.
+            let faces: Vec<&CellSet> = match h.near {
+                true => self.map.near_regions().iter().collect(),
+                false => self.map.regions.iter().map(|r| &r.cells).collect(),
+            };
+            if let Some(r) = (0..faces.len()).rev().find(|&r| h.cells.count_shifted(faces[r], h.shift(*delta)) > 0) {
+                let z = h.base_height_m + self.map.regions[r].height_m;
                 best = Some(best.map_or(z, |b: f64| b.max(z)));
             }
         }
@@ -618,27 +633,6 @@ impl Search {
         self.hyps()
     }
 
-    /// The object's yaw against the given orientation that the surviving hypotheses say
-    /// (rad, each weighed by its cells), and the least and greatest yaw among them; all 0
-    /// when the yaw is not searched, `None` before the first touch or with no hypothesis left.
-    pub fn yaw_estimate(&self) -> Option<(f64, f64, f64)> {
-        yaw::estimate(self.hyps()?)
-    }
-
-    /// The result's `map_yaw` and `map_yaw_spread` (rad): the weighted yaw of the surviving
-    /// hypotheses, and how far the farthest of them lies from it plus half a step of the yaw
-    /// grid (the true yaw may lie between two). `(0, 0)` when no yaw was searched (known,
-    /// or a round map), `(0, range)` with no hypothesis left.
-    pub fn yaw_result(&self) -> (f64, f64) {
-        if !self.yaw_searched {
-            return (0.0, 0.0);
-        }
-        match self.yaw_estimate() {
-            Some((yaw, lo, hi)) => (yaw, (hi - yaw).max(yaw - lo) + yaw::yaw_step(&self.map) / 2.0),
-            None => (0.0, self.setup.yaw_uncertainty_rad),
-        }
-    }
-
     /// The belief, in probabilistic mode.
     pub fn belief(&self) -> Option<&Belief> {
         match &self.mode {
@@ -663,14 +657,8 @@ impl Search {
         }
     }
 
-    fn largest_hypothesis(&self) -> Option<&Hypothesis> {
+    pub(super) fn largest_hypothesis(&self) -> Option<&Hypothesis> {
         self.hyps()?.list.iter().max_by_key(|x| x.cells.count())
-    }
-
-    /// The believed orientation of the map frame in the robot frame: R₀
-    /// ([`Setup::base_from_map`]) turned about the normal by the largest hypothesis's yaw.
-    pub fn map_rotation(&self) -> Rotation3<f64> {
-        yaw::turned(&self.setup.base_from_map, self.largest_hypothesis().map_or(0.0, |h| h.yaw))
     }
 
     /// Believed goal point in the robot frame.

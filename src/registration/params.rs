@@ -132,6 +132,9 @@ pub struct SearchParams {
     /// Once a touch finds the goal region, keep touching until the goal point is located to
     /// this (m), in the deterministic modes ([`super::centring`]); 0 = stop at that touch.
     pub hole_tolerance_m: f64,
+    /// Once a touch finds the goal region of a search over yaw, keep touching until the yaw
+    /// is known to ± this (rad; [`super::yaw::refine`]); 0 = stop at that touch.
+    pub yaw_tolerance_rad: f64,
     /// `probabilistic`: the belief's cells are no finer than this (m; a power of two of the
     /// map's cells, the map's own when it is coarser), [`super::Belief`].
     pub belief_resolution_m: f64,
@@ -159,6 +162,7 @@ impl Default for SearchParams {
             spiral: SpiralParams::default(),
             random_grid_m: 0.0002,
             hole_tolerance_m: 0.0,
+            yaw_tolerance_rad: 0.0,
             belief_resolution_m: 1e-4,
             belief_max_cells: BELIEF_MAX_CELLS,
         }
@@ -181,6 +185,7 @@ pub mod tunable {
     pub const MAX_RADIUS: Tunable = Tunable::new("max_radius", "m", Range::real(0.0, true, 1.0, false));
     pub const RANDOM_GRID: Tunable = Tunable::new("random_grid", "m", Range::real(0.0, true, 0.01, false));
     pub const HOLE_TOLERANCE: Tunable = Tunable::new("hole_tolerance", "m", Range::real(0.0, false, 0.01, false));
+    pub const YAW_TOLERANCE: Tunable = Tunable::new("yaw_tolerance", "rad", Range::real(0.0, false, 0.5, false));
 }
 
 impl SearchParams {
@@ -205,6 +210,7 @@ impl SearchParams {
         MAX_RADIUS.real(self.spiral.max_radius_m)?;
         RANDOM_GRID.real(self.random_grid_m)?;
         HOLE_TOLERANCE.real(self.hole_tolerance_m)?;
+        YAW_TOLERANCE.real(self.yaw_tolerance_rad)?;
         if !(self.belief_resolution_m.is_finite() && self.belief_resolution_m >= 0.0) || self.belief_max_cells < 1024 {
             let reason = format!(
                 "need a finite resolution ≥ 0 m and at least 1024 cells, got {} m and {} cells",

@@ -267,6 +267,53 @@ fn a_turned_object_is_found_when_the_yaw_is_searched() {
     assert!(broken > 0, "an 8° yaw broke no search that ignores it: the test shows nothing");
 }
 
+/// A round map turned up to ±20°: told the range it searches no yaw (a turn about the goal
+/// maps it onto itself), only lets a touch fit a face a cell away, since the turned touches
+/// fall between its cells. Every search ends in the hole, and telling the range costs at
+/// most 0.2 touches on average against the same searches told nothing (the mark).
+#[test]
+fn a_turned_round_map_is_found_without_searching_its_yaw() {
+    let map = bundled("audio_socket");
+    let noise = Noise { yaw_range_rad: 20f64.to_radians(), ..Noise::NONE };
+    let (mut told, mut untold) = (0u32, 0u32);
+    let seeds = 100;
+    for seed in 0..seeds {
+        let mut w = world(&map, StrategyKind::Informed, true, noise, seed);
+        let setup = Setup { yaw_uncertainty_rad: 20f64.to_radians(), ..w.search.setup().clone() };
+        w.search = Search::new(map.clone(), SearchParams::default(), setup, seed).unwrap();
+        let f = run(&mut w, |s, _| assert_eq!(s.progress().yaw_hypotheses, 0, "no yaw is searched"));
+        assert_eq!(f.outcome, Outcome::Succeeded, "seed {seed}: {}", f.message);
+        assert_eq!(w.model.last_region(), Some(map.goal), "seed {seed}");
+        assert_eq!((f.yaw_rad, f.yaw_spread_rad), (0.0, 0.0));
+        told += f.touches;
+        let mut w = world(&map, StrategyKind::Informed, true, noise, seed);
+        untold += run(&mut w, |_, _| {}).touches;
+    }
+    let cost = f64::from(told) / seeds as f64 - f64::from(untold) / seeds as f64;
+    assert!(cost <= 0.2, "telling a round map ±20° costs {cost:.2} touches a search");
+}
+
+/// With `yaw_tolerance` the search touches on after the hole until the yaw is known to it:
+/// the task board turned 3°, told ±5°, ends SUCCEEDED with the touch that found the hole
+/// truly in it, and the true yaw within `map_yaw ± spread`, the spread within the tolerance.
+#[test]
+fn yaw_tolerance_touches_on_until_the_yaw_is_known() {
+    let map = bundled("taskboard_connector");
+    let tol = 1f64.to_radians();
+    for seed in 0..6 {
+        let mut w = yawed_world(&map, StrategyKind::Informed, 3.0, 5.0, seed);
+        let params = SearchParams { yaw_tolerance_rad: tol, ..SearchParams::default() };
+        w.search = Search::new(map.clone(), params, w.search.setup().clone(), seed).unwrap();
+        let f = run(&mut w, |_, _| {});
+        assert_eq!(f.outcome, Outcome::Succeeded, "seed {seed}: {}", f.message);
+        let found = f.hole_position.and_then(|p| w.model.region_of_contact(&p));
+        assert_eq!(found, Some(map.goal), "seed {seed}: the reported hole is not in the hole");
+        let err = (f.yaw_rad - 3f64.to_radians()).abs();
+        assert!(err <= f.yaw_spread_rad && f.yaw_spread_rad <= tol, "seed {seed}: {f:?}");
+        assert!(f.message.contains("found its yaw"), "{}", f.message);
+    }
+}
+
 /// The errors of a real cell (the arm's displacement 1.2× and 0.85× the commanded one, the
 /// part 5 % larger than its map, every touch 0.3 mm off): `robust` ends every search in the
 /// hole, and `informed`, which rules the truth out, fails some of those with the

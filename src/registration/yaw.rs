@@ -19,7 +19,8 @@
 //! yaw at all ([`symmetry`]).
 
 use super::hypotheses::{Hypotheses, Hypothesis};
-use crate::map::Map;
+use super::Search;
+use crate::map::{Cell, Map};
 use nalgebra::{Rotation3, Vector3};
 
 /// Largest spacing of the yaw hypotheses (rad): one cell at the map's diagonal.
@@ -134,6 +135,133 @@ pub fn estimate(hyps: &Hypotheses) -> Option<(f64, f64, f64)> {
         }
     }
     (mass > 0.0).then(|| (sum / mass, lo, hi))
+}
+
+/// Edge cells sampled as targets of a yaw-refining touch.
+const EDGE_TARGETS: usize = 48;
+/// Hypotheses whose cells send the probe there: the largest and a few of other yaws.
+const REFINE_ORIGINS: usize = 3;
+/// A yaw-refining touch must be expected to cut the yaw's variance by this share, or none is
+/// made: the last yaws a cell apart at the far edges stay, and touching on would not part them.
+const MIN_GAIN: f64 = 0.05;
+
+/// Cells with a 4-neighbour on another face, the farthest from the goal first: a turn moves
+/// an edge under the probe the more the farther it lies from the pivot.
+fn edges(map: &Map) -> Vec<Cell> {
+    let mut out: Vec<(i64, Cell)> = Vec::new();
+    let g = map.goal_cell;
+    for y in 0..map.height as i32 {
+        for x in 0..map.width as i32 {
+            let here = map.region_at((x, y));
+            if [(1, 0), (0, 1)].iter().any(|(dx, dy)| {
+                let (nx, ny) = (x + dx, y + dy);
+                nx < map.width as i32 && ny < map.height as i32 && map.region_at((nx, ny)) != here
+            }) {
+                let d = i64::from(x - g.0).pow(2) + i64::from(y - g.1).pow(2);
+                out.push((-d, (x, y)));
+            }
+        }
+    }
+    out.sort_unstable();
+    out.into_iter().map(|(_, c)| c).collect()
+}
+
+/// Expected variance (rad²) of the yaw after a touch at `delta`: over the outcomes
+/// ([`super::centring::outcomes`]), each outcome's yaw variance among the cells landing on it,
+/// weighted by its share of the cells.
+fn expected_variance(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
+    let mut total = 0.0;
+    let mut within = 0.0;
+    for o in super::centring::outcomes(map, hyps, delta) {
+        let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
+        for (i, k) in o {
+            let (w, yaw) = (k as f64, hyps.list[i].yaw);
+            n += w;
+            s += w * yaw;
+            s2 += w * yaw * yaw;
+        }
+        total += n;
+        within += s2 - s * s / n;
+    }
+    if total > 0.0 {
+        within / total
+    } else {
+        0.0
+    }
+}
+
+/// The touch (an offset from the first touch) that best narrows the yaw once the hole is
+/// found: edge cells far from the goal, reached as the largest hypothesis and a few of other
+/// yaws would reach them, scored by the yaw's expected variance after it. `None` when no
+/// candidate narrows it.
+pub fn refine(map: &Map, hyps: &Hypotheses, rng: &mut crate::rng::Rng) -> Option<Cell> {
+    let (_, before) = yaw_moments(hyps)?;
+    let live: Vec<&Hypothesis> = hyps.list.iter().filter(|h| h.cells.count() > 0).collect();
+    let mut origins: Vec<(Cell, &Hypothesis)> = Vec::new();
+    let largest = live.iter().max_by_key(|h| h.cells.count())?;
+    origins.extend(largest.cells.centroid().map(|c| ((c.0.round() as i32, c.1.round() as i32), *largest)));
+    for _ in 1..REFINE_ORIGINS {
+        let h = live[rng.below(live.len())];
+        origins.extend(h.cells.nth(rng.below(h.cells.count())).map(|c| (c, h)));
+    }
+    let edges = edges(map);
+    // Half the targets among the farthest edges, half anywhere on an edge.
+    let far = edges.len().min(EDGE_TARGETS * 4);
+    let mut targets: Vec<Cell> = (0..EDGE_TARGETS / 2).map(|_| edges[rng.below(far.max(1))]).collect();
+    targets.extend((0..EDGE_TARGETS / 2).map(|_| edges[rng.below(edges.len().max(1))]));
+    let mut best: Option<(f64, Cell)> = None;
+    for (from, h) in &origins {
+        for t in &targets {
+            let delta = h.aim(*t, *from);
+            let v = expected_variance(map, hyps, delta);
+            if best.is_none_or(|(b, _)| v < b - 1e-15) {
+                best = Some((v, delta));
+            }
+        }
+    }
+    best.filter(|(v, _)| *v < before * (1.0 - MIN_GAIN)).map(|(_, d)| d)
+}
+
+/// The cells' weight and the yaw's variance among them (rad²); `None` without cells.
+fn yaw_moments(hyps: &Hypotheses) -> Option<(f64, f64)> {
+    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
+    for h in &hyps.list {
+        let w = h.cells.count() as f64;
+        n += w;
+        s += w * h.yaw;
+        s2 += w * h.yaw * h.yaw;
+    }
+    (n > 0.0).then(|| (n, (s2 - s * s / n) / n))
+}
+
+/// The yaw of a [`Search`].
+impl Search {
+    /// The object's yaw against the given orientation that the surviving hypotheses say
+    /// (rad, each weighed by its cells), and the least and greatest yaw among them; all 0
+    /// when the yaw is not searched, `None` before the first touch or with no hypothesis left.
+    pub fn yaw_estimate(&self) -> Option<(f64, f64, f64)> {
+        estimate(self.hyps()?)
+    }
+
+    /// The result's `map_yaw` and `map_yaw_spread` (rad): the weighted yaw of the surviving
+    /// hypotheses, and how far the farthest of them lies from it plus half a step of the yaw
+    /// grid (the true yaw may lie between two). `(0, 0)` when no yaw was searched (known,
+    /// or a round map), `(0, range)` with no hypothesis left.
+    pub fn yaw_result(&self) -> (f64, f64) {
+        if !self.yaw_searched {
+            return (0.0, 0.0);
+        }
+        match self.yaw_estimate() {
+            Some((yaw, lo, hi)) => (yaw, (hi - yaw).max(yaw - lo) + yaw_step(&self.map) / 2.0),
+            None => (0.0, self.setup.yaw_uncertainty_rad),
+        }
+    }
+
+    /// The believed orientation of the map frame in the robot frame: R₀
+    /// ([`Setup::base_from_map`]) turned about the normal by the largest hypothesis's yaw.
+    pub fn map_rotation(&self) -> Rotation3<f64> {
+        turned(&self.setup.base_from_map, self.largest_hypothesis().map_or(0.0, |h| h.yaw))
+    }
 }
 
 #[cfg(test)]

@@ -71,6 +71,21 @@ fn benches(c: &mut Criterion) {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&board, &every_yaw, &mut rng, &params))
     });
+    // A round map told ±20°: no yaw to search (one yaw), the hypotheses a cell wide
+    // (`Map::near_regions`), so its largest decision is the table's, a cell wider.
+    assert_eq!(yaw::yaws(&map, 20f64.to_radians()), vec![0.0]);
+    let mut near_table = first.clone();
+    for h in &mut near_table.list {
+        h.near = true;
+        h.cells = map.near_regions()[h.region0].clone().with_fill(false).indexed();
+    }
+    c.bench_function("informed decision over +-20 deg of yaw (400x400 audio_socket: round, S_s = table)", |b| {
+        let mut rng = Rng::new(1);
+        b.iter(|| informed::choose(&map, &near_table, &mut rng, &params))
+    });
+    c.bench_function("near regions, once per map (400x400 taskboard_connector, 7 faces)", |b| {
+        b.iter_batched(|| bundled("taskboard_connector"), |m| m.near_regions().len(), BatchSize::LargeInput)
+    });
     unknown.list.retain(|h| h.cells.count() > 0);
     c.bench_function("informed decision, unknown base height (3 hypotheses)", |b| {
         let mut rng = Rng::new(1);
