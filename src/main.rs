@@ -142,6 +142,12 @@ struct DemoArgs {
     /// Cancel the goal after this many touches.
     #[arg(long)]
     cancel_after: Option<u32>,
+    /// The sim turns the object this much about the map normal, unknown to the node (degrees).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    yaw_error_deg: f64,
+    /// The goal's yaw_uncertainty: the object may be turned by up to this either way (degrees).
+    #[arg(long, default_value_t = 0.0)]
+    yaw_uncertainty_deg: f64,
     /// Show the node's and the sim's logs here instead of in a log file beside the bag
     /// (so does setting RUST_LOG).
     #[arg(short, long)]
@@ -413,7 +419,8 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         seed: args.seed,
         unknown_height: args.unknown_height,
         time_scale: args.time_scale,
-        sim_args: args.fault.map(|f| vec!["--fault".to_string(), f]).unwrap_or_default(),
+        sim_args: args.fault.iter().flat_map(|f| ["--fault".to_string(), f.clone()]).collect(),
+        yaw_uncertainty_rad: args.yaw_uncertainty_deg.to_radians(),
         node_params: args.params,
         max_touches: args.max_touches,
         cancel_after: args.cancel_after,
@@ -426,6 +433,10 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         record_dir: (!args.no_record).then_some(args.record_dir),
     };
     let expect_hole = opts.cancel_after.is_none() && opts.sim_args.is_empty();
+    let mut opts = opts;
+    if args.yaw_error_deg != 0.0 {
+        opts.sim_args.extend(["--yaw-error".to_string(), args.yaw_error_deg.to_radians().to_string()]);
+    }
     let report = runtime()?.block_on(demo::run_demo(opts))?;
     demo::print_report(&report);
     if expect_hole && !report.inside_true_hole {

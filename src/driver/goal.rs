@@ -109,7 +109,7 @@ impl GoalChoices {
 /// The largest vision prior a goal may give (m): wider is no prior at all on any map.
 pub const MAX_PRIOR_SIGMA_M: f64 = 1.0;
 
-/// The most yaw hypotheses a goal may ask for: 1 001 yaws (±28° on a 400² map at one cell
+/// The most yaw hypotheses a goal may ask for: 1 001 yaws (±57° on a 400² map at two cells
 /// per step at its diagonal) hold every decision within a second and the search within a
 /// few hundred MB; a wider range fits a smaller map, or none is needed (a round map).
 pub const MAX_YAWS: usize = 1001;
@@ -293,7 +293,7 @@ mod tests {
             check(LocateHoleGoal { yaw_uncertainty: bad, ..board() }, "yaw_uncertainty");
         }
         check(LocateHoleGoal { yaw_uncertainty: 0.1, strategy: "paper".into(), ..board() }, "does not search the yaw");
-        check(LocateHoleGoal { yaw_uncertainty: 1.0, ..board() }, "narrow it");
+        check(LocateHoleGoal { yaw_uncertainty: 2.0, ..board() }, "narrow it");
     }
 
     /// A yaw range reaches the search; a round map takes one with any strategy (it has no

@@ -19,6 +19,10 @@ use crate::map::{Cell, Map};
 use crate::rng::Rng;
 use nalgebra::{Point3, Vector3};
 
+/// Yaw-refining touches in a row that may leave the yaw's variance as it was (within 1 %)
+/// before the search gives up on `yaw_tolerance` (the hole stays found).
+const YAW_STALL: u32 = 4;
+
 /// Hypothesis cells sampled as move origins.
 const ORIGINS: usize = 16;
 /// Rim cells sampled as move targets.
@@ -232,6 +236,18 @@ impl Search {
         }
         let map = self.map.clone();
         let yaw_first = !self.yaw_settled();
+        if yaw_first {
+            // Progress is the yaw's variance over the cells left: the extremes of the spread
+            // may stay while the touches part the placements first.
+            let now = self.hyps().and_then(super::yaw::yaw_moments).map_or(0.0, |(_, v)| v);
+            let (least, since) = self.yaw_progress;
+            self.yaw_progress = if now < least * 0.99 { (now, 0) } else { (least, since + 1) };
+            if self.yaw_progress.1 >= YAW_STALL {
+                let why = format!("the last {YAW_STALL} touches did not narrow the yaw");
+                let msg = self.short_of(&name, spread, &why);
+                return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
+            }
+        }
         let delta = match &self.mode {
             Mode::Discrete { hyps: Some(h) } if yaw_first => super::yaw::refine(&map, h, &mut self.rng),
             Mode::Discrete { hyps: Some(h) } => choose(&map, h, &mut self.rng),

@@ -178,6 +178,9 @@ pub struct Search {
     fallback: Option<Hypotheses>,
     /// Yaw hypotheses were spread at the first touch (a range given, the map not round).
     yaw_searched: bool,
+    /// While refining the yaw (`yaw_tolerance`): the least variance of the yaw so far (rad²),
+    /// and the touches since it last shrank.
+    yaw_progress: (f64, u32),
 }
 
 impl Search {
@@ -213,6 +216,7 @@ impl Search {
             prior_rings: None,
             fallback: None,
             yaw_searched: false,
+            yaw_progress: (f64::INFINITY, 0),
         })
     }
 

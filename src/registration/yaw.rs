@@ -10,7 +10,12 @@
 //!
 //! The yaws are evenly spaced over the range, 0 among them, at most [`yaw_step`] apart: a
 //! step at which the map's farthest point from the first touch (its diagonal) moves by at most
-//! one cell between neighbours.
+//! two cells between neighbours, so a true yaw between two of them is within a cell of the
+//! nearer one everywhere on the map; the hypotheses forgive a touch that lands a cell off
+//! ([`Map::near_regions`]). Measured against one cell per step (100 trials, `yaw_5` and
+//! `yaw_20` on both task boards): 100 % either way, as many touches (4.73 / 4.84 and 4.87 /
+//! 5.26 against 4.85 / 4.82 and 4.99 / 5.34), half the decision time (p99 50 ms at ±5°, 200 ms
+//! at ±20°, against 71–99 and 363–493 ms).
 //!
 //! **Symmetry.** A map that a turn by 360°/k about its goal point maps onto itself cannot
 //! tell yaws 360°/k apart, and need not: turning it about that point moves only the first
@@ -23,9 +28,9 @@ use super::Search;
 use crate::map::{Cell, Map};
 use nalgebra::{Rotation3, Vector3};
 
-/// Largest spacing of the yaw hypotheses (rad): one cell at the map's diagonal.
+/// Largest spacing of the yaw hypotheses (rad): two cells at the map's diagonal.
 pub fn yaw_step(map: &Map) -> f64 {
-    1.0 / (map.width as f64).hypot(map.height as f64).max(1.0)
+    2.0 / (map.width as f64).hypot(map.height as f64).max(1.0)
 }
 
 /// A map that every turn about its goal point maps onto itself ([`symmetry`]).
@@ -223,7 +228,7 @@ pub fn refine(map: &Map, hyps: &Hypotheses, rng: &mut crate::rng::Rng) -> Option
 }
 
 /// The cells' weight and the yaw's variance among them (rad²); `None` without cells.
-fn yaw_moments(hyps: &Hypotheses) -> Option<(f64, f64)> {
+pub(super) fn yaw_moments(hyps: &Hypotheses) -> Option<(f64, f64)> {
     let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
     for h in &hyps.list {
         let w = h.cells.count() as f64;
@@ -287,7 +292,7 @@ mod tests {
     }
 
     #[test]
-    fn the_yaws_are_even_hold_zero_and_stay_within_a_cell_at_the_diagonal() {
+    fn the_yaws_are_even_hold_zero_and_stay_within_two_cells_at_the_diagonal() {
         let map = bundled("taskboard_probe");
         let range = 5f64.to_radians();
         let y = yaws(&map, range);
@@ -295,7 +300,8 @@ mod tests {
         assert_eq!(y[y.len() / 2], 0.0);
         assert!((y[0] + range).abs() < 1e-12 && (y[y.len() - 1] - range).abs() < 1e-12);
         let diagonal = (map.width as f64).hypot(map.height as f64);
-        assert!(y.windows(2).all(|w| (w[1] - w[0]) * diagonal <= 1.0 + 1e-9), "a step moves the diagonal > 1 cell");
+        assert!(y.windows(2).all(|w| (w[1] - w[0]) * diagonal <= 2.0 + 1e-9), "a step moves the diagonal > 2 cells");
+        assert!(y.windows(2).all(|w| (w[1] - w[0]) * diagonal > 1.5), "finer than it needs to be");
         assert_eq!(yaws(&map, 0.0), vec![0.0]);
         assert_eq!(yaws(&map, f64::NAN), vec![0.0]);
     }

@@ -31,6 +31,8 @@ pub struct DemoOptions {
     /// Extra `-p name:=value` for the node.
     pub node_params: Vec<String>,
     pub max_touches: u32,
+    /// The goal's `yaw_uncertainty` (rad).
+    pub yaw_uncertainty_rad: f64,
     /// Folder the node records the goal's bag into (`None`: no bag).
     pub record_dir: Option<PathBuf>,
     /// Cancel the goal after this many touches.
@@ -116,6 +118,7 @@ pub async fn run_demo(opts: DemoOptions) -> Result<DemoReport> {
     let (mut goal, z0) = client::sim_goal(&map, &opts.map, !opts.unknown_height)?;
     goal.strategy = opts.strategy.clone();
     goal.max_touches = opts.max_touches;
+    goal.yaw_uncertainty = opts.yaw_uncertainty_rad;
     if let Some(i) = opts.sim_args.iter().position(|a| a == "--fault") {
         let text = opts.sim_args.get(i + 1).map_or("", String::as_str);
         text.parse::<crate::sim::node::Fault>().map_err(|e| anyhow::anyhow!("--fault: {e}"))?;
@@ -301,6 +304,13 @@ pub fn print_report(r: &DemoReport) {
             if r.inside_true_hole { "inside" } else { "NOT inside" }
         ),
         _ => println!("  (no ground truth received from the sim)"),
+    }
+    if r.result.map_yaw != 0.0 || r.result.map_yaw_spread != 0.0 {
+        println!(
+            "  map_yaw {:.2}° ± {:.2}° (map_yaw_spread)",
+            r.result.map_yaw.to_degrees(),
+            r.result.map_yaw_spread.to_degrees()
+        );
     }
     let pose = &r.result.hole_pose.pose.position;
     if r.result.hole_pose.header.frame_id.is_empty() || (pose.x, pose.y, pose.z) == (h.x, h.y, h.z) {
