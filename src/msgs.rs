@@ -222,16 +222,11 @@ pub struct LocateHoleGoalV1 {
     pub max_touches: u32,
 }
 
-/// `LocateHole_Goal` as bags recorded before `yaw_uncertainty` was added (yaw known).
+/// `LocateHole_Goal` as bags recorded before `yaw_uncertainty` was added (yaw known): V1's
+/// fields, then the prior (CDR lays a nested struct's fields out in line).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct LocateHoleGoalV2 {
-    pub map: String,
-    pub initial_guess: Point,
-    pub map_orientation: Quaternion,
-    pub base_height_known: bool,
-    pub base_height: f64,
-    pub strategy: String,
-    pub max_touches: u32,
+    pub v1: LocateHoleGoalV1,
     pub initial_guess_sigma: f64,
 }
 
@@ -256,17 +251,8 @@ impl LocateHoleGoal {
     pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleGoal, CdrError> {
         from_cdr::<LocateHoleGoal>(payload)
             .or_else(|_| {
-                from_cdr::<LocateHoleGoalV2>(payload).map(|g| LocateHoleGoal {
-                    map: g.map,
-                    initial_guess: g.initial_guess,
-                    map_orientation: g.map_orientation,
-                    base_height_known: g.base_height_known,
-                    base_height: g.base_height,
-                    strategy: g.strategy,
-                    max_touches: g.max_touches,
-                    initial_guess_sigma: g.initial_guess_sigma,
-                    yaw_uncertainty: 0.0,
-                })
+                from_cdr::<LocateHoleGoalV2>(payload)
+                    .map(|g| LocateHoleGoal { initial_guess_sigma: g.initial_guess_sigma, ..g.v1.into() })
             })
             .or_else(|_| from_cdr::<LocateHoleGoalV1>(payload).map(Into::into))
     }
@@ -308,15 +294,11 @@ pub struct LocateHoleResultV1 {
     pub base_height: f64,
 }
 
-/// `LocateHole_Result` as bags recorded before `map_yaw` was added (read back with yaw 0).
+/// `LocateHole_Result` as bags recorded before `map_yaw` was added (read back with yaw 0):
+/// V1's fields, then `hole_pose`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct LocateHoleResultV2 {
-    pub outcome: u8,
-    pub message: String,
-    pub hole_position: Point,
-    pub touches: u32,
-    pub elapsed_s: f64,
-    pub base_height: f64,
+    pub v1: LocateHoleResultV1,
     pub hole_pose: PoseStamped,
 }
 
@@ -326,18 +308,8 @@ impl LocateHoleResult {
     pub fn from_cdr_any(payload: &[u8]) -> Result<LocateHoleResult, CdrError> {
         from_cdr::<LocateHoleResult>(payload)
             .or_else(|_| {
-                from_cdr::<LocateHoleResultV2>(payload).map(|r| LocateHoleResult {
-                    hole_pose: r.hole_pose,
-                    ..LocateHoleResultV1 {
-                        outcome: r.outcome,
-                        message: r.message,
-                        hole_position: r.hole_position,
-                        touches: r.touches,
-                        elapsed_s: r.elapsed_s,
-                        base_height: r.base_height,
-                    }
-                    .into()
-                })
+                from_cdr::<LocateHoleResultV2>(payload)
+                    .map(|r| LocateHoleResult { hole_pose: r.hole_pose, ..r.v1.into() })
             })
             .or_else(|_| from_cdr::<LocateHoleResultV1>(payload).map(Into::into))
     }

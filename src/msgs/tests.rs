@@ -383,16 +383,7 @@ fn goals_and_results_of_every_version_decode() {
         strategy: "robust".into(),
         max_touches: 60,
     };
-    let v2 = LocateHoleGoalV2 {
-        map: v1.map.clone(),
-        initial_guess: p,
-        map_orientation: q,
-        base_height_known: true,
-        base_height: 0.02,
-        strategy: v1.strategy.clone(),
-        max_touches: 60,
-        initial_guess_sigma: 0.003,
-    };
+    let v2 = LocateHoleGoalV2 { v1: v1.clone(), initial_guess_sigma: 0.003 };
     let newest = LocateHoleGoal { initial_guess_sigma: 0.003, yaw_uncertainty: 0.1, ..v1.clone().into() };
     let decoded = |bytes: Vec<u8>| LocateHoleGoal::from_cdr_any(&bytes).unwrap();
     assert_eq!(decoded(to_cdr(&v1).unwrap()), LocateHoleGoal { ..v1.clone().into() });
@@ -409,15 +400,7 @@ fn goals_and_results_of_every_version_decode() {
         base_height: 0.02,
     };
     let hole_pose = PoseStamped { header: header(), pose: Pose { position: p, orientation: q } };
-    let r2 = LocateHoleResultV2 {
-        outcome: r1.outcome,
-        message: r1.message.clone(),
-        hole_position: p,
-        touches: 7,
-        elapsed_s: 3.5,
-        base_height: 0.02,
-        hole_pose: hole_pose.clone(),
-    };
+    let r2 = LocateHoleResultV2 { v1: r1.clone(), hole_pose: hole_pose.clone() };
     let newest =
         LocateHoleResult { hole_pose: hole_pose.clone(), map_yaw: 0.07, map_yaw_spread: 0.01, ..r1.clone().into() };
     let decoded = |bytes: Vec<u8>| LocateHoleResult::from_cdr_any(&bytes).unwrap();
