@@ -665,6 +665,15 @@ fn a_turned_object_is_found_through_the_driver_when_the_goal_gives_a_yaw_range()
         let grid = touch_locator::registration::yaw::yaws(&m, 10f64.to_radians()).len() as u32;
         assert!(left.first().is_some_and(|&n| n == grid), "seed {seed}: feedback yaws {left:?}, grid {grid}");
         assert!(left.windows(2).all(|w| w[1] <= w[0]), "seed {seed}: {left:?}");
+        // S_s counts a first-touch cell once, whichever yaws still allow it: never more
+        // than the map.
+        let extent_m2 = (m.width * m.height) as f64 * m.cell_area_m2();
+        let areas: Vec<f64> = p
+            .outputs
+            .iter()
+            .filter_map(|(_, o)| if let Output::Feedback(f) = o { Some(f.candidate_area) } else { None })
+            .collect();
+        assert!(areas.iter().all(|&a| a > 0.0 && a <= extent_m2), "seed {seed}: {areas:?} of {extent_m2}");
 
         let (mut p, goal, _) = mk();
         p.step();

@@ -624,10 +624,12 @@ impl Search {
         }
     }
 
-    /// Cells in S_s now.
+    /// Cells in S_s now: under yaw hypotheses the cells some yaw still allows (each once),
+    /// else the hypotheses' cells summed (one per base height when it is unknown).
     pub fn candidate_cells(&self) -> usize {
         match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => b.support_cells(),
+            _ if self.yaw_searched => self.hyps().map_or(0, yaw::union_count),
             _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
         }
     }

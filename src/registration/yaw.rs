@@ -116,6 +116,17 @@ pub fn turned(base_from_map: &Rotation3<f64>, yaw: f64) -> Rotation3<f64> {
     base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
 }
 
+/// How many cells some hypothesis holds (a cell held under several yaws counts once).
+pub fn union_count(hyps: &Hypotheses) -> usize {
+    let mut live = hyps.list.iter().filter(|h| h.cells.count() > 0);
+    let Some(first) = live.next() else { return 0 };
+    let mut all = first.cells.clone();
+    for h in live {
+        all.union_with(&h.cells);
+    }
+    all.count()
+}
+
 /// How many distinct yaws the hypotheses that hold cells have.
 pub fn count(hyps: &Hypotheses) -> usize {
     let mut yaws: Vec<u64> = hyps.list.iter().filter(|h| h.cells.count() > 0).map(|h| h.yaw.to_bits()).collect();
