@@ -419,7 +419,17 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         seed: args.seed,
         unknown_height: args.unknown_height,
         time_scale: args.time_scale,
-        sim_args: args.fault.iter().flat_map(|f| ["--fault".to_string(), f.clone()]).collect(),
+        sim_args: args
+            .fault
+            .iter()
+            .flat_map(|f| ["--fault".to_string(), f.clone()])
+            .chain(
+                (args.yaw_error_deg != 0.0)
+                    .then(|| ["--yaw-error".to_string(), args.yaw_error_deg.to_radians().to_string()])
+                    .into_iter()
+                    .flatten(),
+            )
+            .collect(),
         yaw_uncertainty_rad: args.yaw_uncertainty_deg.to_radians(),
         node_params: args.params,
         max_touches: args.max_touches,
@@ -432,11 +442,8 @@ fn run_demo(args: DemoArgs) -> Result<()> {
         }),
         record_dir: (!args.no_record).then_some(args.record_dir),
     };
-    let expect_hole = opts.cancel_after.is_none() && opts.sim_args.is_empty();
-    let mut opts = opts;
-    if args.yaw_error_deg != 0.0 {
-        opts.sim_args.extend(["--yaw-error".to_string(), args.yaw_error_deg.to_radians().to_string()]);
-    }
+    // A fault may end the goal elsewhere; a turn is for the yaw range to meet.
+    let expect_hole = opts.cancel_after.is_none() && args.fault.is_none();
     let report = runtime()?.block_on(demo::run_demo(opts))?;
     demo::print_report(&report);
     if expect_hole && !report.inside_true_hole {

@@ -144,7 +144,7 @@ impl TouchModel {
             }
             p0 = uniform_point(&map, &mut rng);
         };
-        let base_from_map = base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw_rad);
+        let base_from_map = crate::registration::yaw::turned(&base_from_map, yaw_rad);
         let n = base_from_map * Vector3::z();
         let above = n.dot(&initial_guess.coords) - base_height_m;
         let k = noise.map_scale;

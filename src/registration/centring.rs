@@ -239,7 +239,7 @@ impl Search {
         if yaw_first {
             // Progress is the yaw's variance over the cells left: the extremes of the spread
             // may stay while the touches part the placements first.
-            let now = self.hyps().and_then(super::yaw::yaw_moments).map_or(0.0, |(_, v)| v);
+            let now = self.hyps().and_then(super::yaw::stats).map_or(0.0, |y| y.variance);
             let (least, since) = self.yaw_progress;
             self.yaw_progress = if now < least * 0.99 { (now, 0) } else { (least, since + 1) };
             if self.yaw_progress.1 >= YAW_STALL {

@@ -62,6 +62,16 @@ impl Hypothesis {
         turned(d, self.yaw, |v| v / self.scale)
     }
 
+    /// The cells where a touch fits face `r` under this hypothesis: the face's own, or
+    /// grown by a cell when it forgives one ([`Hypothesis::near`]).
+    pub fn face<'m>(&self, map: &'m Map, r: RegionId) -> &'m CellSet {
+        if self.near {
+            &map.near_regions()[r]
+        } else {
+            &map.regions[r].cells
+        }
+    }
+
     /// What tells this hypothesis from another one apart from its misses left.
     fn kind(&self) -> (RegionId, u64, u64) {
         (self.region0, self.scale.to_bits(), self.yaw.to_bits())
@@ -112,8 +122,10 @@ impl Hypotheses {
         for (i, h) in self.list.iter_mut().enumerate() {
             let before = (h.mismatches_left > 0).then(|| h.cells.clone());
             let n = match map.classify_height(z_m - h.base_height_m) {
-                Some(r) if h.near => h.cells.retain_shifted(&map.near_regions()[r], h.shift(delta)),
-                Some(r) => h.cells.retain_shifted(&map.regions[r].cells, h.shift(delta)),
+                Some(r) => {
+                    let face = h.face(map, r);
+                    h.cells.retain_shifted(face, h.shift(delta))
+                }
                 None => {
                     h.cells.intersect(&CellSet::empty(h.cells.width(), h.cells.height(), false));
                     0

@@ -587,11 +587,8 @@ impl Search {
         for h in &hyps.list {
             // Regions are sorted by height: the first one hit from the top is this hypothesis's highest.
             // A hypothesis that forgives a cell may meet a face a cell away.
-            let faces: Vec<&CellSet> = match h.near {
-                true => self.map.near_regions().iter().collect(),
-                false => self.map.regions.iter().map(|r| &r.cells).collect(),
-            };
-            if let Some(r) = (0..faces.len()).rev().find(|&r| h.cells.count_shifted(faces[r], h.shift(*delta)) > 0) {
+            let faces = 0..self.map.regions.len();
+            if let Some(r) = faces.rev().find(|&r| h.cells.count_shifted(h.face(&self.map, r), h.shift(*delta)) > 0) {
                 let z = h.base_height_m + self.map.regions[r].height_m;
                 best = Some(best.map_or(z, |b: f64| b.max(z)));
             }

@@ -135,22 +135,35 @@ pub fn count(hyps: &Hypotheses) -> usize {
     yaws.len()
 }
 
+/// The yaw over the cells the hypotheses hold (each cell weighs one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct YawStats {
+    pub mean: f64,
+    /// rad².
+    pub variance: f64,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// [`YawStats`] of the hypotheses; `None` without cells.
+pub fn stats(hyps: &Hypotheses) -> Option<YawStats> {
+    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for h in hyps.list.iter().filter(|h| h.cells.count() > 0) {
+        let w = h.cells.count() as f64;
+        n += w;
+        s += w * h.yaw;
+        s2 += w * h.yaw * h.yaw;
+        lo = lo.min(h.yaw);
+        hi = hi.max(h.yaw);
+    }
+    (n > 0.0).then(|| YawStats { mean: s / n, variance: (s2 - s * s / n) / n, lo, hi })
+}
+
 /// The yaw the surviving hypotheses say (each weighed by its cells) and the least and
 /// greatest yaw among them; `None` without hypotheses.
 pub fn estimate(hyps: &Hypotheses) -> Option<(f64, f64, f64)> {
-    let mut mass = 0.0;
-    let mut sum = 0.0;
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for h in &hyps.list {
-        let n = h.cells.count() as f64;
-        if n > 0.0 {
-            mass += n;
-            sum += n * h.yaw;
-            lo = lo.min(h.yaw);
-            hi = hi.max(h.yaw);
-        }
-    }
-    (mass > 0.0).then(|| (sum / mass, lo, hi))
+    stats(hyps).map(|y| (y.mean, y.lo, y.hi))
 }
 
 /// Edge cells sampled as targets of a yaw-refining touch.
@@ -211,7 +224,7 @@ fn expected_variance(map: &Map, hyps: &Hypotheses, delta: Cell) -> f64 {
 /// yaws would reach them, scored by the yaw's expected variance after it. `None` when no
 /// candidate narrows it.
 pub fn refine(map: &Map, hyps: &Hypotheses, rng: &mut crate::rng::Rng) -> Option<Cell> {
-    let (_, before) = yaw_moments(hyps)?;
+    let before = stats(hyps)?.variance;
     let live: Vec<&Hypothesis> = hyps.list.iter().filter(|h| h.cells.count() > 0).collect();
     let mut origins: Vec<(Cell, &Hypothesis)> = Vec::new();
     let largest = live.iter().max_by_key(|h| h.cells.count())?;
@@ -236,18 +249,6 @@ pub fn refine(map: &Map, hyps: &Hypotheses, rng: &mut crate::rng::Rng) -> Option
         }
     }
     best.filter(|(v, _)| *v < before * (1.0 - MIN_GAIN)).map(|(_, d)| d)
-}
-
-/// The cells' weight and the yaw's variance among them (rad²); `None` without cells.
-pub(super) fn yaw_moments(hyps: &Hypotheses) -> Option<(f64, f64)> {
-    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
-    for h in &hyps.list {
-        let w = h.cells.count() as f64;
-        n += w;
-        s += w * h.yaw;
-        s2 += w * h.yaw * h.yaw;
-    }
-    (n > 0.0).then(|| (n, (s2 - s * s / n) / n))
 }
 
 /// The yaw of a [`Search`].
