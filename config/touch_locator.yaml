@@ -47,6 +47,12 @@ touch_locator:
     gamma: 0.01
     # Registration update spacing along the spiral δ_min, Eq. 12. Range: (0, 0.01] m.
     delta_min: 0.0005
+    # Speed of the probe in the plane while sliding in contact (spiral, combined). Range: (0, 0.05] m/s.
+    slide_speed: 0.01
+    # A force across the normal above this while sliding is a wall met sideways: the probe lifts and touches down at the spiral's next point. Below max_force. Range: (0, 100] N.
+    slide_lateral_limit: 5.0
+    # A sliding goal ends NOT_FOUND once this much path was slid in contact. Range: (0, 100] m.
+    max_slide_path: 1.0
     # Once a touch finds the goal region, keep touching until the hole's centre is located to this, then report it as the hole frame and hole_pose (paper, informed; read when a goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the goal region, up to its radius from the centre. Range: [0, 0.01] m.
     hole_tolerance: 0.0
     # With a goal's yaw_uncertainty: once a touch finds the goal region, keep touching until the object's yaw is known to ± this (map_yaw_spread; informed, robust; read when a goal starts). 0 = stop at that touch: map_yaw is then what the search's touches told. Range: [0, 0.5] rad.

@@ -298,6 +298,13 @@ node_params! {
     gamma: f64 = SpiralParams::default().gamma, search::GAMMA;
     /// Registration update spacing along the spiral δ_min, Eq. 12.
     delta_min_m: f64 = SpiralParams::default().delta_min_m, search::DELTA_MIN;
+    /// Speed of the probe in the plane while sliding in contact (spiral, combined).
+    slide_speed_mps: f64 = TouchParams::DEFAULT.slide_speed_mps, touch::SLIDE_SPEED;
+    /// A force across the normal above this while sliding is a wall met sideways: the probe
+    /// lifts and touches down at the spiral's next point. Below max_force.
+    slide_lateral_limit_n: f64 = TouchParams::DEFAULT.slide_lateral_limit_n, touch::SLIDE_LATERAL_LIMIT;
+    /// A sliding goal ends NOT_FOUND once this much path was slid in contact.
+    max_slide_path_m: f64 = SpiralParams::default().max_path_m, search::MAX_SLIDE_PATH;
     /// Once a touch finds the goal region, keep touching until the hole's centre is located
     /// to this, then report it as the hole frame and hole_pose (paper, informed; read when a
     /// goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the
@@ -435,12 +442,6 @@ impl NodeParams {
                 "{name:?} is the robot base frame: object_frame and hole_frame must be the node's own"
             ));
         }
-        if self.strategy.slides() {
-            return Err(format!(
-                "strategy `{}` slides in contact, which the node does not drive yet: every goal would be refused",
-                self.strategy
-            ));
-        }
         self.touch_params().validate().map_err(|e| e.reason)?;
         self.search_params().validate().map_err(|e| e.reason)
     }
@@ -461,6 +462,7 @@ impl NodeParams {
                 delta_r_m: self.delta_r_m,
                 gamma: self.gamma,
                 delta_min_m: self.delta_min_m,
+                max_path_m: self.max_slide_path_m,
                 ..SpiralParams::default()
             },
             hole_tolerance_m: self.hole_tolerance_m,
@@ -483,6 +485,8 @@ impl NodeParams {
             sensor_grace_s: self.sensor_grace_s,
             workspace: Workspace { min: Point3::from(self.workspace_min_m), max: Point3::from(self.workspace_max_m) },
             force_sign: self.force_sign,
+            slide_speed_mps: self.slide_speed_mps,
+            slide_lateral_limit_n: self.slide_lateral_limit_n,
             ..TouchParams::DEFAULT
         }
     }

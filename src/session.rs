@@ -8,11 +8,11 @@
 
 use crate::map::{Map, RegionId};
 use crate::registration::{
-    Finish, Observation, Outcome, ParamError, Phase, Progress, Request, Search, SearchParams, Setup, StrategyKind,
+    Finish, Observation, Outcome, ParamError, Phase, Progress, Request, Search, SearchParams, Setup,
 };
 use crate::touch::{
-    Event, Output, PoseSample, Setpoint, Signal, TouchError, TouchMachine, TouchParams, TouchRequest, TouchResult,
-    Trip, WrenchSample,
+    Event, Output, PoseSample, Setpoint, Signal, SlideRequest, SlideStop, TouchError, TouchMachine, TouchParams,
+    TouchRequest, TouchResult, Trip, WrenchSample,
 };
 use crate::tuning::{Range, Tunable};
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
@@ -90,6 +90,10 @@ pub enum SessionEvent {
     },
     /// Set this stiffness on the controller; answer with [`Session::on_stiffness_ack`].
     Stiffness(crate::touch::StiffnessRequest),
+    /// A slide stopped short and the probe lifted (`why`); the search goes on with a touch.
+    SlideStopped {
+        why: String,
+    },
     Finished(GoalResult),
 }
 
@@ -123,8 +127,6 @@ pub const MAX_SENSOR_PAUSES: Tunable = Tunable::new("max_sensor_pauses", "", Ran
 /// Why a goal cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum StartError {
-    #[error("strategy `{0}` slides in contact, which the node does not drive; use it in `touch_locator bench`")]
-    Sliding(StrategyKind),
     #[error("{0}")]
     Tuning(#[from] ParamError),
     #[error("touch {index} cannot start: {source}")]
@@ -152,6 +154,11 @@ const UNKNOWN_DEPTH_M: f64 = 0.15;
 /// room for the arm to slow from the travel speed to the approach speed (m).
 const APPROACH_MARGIN_M: f64 = 0.003;
 
+/// A slide's contact with a force across the normal above this fraction of
+/// `slide_lateral_limit` was pushed against a wall: it is not read as the face under it (far
+/// above the friction of sliding: 0.15 × 3 N in the sim).
+const PUSHED_FRACTION: f64 = 0.3;
+
 /// A goal in progress.
 pub struct Session {
     search: Search,
@@ -176,14 +183,17 @@ pub struct Session {
     /// The controller's stiffness call (for messages), and its last refusal.
     stiffness_call: String,
     stiffness_refusal: Option<String>,
+    /// Sliding: the path slid in contact so far (m, in the plane), where the probe last was
+    /// on the surface, and the slides stopped by the lateral guard (with the largest peak).
+    path_m: f64,
+    on_surface: Option<Point3<f64>>,
+    lateral_stops: u32,
+    lateral_peak_n: f64,
 }
 
 impl Session {
     /// Starts a goal: the first touch's setpoint comes with the returned events.
     pub fn start(spec: GoalSpec, pose: PoseSample, now_s: f64) -> Result<(Session, Vec<SessionEvent>), StartError> {
-        if spec.search.strategy.slides() {
-            return Err(StartError::Sliding(spec.search.strategy));
-        }
         let normal = Unit::new_normalize(spec.setup.base_from_map * Vector3::z());
         let mut touch = TouchMachine::new(spec.touch.clone())?;
         let search = Search::new(spec.map.clone(), spec.search.clone(), spec.setup.clone(), spec.seed)?;
@@ -205,6 +215,10 @@ impl Session {
             max_pauses: spec.max_sensor_pauses,
             stiffness_call: spec.stiffness_call.clone(),
             stiffness_refusal: None,
+            path_m: 0.0,
+            on_surface: None,
+            lateral_stops: 0,
+            lateral_peak_n: 0.0,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events)?;
@@ -229,6 +243,11 @@ impl Session {
         machine.keep_stiffness_of(&self.touch);
         self.touch = machine;
         Ok(())
+    }
+
+    /// The path slid in contact so far (m; 0 for the touch strategies).
+    pub fn path_length_m(&self) -> f64 {
+        self.path_m
     }
 
     /// Faults ridden through so far in this goal.
@@ -267,10 +286,7 @@ impl Session {
                 self.finish_search(f, now_s, events);
                 Ok(())
             }
-            Request::Slide { .. } => {
-                self.finish(GoalOutcome::InvalidGoal, "sliding is not supported by the node".into(), now_s, events);
-                Ok(())
-            }
+            Request::Slide { to } => self.slide_to(to, now_s, events),
             Request::Touch { target, phase } => {
                 self.apply_tuning(now_s)?;
                 let (safe, lowest) = self.heights();
@@ -283,8 +299,10 @@ impl Session {
                     safe_height_m: safe,
                     lowest_face_m: lowest,
                     approach_until_m,
+                    stay_in_contact: self.search.params().strategy.slides(),
                 };
                 let index = self.search.touches() + 1;
+                let _ = self.touch.reset();
                 let out = self.touch.start(req, now_s).map_err(|source| StartError::Touch { index, source })?;
                 self.current = Some((target, phase));
                 self.handle(out, now_s, events);
@@ -360,9 +378,14 @@ impl Session {
             match ev {
                 Event::Done(TouchResult::Contact(c)) => {
                     let force = c.normal_force_n;
-                    self.observed(Observation::Contact(c.position), Some(c.position), force, now_s, events)
+                    let slid = matches!(self.current, Some((_, Phase::Spiral)));
+                    let pushed =
+                        slid && c.lateral_force_n > PUSHED_FRACTION * self.touch.params().slide_lateral_limit_n;
+                    let obs = if pushed { Observation::Pushed(c.position) } else { Observation::Contact(c.position) };
+                    self.observed(obs, Some(c.position), force, now_s, events)
                 }
                 Event::Done(TouchResult::NoContact) => self.observed(Observation::NoContact, None, 0.0, now_s, events),
+                Event::Done(TouchResult::SlideStopped(stop)) => self.slide_stopped(stop, now_s, events),
                 Event::Done(TouchResult::Canceled) => self.finish(
                     GoalOutcome::Canceled,
                     "canceled; the probe was retracted to the safe height".into(),
@@ -421,27 +444,108 @@ impl Session {
         events: &mut Vec<SessionEvent>,
     ) {
         let (target, phase) = self.current.take().unwrap_or((self.search.setup().initial_guess, Phase::Registration));
+        let updates = self.search.slide_updates();
+        let slid = phase == Phase::Spiral;
         if let Err(e) = self.search.observe(obs) {
             self.finish(GoalOutcome::SensorFault, format!("contact rejected: {e}"), now_s, events);
             return;
         }
+        // The path in the plane from where the probe last was on the surface.
+        if let (true, Some(from), Some(to)) = (slid, self.on_surface, contact) {
+            let d = to - from;
+            self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
+        }
+        self.on_surface = contact.filter(|_| self.search.params().strategy.slides());
         let progress = self.search.progress();
         let map = self.search.map();
-        events.push(SessionEvent::Touch(TouchRecord {
-            index: self.search.touches(),
-            target,
-            contact,
-            region: progress.last_region,
-            region_name: progress.last_region.map_or_else(String::new, |r| map.regions[r].name.clone()),
-            force_n,
-            candidate_area_m2: progress.candidate_area_m2,
-            phase,
-        }));
+        // A slide is recorded when it updated the registration (Eq. 12) or ended the search;
+        // the points between are in the bag's setpoints and poses.
+        let recorded = !slid || self.search.slide_updates() != updates || self.search.poll_finished();
+        if recorded && obs != Observation::Lifted {
+            events.push(SessionEvent::Touch(TouchRecord {
+                index: self.search.touches(),
+                target,
+                contact,
+                region: progress.last_region,
+                region_name: progress.last_region.map_or_else(String::new, |r| map.regions[r].name.clone()),
+                force_n,
+                candidate_area_m2: progress.candidate_area_m2,
+                phase,
+            }));
+        }
         events.push(SessionEvent::Feedback(progress));
-        let _ = self.touch.reset();
         if let Err(e) = self.next_touch(now_s, events) {
             self.finish(GoalOutcome::SensorFault, e.to_string(), now_s, events);
         }
+    }
+
+    /// The slide the search asked for, from the surface; when the probe is not on it (a
+    /// fault lifted it meanwhile), the search hears the slide was lifted and goes on.
+    fn slide_to(&mut self, to: Point3<f64>, now_s: f64, events: &mut Vec<SessionEvent>) -> Result<(), StartError> {
+        let max_path_m = self.search.params().spiral.max_path_m;
+        if self.path_m > max_path_m {
+            let msg = format!("slid {:.1} mm without finding the goal, more than max_slide_path", self.path_m * 1e3);
+            self.finish(GoalOutcome::NotFound, msg, now_s, events);
+            return Ok(());
+        }
+        let req = SlideRequest { to, face_tolerance_m: self.search.map().height_tolerance_m };
+        match self.touch.slide(req, now_s) {
+            Ok(out) => {
+                self.current = Some((to, Phase::Spiral));
+                self.handle(out, now_s, events);
+                Ok(())
+            }
+            Err(TouchError::NotPressing(_)) => {
+                self.current = Some((to, Phase::Spiral));
+                self.observed(Observation::Lifted, None, 0.0, now_s, events);
+                Ok(())
+            }
+            Err(source) => Err(StartError::Touch { index: self.search.touches(), source }),
+        }
+    }
+
+    /// A slide its guard stopped: the probe is at the safe height; the search goes on.
+    fn slide_stopped(&mut self, stop: SlideStop, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let why = match stop {
+            SlideStop::Lateral { peak_n, limit_n, at } => {
+                self.lateral_stops += 1;
+                self.lateral_peak_n = self.lateral_peak_n.max(peak_n);
+                if let Some(from) = self.on_surface {
+                    let d = at - from;
+                    self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
+                }
+                format!(
+                    "lateral force {peak_n:.2} N above slide_lateral_limit {limit_n:.2} N at [{:.4}, {:.4}, {:.4}]: a \
+                     wall met sideways; lifted, touching down at the next point",
+                    at.x, at.y, at.z
+                )
+            }
+            SlideStop::ForceBand { normal_force_n, for_s } => format!(
+                "normal force {normal_force_n:.2} N outside its band for {:.0} ms; lifted, touching down at the next point",
+                for_s * 1e3
+            ),
+            SlideStop::SensorPause => {
+                "an input paused mid-slide; lifted, touching down at the next point".to_string()
+            }
+        };
+        events.push(SessionEvent::SlideStopped { why });
+        self.on_surface = None;
+        self.observed(Observation::Lifted, None, 0.0, now_s, events);
+    }
+
+    /// What the sliding did, for the result's message ("" for the touch strategies).
+    fn slide_summary(&self) -> String {
+        if !self.search.params().strategy.slides() {
+            return String::new();
+        }
+        let mut s = format!("; slid {:.1} mm", self.path_m * 1e3);
+        if self.lateral_stops > 0 {
+            s += &format!(
+                ", {} slides stopped by the lateral guard (peak {:.2} N)",
+                self.lateral_stops, self.lateral_peak_n
+            );
+        }
+        s
     }
 
     fn finish_search(&mut self, f: Finish, now_s: f64, events: &mut Vec<SessionEvent>) {
@@ -450,7 +554,7 @@ impl Session {
             Outcome::NotFound => GoalOutcome::NotFound,
             Outcome::Inconsistent => GoalOutcome::Inconsistent,
         };
-        let mut message = f.message;
+        let mut message = f.message + &self.slide_summary();
         if self.pauses > 0 {
             message += &format!(" ({} sensor pauses ridden through)", self.pauses);
         }
@@ -470,6 +574,7 @@ impl Session {
     }
 
     fn finish(&mut self, outcome: GoalOutcome, message: String, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let message = message + &self.slide_summary();
         let (map_yaw_rad, map_yaw_spread_rad) = self.search.yaw_result();
         let r = GoalResult {
             outcome,

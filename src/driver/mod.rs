@@ -115,6 +115,10 @@ pub enum Notice {
     Resumed {
         paused_s: f64,
     },
+    /// A slide stopped short and the probe lifted; the search goes on.
+    SlideStopped {
+        why: String,
+    },
     ContactDetected {
         normal_force_n: f64,
     },
@@ -600,6 +604,7 @@ impl Driver {
                     }
                 }
                 SessionEvent::Resumed { paused_s } => self.out.push(Output::Notice(Notice::Resumed { paused_s })),
+                SessionEvent::SlideStopped { why } => self.out.push(Output::Notice(Notice::SlideStopped { why })),
                 SessionEvent::Stiffness(k) => self.out.push(Output::Stiffness(k)),
                 SessionEvent::Finished(r) => self.finished(&r, now),
                 SessionEvent::ContactDetected { normal_force_n, .. } => {
@@ -611,7 +616,8 @@ impl Driver {
 
     fn feedback(&mut self, p: &crate::registration::Progress, now: Duration) {
         let pauses = self.session().map_or(0, Session::sensor_pauses);
-        let msg = feedback_msg(p, pauses);
+        let mut msg = feedback_msg(p, pauses);
+        msg.path_length = self.session().map_or(0.0, Session::path_length_m);
         self.record(Role::Feedback, now, &msg, None);
         self.out.push(Output::Feedback(msg));
     }

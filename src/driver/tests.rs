@@ -96,7 +96,6 @@ fn each_goal_error_class_ends_with_its_outcome() {
         ("bad field", Box::new(|g| g.initial_guess.x = f64::NAN), invalid, "`initial_guess`"),
         ("bad budget", Box::new(|g| g.max_touches = 1_000_000), invalid, "max_touches"),
         ("bad strategy", Box::new(|g| g.strategy = "psychic".into()), invalid, "strategy"),
-        ("sliding", Box::new(|g| g.strategy = "spiral".into()), invalid, "slides in contact"),
     ];
     for (what, edit, outcome, text) in cases {
         let (code, message) = refused(edit);
@@ -178,7 +177,6 @@ fn start_errors_take_their_outcome_from_the_touch_error_type() {
     assert_eq!(touch(TouchError::NoPose).outcome(), GoalOutcome::SensorFault);
     assert_eq!(touch(TouchError::StalePose { age_s: 1.0 }).outcome(), GoalOutcome::SensorFault);
     assert_eq!(touch(TouchError::OutsideWorkspace([0.0; 3])).outcome(), GoalOutcome::InvalidGoal);
-    assert_eq!(StartError::Sliding(StrategyKind::Spiral).outcome(), GoalOutcome::InvalidGoal);
     let source = PoseSource { what: "joint states", topic: "/j".into(), param: "joint_states_topic" };
     let pose = GoalError::Pose(PoseError::Missing { input: source, wait_s: 2.0 });
     assert_eq!(pose.outcome(), GoalOutcome::SensorFault);

@@ -23,7 +23,7 @@ fn defaults_are_the_specs() {
     assert_eq!(p.search_params().n_d, 20);
     let decl = declarations();
     assert_eq!(decl.len(), SPECS.len());
-    assert_eq!(decl.len(), 38);
+    assert_eq!(decl.len(), 41);
     let get = |n: &str| decl.iter().find(|d| d.0 == n).map(|d| d.1.clone()).unwrap();
     assert_eq!(get("yaw_tolerance"), Double(0.0));
     assert_eq!(get("sigma_d"), Double(0.2));
@@ -360,13 +360,15 @@ fn bag_params_round_trip_through_yaml() {
     assert_eq!(NodeParams::from_yaml(&p.to_yaml()).unwrap(), p);
 }
 
-/// The node cannot drive a sliding strategy yet: as its default it would refuse every goal,
-/// so the parameter refuses it; a bogus `--log-level` is refused too.
+/// Every strategy can be the default now that the node slides; an unknown one and a bogus
+/// `--log-level` are refused.
 #[test]
-fn a_default_strategy_the_node_cannot_run_is_refused() {
-    let err = NodeParams::default().set("strategy", &s("spiral")).unwrap_err().to_string();
-    assert!(err.contains("slides in contact"), "{err}");
-    assert!(NodeParams::default().set("strategy", &s("paper")).is_ok());
+fn a_default_strategy_is_any_known_one() {
+    for strategy in ["spiral", "combined", "paper"] {
+        assert!(NodeParams::default().set("strategy", &s(strategy)).is_ok(), "{strategy}");
+    }
+    let err = NodeParams::default().set("strategy", &s("psychic")).unwrap_err().to_string();
+    assert!(err.contains("psychic"), "{err}");
     let err = parse_ros_args(&args(&["--ros-args", "--log-level", "bogus"])).unwrap_err().to_string();
     assert!(err.contains("not a level"), "{err}");
     assert!(parse_ros_args(&args(&["--ros-args", "--log-level", "rcl:=DEBUG"])).is_ok());

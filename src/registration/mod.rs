@@ -93,6 +93,13 @@ pub enum Observation {
     Contact(Point3<f64>),
     /// Descended past the lowest face without contact.
     NoContact,
+    /// A slide stopped short (a wall met sideways, a sensor pause) and the probe was lifted
+    /// to the safe height: nothing measured. The sweep goes on with a touch at its next point.
+    Lifted,
+    /// A slide's contact taken while the probe was pushed sideways (against a wall): the face
+    /// under it may be the wall's foot, not the one its cell has, so it is not read; the sweep
+    /// goes on from there.
+    Pushed(Point3<f64>),
 }
 
 /// How a search ended.
@@ -145,6 +152,8 @@ pub enum SearchError {
     NotWaiting,
     #[error("contact point has a non-finite coordinate: {0:?}")]
     NonFinite([f64; 3]),
+    #[error("a touch was reported lifted or pushed, or a pushed contact was not finite; only a slide's can be")]
+    LiftedTouch,
 }
 
 /// One search for the goal region.
@@ -245,6 +254,27 @@ impl Search {
     pub fn target_of(&self, delta: Cell) -> Point3<f64> {
         let r = self.map.resolution_m;
         self.setup.initial_guess + self.setup.base_from_map * Vector3::new(delta.0 as f64 * r, delta.1 as f64 * r, 0.0)
+    }
+
+    /// The whole-cell offset of a robot-frame point in the map plane (the inverse of
+    /// [`Search::target_of`], rounded).
+    pub fn offset_of(&self, p: &Point3<f64>) -> Cell {
+        let v = self.setup.base_from_map.inverse() * (p - self.setup.initial_guess);
+        let r = self.map.resolution_m;
+        ((v.x / r).round() as i32, (v.y / r).round() as i32)
+    }
+
+    /// Whether the search has ended.
+    pub fn poll_finished(&self) -> bool {
+        self.finished.is_some()
+    }
+
+    /// Registration updates made from slides so far (`combined`, Eq. 12).
+    pub fn slide_updates(&self) -> u32 {
+        match &self.mode {
+            Mode::Sweep { sweep, .. } => sweep.updates(),
+            _ => 0,
+        }
     }
 
     /// The next request. Repeats the request in flight until it is answered.
@@ -362,6 +392,33 @@ impl Search {
     /// Feeds back the result of the request in flight.
     pub fn observe(&mut self, obs: Observation) -> Result<(), SearchError> {
         let (delta, req) = self.pending.take().ok_or(SearchError::NotWaiting)?;
+        if obs == Observation::Lifted {
+            let Mode::Sweep { sweep, .. } = &mut self.mode else {
+                self.pending = Some((delta, req));
+                return Err(SearchError::LiftedTouch);
+            };
+            if !matches!(req, Request::Slide { .. }) {
+                self.pending = Some((delta, req));
+                return Err(SearchError::LiftedTouch);
+            }
+            sweep.lifted();
+            return Ok(());
+        }
+        if let Observation::Pushed(p) = obs {
+            let at = self.offset_of(&p);
+            match (&mut self.mode, &req) {
+                (Mode::Sweep { sweep, .. }, Request::Slide { .. }) if p.coords.iter().all(|v| v.is_finite()) => {
+                    sweep.observed(at, true);
+                    self.at = at;
+                    self.last_contact = Some(p);
+                    return Ok(());
+                }
+                _ => {
+                    self.pending = Some((delta, req));
+                    return Err(SearchError::LiftedTouch);
+                }
+            }
+        }
         let contact = match obs {
             Observation::Contact(p) => {
                 if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
@@ -370,7 +427,13 @@ impl Search {
                 }
                 Some(p)
             }
-            Observation::NoContact => None,
+            Observation::NoContact | Observation::Lifted | Observation::Pushed(_) => None,
+        };
+        // A slide's contact is where the probe was measured, not the point it was sent to:
+        // it trails the equilibrium, and a drop ends the slide between points.
+        let delta = match (&req, contact) {
+            (Request::Slide { .. }, Some(p)) => self.offset_of(&p),
+            _ => delta,
         };
         if matches!(req, Request::Touch { .. }) {
             self.touches += 1;
@@ -444,7 +507,13 @@ impl Search {
         // A turned object's touches fall between the cells (the yaws are a grid, and a round
         // map's turn is searched not at all): a touch fits a face a cell away, the first too.
         let hyps = match hyps {
-            Some(mut all) if informed && self.setup.yaw_uncertainty_rad > 0.0 => {
+            // A slide's contacts are measured on the move, up to a cell from where the face
+            // under them changes (the probe trails, a wall pushes it back): `combined` forgives
+            // a cell too.
+            Some(mut all)
+                if (informed && self.setup.yaw_uncertainty_rad > 0.0)
+                    || self.params.strategy == StrategyKind::Combined =>
+            {
                 for h in &mut all.list {
                     h.near = true;
                     h.cells = map.near_regions()[h.region0].clone().with_fill(false).indexed();

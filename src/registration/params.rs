@@ -104,12 +104,14 @@ pub struct SpiralParams {
     pub delta_min_m: f64,
     /// Give up beyond this radius (m).
     pub max_radius_m: f64,
+    /// On the arm: give up once this much path was slid in contact (m).
+    pub max_path_m: f64,
 }
 
 impl Default for SpiralParams {
     fn default() -> Self {
         // Pitch δr/γ = 3 mm, under the 4 mm goal diameter of the connector map.
-        SpiralParams { delta_r_m: 0.00003, gamma: 0.01, delta_min_m: 0.0005, max_radius_m: 0.03 }
+        SpiralParams { delta_r_m: 0.00003, gamma: 0.01, delta_min_m: 0.0005, max_radius_m: 0.03, max_path_m: 1.0 }
     }
 }
 
@@ -183,6 +185,7 @@ pub mod tunable {
     pub const GAMMA: Tunable = Tunable::new("gamma", "turns per step", Range::real(0.0, true, 0.5, true));
     pub const DELTA_MIN: Tunable = Tunable::new("delta_min", "m", Range::real(0.0, true, 0.01, false));
     pub const MAX_RADIUS: Tunable = Tunable::new("max_radius", "m", Range::real(0.0, true, 1.0, false));
+    pub const MAX_SLIDE_PATH: Tunable = Tunable::new("max_slide_path", "m", Range::real(0.0, true, 100.0, false));
     pub const RANDOM_GRID: Tunable = Tunable::new("random_grid", "m", Range::real(0.0, true, 0.01, false));
     pub const HOLE_TOLERANCE: Tunable = Tunable::new("hole_tolerance", "m", Range::real(0.0, false, 0.01, false));
     pub const YAW_TOLERANCE: Tunable = Tunable::new("yaw_tolerance", "rad", Range::real(0.0, false, 0.5, false));
@@ -208,6 +211,7 @@ impl SearchParams {
         GAMMA.real(self.spiral.gamma)?;
         DELTA_MIN.real(self.spiral.delta_min_m)?;
         MAX_RADIUS.real(self.spiral.max_radius_m)?;
+        MAX_SLIDE_PATH.real(self.spiral.max_path_m)?;
         RANDOM_GRID.real(self.random_grid_m)?;
         HOLE_TOLERANCE.real(self.hole_tolerance_m)?;
         YAW_TOLERANCE.real(self.yaw_tolerance_rad)?;

@@ -27,11 +27,12 @@ pub(super) struct Sweep {
     last: Cell,
     last_update: Option<Cell>,
     contact: bool,
+    updates: u32,
 }
 
 impl Sweep {
     pub fn new(p: SpiralParams, res_m: f64, combined: bool) -> Self {
-        Sweep { p, res_m, combined, origin: (0, 0), k: 0, last: (0, 0), last_update: None, contact: false }
+        Sweep { p, res_m, combined, origin: (0, 0), k: 0, last: (0, 0), last_update: None, contact: false, updates: 0 }
     }
 
     /// Whether the probe is on the surface (slides do not count as touches).
@@ -70,7 +71,8 @@ impl Sweep {
                 self.origin.1 + (r * th.cos() / self.res_m).round() as i32,
             );
             if v != self.last {
-                return Step::Slide(v);
+                // Lifted off the surface (a wall, a fault): down again at the next point.
+                return if self.contact { Step::Slide(v) } else { Step::Touch(v) };
             }
         }
     }
@@ -93,6 +95,17 @@ impl Sweep {
 
     pub fn updated_at(&mut self, at: Cell) {
         self.last_update = Some(at);
+        self.updates += 1;
+    }
+
+    /// Registration updates so far.
+    pub fn updates(&self) -> u32 {
+        self.updates
+    }
+
+    /// A slide stopped and the probe was lifted off the surface.
+    pub fn lifted(&mut self) {
+        self.contact = false;
     }
 
     pub fn observed(&mut self, at: Cell, _slid: bool) {

@@ -561,6 +561,7 @@ fn log_notice(n: &Notice, active: Option<&ActiveGoal>) {
         }
         Notice::PoseInputUsable { what, topic } => info!("{what} on {topic} usable again"),
         Notice::Paused { cause, pauses } => warn!(parent: &touch_span, "holding (sensor pause {pauses}): {cause}"),
+        Notice::SlideStopped { why } => warn!(parent: &touch_span, "slide stopped: {why}"),
         Notice::Resumed { paused_s } => {
             info!(parent: &touch_span, "inputs fresh again after {:.0} ms: the touch resumes", paused_s * 1e3)
         }

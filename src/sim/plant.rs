@@ -8,9 +8,9 @@
 //! Simplifications, on purpose:
 //! - Only translation is simulated. The orientation follows the commanded equilibrium
 //!   orientation at once; the rotational stiffness is accepted and ignored.
-//! - The probe is a point over the map's height field: the face under the probe pushes it
-//!   out along the normal `n`. Lateral walls are not modelled, so a probe moved sideways
-//!   below the top of a higher face is pushed up onto it instead of being stopped.
+//! - The probe is a point over the map's height field ([`surface`]): the face under the probe
+//!   pushes it out along the normal `n`, a column met sideways (at least 0.5 mm above the
+//!   probe) pushes it back as a wall, and friction opposes sliding along the surface.
 //! - The commanded-displacement error of the paper: the arm reaches
 //!   `o + s·lateral(x_eq − o) + normal(x_eq − o)` for a commanded `x_eq`, where `o` is the
 //!   displacement origin (the initial guess) and `s` is `displacement_scale`. Like a
@@ -107,6 +107,8 @@ pub struct PlantConfig {
     /// Moves the object along `n` after placement: the true z₀ is the placement's plus this,
     /// so a node told the placement's z₀ is wrong by this much (m).
     pub base_height_offset_m: f64,
+    /// Coulomb friction between probe and surface (μ).
+    pub friction_coefficient: f64,
     /// Seed of the sensor noise.
     pub seed: u64,
 }
@@ -123,6 +125,7 @@ impl Default for PlantConfig {
             wrench_bias_n: Vector3::new(0.3, -0.2, 0.5),
             displacement_scale: 1.0,
             base_height_offset_m: 0.0,
+            friction_coefficient: 0.15,
             seed: 0,
         }
     }
@@ -135,7 +138,8 @@ impl PlantConfig {
     }
 
     fn validate(&self) -> Result<(), PlantError> {
-        let checks: [(&'static str, bool, &str); 9] = [
+        let checks: [(&'static str, bool, &str); 10] = [
+            ("friction_coefficient", non_negative(self.friction_coefficient), "must be ≥ 0"),
             ("mass_kg", self.mass_kg > 0.0 && self.mass_kg.is_finite(), "must be positive"),
             ("damping_ratio", non_negative(self.damping_ratio), "must be ≥ 0"),
             ("contact_stiffness_n_per_m", non_negative(self.contact_stiffness_n_per_m), "must be ≥ 0"),
@@ -343,7 +347,9 @@ impl Plant {
         let m = self.cfg.mass_kg;
         let k_max = self.stiffness[..3].iter().fold(0.0, |a: f64, &b| a.max(b));
         let a = (k_max + self.cfg.contact_stiffness_n_per_m) / m;
-        let c = 2.0 * self.cfg.damping_ratio * (k_max * m).sqrt() + self.cfg.contact_damping_n_s_per_m;
+        // Friction acts as a damper of up to μ·F / slip speed below the slip speed (F ≤ 20 N).
+        let friction = self.cfg.friction_coefficient * 20.0 / surface::FRICTION_SLIP_MPS;
+        let c = 2.0 * self.cfg.damping_ratio * (k_max * m).sqrt() + self.cfg.contact_damping_n_s_per_m + friction;
         let b = 2.0 * c / m;
         // The positive root of a·h² + b·h − 1 = 0, in a form that holds for a = 0.
         2.0 / (b + (b * b + 4.0 * a).sqrt())
@@ -358,17 +364,13 @@ impl Plant {
     }
 
     /// The surface's force on the probe (noise-free, base frame): along +n while the probe is
-    /// below the face under it.
+    /// below the face under it, sideways against a wall, and friction ([`surface`]).
     pub fn contact_force_n(&self) -> Vector3<f64> {
         let m = self.placement.map_point(&self.position);
-        let region = self.map.region_at(self.map.cell_of(m.xy()));
-        let depth_m = self.map.regions[region].height_m - m.z;
-        if depth_m <= 0.0 {
-            return Vector3::zeros();
-        }
-        let n = self.placement.normal();
-        let inward_mps = (-self.velocity.dot(&n)).max(0.0);
-        n * (self.cfg.contact_stiffness_n_per_m * depth_m + self.cfg.contact_damping_n_s_per_m * inward_mps)
+        let to_map = self.placement.true_base_from_map().inverse();
+        let (k, c) = (self.cfg.contact_stiffness_n_per_m, self.cfg.contact_damping_n_s_per_m);
+        let f = surface::force(&self.map, &m, &(to_map * self.velocity), k, c, self.cfg.friction_coefficient);
+        self.placement.true_base_from_map() * f
     }
 
     /// The TCP pose the arm reports (its joint encoders and kinematics): with a displacement
@@ -454,5 +456,6 @@ impl Plant {
     }
 }
 
+mod surface;
 #[cfg(test)]
 mod tests;

@@ -3,12 +3,14 @@
 use super::motion::{self, at_height, height, Compliance, Pose, Segment};
 use super::params::{ParamError, StiffnessMode, TouchParams};
 use super::{Contact, Event, Output, PhaseKind, PoseSample, Signal, TouchError, TouchRequest, TouchResult, Trip};
-use super::{Setpoint, StiffnessRequest, WrenchSample};
+use super::{Setpoint, SlideRequest, SlideStop, StiffnessRequest, WrenchSample};
 use nalgebra::Vector3;
 use tracing::debug;
 
 mod faults;
+mod slide;
 mod stiffness;
+pub use slide::SLIDE_BAND;
 use stiffness::AfterStiffen;
 
 /// Where the touch is; the data each phase needs travels with it.
@@ -65,6 +67,23 @@ enum Phase {
         t0_s: f64,
         acked_s: Option<f64>,
     },
+    /// On the surface after a touch that stays in contact: holding `hold` (pressing with about
+    /// the threshold force, compliant); `contact` is the newest measurement there, `face_m`
+    /// the height of the face it is on (the contact that came to rest on it).
+    Pressing {
+        hold: Pose,
+        contact: Contact,
+        face_m: f64,
+    },
+    /// Sliding in contact ([`slide`]): the equilibrium moves along `seg` in the plane,
+    /// compliant along n; `face_m` is the height of the face the slide started on.
+    Slide {
+        seg: Segment,
+        face_m: f64,
+        tolerance_m: f64,
+        band_since_s: Option<f64>,
+        peak_lateral_n: f64,
+    },
     /// A guard fired that may clear (an input stale or invalid, a retract not followed):
     /// holding `hold` since `since_s`, for up to `sensor_grace_s`; then `resume`, or the trip.
     Paused {
@@ -101,11 +120,13 @@ impl Phase {
             Phase::Tripped { .. } => PhaseKind::Tripped,
             Phase::Paused { .. } => PhaseKind::Paused,
             Phase::Stiffen { .. } => PhaseKind::Stiffen,
+            Phase::Pressing { .. } => PhaseKind::Pressing,
+            Phase::Slide { .. } => PhaseKind::Slide,
         }
     }
 
     fn busy(&self) -> bool {
-        !matches!(self, Phase::Idle | Phase::Done { .. } | Phase::Tripped { .. })
+        !matches!(self, Phase::Idle | Phase::Done { .. } | Phase::Tripped { .. } | Phase::Pressing { .. })
     }
 
     /// The equilibrium to command at `now_s`, and how stiff.
@@ -116,10 +137,11 @@ impl Phase {
                 Some((seg.at(now_s), Compliance::Stiff))
             }
             Phase::Tare { hold, .. } | Phase::Done { hold, .. } => Some((*hold, Compliance::Stiff)),
-            Phase::Descend { seg } => Some((seg.at(now_s), Compliance::Compliant)),
-            Phase::Release { hold, .. } | Phase::Tripped { hold, .. } | Phase::Paused { hold, .. } => {
-                Some((*hold, Compliance::Compliant))
-            }
+            Phase::Descend { seg } | Phase::Slide { seg, .. } => Some((seg.at(now_s), Compliance::Compliant)),
+            Phase::Release { hold, .. }
+            | Phase::Tripped { hold, .. }
+            | Phase::Paused { hold, .. }
+            | Phase::Pressing { hold, .. } => Some((*hold, Compliance::Compliant)),
             // The setpoint keeps the stiffness in force until the controller has the new one.
             Phase::Stiffen { hold, want, .. } => Some((*hold, want.other())),
         }
@@ -152,12 +174,23 @@ struct Active {
     /// followed as the controller runs it: each target held until the next one.
     filtered: nalgebra::Point3<f64>,
     filtered_s: f64,
+    /// A slide has started in this touch: a fault from now on lifts the probe and ends the
+    /// slide ([`SlideStop::SensorPause`]) instead of restarting the touch at its target.
+    sliding: bool,
 }
 
 impl Active {
     fn new(req: TouchRequest, from: Pose, now_s: f64) -> Active {
         let position = from.position;
-        Active { req, started_s: now_s, bias: Vector3::zeros(), commanded: from, filtered: position, filtered_s: now_s }
+        Active {
+            req,
+            started_s: now_s,
+            bias: Vector3::zeros(),
+            commanded: from,
+            filtered: position,
+            filtered_s: now_s,
+            sliding: false,
+        }
     }
 
     /// The controller's equilibrium at `now_s`, the last target having been `commanded`
@@ -179,8 +212,9 @@ pub struct TouchMachine {
     active: Option<Active>,
     wrench: Option<WrenchSample>,
     pose: Option<PoseSample>,
-    /// Tared force along n of the newest wrench sample.
+    /// Tared force along n of the newest wrench sample, and across n.
     normal_force_n: f64,
+    lateral_force_n: f64,
     /// Since when the force along n has been at −threshold or below while descending.
     wrong_way_since_s: Option<f64>,
     /// The stiffness the controller acknowledged last ([`StiffnessMode::Acknowledged`]).
@@ -198,6 +232,7 @@ impl TouchMachine {
             wrench: None,
             pose: None,
             normal_force_n: 0.0,
+            lateral_force_n: 0.0,
             wrong_way_since_s: None,
             applied: None,
         })
@@ -268,7 +303,7 @@ impl TouchMachine {
 
     /// Leaves the current motion and retracts to the safe height, then `Done(Canceled)`.
     pub fn cancel(&mut self, now_s: f64) -> Result<Output, TouchError> {
-        if !self.phase.busy() {
+        if !self.phase.busy() && !matches!(self.phase, Phase::Pressing { .. }) {
             return Err(TouchError::NotBusy);
         }
         if !now_s.is_finite() {
@@ -305,6 +340,7 @@ impl TouchMachine {
         let Some(a) = self.active.filter(|_| self.phase.busy()) else { return out };
         let force = (sample.force - a.bias) * self.params.force_sign;
         self.normal_force_n = force.dot(&a.req.normal);
+        self.lateral_force_n = (force - a.req.normal.into_inner() * self.normal_force_n).norm();
         if let Phase::Tare { t0_s, sum, count, .. } = &mut self.phase {
             if now_s >= *t0_s + self.params.settle_s {
                 *sum += sample.force;
@@ -318,6 +354,8 @@ impl TouchMachine {
             && self.normal_force_n >= self.params.force_threshold_n
         {
             self.contact(sample, now_s, &mut out);
+        } else if matches!(self.phase, Phase::Slide { .. }) {
+            self.slide_forces(force, now_s, &mut out);
         } else if let Some(since_s) = self.wrong_way(now_s) {
             if now_s - since_s >= SIGN_INVERTED_FOR_S {
                 let trip =
@@ -433,6 +471,13 @@ impl TouchMachine {
                     return false;
                 }
             }
+            Phase::Release { contact, measured: true, .. } if a.req.stay_in_contact => {
+                Phase::Pressing { hold: self.pressing_at(contact), contact: *contact, face_m: contact.height_m }
+            }
+            Phase::Slide { .. } => match self.slide_step(now_s) {
+                Some(next) => next,
+                None => return false,
+            },
             Phase::Release { t0_s, contact, measured: true, hold }
                 if self.normal_force_n <= 0.5 * p.force_threshold_n || now_s >= t0_s + p.release_s =>
             {
@@ -490,6 +535,7 @@ impl TouchMachine {
             height_m: height(&tcp.position, &a.req.normal),
             sample,
             normal_force_n: self.normal_force_n,
+            lateral_force_n: self.lateral_force_n,
             detected_s: now_s,
             stop_emitted_s: now_s,
         };
@@ -526,7 +572,9 @@ impl TouchMachine {
         // A broken clock is not a fault that clears: it trips at once (a pause needs time).
         let clears = matches!(trip, Trip::Stale { .. } | Trip::Invalid { what: Signal::Wrench | Signal::Pose });
         if clears && now_s.is_finite() {
+            let sliding = self.active.is_some_and(|a| a.sliding);
             let resume = match self.phase {
+                _ if sliding => Resume::Retract(TouchResult::SlideStopped(SlideStop::SensorPause)),
                 Phase::Release { contact, measured: true, .. } => Resume::Retract(TouchResult::Contact(contact)),
                 Phase::Retract { then, .. } => Resume::Retract(then),
                 _ => Resume::Restart,
@@ -579,6 +627,7 @@ impl TouchMachine {
         out.events.push(Event::Entered(next.kind()));
         match &next {
             Phase::Done { result, .. } => out.events.push(Event::Done(*result)),
+            Phase::Pressing { contact, .. } => out.events.push(Event::Done(TouchResult::Contact(*contact))),
             Phase::Tripped { trip, .. } => out.events.push(Event::Tripped(*trip)),
             Phase::Stiffen { hold, want, .. } => {
                 let normal = self.active.map_or_else(Vector3::z_axis, |a| a.req.normal);

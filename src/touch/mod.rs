@@ -18,7 +18,7 @@ mod machine;
 mod motion;
 mod params;
 
-pub use machine::{TouchMachine, SIGN_INVERTED_FOR_S};
+pub use machine::{TouchMachine, SIGN_INVERTED_FOR_S, SLIDE_BAND};
 pub use motion::{Pose, Setpoint};
 pub use params::{tunable, ParamError, StiffnessMode, TouchParams, Workspace};
 
@@ -40,6 +40,36 @@ pub struct TouchRequest {
     /// Height along n down to which the descent may be quick (stiff, at the travel speed):
     /// just above the highest face the probe can meet. At or above the safe height: none.
     pub approach_until_m: f64,
+    /// After the contact, stay on the surface pressing with the threshold force (phase
+    /// `Pressing`) instead of retracting: the sliding strategies go on with
+    /// [`TouchMachine::slide`] from there.
+    pub stay_in_contact: bool,
+}
+
+/// One slide in contact, from `Pressing`: the equilibrium moves in the plane at
+/// `slide_speed` to above `to`, holding the depth it pressed with, compliant along n.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlideRequest {
+    /// Robot frame: the point to slide to (its height along n is ignored).
+    pub to: Point3<f64>,
+    /// Heights along n within this of the face the slide started on are that face; a drop
+    /// below it ends the slide with a descent onto the face below (a hole), a rise above it
+    /// with the contact there.
+    pub face_tolerance_m: f64,
+}
+
+/// Why a slide stopped before its end and the probe was lifted to the safe height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SlideStop {
+    /// The force across the normal passed `slide_lateral_limit`: a wall met sideways.
+    /// `peak_n` is the largest lateral force of the slide, `at` where the TCP was.
+    Lateral { peak_n: f64, limit_n: f64, at: Point3<f64> },
+    /// The force along the normal stayed outside its band (a quarter to 2.5 × the threshold)
+    /// for `slide_band_timeout`: the probe lost the surface or is pressed into something.
+    ForceBand { normal_force_n: f64, for_s: f64 },
+    /// An input went stale or invalid mid-slide and came back within `sensor_grace`: the
+    /// slide is not resumed from where it was (the probe may have moved meanwhile).
+    SensorPause,
 }
 
 /// The external force and torque at the end effector as the sensor reports it, base frame;
@@ -73,6 +103,9 @@ pub struct Contact {
     pub sample: WrenchSample,
     /// Its tared force along n.
     pub normal_force_n: f64,
+    /// The tared force across n then: a slide's contact pushed against a wall has the face at
+    /// the wall's foot under it, not the one the wall's cell has.
+    pub lateral_force_n: f64,
     /// `now` of the `on_wrench` call that received the crossing sample.
     pub detected_s: f64,
     /// `now` when the stop setpoint was returned; equal to `detected_s` by construction.
@@ -87,6 +120,8 @@ pub enum TouchResult {
     NoContact,
     /// Canceled; the probe was retracted to the safe height.
     Canceled,
+    /// A slide stopped by its guard; the probe was lifted to the safe height.
+    SlideStopped(SlideStop),
 }
 
 /// Which input a guard is about.
@@ -142,6 +177,10 @@ pub enum PhaseKind {
     Paused,
     /// Holding while the controller takes a new stiffness.
     Stiffen,
+    /// On the surface after a touch that stays in contact, waiting for a slide.
+    Pressing,
+    /// Sliding in contact.
+    Slide,
 }
 
 /// Something that happened while handling an input.
@@ -188,6 +227,8 @@ pub enum TouchError {
     Busy(PhaseKind),
     #[error("no touch is running")]
     NotBusy,
+    #[error("a slide starts only on the surface, after a touch that stays in contact (phase {0:?})")]
+    NotPressing(PhaseKind),
     #[error("the last touch tripped ({0:?}); acknowledge it with reset() first")]
     Tripped(Trip),
     #[error("no TCP pose received yet")]

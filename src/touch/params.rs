@@ -81,6 +81,14 @@ pub struct TouchParams {
     /// before the touch trips: the arm holds meanwhile, and the touch resumes from a safe
     /// state when fresh samples return. 0: every such fault trips at once.
     pub sensor_grace_s: f64,
+    /// Speed of the equilibrium in the plane while sliding in contact.
+    pub slide_speed_mps: f64,
+    /// A force across the normal above this while sliding is a wall met sideways: the slide
+    /// stops and the probe lifts (below `max_force`, which ends the goal).
+    pub slide_lateral_limit_n: f64,
+    /// How long the force along the normal may stay outside its band while sliding
+    /// ([`super::SLIDE_BAND`] × the threshold) before the slide stops and the probe lifts.
+    pub slide_band_timeout_s: f64,
     /// Every setpoint is clamped into this box.
     pub workspace: Workspace,
     /// +1 when the sensor reports the force on the end effector (pressing gives force·n > 0);
@@ -141,6 +149,10 @@ pub mod tunable {
     pub const POSE_TIMEOUT: Tunable = Tunable::new("pose_timeout", "s", Range::real(0.001, true, 1.0, false));
     pub const SENSOR_GRACE: Tunable = Tunable::new("sensor_grace", "s", Range::real(0.0, false, 5.0, false));
     pub const ARRIVAL_TOLERANCE: Tunable = Tunable::new("arrival_tolerance", "m", Range::real(0.0, true, 0.05, false));
+    pub const SLIDE_SPEED: Tunable = Tunable::new("slide_speed", "m/s", Range::real(0.0, true, 0.05, false));
+    pub const SLIDE_LATERAL_LIMIT: Tunable =
+        Tunable::new("slide_lateral_limit", "N", Range::real(0.0, true, 100.0, false));
+    pub const SLIDE_BAND_TIMEOUT: Tunable = Tunable::new("slide_band_timeout", "s", Range::real(0.0, true, 5.0, false));
 }
 
 impl TouchParams {
@@ -166,6 +178,9 @@ impl TouchParams {
         arrival_timeout_s: 0.5,
         arrival_tolerance_m: 0.001,
         sensor_grace_s: 0.5,
+        slide_speed_mps: 0.01,
+        slide_lateral_limit_n: 5.0,
+        slide_band_timeout_s: 0.3,
         workspace: Workspace {
             min: Point3::new(Workspace::DEFAULT_MIN_M[0], Workspace::DEFAULT_MIN_M[1], Workspace::DEFAULT_MIN_M[2]),
             max: Point3::new(Workspace::DEFAULT_MAX_M[0], Workspace::DEFAULT_MAX_M[1], Workspace::DEFAULT_MAX_M[2]),
@@ -213,6 +228,17 @@ impl TouchParams {
         ARRIVAL_TIMEOUT.real(self.arrival_timeout_s)?;
         ARRIVAL_TOLERANCE.real(self.arrival_tolerance_m)?;
         SENSOR_GRACE.real(self.sensor_grace_s)?;
+        SLIDE_SPEED.real(self.slide_speed_mps)?;
+        SLIDE_LATERAL_LIMIT.real(self.slide_lateral_limit_n)?;
+        if self.slide_lateral_limit_n >= self.max_force_n {
+            let reason = format!(
+                "slide_lateral_limit ({} N) must be below max_force ({} N): a wall met sideways lifts the probe \
+                 before the force limit ends the goal",
+                self.slide_lateral_limit_n, self.max_force_n
+            );
+            return Err(ParamError { name: SLIDE_LATERAL_LIMIT.name, reason });
+        }
+        SLIDE_BAND_TIMEOUT.real(self.slide_band_timeout_s)?;
         self.validate_workspace()?;
         FORCE_SIGN.real(self.force_sign)?;
         if !(self.target_filter_s.is_finite() && self.target_filter_s >= 0.0) {

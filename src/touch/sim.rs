@@ -198,6 +198,7 @@ pub(super) fn request() -> TouchRequest {
         safe_height_m: SAFE_Z,
         lowest_face_m: FLOOR_Z,
         approach_until_m: f64::INFINITY,
+        stay_in_contact: false,
     }
 }
 

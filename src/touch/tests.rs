@@ -15,6 +15,7 @@ fn request() -> TouchRequest {
         safe_height_m: 0.22,
         lowest_face_m: FLOOR_Z,
         approach_until_m: f64::INFINITY,
+        stay_in_contact: false,
     }
 }
 

@@ -61,7 +61,10 @@ fn stiff_commands_stay_stable_at_1khz() {
     let map = load("audio_socket");
     let placement = fixed(&map, 0.0);
     let top = placement.robot_point(&Vector3::new(0.02, 0.027, 0.010));
-    let mut plant = Plant::new(map, placement, PlantConfig::exact(), at(top + Vector3::z() * 0.001)).expect("plant");
+    // Without friction, whose smoothing adds a damper of up to μ·20 N / slip speed (then a
+    // step is sub-stepped: the sliding tests run with it).
+    let cfg = PlantConfig { friction_coefficient: 0.0, ..PlantConfig::exact() };
+    let mut plant = Plant::new(map, placement, cfg, at(top + Vector3::z() * 0.001)).expect("plant");
     assert!(plant.max_substep_s() > DT_S);
     plant.set_equilibrium(at(top - Vector3::z() * 0.002), [5000.0; 6]).expect("equilibrium");
     assert!(plant.max_substep_s() > DT_S, "1 kHz must need no sub-steps at K = 5000");

@@ -1,0 +1,257 @@
+//! Sliding searches on the simulated arm (issue 10): the spiral and the combined search of the
+//! paper's Sec. 4.3 driven through the node's own driver against the simulated FR3, whose
+//! probe rubs along the surface with friction, drops into holes and is stopped by walls.
+
+use nalgebra::{Point3, Vector3};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+use touch_locator::driver::{Input, Notice, Output};
+use touch_locator::map::Map;
+use touch_locator::msgs::{LocateHoleGoal, LocateHoleResult, Outcome};
+use touch_locator::params::NodeParams;
+use touch_locator::sim::node::{base_from_map, sim_goal, SimOptions};
+use touch_locator::sim::pair::Pair;
+use touch_locator::touch::PhaseKind;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn map_path(name: &str) -> PathBuf {
+    root().join("maps").join(format!("{name}.yaml"))
+}
+
+fn params() -> NodeParams {
+    NodeParams { maps_dir: root().join("maps").display().to_string(), ..NodeParams::default() }
+}
+
+const MAP: &str = "taskboard_connector";
+
+fn pair(seed: u64, params: NodeParams) -> (Pair, LocateHoleGoal, Map) {
+    let sim = SimOptions { seed, ..SimOptions::for_map(map_path(MAP)).unwrap() };
+    let loaded = Map::load(map_path(MAP)).unwrap();
+    let (goal, _) = sim_goal(&loaded, MAP, true).unwrap();
+    (Pair::new(&sim, params).unwrap(), goal, loaded)
+}
+
+struct Slid {
+    result: LocateHoleResult,
+    sim_s: f64,
+    path_m: f64,
+    /// Largest force of the surface on the probe along the normal, and across it (N).
+    peak_normal_n: f64,
+    /// Distance in the plane from the reported hole to the true hole centre (m).
+    hole_error_m: f64,
+    /// The reported hole lies in the true goal region.
+    in_goal: bool,
+    /// Why slides stopped short (the node's notices).
+    stops: Vec<String>,
+    /// Feedback path lengths in the order sent, and the phases seen.
+    feedback_paths: Vec<f64>,
+    phases: Vec<String>,
+    /// Height of the TCP along the normal at the result, and the safe height.
+    tcp_end_m: f64,
+    safe_m: f64,
+}
+
+fn goal_radius_m(m: &Map) -> f64 {
+    (m.goal_region().area_cells() as f64 * m.cell_area_m2() / std::f64::consts::PI).sqrt()
+}
+
+/// Runs a sliding goal; `during` is called every step (faults, cancels).
+fn slide_with(strategy: &str, seed: u64, params: NodeParams, mut during: impl FnMut(&mut Pair)) -> Slid {
+    let (mut p, mut goal, m) = pair(seed, params);
+    goal.strategy = strategy.into();
+    let n = base_from_map(&m) * Vector3::z();
+    p.step();
+    p.send(Input::Goal { goal, id: "slide".into() });
+    let mut peak = 0.0f64;
+    while p.result.is_none() {
+        assert!(p.now < Duration::from_secs(200), "seed {seed}: no result after 200 s of sim time");
+        p.step();
+        during(&mut p);
+        peak = peak.max(p.arm.plant().contact_force_n().dot(&n));
+    }
+    let (mut stops, mut feedback_paths, mut phases) = (Vec::new(), Vec::new(), Vec::new());
+    for (_, o) in &p.outputs {
+        match o {
+            Output::Feedback(f) => {
+                feedback_paths.push(f.path_length);
+                if phases.last() != Some(&f.phase) {
+                    phases.push(f.phase.clone());
+                }
+            }
+            Output::Notice(Notice::SlideStopped { why }) => stops.push(why.clone()),
+            _ => {}
+        }
+    }
+    let result = p.result.clone().unwrap();
+    let h = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
+    let d = h - p.arm.plant().truth().hole_center;
+    Slid {
+        in_goal: p.arm.plant().in_goal(&h),
+        result,
+        sim_s: p.now.as_secs_f64(),
+        path_m: feedback_paths.last().copied().unwrap_or(0.0),
+        peak_normal_n: peak,
+        hole_error_m: (d - n * n.dot(&d)).norm(),
+        stops,
+        feedback_paths,
+        phases,
+        tcp_end_m: n.dot(&p.arm.plant().true_tcp().translation.vector),
+        safe_m: p.arm.plant().truth().base_height_m + m.top_height_m() + 0.005,
+    }
+}
+
+fn slide(strategy: &str, seed: u64, params: NodeParams) -> Slid {
+    slide_with(strategy, seed, params, |_| {})
+}
+
+const SEEDS: std::ops::RangeInclusive<u64> = 1..=20;
+
+/// The paper's claim (Sec. 4.3) on the simulated arm: over 20 placements anywhere on the
+/// board, `combined` slides less and ends sooner than `spiral`, and with δr twice too coarse
+/// it still finds the hole in every trial, those where the spiral steps over it too. Every
+/// success is a drop into the true socket, never an edge.
+#[test]
+fn combined_slides_less_than_the_spiral_and_survives_a_coarse_one() {
+    let radius_m = goal_radius_m(&Map::load(map_path(MAP)).unwrap());
+    let mut table = Vec::new();
+    for coarse in [1.0, 2.0] {
+        let mut row = Vec::new();
+        for strategy in ["spiral", "combined"] {
+            let (mut succeeded, mut path_m, mut time_s) = (Vec::new(), 0.0, 0.0);
+            for seed in SEEDS {
+                let mut p = params();
+                p.delta_r_m *= coarse;
+                let r = slide(strategy, seed, p);
+                let ok = r.result.outcome == Outcome::Succeeded.code();
+                if ok {
+                    assert!(r.in_goal, "{strategy} ×{coarse} seed {seed}: hole reported off the true socket");
+                    assert!(r.hole_error_m <= radius_m + 1e-4, "{strategy} seed {seed}: {} m", r.hole_error_m);
+                } else {
+                    assert_eq!(
+                        r.result.outcome,
+                        Outcome::NotFound.code(),
+                        "{strategy} seed {seed}: {}",
+                        r.result.message
+                    );
+                }
+                assert!(r.peak_normal_n < 15.0, "{strategy} seed {seed}: {} N", r.peak_normal_n);
+                succeeded.push(ok);
+                path_m += r.path_m / 20.0;
+                time_s += r.sim_s / 20.0;
+            }
+            println!(
+                "{strategy} ×{coarse}: {} of 20, path {:.1} mm, {:.1} s",
+                succeeded.iter().filter(|&&s| s).count(),
+                path_m * 1e3,
+                time_s
+            );
+            row.push((succeeded, path_m, time_s));
+        }
+        table.push(row);
+    }
+    for row in &table {
+        let (spiral, combined) = (&row[0], &row[1]);
+        assert!(
+            combined.1 < spiral.1 && combined.2 < spiral.2,
+            "combined {:?} vs spiral {:?}",
+            (combined.1, combined.2),
+            (spiral.1, spiral.2)
+        );
+        assert!(combined.0.iter().all(|&s| s), "combined failed a trial");
+    }
+    // The coarse spiral steps over the socket in some trials; combined finds it in each.
+    assert!(table[1][0].0.iter().any(|&s| !s), "the coarse spiral no longer misses: the test shows nothing");
+}
+
+/// On the way the spiral meets the collar and the label sideways: each time the lateral guard
+/// stops the slide (never the normal force limit), the peak lateral force is told, the probe
+/// lifts and the spiral goes on and finds the socket. Feedback shows the phase `spiral` and
+/// a path that only grows.
+#[test]
+fn a_wall_met_sideways_stops_the_slide_by_the_lateral_guard_and_the_spiral_goes_on() {
+    let r = slide("spiral", 1, params());
+    assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{}", r.result.message);
+    assert!(!r.stops.is_empty(), "no wall met on seed 1");
+    for why in &r.stops {
+        assert!(why.contains("above slide_lateral_limit 5.00 N"), "{why}");
+    }
+    let peak: f64 = r.result.message.split("(peak ").nth(1).and_then(|t| t.split(' ').next()).unwrap().parse().unwrap();
+    assert!((5.0..15.0).contains(&peak), "{}", r.result.message);
+    assert!(r.result.touches as usize == r.stops.len() + 1, "a touch down after each stop: {}", r.result.message);
+    assert!(r.phases.contains(&"spiral".to_string()), "{:?}", r.phases);
+    assert!(r.feedback_paths.windows(2).all(|w| w[1] >= w[0]));
+    assert!(r.path_m > 0.05, "{} m", r.path_m);
+}
+
+/// Steps until the probe has slid `slid_s` seconds in total, then runs `then` once.
+fn mid_slide(slid_s: f64, mut then: impl FnMut(&mut Pair)) -> impl FnMut(&mut Pair) {
+    let (mut sliding_ms, mut done) = (0.0, false);
+    move |p: &mut Pair| {
+        if p.touch_phase() == Some(PhaseKind::Slide) {
+            sliding_ms += 1.0;
+        }
+        if !done && sliding_ms >= slid_s * 1e3 {
+            done = true;
+            then(p);
+        }
+    }
+}
+
+/// A cancel while sliding lifts the probe to the safe height and ends CANCELED.
+#[test]
+fn a_cancel_mid_slide_lifts_to_the_safe_height_and_ends_canceled() {
+    let m = Map::load(map_path(MAP)).unwrap();
+    let n = base_from_map(&m) * Vector3::z();
+    let mut tcp_at_cancel = None;
+    let r = slide_with(
+        "spiral",
+        3,
+        params(),
+        mid_slide(1.0, |p| {
+            assert_eq!(p.touch_phase(), Some(PhaseKind::Slide));
+            tcp_at_cancel = Some(n.dot(&p.arm.plant().true_tcp().translation.vector));
+            p.send(Input::Cancel);
+        }),
+    );
+    assert_eq!(r.result.outcome, Outcome::Canceled.code(), "{}", r.result.message);
+    assert!(tcp_at_cancel.unwrap() < r.safe_m - 0.004, "the probe was on the surface at the cancel");
+    assert!((r.tcp_end_m - r.safe_m).abs() < 0.001, "TCP {} m at the result, safe {} m", r.tcp_end_m, r.safe_m);
+    assert!(r.result.message.contains("retracted to the safe height"), "{}", r.result.message);
+}
+
+/// A wrench dropout mid-slide (shorter than sensor_grace) stops the slide: the arm holds, and
+/// once the samples are back the probe lifts and touches down at the spiral's next point, and
+/// the search still ends in the socket.
+#[test]
+fn a_wrench_dropout_mid_slide_stops_the_slide_and_the_search_goes_on() {
+    let r = slide_with(
+        "combined",
+        2,
+        params(),
+        mid_slide(0.5, |p| {
+            p.wrench_gap = Some((p.now, p.now + Duration::from_millis(200)));
+        }),
+    );
+    assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{}", r.result.message);
+    assert!(r.in_goal);
+    assert!(r.stops.iter().any(|w| w.contains("paused mid-slide")), "{:?}", r.stops);
+    assert!(r.result.message.contains("1 sensor pauses ridden through"), "{}", r.result.message);
+}
+
+/// A dropout longer than sensor_grace mid-slide ends SENSOR_FAULT with the arm held.
+#[test]
+fn a_wrench_dropout_past_the_grace_mid_slide_ends_sensor_fault() {
+    let r = slide_with(
+        "spiral",
+        2,
+        params(),
+        mid_slide(0.5, |p| {
+            p.wrench_gap = Some((p.now, p.now + Duration::from_secs(5)));
+        }),
+    );
+    assert_eq!(r.result.outcome, Outcome::SensorFault.code(), "{}", r.result.message);
+    assert!(r.result.message.contains("Wrench input stale"), "{}", r.result.message);
+}
