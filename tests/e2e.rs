@@ -851,3 +851,59 @@ fn t23_a_turned_object_needs_and_gets_a_yaw_range() {
     );
     assert!(run.feedback.iter().all(|f| f.yaw_hypotheses > 1), "{:?}", run.feedback);
 }
+
+/// The sliding searches over DDS (Sec. 4.3) on the connector board: `spiral` and `combined`
+/// both end SUCCEEDED in the true socket, found on the drop into it; feedback shows the
+/// phase `spiral` and the path slid; combined slides less. Then a cancel mid-slide lifts the
+/// probe to the safe height and ends CANCELED.
+#[test]
+fn t24_spiral_and_combined_slide_into_the_socket_and_a_cancel_mid_slide_lifts() {
+    let mut rig = Rig::start(RigSpec { seed: 3, ..RigSpec::new(34, "taskboard_connector") });
+    let mut paths = Vec::new();
+    for strategy in ["spiral", "combined"] {
+        let goal = LocateHoleGoal { strategy: strategy.into(), ..rig.goal.clone() };
+        let run = rig.run(&goal);
+        rig.check_alive();
+        let r = &run.result;
+        assert_eq!(run.status, GoalStatusEnum::Succeeded, "{strategy}: {}", r.message);
+        rig.assert_in_true_hole(r);
+        assert!(r.message.contains("slid"), "{strategy}: {}", r.message);
+        assert!(run.feedback.iter().any(|f| f.phase == "spiral"), "{strategy}: no spiral phase in the feedback");
+        let path: Vec<f64> = run.feedback.iter().map(|f| f.path_length).collect();
+        assert!(path.windows(2).all(|w| w[1] >= w[0]), "{strategy}: path length went back: {path:?}");
+        let last = run.touches.last().expect("a ~/touches message for the drop into the socket");
+        assert_eq!(last.region_name, rig.map.goal_region().name, "{strategy}: the last record is the drop");
+        // The spiral drops into it; combined's jump by Eq. 2 may touch down in it.
+        assert!(last.phase == "spiral" || (strategy == "combined" && last.phase == "moving"), "{}", last.phase);
+        paths.push(*path.last().unwrap());
+        eprintln!(
+            "  {strategy}: {} touches, {:.1} mm slid, {:.1} s",
+            r.touches,
+            path.last().unwrap() * 1e3,
+            r.elapsed_s
+        );
+    }
+    assert!(paths[1] < paths[0], "combined slid {} m, spiral {} m", paths[1], paths[0]);
+
+    let safe_m = rig.z0 + rig.map.top_height_m() + clearance_m();
+    let sent = Instant::now();
+    let id = rig.send(&LocateHoleGoal { strategy: "spiral".into(), ..rig.goal.clone() });
+    // Mid-slide: the equilibrium near the surface for two seconds after the first touch.
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let low: Vec<Instant> =
+            rig.heights_since(sent).into_iter().filter(|(_, h)| *h < safe_m - 0.004).map(|(t, _)| t).collect();
+        if low.first().is_some_and(|t| t.elapsed() > Duration::from_secs(2)) {
+            break;
+        }
+        assert!(Instant::now() < deadline, "the probe did not slide within 30 s");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    rig.rt.block_on(rig.cancel(id)).expect("cancel answered");
+    let run = rig.follow(id);
+    rig.check_alive();
+    assert_eq!(run.result.outcome, LocateHoleResult::CANCELED, "{}", run.result.message);
+    std::thread::sleep(Duration::from_millis(500));
+    let (_, last) = *rig.heights_since(sent).last().unwrap();
+    assert!(last >= safe_m - 0.001, "last equilibrium {last:.4} m below the safe height {safe_m:.4} m");
+}
