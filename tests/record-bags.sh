@@ -27,4 +27,6 @@ record audio_socket_cancel --map audio_socket --seed 6 --cancel-after 3
 record audio_socket_force_limit --map audio_socket --seed 7 --fault spike@2:40
 record audio_socket_joint_missing --map audio_socket --seed 8 --fault nojoint@2:3
 record audio_socket_centred --map audio_socket --seed 9 --param hole_tolerance:=0.0008
+record taskboard_connector_spiral --map taskboard_connector --seed 3 --strategy spiral
+record taskboard_connector_combined --map taskboard_connector --seed 3 --strategy combined
 ls -l bags/

@@ -64,6 +64,10 @@ def test_mcap_ros2_decodes_every_message(bag):
         for _, channel, message, decoded in reader.iter_decoded_messages():
             count += 1
             if channel.topic == "/touch_locator/touches":
+                # A slide's record (a registration update or the drop into the hole) carries
+                # the number of the touch it slid on from; every other record is a new touch.
+                if decoded.phase == "spiral" and decoded.index == touches:
+                    continue
                 assert decoded.index == touches + 1
                 touches += 1
             assert message.log_time >= 0

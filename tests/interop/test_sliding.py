@@ -1,0 +1,74 @@
+"""A Python task planner (rclpy) asks for the sliding searches of the paper's Sec. 4.3.
+
+The sim places the connector board (seed 3) and the planner sends `strategy: spiral`, then
+`strategy: combined`, as a connector user would: both end SUCCEEDED in the true socket, the
+feedback is in phase `spiral` with the path slid so far, and combined slides less than the
+spiral (tests/e2e.rs t24 and tests/slide.rs measure the same over 20 placements).
+"""
+
+from dataclasses import dataclass, field
+
+import pytest
+
+import peers
+
+SEED = 3
+MAP = "taskboard_connector"
+
+
+@dataclass
+class SlideRun:
+    results: dict = field(default_factory=dict)
+    feedback: dict = field(default_factory=dict)
+    true_hole: list = field(default_factory=list)
+
+
+@pytest.fixture(scope="module")
+def slide_run(touch_locator_bin, start_module_process, module_ros_domain):
+    from geometry_msgs.msg import PointStamped
+
+    env = {"ROS_DOMAIN_ID": str(module_ros_domain)}
+    z0, _ = peers.demo_goal_numbers(MAP)
+    start_module_process(peers.sim_args(touch_locator_bin, SEED, z0, MAP), env=env)
+    node = start_module_process(peers.node_args(touch_locator_bin), env=env)
+    peer = peers.peer_once_up(module_ros_domain, node)
+    run = SlideRun()
+    try:
+        run.true_hole = peers.latched(peer, PointStamped, "/touch_locator_sim/true_hole")
+        client = peers.action_client(peer)
+        for strategy in ("spiral", "combined"):
+            feedback = run.feedback.setdefault(strategy, [])
+            goal = peers.make_goal(MAP, strategy=strategy)
+            handle = peers.send_goal(peer, client, goal, feedback=lambda f, fb=feedback: fb.append(f.feedback))
+            assert handle.accepted, f"the node rejected the {strategy} goal"
+            run.results[strategy] = peer.wait(handle.get_result_async(), 240, f"the {strategy} result").result
+        peer.spin_until(lambda: run.true_hole, 5, "the sim's true hole")
+    finally:
+        peer.close()
+    return run
+
+
+@pytest.mark.parametrize("strategy", ["spiral", "combined"])
+def test_the_sliding_search_ends_in_the_true_socket(slide_run, strategy):
+    from touch_locator_msgs.action import LocateHole
+
+    r = slide_run.results[strategy]
+    assert r.outcome == LocateHole.Result.SUCCEEDED, r.message
+    hole = slide_run.true_hole[-1].point
+    # The socket's goal region: plug centres within 2 mm of the socket's centre.
+    assert peers.plane_distance(r.hole_position, hole) < 0.0021, r.hole_position
+    assert "slid" in r.message, r.message
+
+
+@pytest.mark.parametrize("strategy", ["spiral", "combined"])
+def test_the_feedback_shows_the_spiral_and_the_path(slide_run, strategy):
+    fb = slide_run.feedback[strategy]
+    assert any(f.phase == "spiral" for f in fb), [f.phase for f in fb]
+    paths = [f.path_length for f in fb]
+    assert paths == sorted(paths) and paths[-1] > 0.001, paths[-5:]
+
+
+def test_combined_slides_less_than_the_spiral(slide_run):
+    spiral = slide_run.feedback["spiral"][-1].path_length
+    combined = slide_run.feedback["combined"][-1].path_length
+    assert combined < spiral, (combined, spiral)
