@@ -558,3 +558,5 @@ fn stiffness_in_the_setpoints_asks_nothing() {
     assert!(!k.entered().contains(&PhaseKind::Stiffen));
     assert!(matches!(k.outcome(), Some(Ok(TouchResult::Contact(_)))), "{:?}", k.outcome());
 }
+
+mod slide;
