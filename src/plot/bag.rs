@@ -11,7 +11,7 @@ use super::steps::{render_step, Step, StepPanel};
 use crate::bag::read::Bag;
 use crate::bag::Role;
 use crate::map::{Cell, CellSet, Map};
-use crate::msgs::{from_cdr, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Point, Touch};
+use crate::msgs::{from_cdr, LocateHoleGoal, LocateHoleResult, OccupancyGrid, Point, PoseStamped, Touch};
 use crate::registration::paper_point;
 use anyhow::{anyhow, Context, Result};
 use nalgebra::{Point3, Rotation3};
@@ -28,9 +28,14 @@ pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
     let guess: Point3<f64> = goal.initial_guess.into();
     let roles = bag.roles()?;
     let (mut touches, mut grids, mut result) = (Vec::new(), Vec::new(), None);
+    // The equilibrium's path (when, where): a sliding search's way over the map.
+    let mut equilibria = Vec::new();
     for msg in &bag.messages {
         match roles.get(&msg.channel_id) {
-            Some(Role::Touches) => touches.push(from_cdr::<Touch>(&msg.data)?),
+            Some(Role::Touches) => touches.push((msg.log_ns, from_cdr::<Touch>(&msg.data)?)),
+            Some(Role::EquilibriumPose) if goal_slides(&goal) => {
+                equilibria.push((msg.log_ns, from_cdr::<PoseStamped>(&msg.data)?.pose.position))
+            }
             Some(Role::SearchRegion) => grids.push(from_cdr::<OccupancyGrid>(&msg.data)?),
             Some(Role::Result) => result = Some(LocateHoleResult::from_cdr_any(&msg.data)?),
             _ => {}
@@ -42,9 +47,11 @@ pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
         (v.x.round() as i32, v.y.round() as i32)
     };
     let succeeded = result.as_ref().is_some_and(|r| r.outcome == LocateHoleResult::SUCCEEDED);
+    // A slide's record is where the probe was measured; a touch's, where it was sent.
+    let at = |t: &Touch| if t.phase == "spiral" { t.contact } else { t.target };
     let p0 = match touches.last() {
-        Some(t) if succeeded => {
-            let d = offset(&t.target);
+        Some((_, t)) if succeeded => {
+            let d = offset(&at(t));
             (map.goal_cell.0 - d.0, map.goal_cell.1 - d.1)
         }
         _ => ((map.width / 2) as i32, (map.height / 2) as i32),
@@ -53,15 +60,29 @@ pub fn plot_bag(bag: &Bag, dir: &Path) -> Result<Vec<PathBuf>> {
     let title = format!("{} {strategy} (bag; contacts where the robot believed them)", map.name);
     let mut contacts = Vec::new();
     let mut files = Vec::new();
-    for (t, grid) in touches.iter().zip(&grids) {
-        let d = offset(&t.target);
+    let mut path = Vec::new();
+    let mut eq = equilibria.iter().peekable();
+    for ((when, t), grid) in touches.iter().zip(&grids) {
+        while let Some((_, p)) = eq.next_if(|(ns, _)| ns <= when) {
+            let d = offset(p);
+            if path.last() != Some(&(p0.0 + d.0, p0.1 + d.1)) {
+                path.push((p0.0 + d.0, p0.1 + d.1));
+            }
+        }
+        let d = offset(&at(t));
         contacts.push((p0.0 + d.0, p0.1 + d.1));
         let (panel, pe) = panel(&map, grid, d);
         let candidate_cells = (t.candidate_area / map.cell_area_m2()).round() as usize;
-        let step = Step { k: t.index, contacts: contacts.clone(), panel, pe, candidate_cells };
+        let record = goal_slides(&goal).then_some(files.len() + 1);
+        let step =
+            Step { k: t.index, contacts: contacts.clone(), panel, pe, candidate_cells, path: path.clone(), record };
         files.push(render_step(&map, &step, &title, dir)?);
     }
     Ok(files)
+}
+
+fn goal_slides(goal: &LocateHoleGoal) -> bool {
+    matches!(goal.strategy.as_str(), "spiral" | "combined")
 }
 
 /// The right-hand panel from a recorded grid: first-touch cells shifted to the probe's
@@ -108,5 +129,33 @@ mod tests {
         let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&files[8]).unwrap()));
         let reader = decoder.read_info().unwrap();
         assert_eq!((reader.info().width, reader.info().height), (800, 400));
+    }
+
+    /// Pixels of the path's colour in a picture.
+    fn path_pixels(file: &Path) -> usize {
+        let mut reader =
+            png::Decoder::new(std::io::BufReader::new(std::fs::File::open(file).unwrap())).read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        let px = info.color_type.samples();
+        buf[..info.buffer_size()].chunks(px).filter(|c| c[..3] == [200, 30, 30]).count()
+    }
+
+    #[test]
+    fn a_sliding_bag_becomes_one_picture_per_record_with_the_path_slid() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        for name in ["taskboard_connector_spiral", "taskboard_connector_combined"] {
+            let bytes = std::fs::read(root.join(format!("bags/{name}.mcap"))).unwrap();
+            let bag = crate::bag::read::read_bag(&bytes).unwrap();
+            let dir = tempfile::tempdir().unwrap();
+            let files = plot_bag(&bag, dir.path()).unwrap();
+            let records = bag.roles().unwrap().values().filter(|r| **r == Role::Touches).count();
+            assert_eq!(records, 1, "{name}: one ~/touches channel");
+            let names: std::collections::BTreeSet<_> = files.iter().collect();
+            assert_eq!(names.len(), files.len(), "{name}: every record has a picture of its own");
+            assert!(files.len() > 1, "{name}: {files:?}");
+            let (first, last) = (path_pixels(&files[0]), path_pixels(files.last().unwrap()));
+            assert!(last > first && last > 100, "{name}: path pixels first {first}, last {last}");
+        }
     }
 }

@@ -35,6 +35,10 @@ pub struct Step {
     /// The estimated current probe cell.
     pub pe: Option<Cell>,
     pub candidate_cells: usize,
+    /// The probe's path so far (map cells), for the sliding searches: drawn under the contacts.
+    pub path: Vec<Cell>,
+    /// A sliding search records several steps per touch: their number, in the file's name.
+    pub record: Option<usize>,
 }
 
 /// Offset (cells) of a robot-frame point from the initial guess, in the map plane.
@@ -89,6 +93,8 @@ pub fn record_trial(
             panel,
             pe,
             candidate_cells: search.candidate_cells(),
+            path: Vec::new(),
+            record: None,
         });
     }
 }
@@ -114,7 +120,10 @@ fn region_colour(map: &Map, i: usize) -> RGBColor {
 
 /// Renders one step to `dir/step_KK.png`; returns the path.
 pub fn render_step(map: &Map, step: &Step, title: &str, dir: &Path) -> Result<PathBuf> {
-    let path = dir.join(format!("step_{:02}.png", step.k));
+    let path = match step.record {
+        Some(r) => dir.join(format!("step_{:02}_{r:03}.png", step.k)),
+        None => dir.join(format!("step_{:02}.png", step.k)),
+    };
     let file = path.clone();
     let root = BitMapBackend::new(&file, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(draw_err)?;
@@ -142,6 +151,11 @@ pub fn render_step(map: &Map, step: &Step, title: &str, dir: &Path) -> Result<Pa
     .map_err(draw_err)?;
     l.draw_series(step.contacts.windows(2).map(|p| PathElement::new(vec![p[0], p[1]], BLACK.stroke_width(1))))
         .map_err(draw_err)?;
+    // The way the probe was led (a sliding search), over the contacts.
+    if step.path.len() > 1 {
+        l.draw_series(std::iter::once(PathElement::new(step.path.clone(), RGBColor(200, 30, 30).stroke_width(2))))
+            .map_err(draw_err)?;
+    }
 
     // Right: S_s(k) white on black, or the belief as grey; p_e a red square, d a red line.
     let caption = match &step.panel {
