@@ -255,3 +255,52 @@ fn a_wrench_dropout_past_the_grace_mid_slide_ends_sensor_fault() {
     assert_eq!(r.result.outcome, Outcome::SensorFault.code(), "{}", r.result.message);
     assert!(r.result.message.contains("Wrench input stale"), "{}", r.result.message);
 }
+
+/// The bench's sliding model (exact contacts, no walls: a probe slid into a higher face
+/// climbs it) and the simulated arm (friction, walls that lift the probe, the probe trailing
+/// its equilibrium) on the same 20 placements: the path slid, mean of each, within a factor
+/// of two of each other per strategy. The figures go into the note.
+#[test]
+fn the_bench_and_the_arm_slide_comparable_paths_on_the_same_placements() {
+    use std::sync::Arc;
+    use touch_locator::bench::{Noise, TouchModel};
+    use touch_locator::registration::{Request, Search, Setup};
+    use touch_locator::rng::Rng;
+    let map = Arc::new(Map::load(map_path(MAP)).unwrap());
+    for strategy in ["spiral", "combined"] {
+        let (mut arm_m, mut bench_m) = (0.0, 0.0);
+        for seed in SEEDS {
+            let arm = slide(strategy, seed, params());
+            let (p, goal, _) = pair(seed, params());
+            let truth = p.arm.plant().truth();
+            let guess = Point3::new(goal.initial_guess.x, goal.initial_guess.y, goal.initial_guess.z);
+            let p0 = truth.placement.map_point(&guess).xy();
+            let r0 = truth.placement.base_from_map;
+            let mut model =
+                TouchModel::at_map_point(map.clone(), r0, guess, goal.base_height, Noise::NONE, Rng::new(seed), p0);
+            let mut search_params = params().search_params();
+            search_params.strategy = strategy.parse().unwrap();
+            let setup = Setup {
+                base_from_map: r0,
+                initial_guess: guess,
+                base_height_m: Some(goal.base_height),
+                prior_sigma_m: 0.0,
+                yaw_uncertainty_rad: 0.0,
+            };
+            let mut search = Search::new(map.clone(), search_params, setup, seed).unwrap();
+            let finish = loop {
+                let obs = match search.poll() {
+                    Request::Touch { target, .. } => model.touch(&target),
+                    Request::Slide { to } => model.slide(&to),
+                    Request::Finished(f) => break f,
+                };
+                search.observe(obs).unwrap();
+            };
+            assert!(finish.hole_position.is_some(), "bench {strategy} seed {seed}: {}", finish.message);
+            arm_m += arm.path_m / 20.0;
+            bench_m += model.slide_m / 20.0;
+        }
+        println!("{strategy}: arm {:.1} mm, bench {:.1} mm slid (mean of 20 placements)", arm_m * 1e3, bench_m * 1e3);
+        assert!(arm_m < 2.0 * bench_m && bench_m < 2.0 * arm_m, "{strategy}: arm {arm_m} m, bench {bench_m} m");
+    }
+}

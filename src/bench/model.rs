@@ -123,6 +123,20 @@ impl TouchModel {
         Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
     }
 
+    /// The object placed so that the first touch at `initial_guess` lands on map point `p0`
+    /// (m, map frame): the simulated arm's placement, to compare the two on one placement.
+    pub fn at_map_point(
+        map: Arc<Map>,
+        base_from_map: Rotation3<f64>,
+        initial_guess: Point3<f64>,
+        base_height_m: f64,
+        noise: Noise,
+        rng: Rng,
+        p0: Vector2<f64>,
+    ) -> Self {
+        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
+    }
+
     fn placed(
         map: Arc<Map>,
         base_from_map: Rotation3<f64>,
