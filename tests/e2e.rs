@@ -907,3 +907,25 @@ fn t24_spiral_and_combined_slide_into_the_socket_and_a_cancel_mid_slide_lifts() 
     let (_, last) = *rig.heights_since(sent).last().unwrap();
     assert!(last >= safe_m - 0.001, "last equilibrium {last:.4} m below the safe height {safe_m:.4} m");
 }
+
+/// A wrench gap of 200 ms as the first slide starts (the sim's `dropout@s1:200`; the node's
+/// own 50 ms `wrench_timeout`, as a real FR3's): the arm
+/// holds, then the probe lifts, touches down at the spiral's next point and the combined
+/// search still ends in the true socket, having ridden through one sensor pause.
+#[test]
+fn t25_a_wrench_gap_mid_slide_stops_the_slide_and_the_search_goes_on() {
+    let spec = RigSpec {
+        seed: 3,
+        sim_args: &["--fault", "dropout@s1:200"],
+        node_params: DEFAULT_TIMEOUTS,
+        ..RigSpec::new(35, "taskboard_connector")
+    };
+    let mut rig = Rig::start(spec);
+    let run = rig.run(&LocateHoleGoal { strategy: "combined".into(), ..rig.goal.clone() });
+    rig.check_alive();
+    let r = &run.result;
+    assert_eq!(run.status, GoalStatusEnum::Succeeded, "{}", r.message);
+    rig.assert_in_true_hole(r);
+    assert!(r.message.contains("1 sensor pauses ridden through"), "{}", r.message);
+    assert!(run.feedback.iter().any(|f| f.sensor_pauses == 1), "feedback counts the pause");
+}

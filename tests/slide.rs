@@ -304,3 +304,16 @@ fn the_bench_and_the_arm_slide_comparable_paths_on_the_same_placements() {
         assert!(arm_m < 2.0 * bench_m && bench_m < 2.0 * arm_m, "{strategy}: arm {arm_m} m, bench {bench_m} m");
     }
 }
+
+/// franka's `/joint_states` come at 30 Hz: the heights along a slide come 33 ms apart and up
+/// to 33 ms old. Both sliding searches still end in the true socket on every placement tried.
+#[test]
+fn sliding_with_joint_states_at_30_hz_still_ends_in_the_socket() {
+    for strategy in ["spiral", "combined"] {
+        for seed in 1..=5 {
+            let r = slide_with(strategy, seed, params(), |p| p.joint_state_every = 33);
+            assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{strategy} seed {seed}: {}", r.result.message);
+            assert!(r.in_goal, "{strategy} seed {seed}: the reported hole is off the socket");
+        }
+    }
+}

@@ -27,8 +27,8 @@ mod tests;
 pub use arm::{FaultTrigger, SimArm, BASE_FRAME, HELD_STIFFNESS};
 pub use clock::{SimClock, TimeScaleError, MAX_TICKS_PER_WAKE, TICK_S};
 pub use fault::{
-    ApproachCounter, Fault, TravelCounter, Trigger, APPROACH_SPEED_MPS, APPROACH_ZONE_M, SPIKE_DURATION_S,
-    TRAVEL_END_SPEED_MPS, TRAVEL_SPEED_MPS,
+    ApproachCounter, Fault, SlideCounter, TravelCounter, Trigger, APPROACH_SPEED_MPS, APPROACH_ZONE_M,
+    SPIKE_DURATION_S, TRAVEL_END_SPEED_MPS, TRAVEL_SPEED_MPS,
 };
 
 use crate::kinematics::{Fr3Model, KinematicsError};

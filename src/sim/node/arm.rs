@@ -3,7 +3,7 @@
 //! Pure: the caller brings the stamps.
 
 use super::clock::TICK_S;
-use super::fault::{ApproachCounter, Fault, TravelCounter, Trigger, SPIKE_DURATION_S};
+use super::fault::{ApproachCounter, Fault, SlideCounter, TravelCounter, Trigger, SPIKE_DURATION_S};
 use crate::kinematics::{Fr3Model, KinematicsError, JOINT_NAMES};
 use crate::msgs::{Header, JointState, PointStamped, PoseStamped, Time, Vector3, Wrench, WrenchStamped};
 use crate::sim::{Plant, PlantError};
@@ -43,6 +43,7 @@ pub struct SimArm {
     stiffness: [f64; 6],
     approaches: ApproachCounter,
     travels: TravelCounter,
+    slides: SlideCounter,
     fault: Option<Fault>,
     /// Index (0-based) of a joint the joint states leave out, once a JointMissing fault fired.
     missing_joint: Option<usize>,
@@ -69,6 +70,7 @@ impl SimArm {
             stiffness: HELD_STIFFNESS,
             approaches: ApproachCounter::default(),
             travels: TravelCounter::default(),
+            slides: SlideCounter::default(),
             fault,
             missing_joint: None,
             missing_joint_until_s: None,
@@ -118,7 +120,8 @@ impl SimArm {
         let lateral_mps = (v - normal * normal.dot(&v)).norm();
         let approach = self.approaches.observe(clearance_m, speed_toward_mps).map(Trigger::Approach);
         let travel = self.travels.observe(clearance_m, lateral_mps).map(Trigger::Travel);
-        let fault = self.fault.filter(|f| [approach, travel].contains(&Some(f.trigger())))?;
+        let slide = self.slides.observe(clearance_m, lateral_mps).map(Trigger::Slide);
+        let fault = self.fault.filter(|f| [approach, travel, slide].contains(&Some(f.trigger())))?;
         self.apply(fault);
         Some(FaultTrigger { fault, time_s: self.plant.time_s() })
     }

@@ -17,11 +17,19 @@ pub const TRAVEL_END_SPEED_MPS: f64 = 0.005;
 /// How long an injected force spike lasts (s of simulated time).
 pub const SPIKE_DURATION_S: f64 = 0.02;
 
-/// What fires a fault: the K-th approach or the K-th travel (1-based).
+/// A slide starts when the TCP, on the surface (pressing into the face under it), moves
+/// across the map plane faster than this (m/s): well into a slide at the node's
+/// `slide_speed` (10 mm/s)…
+pub const SLIDE_SPEED_MPS: f64 = 0.003;
+/// …and ends when it slows below this or leaves the surface.
+pub const SLIDE_END_SPEED_MPS: f64 = 0.0005;
+
+/// What fires a fault: the K-th approach, travel or slide (1-based).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Trigger {
     Approach(u32),
     Travel(u32),
+    Slide(u32),
 }
 
 impl fmt::Display for Trigger {
@@ -29,6 +37,7 @@ impl fmt::Display for Trigger {
         match self {
             Trigger::Approach(k) => write!(f, "{k}"),
             Trigger::Travel(k) => write!(f, "t{k}"),
+            Trigger::Slide(k) => write!(f, "s{k}"),
         }
     }
 }
@@ -65,13 +74,13 @@ impl Fault {
 
 /// `dropout@K`, `dropout@K:MS` (a gap of MS ms), `jointgap@K:MS`, `spike@K:N` (N newtons,
 /// finite), `nojoint@K:J` or `nojoint@K:J:MS` (J in 1–7). K ≥ 1 is the K-th approach, `tK`
-/// the K-th travel.
+/// the K-th travel, `sK` the K-th slide.
 impl FromStr for Fault {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
         let usage = || {
-            format!("fault `{text}`: expected dropout@K, dropout@K:MS, jointgap@K:MS, spike@K:N, nojoint@K:J or nojoint@K:J:MS (K ≥ 1 the K-th approach, tK the K-th travel; MS milliseconds > 0, N in newtons, J a joint 1-7)")
+            format!("fault `{text}`: expected dropout@K, dropout@K:MS, jointgap@K:MS, spike@K:N, nojoint@K:J or nojoint@K:J:MS (K ≥ 1 the K-th approach, tK the K-th travel, sK the K-th slide; MS milliseconds > 0, N in newtons, J a joint 1-7)")
         };
         let (kind, rest) = text.split_once('@').ok_or_else(usage)?;
         let mut fields = rest.split(':').map(str::trim);
@@ -96,11 +105,14 @@ impl FromStr for Fault {
     }
 }
 
-/// `K` (the K-th approach) or `tK` (the K-th travel), K ≥ 1.
+/// `K` (the K-th approach), `tK` (the K-th travel) or `sK` (the K-th slide), K ≥ 1.
 fn trigger(text: &str) -> Option<Trigger> {
     let count = |k: &str| k.parse::<u32>().ok().filter(|&k| k >= 1);
-    match text.strip_prefix('t') {
-        Some(k) => count(k).map(Trigger::Travel),
+    if let Some(k) = text.strip_prefix('t') {
+        return count(k).map(Trigger::Travel);
+    }
+    match text.strip_prefix('s') {
+        Some(k) => count(k).map(Trigger::Slide),
         None => count(text).map(Trigger::Approach),
     }
 }
@@ -184,5 +196,30 @@ impl TravelCounter {
     /// Travels so far.
     pub fn count(&self) -> u32 {
         self.count
+    }
+}
+
+/// Counts slides: one each time the TCP, pressing into the face under it, starts moving across
+/// the map plane faster than [`SLIDE_SPEED_MPS`] after resting or being off the surface.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SlideCounter {
+    count: u32,
+    sliding: bool,
+}
+
+impl SlideCounter {
+    /// Feeds the TCP's clearance (m, negative in contact) and its speed across the map plane
+    /// (m/s); returns the slide's number when one starts.
+    pub fn observe(&mut self, clearance_m: f64, lateral_speed_mps: f64) -> Option<u32> {
+        if clearance_m > 0.0 || lateral_speed_mps < SLIDE_END_SPEED_MPS {
+            self.sliding = false;
+            return None;
+        }
+        if self.sliding || lateral_speed_mps <= SLIDE_SPEED_MPS {
+            return None;
+        }
+        self.sliding = true;
+        self.count += 1;
+        Some(self.count)
     }
 }

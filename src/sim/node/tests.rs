@@ -69,6 +69,9 @@ fn faults_parse_and_print() {
         ("nojoint@1:4:5:6", None),
         ("dropout@t0:150", None),
         ("dropout@tt1", None),
+        ("dropout@s1:200", Some(Fault::WrenchGap { at: Trigger::Slide(1), duration_s: 0.2 })),
+        ("dropout@s0:200", None),
+        ("dropout@ss1", None),
         ("dropout@1:150:3", None),
     ];
     for (text, expected) in cases {
