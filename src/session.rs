@@ -189,6 +189,8 @@ pub struct Session {
     on_surface: Option<Point3<f64>>,
     lateral_stops: u32,
     lateral_peak_n: f64,
+    /// A sliding search's result, held while the probe lifts off the surface.
+    lifting: Option<GoalResult>,
 }
 
 impl Session {
@@ -219,6 +221,7 @@ impl Session {
             on_surface: None,
             lateral_stops: 0,
             lateral_peak_n: 0.0,
+            lifting: None,
         };
         let mut events = Vec::new();
         s.next_touch(now_s, &mut events)?;
@@ -386,6 +389,13 @@ impl Session {
                 }
                 Event::Done(TouchResult::NoContact) => self.observed(Observation::NoContact, None, 0.0, now_s, events),
                 Event::Done(TouchResult::SlideStopped(stop)) => self.slide_stopped(stop, now_s, events),
+                Event::Done(TouchResult::Canceled) if self.lifting.is_some() => {
+                    if let Some(mut r) = self.lifting.take() {
+                        r.elapsed_s = now_s - self.started_s;
+                        self.finished = Some(r.clone());
+                        events.push(SessionEvent::Finished(r));
+                    }
+                }
                 Event::Done(TouchResult::Canceled) => self.finish(
                     GoalOutcome::Canceled,
                     "canceled; the probe was retracted to the safe height".into(),
@@ -569,6 +579,21 @@ impl Session {
             map_yaw_rad: f.yaw_rad,
             map_yaw_spread_rad: f.yaw_spread_rad,
         };
+        self.end(r, now_s, events);
+    }
+
+    /// Ends the goal with `r`. A sliding search that ends on the surface anywhere but in the
+    /// hole lifts the probe to the safe height first; the result follows the lift.
+    fn end(&mut self, mut r: GoalResult, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let pressing = self.touch.phase() == crate::touch::PhaseKind::Pressing;
+        if r.outcome != GoalOutcome::Succeeded && pressing && self.lifting.is_none() {
+            if let Ok(out) = self.touch.cancel(now_s) {
+                r.message += "; the probe was lifted to the safe height";
+                self.lifting = Some(r);
+                self.handle(out, now_s, events);
+                return;
+            }
+        }
         self.finished = Some(r.clone());
         events.push(SessionEvent::Finished(r));
     }
@@ -587,8 +612,7 @@ impl Session {
             map_yaw_rad,
             map_yaw_spread_rad,
         };
-        self.finished = Some(r.clone());
-        events.push(SessionEvent::Finished(r));
+        self.end(r, now_s, events);
     }
 }
 

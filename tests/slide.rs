@@ -317,3 +317,49 @@ fn sliding_with_joint_states_at_30_hz_still_ends_in_the_socket() {
         }
     }
 }
+
+/// The arm moves 0.85× or 1.2× every commanded displacement (a calibration error; the joint
+/// states report the commanded position). Exact elimination cannot carry that: `combined`'s
+/// registration gives up when no hypothesis is left and the spiral goes on, so every search
+/// still ends in the true socket, as the spiral's do.
+#[test]
+fn under_a_displacement_error_combined_falls_back_to_the_spiral_and_finds_the_socket() {
+    let m = Map::load(map_path(MAP)).unwrap();
+    let n = base_from_map(&m) * Vector3::z();
+    for scale in [0.85, 1.2] {
+        let mut gave_up = 0;
+        for seed in 1..=10 {
+            let sim = SimOptions { seed, displacement_scale: scale, ..SimOptions::for_map(map_path(MAP)).unwrap() };
+            let (mut goal, _) = sim_goal(&m, MAP, true).unwrap();
+            goal.strategy = "combined".into();
+            let mut p = Pair::new(&sim, params()).unwrap();
+            p.step();
+            p.send(Input::Goal { goal, id: "scaled".into() });
+            let r = p.run_until_result(300.0).unwrap();
+            assert_eq!(r.outcome, Outcome::Succeeded.code(), "×{scale} seed {seed}: {}", r.message);
+            // Where the probe truly is: in the socket (the reported point is where the arm
+            // believes it is).
+            let tcp = Point3::from(p.arm.plant().true_tcp().translation.vector);
+            assert!(p.arm.plant().in_goal(&tcp), "×{scale} seed {seed}: the probe is not in the socket");
+            assert!(
+                n.dot(&tcp.coords) < p.arm.plant().truth().hole_center.z + 0.001,
+                "×{scale} seed {seed}: not down in it"
+            );
+            gave_up += usize::from(r.message.contains("registration gave up"));
+        }
+        println!("×{scale}: registration gave up in {gave_up} of 10");
+        assert!(gave_up > 0, "×{scale}: the error no longer breaks the exact registration: the test shows nothing");
+    }
+}
+
+/// A sliding search that ends on the surface but not in the hole (here: max_slide_path spent)
+/// lifts the probe to the safe height before it reports.
+#[test]
+fn a_sliding_search_that_ends_short_of_the_hole_lifts_the_probe_first() {
+    let mut p = params();
+    p.max_slide_path_m = 0.01;
+    let r = slide("spiral", 1, p);
+    assert_eq!(r.result.outcome, Outcome::NotFound.code(), "{}", r.result.message);
+    assert!(r.result.message.contains("max_slide_path") && r.result.message.contains("lifted"), "{}", r.result.message);
+    assert!((r.tcp_end_m - r.safe_m).abs() < 0.001, "TCP {} m at the result, safe {} m", r.tcp_end_m, r.safe_m);
+}

@@ -469,8 +469,16 @@ impl Search {
                 self.centring_observed(contact);
                 return Ok(());
             }
-            let msg =
+            let mut msg =
                 format!("touched the goal region `{}` after {} touches", self.map.goal_region().name, self.touches);
+            if let Mode::Sweep { sweep, .. } = &self.mode {
+                if let Some(updates) = sweep.gave_up_after() {
+                    msg += &format!(
+                        "; the registration gave up after {updates} updates (the contacts did not fit the map: a \
+                         displacement or map error) and the spiral went on"
+                    );
+                }
+            }
             self.finish(Outcome::Succeeded, Some(contact), msg);
         } else if self.is_inconsistent() {
             self.finish(
@@ -608,10 +616,18 @@ impl Search {
             Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {
                 h.observe(&map, delta, z);
             }
-            Mode::Sweep { sweep, hyps: Some(h) } => {
-                if sweep.should_update(delta, slid) || !h.is_resolved() {
-                    h.observe(&map, delta, z);
-                    sweep.updated_at(delta);
+            Mode::Sweep { sweep, hyps } => {
+                if let Some(h) = hyps {
+                    if sweep.should_update(delta, slid) || !h.is_resolved() {
+                        h.observe(&map, delta, z);
+                        sweep.updated_at(delta);
+                    }
+                    // `combined`: the touches do not fit the map (a displacement or map error,
+                    // which exact elimination cannot carry): the spiral goes on without it.
+                    if h.is_empty() && sweep.registers() {
+                        sweep.give_up_registration();
+                        *hyps = None;
+                    }
                 }
                 sweep.observed(delta, slid);
             }

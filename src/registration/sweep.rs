@@ -28,11 +28,24 @@ pub(super) struct Sweep {
     last_update: Option<Cell>,
     contact: bool,
     updates: u32,
+    /// `combined` stopped registering after this many updates (every hypothesis eliminated).
+    gave_up_after: Option<u32>,
 }
 
 impl Sweep {
     pub fn new(p: SpiralParams, res_m: f64, combined: bool) -> Self {
-        Sweep { p, res_m, combined, origin: (0, 0), k: 0, last: (0, 0), last_update: None, contact: false, updates: 0 }
+        Sweep {
+            p,
+            res_m,
+            combined,
+            origin: (0, 0),
+            k: 0,
+            last: (0, 0),
+            last_update: None,
+            contact: false,
+            updates: 0,
+            gave_up_after: None,
+        }
     }
 
     /// Whether the probe is on the surface (slides do not count as touches).
@@ -101,6 +114,19 @@ impl Sweep {
     /// Registration updates so far.
     pub fn updates(&self) -> u32 {
         self.updates
+    }
+
+    /// `combined` goes on as the plain spiral, from where it is.
+    pub fn give_up_registration(&mut self) {
+        if self.combined {
+            self.combined = false;
+            self.gave_up_after = Some(self.updates);
+        }
+    }
+
+    /// Updates made before the registration gave up, if it did.
+    pub fn gave_up_after(&self) -> Option<u32> {
+        self.gave_up_after
     }
 
     /// A slide stopped and the probe was lifted off the surface.
