@@ -363,3 +363,43 @@ fn a_sliding_search_that_ends_short_of_the_hole_lifts_the_probe_first() {
     assert!(r.result.message.contains("max_slide_path") && r.result.message.contains("lifted"), "{}", r.result.message);
     assert!((r.tcp_end_m - r.safe_m).abs() < 0.001, "TCP {} m at the result, safe {} m", r.tcp_end_m, r.safe_m);
 }
+
+/// Each controller profile that takes stiffness by a call (franka's example with its 0.2 s
+/// target filter, CRISP, FZI), joint states at 30 Hz: both sliding searches end in the true
+/// socket, the soft normal stiffness in force all along each slide (asked before the descent,
+/// kept while pressing and sliding), the stiff one asked before every lift.
+#[test]
+fn every_controller_profile_slides_on_the_soft_normal_stiffness() {
+    let soft = params().normal_stiffness_npm;
+    for controller in ["franka_example", "crisp", "fzi_compliance"] {
+        for strategy in ["spiral", "combined"] {
+            let (mut p, mut goal, m) = pair(3, NodeParams { controller: controller.into(), ..params() });
+            let n = base_from_map(&m) * Vector3::z();
+            goal.strategy = strategy.into();
+            p.stiffness_answer_after = Some(Duration::from_millis(20));
+            p.joint_state_every = 33;
+            p.step();
+            p.send(Input::Goal { goal, id: controller.into() });
+            let mut stiff_while_sliding = 0;
+            while p.result.is_none() && p.now < Duration::from_secs(200) {
+                p.step();
+                let k = p.arm.plant().stiffness();
+                let k_n = (0..3).map(|i| k[i] * n[i] * n[i]).sum::<f64>();
+                if p.touch_phase() == Some(PhaseKind::Slide) && (k_n - soft).abs() > 0.01 * soft {
+                    stiff_while_sliding += 1;
+                }
+            }
+            let r = p.result.clone().expect("a result");
+            assert_eq!(r.outcome, Outcome::Succeeded.code(), "{controller} {strategy}: {}", r.message);
+            let h = Point3::new(r.hole_position.x, r.hole_position.y, r.hole_position.z);
+            assert!(p.arm.plant().in_goal(&h), "{controller} {strategy}: off the socket");
+            assert_eq!(stiff_while_sliding, 0, "{controller} {strategy}: ms slid without the soft normal stiffness");
+            let calls = p.stiffness_calls.len();
+            assert!(
+                calls >= 2 * r.touches as usize,
+                "{controller} {strategy}: {calls} calls for {} touches",
+                r.touches
+            );
+        }
+    }
+}
