@@ -7,10 +7,13 @@
 //! falls below the goal region's area it lifts and jumps by Eq. 2 to the estimate; should that
 //! touch miss, the spiral restarts around the new point.
 
+use super::choice::Mode;
 use super::hypotheses::Hypotheses;
 use super::params::SpiralParams;
+use super::{Observation, Request, Search, SearchError};
 use crate::map::{Cell, Map};
 use crate::rng::Rng;
+use nalgebra::Point3;
 
 pub(super) enum Step {
     Slide(Cell),
@@ -137,5 +140,80 @@ impl Sweep {
     pub fn observed(&mut self, at: Cell, _slid: bool) {
         self.last = at;
         self.contact = true;
+    }
+}
+
+/// A slide's contact read by the sweep (`delta` measured): an update every δ_min (Eq. 12),
+/// and `combined` gives its registration up when it eliminates every hypothesis (a
+/// displacement or map error, which exact elimination cannot carry): the spiral goes on.
+pub(super) fn update(sweep: &mut Sweep, hyps: &mut Option<Hypotheses>, map: &Map, delta: Cell, z: f64, slid: bool) {
+    if let Some(h) = hyps {
+        if sweep.should_update(delta, slid) || !h.is_resolved() {
+            h.observe(map, delta, z);
+            sweep.updated_at(delta);
+        }
+        if h.is_empty() && sweep.registers() {
+            sweep.give_up_registration();
+            *hyps = None;
+        }
+    }
+    sweep.observed(delta, slid);
+}
+
+impl Search {
+    /// The whole-cell offset of a robot-frame point in the map plane (the inverse of
+    /// [`Search::target_of`], rounded).
+    pub fn offset_of(&self, p: &Point3<f64>) -> Cell {
+        let v = self.setup.base_from_map.inverse() * (p - self.setup.initial_guess);
+        let r = self.map.resolution_m;
+        ((v.x / r).round() as i32, (v.y / r).round() as i32)
+    }
+
+    /// Whether the search has ended.
+    pub fn poll_finished(&self) -> bool {
+        self.finished.is_some()
+    }
+
+    /// Registration updates made from slides so far (`combined`, Eq. 12).
+    pub fn slide_updates(&self) -> u32 {
+        match &self.mode {
+            Mode::Sweep { sweep, .. } => sweep.updates(),
+            _ => 0,
+        }
+    }
+
+    /// A slide that read nothing: lifted off the surface, or pushed against a wall (where the
+    /// probe was measured, the sweep goes on from there). Anything but a slide's is misuse.
+    pub(super) fn observe_unread(&mut self, obs: Observation, delta: Cell, req: Request) -> Result<(), SearchError> {
+        let at = match obs {
+            Observation::Pushed(p) if p.coords.iter().all(|v| v.is_finite()) => Some((self.offset_of(&p), p)),
+            _ => None,
+        };
+        match (&mut self.mode, &req, obs, at) {
+            (Mode::Sweep { sweep, .. }, Request::Slide { .. }, Observation::Lifted, _) => sweep.lifted(),
+            (Mode::Sweep { sweep, .. }, Request::Slide { .. }, Observation::Pushed(_), Some((cell, p))) => {
+                sweep.observed(cell, true);
+                self.at = cell;
+                self.last_contact = Some(p);
+            }
+            _ => {
+                self.pending = Some((delta, req));
+                return Err(SearchError::LiftedTouch);
+            }
+        }
+        Ok(())
+    }
+
+    /// What the result's message says of a sweep whose registration gave up.
+    pub(super) fn sweep_note(&self) -> String {
+        match &self.mode {
+            Mode::Sweep { sweep, .. } => sweep.gave_up_after().map_or_else(String::new, |updates| {
+                format!(
+                    "; the registration gave up after {updates} updates (the contacts did not fit the map: a \
+                     displacement or map error) and the spiral went on"
+                )
+            }),
+            _ => String::new(),
+        }
     }
 }
