@@ -384,8 +384,10 @@ impl Session {
                 Event::Done(TouchResult::Contact(c)) => {
                     let force = c.normal_force_n;
                     let slid = matches!(self.current, Some((_, Phase::Spiral)));
-                    let pushed =
-                        slid && c.lateral_force_n > PUSHED_FRACTION * self.touch.params().slide_lateral_limit_n;
+                    // Only where a slide ended: a descent's crossing (the drop into a hole) is
+                    // read whatever the probe still carries sideways.
+                    let limit_n = self.touch.params().slide_lateral_limit_n;
+                    let pushed = slid && c.slid && c.lateral_force_n > PUSHED_FRACTION * limit_n;
                     let obs = if pushed { Observation::Pushed(c.position) } else { Observation::Contact(c.position) };
                     self.observed(obs, Some(c.position), force, now_s, events)
                 }

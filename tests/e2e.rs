@@ -867,7 +867,6 @@ fn t24_spiral_and_combined_slide_into_the_socket_and_a_cancel_mid_slide_lifts() 
         let r = &run.result;
         assert_eq!(run.status, GoalStatusEnum::Succeeded, "{strategy}: {}", r.message);
         rig.assert_in_true_hole(r);
-        assert!(r.message.contains("slid"), "{strategy}: {}", r.message);
         assert!(run.feedback.iter().any(|f| f.phase == "spiral"), "{strategy}: no spiral phase in the feedback");
         let path: Vec<f64> = run.feedback.iter().map(|f| f.path_length).collect();
         assert!(path.windows(2).all(|w| w[1] >= w[0]), "{strategy}: path length went back: {path:?}");
@@ -875,6 +874,10 @@ fn t24_spiral_and_combined_slide_into_the_socket_and_a_cancel_mid_slide_lifts() 
         assert_eq!(last.region_name, rig.map.goal_region().name, "{strategy}: the last record is the drop");
         // The spiral drops into it; combined's jump by Eq. 2 may touch down in it.
         assert!(last.phase == "spiral" || (strategy == "combined" && last.phase == "moving"), "{}", last.phase);
+        // The result tells the path slid, as the feedback counted it.
+        let slid_mm: f64 = r.message.split("slid ").nth(1).and_then(|t| t.split(' ').next()?.parse().ok()).unwrap();
+        assert!((slid_mm - path.last().unwrap() * 1e3).abs() < 0.11, "{strategy}: {} against {path:?}", r.message);
+        assert!(r.message.contains("lifted to the safe height"), "{strategy}: {}", r.message);
         paths.push(*path.last().unwrap());
         eprintln!(
             "  {strategy}: {} touches, {:.1} mm slid, {:.1} s",

@@ -5,7 +5,6 @@
 //! the probe at the safe height, and a goal's own fields hold against a live retune.
 
 use nalgebra::{Point3, Vector3};
-use std::path::{Path, PathBuf};
 use std::time::Duration;
 use touch_locator::driver::Input;
 use touch_locator::map::Map;
@@ -15,17 +14,8 @@ use touch_locator::sim::node::{base_from_map, sim_goal, SimOptions};
 use touch_locator::sim::pair::Pair;
 use touch_locator::touch::TouchParams;
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn map_path(name: &str) -> PathBuf {
-    root().join("maps").join(format!("{name}.yaml"))
-}
-
-fn params() -> NodeParams {
-    NodeParams { maps_dir: root().join("maps").display().to_string(), ..NodeParams::default() }
-}
+mod common;
+use common::{map_path, params};
 
 /// A pair on `map` with the sim's seed, and the sim's default goal for it.
 fn pair(map: &str, seed: u64, known: bool, params: NodeParams) -> (Pair, LocateHoleGoal, Map) {

@@ -3,7 +3,6 @@
 //! probe rubs along the surface with friction, drops into holes and is stopped by walls.
 
 use nalgebra::{Point3, Vector3};
-use std::path::{Path, PathBuf};
 use std::time::Duration;
 use touch_locator::driver::{Input, Notice, Output};
 use touch_locator::map::Map;
@@ -13,17 +12,8 @@ use touch_locator::sim::node::{base_from_map, sim_goal, SimOptions};
 use touch_locator::sim::pair::Pair;
 use touch_locator::touch::PhaseKind;
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn map_path(name: &str) -> PathBuf {
-    root().join("maps").join(format!("{name}.yaml"))
-}
-
-fn params() -> NodeParams {
-    NodeParams { maps_dir: root().join("maps").display().to_string(), ..NodeParams::default() }
-}
+mod common;
+use common::{map_path, params};
 
 const MAP: &str = "taskboard_connector";
 
@@ -126,6 +116,8 @@ fn combined_slides_less_than_the_spiral_and_survives_a_coarse_one() {
                 p.delta_r_m *= coarse;
                 let r = slide(strategy, seed, p);
                 let ok = r.result.outcome == Outcome::Succeeded.code();
+                // Nothing is left pressing on the object: lifted, whatever the outcome.
+                assert!((r.tcp_end_m - r.safe_m).abs() < 0.001, "{strategy} seed {seed}: TCP {} m", r.tcp_end_m);
                 if ok {
                     assert!(r.in_goal, "{strategy} ×{coarse} seed {seed}: hole reported off the true socket");
                     assert!(r.hole_error_m <= radius_m + 1e-4, "{strategy} seed {seed}: {} m", r.hole_error_m);
@@ -222,38 +214,24 @@ fn a_cancel_mid_slide_lifts_to_the_safe_height_and_ends_canceled() {
     assert!(r.result.message.contains("retracted to the safe height"), "{}", r.result.message);
 }
 
-/// A wrench dropout mid-slide (shorter than sensor_grace) stops the slide: the arm holds, and
-/// once the samples are back the probe lifts and touches down at the spiral's next point, and
-/// the search still ends in the socket.
+/// A wrench dropout mid-slide stops the slide: the arm holds; shorter than sensor_grace, the
+/// probe then lifts, touches down at the spiral's next point and the search still ends in the
+/// socket; longer, the goal ends SENSOR_FAULT with the arm held.
 #[test]
-fn a_wrench_dropout_mid_slide_stops_the_slide_and_the_search_goes_on() {
-    let r = slide_with(
-        "combined",
-        2,
-        params(),
-        mid_slide(0.5, |p| {
-            p.wrench_gap = Some((p.now, p.now + Duration::from_millis(200)));
-        }),
-    );
-    assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{}", r.result.message);
-    assert!(r.in_goal);
-    assert!(r.stops.iter().any(|w| w.contains("paused mid-slide")), "{:?}", r.stops);
-    assert!(r.result.message.contains("1 sensor pauses ridden through"), "{}", r.result.message);
-}
-
-/// A dropout longer than sensor_grace mid-slide ends SENSOR_FAULT with the arm held.
-#[test]
-fn a_wrench_dropout_past_the_grace_mid_slide_ends_sensor_fault() {
-    let r = slide_with(
-        "spiral",
-        2,
-        params(),
-        mid_slide(0.5, |p| {
-            p.wrench_gap = Some((p.now, p.now + Duration::from_secs(5)));
-        }),
-    );
-    assert_eq!(r.result.outcome, Outcome::SensorFault.code(), "{}", r.result.message);
-    assert!(r.result.message.contains("Wrench input stale"), "{}", r.result.message);
+fn a_wrench_dropout_mid_slide_stops_the_slide() {
+    let cases = [
+        ("combined", Duration::from_millis(200), Outcome::Succeeded, "1 sensor pauses ridden through"),
+        ("spiral", Duration::from_secs(5), Outcome::SensorFault, "Wrench input stale"),
+    ];
+    for (strategy, gap, outcome, says) in cases {
+        let r = slide_with(strategy, 2, params(), mid_slide(0.5, |p| p.wrench_gap = Some((p.now, p.now + gap))));
+        assert_eq!(r.result.outcome, outcome.code(), "{strategy}: {}", r.result.message);
+        assert!(r.result.message.contains(says), "{strategy}: {}", r.result.message);
+        if outcome == Outcome::Succeeded {
+            assert!(r.in_goal);
+            assert!(r.stops.iter().any(|w| w.contains("paused mid-slide")), "{:?}", r.stops);
+        }
+    }
 }
 
 /// The bench's sliding model (exact contacts, no walls: a probe slid into a higher face
@@ -337,13 +315,13 @@ fn under_a_displacement_error_combined_falls_back_to_the_spiral_and_finds_the_so
             p.send(Input::Goal { goal, id: "scaled".into() });
             let r = p.run_until_result(300.0).unwrap();
             assert_eq!(r.outcome, Outcome::Succeeded.code(), "×{scale} seed {seed}: {}", r.message);
-            // Where the probe truly is: in the socket (the reported point is where the arm
-            // believes it is).
+            // Where the probe truly is: lifted straight up from the drop, over the socket (the
+            // reported point is where the arm believes it is).
             let tcp = Point3::from(p.arm.plant().true_tcp().translation.vector);
-            assert!(p.arm.plant().in_goal(&tcp), "×{scale} seed {seed}: the probe is not in the socket");
+            assert!(p.arm.plant().in_goal(&tcp), "×{scale} seed {seed}: the probe is not over the socket");
             assert!(
-                n.dot(&tcp.coords) < p.arm.plant().truth().hole_center.z + 0.001,
-                "×{scale} seed {seed}: not down in it"
+                n.dot(&tcp.coords) > p.arm.plant().truth().hole_center.z + 0.005,
+                "×{scale} seed {seed}: not lifted"
             );
             gave_up += usize::from(r.message.contains("registration gave up"));
         }
@@ -400,6 +378,30 @@ fn every_controller_profile_slides_on_the_soft_normal_stiffness() {
                 "{controller} {strategy}: {calls} calls for {} touches",
                 r.touches
             );
+        }
+    }
+}
+
+/// The base height not given: the first touch's face and z₀ come from the map (Alg. 2's
+/// candidates), and the sliding searches still end in the socket; with a displacement error
+/// too, combined's registration gives up but keeps its best base height, so the drop into
+/// the socket is still read as the goal.
+#[test]
+fn sliding_with_the_base_height_unknown_ends_in_the_socket() {
+    let m = Map::load(map_path(MAP)).unwrap();
+    for (strategy, scale) in [("spiral", 1.0), ("combined", 1.0), ("combined", 1.2)] {
+        for seed in 1..=4 {
+            let sim = SimOptions { seed, displacement_scale: scale, ..SimOptions::for_map(map_path(MAP)).unwrap() };
+            let (mut goal, z0) = sim_goal(&m, MAP, false).unwrap();
+            goal.strategy = strategy.into();
+            let mut p = Pair::new(&sim, params()).unwrap();
+            p.step();
+            p.send(Input::Goal { goal, id: "unknown".into() });
+            let r = p.run_until_result(300.0).unwrap();
+            assert_eq!(r.outcome, Outcome::Succeeded.code(), "{strategy} ×{scale} seed {seed}: {}", r.message);
+            assert!((r.base_height - z0).abs() < 0.001, "{strategy} seed {seed}: z0 {} against {z0}", r.base_height);
+            let tcp = Point3::from(p.arm.plant().true_tcp().translation.vector);
+            assert!(p.arm.plant().in_goal(&tcp), "{strategy} ×{scale} seed {seed}: not over the socket");
         }
     }
 }

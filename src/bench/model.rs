@@ -95,7 +95,7 @@ impl TouchModel {
         mut rng: Rng,
     ) -> Self {
         let p0 = uniform_point(&map, &mut rng);
-        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
+        Self::at_map_point(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
     }
 
     /// As [`TouchModel::draw`], but the map point under `initial_guess` drawn from a Gaussian
@@ -120,24 +120,14 @@ impl TouchModel {
                 break p;
             }
         };
-        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
+        Self::at_map_point(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
     }
 
     /// The object placed so that the first touch at `initial_guess` lands on map point `p0`
-    /// (m, map frame): the simulated arm's placement, to compare the two on one placement.
+    /// (m, map frame), with its base plane at `base_height_m`; a round map's turned first
+    /// touch that would leave the map's square is redrawn ([`first_touch_on_map`]). The
+    /// simulated arm's placement, too, to compare the two on one placement.
     pub fn at_map_point(
-        map: Arc<Map>,
-        base_from_map: Rotation3<f64>,
-        initial_guess: Point3<f64>,
-        base_height_m: f64,
-        noise: Noise,
-        rng: Rng,
-        p0: Vector2<f64>,
-    ) -> Self {
-        Self::placed(map, base_from_map, initial_guess, base_height_m, noise, rng, p0)
-    }
-
-    fn placed(
         map: Arc<Map>,
         base_from_map: Rotation3<f64>,
         initial_guess: Point3<f64>,

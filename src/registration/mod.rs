@@ -72,6 +72,9 @@ pub struct Search {
     /// While refining the yaw (`yaw_tolerance`): the least variance of the yaw so far (rad²),
     /// and the touches since it last shrank.
     yaw_progress: (f64, u32),
+    /// `combined` whose registration gave up with the base height unknown: the best one it
+    /// had, so that a drop into the goal is still read as one.
+    kept_base_height_m: Option<f64>,
 }
 
 impl Search {
@@ -108,6 +111,7 @@ impl Search {
             fallback: None,
             yaw_searched: false,
             yaw_progress: (f64::INFINITY, 0),
+            kept_base_height_m: None,
         })
     }
 
@@ -192,6 +196,7 @@ impl Search {
         centre: Option<Point3<f64>>,
         message: String,
     ) -> Finish {
+        let message = message + &self.sweep_note();
         let (yaw_rad, yaw_spread_rad) = self.yaw_result();
         let f = Finish {
             outcome,
@@ -210,7 +215,7 @@ impl Search {
 
     /// The lowest and highest base height still possible (equal once known or resolved).
     pub fn base_height_range(&self) -> Option<(f64, f64)> {
-        if let Some(z0) = self.setup.base_height_m {
+        if let Some(z0) = self.setup.base_height_m.or(self.kept_base_height_m) {
             return Some((z0, z0));
         }
         let hyps = self.hyps()?;
@@ -222,7 +227,7 @@ impl Search {
 
     /// The base height: known, resolved, or the best so far.
     pub fn base_height(&self) -> Option<f64> {
-        if let Some(z0) = self.setup.base_height_m {
+        if let Some(z0) = self.setup.base_height_m.or(self.kept_base_height_m) {
             return Some(z0);
         }
         self.hyps().and_then(|h| h.best_base_height())
@@ -306,9 +311,8 @@ impl Search {
                 self.centring_observed(contact);
                 return Ok(());
             }
-            let mut msg =
+            let msg =
                 format!("touched the goal region `{}` after {} touches", self.map.goal_region().name, self.touches);
-            msg += &self.sweep_note();
             self.finish(Outcome::Succeeded, Some(contact), msg);
         } else if self.is_inconsistent() {
             self.finish(
@@ -346,12 +350,9 @@ impl Search {
         // map's turn is searched not at all): a touch fits a face a cell away, the first too.
         let hyps = match hyps {
             // A slide's contacts are measured on the move, up to a cell from where the face
-            // under them changes (the probe trails, a wall pushes it back): `combined` forgives
+            // under them changes (the probe trails, a wall pushes it back): the sweeps forgive
             // a cell too.
-            Some(mut all)
-                if (informed && self.setup.yaw_uncertainty_rad > 0.0)
-                    || self.params.strategy == StrategyKind::Combined =>
-            {
+            Some(mut all) if (informed && self.setup.yaw_uncertainty_rad > 0.0) || self.params.strategy.slides() => {
                 for h in &mut all.list {
                     h.near = true;
                     h.cells = map.near_regions()[h.region0].clone().with_fill(false).indexed();
@@ -386,7 +387,7 @@ impl Search {
             Mode::Sweep { hyps: h, sweep } => {
                 *h = hyps;
                 sweep.observed((0, 0), false);
-                sweep.updated_at((0, 0));
+                sweep.started_at((0, 0));
             }
             Mode::Probabilistic { hyps: h, belief } => {
                 *h = hyps;
@@ -446,13 +447,17 @@ impl Search {
             Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {
                 h.observe(&map, delta, z);
             }
-            Mode::Sweep { sweep, hyps } => sweep::update(sweep, hyps, &map, delta, z, slid),
+            Mode::Sweep { sweep, hyps } => {
+                if let Some(z0) = sweep::update(sweep, hyps, &map, delta, z, slid) {
+                    self.kept_base_height_m = Some(z0);
+                }
+            }
             _ => {}
         }
     }
 
     fn reads_goal(&self, z: f64) -> bool {
-        match (&self.mode, self.setup.base_height_m) {
+        match (&self.mode, self.setup.base_height_m.or(self.kept_base_height_m)) {
             (_, Some(z0)) => self.map.classify_height(z - z0) == Some(self.map.goal),
             (Mode::Probabilistic { belief: Some(_), hyps }, None) => hyps
                 .as_ref()

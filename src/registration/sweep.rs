@@ -127,6 +127,11 @@ impl Sweep {
         }
     }
 
+    /// The first touch's cell: the spacing of updates counts from there (not an update).
+    pub fn started_at(&mut self, at: Cell) {
+        self.last_update = Some(at);
+    }
+
     /// Updates made before the registration gave up, if it did.
     pub fn gave_up_after(&self) -> Option<u32> {
         self.gave_up_after
@@ -146,18 +151,32 @@ impl Sweep {
 /// A slide's contact read by the sweep (`delta` measured): an update every δ_min (Eq. 12),
 /// and `combined` gives its registration up when it eliminates every hypothesis (a
 /// displacement or map error, which exact elimination cannot carry): the spiral goes on.
-pub(super) fn update(sweep: &mut Sweep, hyps: &mut Option<Hypotheses>, map: &Map, delta: Cell, z: f64, slid: bool) {
+/// Returns the base height to keep when it gave up (the best the hypotheses had).
+pub(super) fn update(
+    sweep: &mut Sweep,
+    hyps: &mut Option<Hypotheses>,
+    map: &Map,
+    delta: Cell,
+    z: f64,
+    slid: bool,
+) -> Option<f64> {
+    let mut kept = None;
     if let Some(h) = hyps {
+        let best = h.best_base_height();
         if sweep.should_update(delta, slid) || !h.is_resolved() {
             h.observe(map, delta, z);
             sweep.updated_at(delta);
         }
-        if h.is_empty() && sweep.registers() {
+        // Every hypothesis eliminated (`combined`'s registration, or the plain spiral's
+        // reading of an unknown base height): the spiral goes on with the best base height.
+        if h.is_empty() {
             sweep.give_up_registration();
             *hyps = None;
+            kept = best;
         }
     }
     sweep.observed(delta, slid);
+    kept
 }
 
 impl Search {

@@ -40,10 +40,6 @@ impl Session {
             SlideStop::Lateral { peak_n, limit_n, at } => {
                 self.lateral_stops += 1;
                 self.lateral_peak_n = self.lateral_peak_n.max(peak_n);
-                if let Some(from) = self.on_surface {
-                    let d = at - from;
-                    self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
-                }
                 format!(
                     "lateral force {peak_n:.2} N above slide_lateral_limit {limit_n:.2} N at [{:.4}, {:.4}, {:.4}]: a \
                      wall met sideways; lifted, touching down at the next point",
@@ -59,6 +55,12 @@ impl Session {
             }
         };
         events.push(SessionEvent::SlideStopped { why });
+        // The lift went straight up along n: in the plane the probe left the surface where it
+        // is now.
+        if let Some(from) = self.on_surface {
+            let d = self.last_pose.position - from;
+            self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
+        }
         self.on_surface = None;
         self.observed(Observation::Lifted, None, 0.0, now_s, events);
     }
@@ -78,11 +80,12 @@ impl Session {
         s
     }
 
-    /// Ends the goal with `r`. A sliding search that ends on the surface anywhere but in the
-    /// hole lifts the probe to the safe height first; the result follows the lift.
+    /// Ends the goal with `r`. A sliding search that ends on the surface (in the hole or
+    /// short of it) lifts the probe to the safe height first, as a touch retracts: nothing is
+    /// left pressing on the object once the goal is over. The result follows the lift.
     pub(super) fn end(&mut self, mut r: GoalResult, now_s: f64, events: &mut Vec<SessionEvent>) {
         let pressing = self.touch.phase() == crate::touch::PhaseKind::Pressing;
-        if r.outcome != GoalOutcome::Succeeded && pressing && self.lifting.is_none() {
+        if pressing && self.lifting.is_none() {
             if let Ok(out) = self.touch.cancel(now_s) {
                 r.message += "; the probe was lifted to the safe height";
                 self.lifting = Some(r);

@@ -129,6 +129,12 @@ impl Phase {
         !matches!(self, Phase::Idle | Phase::Done { .. } | Phase::Tripped { .. } | Phase::Pressing { .. })
     }
 
+    /// Whether the guards watch the inputs: while busy, and while pressing on the surface
+    /// (waiting for the next slide, or for a new touch that lifts it).
+    fn guarded(&self) -> bool {
+        self.busy() || matches!(self, Phase::Pressing { .. })
+    }
+
     /// The equilibrium to command at `now_s`, and how stiff.
     fn equilibrium(&self, now_s: f64) -> Option<(Pose, Compliance)> {
         match self {
@@ -246,7 +252,8 @@ impl TouchMachine {
         self.phase.kind()
     }
 
-    /// Whether a touch is running (neither idle, done nor tripped).
+    /// Whether a touch is running (neither idle, done, tripped nor pressing on the surface
+    /// waiting for a slide; the guards still watch the inputs while pressing).
     pub fn is_busy(&self) -> bool {
         self.phase.busy()
     }
@@ -337,7 +344,7 @@ impl TouchMachine {
             return out;
         }
         self.wrench = Some(sample);
-        let Some(a) = self.active.filter(|_| self.phase.busy()) else { return out };
+        let Some(a) = self.active.filter(|_| self.phase.guarded()) else { return out };
         let force = (sample.force - a.bias) * self.params.force_sign;
         self.normal_force_n = force.dot(&a.req.normal);
         self.lateral_force_n = (force - a.req.normal.into_inner() * self.normal_force_n).norm();
@@ -400,7 +407,7 @@ impl TouchMachine {
     /// Advances the profiles, checks the timeouts, and returns the equilibrium for `now_s`.
     pub fn tick(&mut self, now_s: f64) -> Output {
         let mut out = Output::default();
-        if self.phase.busy() {
+        if self.phase.guarded() {
             if !now_s.is_finite() {
                 self.trip(Trip::Invalid { what: Signal::Clock }, now_s, &mut out);
                 return out;
@@ -536,6 +543,7 @@ impl TouchMachine {
             sample,
             normal_force_n: self.normal_force_n,
             lateral_force_n: self.lateral_force_n,
+            slid: false,
             detected_s: now_s,
             stop_emitted_s: now_s,
         };
@@ -572,11 +580,17 @@ impl TouchMachine {
         // A broken clock is not a fault that clears: it trips at once (a pause needs time).
         let clears = matches!(trip, Trip::Stale { .. } | Trip::Invalid { what: Signal::Wrench | Signal::Pose });
         if clears && now_s.is_finite() {
+            // After a slide began, a fault on the surface ends the slide (the probe lifts, the
+            // search touches down again); a retract keeps its own result (a cancel, a lift).
             let sliding = self.active.is_some_and(|a| a.sliding);
+            let slide_paused = Resume::Retract(TouchResult::SlideStopped(SlideStop::SensorPause));
             let resume = match self.phase {
-                _ if sliding => Resume::Retract(TouchResult::SlideStopped(SlideStop::SensorPause)),
-                Phase::Release { contact, measured: true, .. } => Resume::Retract(TouchResult::Contact(contact)),
                 Phase::Retract { then, .. } => Resume::Retract(then),
+                Phase::Stiffen { next: AfterStiffen::Retract(then), .. } if sliding => Resume::Retract(then),
+                Phase::Pressing { contact, .. } if !sliding => Resume::Retract(TouchResult::Contact(contact)),
+                Phase::Slide { .. } | Phase::Pressing { .. } => slide_paused,
+                Phase::Descend { .. } | Phase::Release { .. } if sliding => slide_paused,
+                Phase::Release { contact, measured: true, .. } => Resume::Retract(TouchResult::Contact(contact)),
                 _ => Resume::Restart,
             };
             self.pause_or_trip(trip, hold, resume, now_s, out);

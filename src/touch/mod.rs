@@ -106,6 +106,8 @@ pub struct Contact {
     /// The tared force across n then: a slide's contact pushed against a wall has the face at
     /// the wall's foot under it, not the one the wall's cell has.
     pub lateral_force_n: f64,
+    /// Taken where a slide ended or rose onto a face, not at a descent's crossing.
+    pub slid: bool,
     /// `now` of the `on_wrench` call that received the crossing sample.
     pub detected_s: f64,
     /// `now` when the stop setpoint was returned; equal to `detected_s` by construction.

@@ -2,7 +2,25 @@
 //! `mod common;`, and not as a test of its own). Not every such file uses every helper.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// The source tree.
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A bundled map's file.
+pub fn map_path(name: &str) -> PathBuf {
+    root().join("maps").join(format!("{name}.yaml"))
+}
+
+/// The node's default parameters, the maps read from the source tree.
+pub fn params() -> touch_locator::params::NodeParams {
+    touch_locator::params::NodeParams {
+        maps_dir: root().join("maps").display().to_string(),
+        ..touch_locator::params::NodeParams::default()
+    }
+}
 
 /// What [`recording_pair`] gives: the pair, the sim's goal, its base height, the map and
 /// the parameters.

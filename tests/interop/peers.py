@@ -259,6 +259,16 @@ def peer_once_up(domain_id, node_proc, timeout_s=30.0):
     return Peer(domain_id)
 
 
+def start_sim_and_node(binary, start_process, domain_id, map_name, seed, sim_extra=(), node_params=()):
+    """The sim (its default base height for `map_name`, seed `seed`) and the node on
+    `domain_id`, started with `start_process`; returns a Peer made once the node is ready."""
+    env = {"ROS_DOMAIN_ID": str(domain_id)}
+    z0, _ = demo_goal_numbers(map_name)
+    start_process(sim_args(binary, seed, z0, map_name, sim_extra), env=env)
+    node = start_process(node_args(binary, params=node_params), env=env)
+    return peer_once_up(domain_id, node)
+
+
 def _made_ready(peer, make, what, attempts, each_s):
     """A client made by `make()` whose server is ready. A client made while discovery is still
     settling can miss its server for good (Fast DDS: eProsima/Fast-DDS#2314; seen here as the

@@ -35,12 +35,10 @@ def centred(touch_locator_bin, start_module_process, module_ros_domain):
     from tf2_msgs.msg import TFMessage
     from touch_locator_msgs.msg import Touch
 
-    env = {"ROS_DOMAIN_ID": str(module_ros_domain)}
-    z0, _ = peers.demo_goal_numbers()
-    start_module_process(peers.sim_args(touch_locator_bin, SEED, z0), env=env)
-    node_args = peers.node_args(touch_locator_bin, params=(f"hole_tolerance:={TOLERANCE_M}",))
-    node = start_module_process(node_args, env=env)
-    peer = peers.peer_once_up(module_ros_domain, node)
+    params = (f"hole_tolerance:={TOLERANCE_M}",)
+    peer = peers.start_sim_and_node(
+        touch_locator_bin, start_module_process, module_ros_domain, "audio_socket", SEED, node_params=params
+    )
     run = CentredRun()
     try:
         run.touches = peers.subscribe(peer, Touch, "/touch_locator/touches")

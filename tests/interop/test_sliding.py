@@ -6,6 +6,7 @@ feedback is in phase `spiral` with the path slid so far, and combined slides les
 spiral (tests/e2e.rs t24 and tests/slide.rs measure the same over 20 placements).
 """
 
+import re
 from dataclasses import dataclass, field
 
 import pytest
@@ -27,11 +28,7 @@ class SlideRun:
 def slide_run(touch_locator_bin, start_module_process, module_ros_domain):
     from geometry_msgs.msg import PointStamped
 
-    env = {"ROS_DOMAIN_ID": str(module_ros_domain)}
-    z0, _ = peers.demo_goal_numbers(MAP)
-    start_module_process(peers.sim_args(touch_locator_bin, SEED, z0, MAP), env=env)
-    node = start_module_process(peers.node_args(touch_locator_bin), env=env)
-    peer = peers.peer_once_up(module_ros_domain, node)
+    peer = peers.start_sim_and_node(touch_locator_bin, start_module_process, module_ros_domain, MAP, SEED)
     run = SlideRun()
     try:
         run.true_hole = peers.latched(peer, PointStamped, "/touch_locator_sim/true_hole")
@@ -57,7 +54,10 @@ def test_the_sliding_search_ends_in_the_true_socket(slide_run, strategy):
     hole = slide_run.true_hole[-1].point
     # The socket's goal region: plug centres within 2 mm of the socket's centre.
     assert peers.plane_distance(r.hole_position, hole) < 0.0021, r.hole_position
-    assert "slid" in r.message, r.message
+    # The message tells the path slid, as the feedback counted it, and the lift at the end.
+    slid_mm = float(re.search(r"slid ([0-9.]+) mm", r.message).group(1))
+    assert abs(slid_mm - slide_run.feedback[strategy][-1].path_length * 1e3) < 0.11, r.message
+    assert "lifted to the safe height" in r.message, r.message
 
 
 @pytest.mark.parametrize("strategy", ["spiral", "combined"])

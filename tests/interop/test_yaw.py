@@ -33,12 +33,8 @@ class YawRun:
 def yaw_run(touch_locator_bin, start_module_process, module_ros_domain):
     from geometry_msgs.msg import PointStamped
 
-    env = {"ROS_DOMAIN_ID": str(module_ros_domain)}
-    z0, _ = peers.demo_goal_numbers(MAP)
     extra = ("--yaw-error", repr(TRUE_YAW))
-    start_module_process(peers.sim_args(touch_locator_bin, SEED, z0, MAP, extra), env=env)
-    node = start_module_process(peers.node_args(touch_locator_bin), env=env)
-    peer = peers.peer_once_up(module_ros_domain, node)
+    peer = peers.start_sim_and_node(touch_locator_bin, start_module_process, module_ros_domain, MAP, SEED, extra)
     run = YawRun()
     try:
         run.true_hole = peers.latched(peer, PointStamped, "/touch_locator_sim/true_hole")

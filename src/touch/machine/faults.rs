@@ -94,7 +94,7 @@ impl TouchMachine {
     pub(super) fn reject(&mut self, what: Signal, now_s: f64, out: &mut Output) {
         if matches!(self.phase, Phase::Paused { .. }) {
             debug!(?what, "non-finite sample dropped while paused");
-        } else if self.phase.busy() {
+        } else if self.phase.guarded() {
             self.trip(Trip::Invalid { what }, now_s, out);
         } else {
             debug!(?what, "non-finite sample dropped while idle");

@@ -34,13 +34,13 @@ impl TouchMachine {
             return Err(TouchError::InvalidRequest("slide target and face tolerance must be finite, > 0".into()));
         }
         let Some(a) = self.active.as_mut() else { return Err(TouchError::NotPressing(PhaseKind::Idle)) };
-        a.sliding = true;
         let n = a.req.normal;
         let to = Pose { position: at_height(&req.to, &n, height(&hold.position, &n)), ..hold };
         if !self.params.workspace.contains(&to.position) {
             let p = to.position;
             return Err(TouchError::OutsideWorkspace([p.x, p.y, p.z]));
         }
+        a.sliding = true;
         let seg = self.segment(hold, to, now_s, self.params.slide_speed_mps);
         let mut out = Output::default();
         let next =
@@ -72,6 +72,7 @@ impl TouchMachine {
             sample,
             normal_force_n: self.normal_force_n,
             lateral_force_n: self.lateral_force_n,
+            slid: true,
             detected_s: now_s,
             stop_emitted_s: now_s,
         }
@@ -104,8 +105,10 @@ impl TouchMachine {
         if seg.finished(now_s) {
             // A probe caught between faces (falling off an edge, pushed up a step) is not a
             // reading of either: hold the end until it rests on the face again (within half
-            // the tolerance, pressing within the band) or leaves it, for up to
-            // arrival_timeout, then descend onto what is below.
+            // the tolerance, pressing within the band) or leaves it. Out of the band that
+            // ends in the band's lift (slide_band_timeout); in the band but off the face by
+            // half the tolerance or more, it descends onto what is below after
+            // arrival_timeout.
             let thr = self.params.force_threshold_n;
             let pressing = (SLIDE_BAND.0 * thr..=SLIDE_BAND.1 * thr).contains(&self.normal_force_n);
             if (tcp_m - face_m).abs() <= 0.5 * tolerance_m && pressing {

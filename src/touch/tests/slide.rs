@@ -264,3 +264,43 @@ fn a_slide_starts_only_on_the_surface_and_with_a_sane_request() {
     k.run_idle();
     assert_eq!(k.m.slide(req, k.now_s), Err(TouchError::NotPressing(PhaseKind::Done)));
 }
+
+#[test]
+fn a_fault_during_the_retract_of_a_cancel_after_a_slide_still_ends_canceled() {
+    let mut s = Surface::pressing();
+    s.slide_to(0.004);
+    for _ in 0..50 {
+        s.step();
+    }
+    let out = s.m.cancel(s.now_s).expect("cancel mid-slide");
+    s.record(out);
+    s.run_until(PhaseKind::Retract);
+    s.step();
+    s.nan_wrench = true;
+    s.step();
+    assert_eq!(s.m.phase(), PhaseKind::Paused);
+    s.nan_wrench = false;
+    s.run_idle();
+    assert_eq!(s.results().last(), Some(&TouchResult::Canceled), "{:?}", s.results());
+}
+
+#[test]
+fn the_guards_watch_a_probe_pressing_on_the_surface() {
+    // The force limit: backed off, tripped.
+    let mut s = Surface::pressing();
+    s.eq.z -= 0.01;
+    s.k[2] = 2000.0;
+    let out = s.m.on_wrench(s.wrench(), s.now_s);
+    s.record(out);
+    assert!(matches!(s.trips()[..], [Trip::Force { .. }]), "{:?}", s.trips());
+    // A NaN sample before the first slide: the touch's contact stands, the probe lifts.
+    let mut s = Surface::pressing();
+    s.nan_wrench = true;
+    s.step();
+    assert_eq!(s.m.phase(), PhaseKind::Paused);
+    s.nan_wrench = false;
+    s.run_idle();
+    let [TouchResult::Contact(_), TouchResult::Contact(c)] = s.results()[..] else { panic!("{:?}", s.results()) };
+    assert!((c.height_m - FLOOR_Z).abs() < 1e-9);
+    assert!((s.tcp.z - request().safe_height_m).abs() < 1e-6);
+}
