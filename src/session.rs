@@ -465,9 +465,8 @@ impl Session {
             return;
         }
         // The path in the plane from where the probe last was on the surface.
-        if let (true, Some(from), Some(to)) = (slid, self.on_surface, contact) {
-            let d = to - from;
-            self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
+        if let (true, Some(to)) = (slid, contact) {
+            self.slid_to(to);
         }
         self.on_surface = contact.filter(|_| self.search.params().strategy.slides());
         let progress = self.search.progress();

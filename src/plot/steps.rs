@@ -41,12 +41,6 @@ pub struct Step {
     pub record: Option<usize>,
 }
 
-/// Offset (cells) of a robot-frame point from the initial guess, in the map plane.
-fn offset_of(map: &Map, setup: &crate::registration::Setup, p: &nalgebra::Point3<f64>) -> Cell {
-    let v = setup.base_from_map.inverse() * (p - setup.initial_guess) / map.resolution_m;
-    (v.x.round() as i32, v.y.round() as i32)
-}
-
 /// Runs bench trial `trial` of `scenario` and records every touch.
 pub fn record_trial(
     map: &Arc<Map>,
@@ -69,7 +63,7 @@ pub fn record_trial(
             contacts.push(map.cell_of(model.map_point(&c).xy()));
         }
         search.observe(obs).map_err(|e| anyhow::anyhow!("{e}"))?;
-        let delta = offset_of(map, search.setup(), &target);
+        let delta = search.offset_of(&target);
         let (panel, pe) = if let Some(b) = search.belief() {
             let (origin, w, h) = b.window();
             let p = (0..h)

@@ -34,6 +34,14 @@ impl Session {
         }
     }
 
+    /// Adds the way in the plane from where the probe last was on the surface to `to`.
+    pub(super) fn slid_to(&mut self, to: Point3<f64>) {
+        if let Some(from) = self.on_surface {
+            let d = to - from;
+            self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
+        }
+    }
+
     /// A slide its guard stopped: the probe is at the safe height; the search goes on.
     pub(super) fn slide_stopped(&mut self, stop: SlideStop, now_s: f64, events: &mut Vec<SessionEvent>) {
         let why = match stop {
@@ -57,10 +65,7 @@ impl Session {
         events.push(SessionEvent::SlideStopped { why });
         // The lift went straight up along n: in the plane the probe left the surface where it
         // is now.
-        if let Some(from) = self.on_surface {
-            let d = self.last_pose.position - from;
-            self.path_m += (d - self.normal.into_inner() * self.normal.dot(&d)).norm();
-        }
+        self.slid_to(self.last_pose.position);
         self.on_surface = None;
         self.observed(Observation::Lifted, None, 0.0, now_s, events);
     }
