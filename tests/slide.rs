@@ -298,35 +298,52 @@ fn sliding_with_joint_states_at_30_hz_still_ends_in_the_socket() {
 
 /// The arm moves 0.85× or 1.2× every commanded displacement (a calibration error; the joint
 /// states report the commanded position). Exact elimination cannot carry that: `combined`'s
-/// registration gives up when no hypothesis is left and the spiral goes on, so every search
-/// still ends in the true socket, as the spiral's do.
+/// exact hypotheses are eliminated and its probabilistic update (Eqs. 9–10) goes on alone,
+/// so every search still ends in the true socket, none falls back to the plain spiral, and
+/// combined slides less than the spiral under the same error on the same placements.
 #[test]
-fn under_a_displacement_error_combined_falls_back_to_the_spiral_and_finds_the_socket() {
+fn under_a_displacement_error_combined_goes_on_with_the_probabilistic_update() {
     let m = Map::load(map_path(MAP)).unwrap();
     let n = base_from_map(&m) * Vector3::z();
     for scale in [0.85, 1.2] {
-        let mut gave_up = 0;
+        let (mut alone, mut path) = (0, [0.0f64; 2]);
         for seed in 1..=10 {
-            let sim = SimOptions { seed, displacement_scale: scale, ..SimOptions::for_map(map_path(MAP)).unwrap() };
-            let (mut goal, _) = sim_goal(&m, MAP, true).unwrap();
-            goal.strategy = "combined".into();
-            let mut p = Pair::new(&sim, params()).unwrap();
-            p.step();
-            p.send(Input::Goal { goal, id: "scaled".into() });
-            let r = p.run_until_result(300.0).unwrap();
-            assert_eq!(r.outcome, Outcome::Succeeded.code(), "×{scale} seed {seed}: {}", r.message);
-            // Where the probe truly is: lifted straight up from the drop, over the socket (the
-            // reported point is where the arm believes it is).
-            let tcp = Point3::from(p.arm.plant().true_tcp().translation.vector);
-            assert!(p.arm.plant().in_goal(&tcp), "×{scale} seed {seed}: the probe is not over the socket");
-            assert!(
-                n.dot(&tcp.coords) > p.arm.plant().truth().hole_center.z + 0.005,
-                "×{scale} seed {seed}: not lifted"
-            );
-            gave_up += usize::from(r.message.contains("registration gave up"));
+            for (i, strategy) in ["combined", "spiral"].into_iter().enumerate() {
+                let sim = SimOptions { seed, displacement_scale: scale, ..SimOptions::for_map(map_path(MAP)).unwrap() };
+                let (mut goal, _) = sim_goal(&m, MAP, true).unwrap();
+                goal.strategy = strategy.into();
+                let mut p = Pair::new(&sim, params()).unwrap();
+                p.step();
+                p.send(Input::Goal { goal, id: "scaled".into() });
+                let r = p.run_until_result(300.0).unwrap();
+                let what = format!("{strategy} ×{scale} seed {seed}");
+                assert_eq!(r.outcome, Outcome::Succeeded.code(), "{what}: {}", r.message);
+                // Where the probe truly is: lifted straight up from the drop, over the socket
+                // (the reported point is where the arm believes it is).
+                let tcp = Point3::from(p.arm.plant().true_tcp().translation.vector);
+                assert!(p.arm.plant().in_goal(&tcp), "{what}: the probe is not over the socket");
+                assert!(n.dot(&tcp.coords) > p.arm.plant().truth().hole_center.z + 0.005, "{what}: not lifted");
+                assert!(!r.message.contains("registration gave up"), "{what}: {}", r.message);
+                alone += usize::from(r.message.contains("the probabilistic one (Eqs. 9-10) went on"));
+                let slid = p.outputs.iter().rev().find_map(|(_, o)| match o {
+                    Output::Feedback(f) => Some(f.path_length),
+                    _ => None,
+                });
+                path[i] += slid.unwrap_or(0.0) / 10.0;
+            }
         }
-        println!("×{scale}: registration gave up in {gave_up} of 10");
-        assert!(gave_up > 0, "×{scale}: the error no longer breaks the exact registration: the test shows nothing");
+        println!(
+            "×{scale}: the belief went on alone in {alone} of 10; combined {:.1} mm, spiral {:.1} mm",
+            path[0] * 1e3,
+            path[1] * 1e3
+        );
+        assert!(alone > 0, "×{scale}: the error no longer breaks the exact registration: the test shows nothing");
+        assert!(
+            path[0] < 0.5 * path[1],
+            "×{scale}: combined slid {:.1} mm, spiral {:.1} mm",
+            path[0] * 1e3,
+            path[1] * 1e3
+        );
     }
 }
 

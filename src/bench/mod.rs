@@ -89,6 +89,22 @@ fn noisy_scenario(name: &'static str, about: &'static str, noise: Noise) -> Scen
 
 use StrategyKind::*;
 
+/// spiral vs combined on the connector board, known height.
+fn sliding_scenario(name: &'static str, about: &'static str, noise: Noise, delta_r_factor: f64) -> Scenario {
+    Scenario {
+        name,
+        about,
+        maps: &["taskboard_connector"],
+        strategies: &[Spiral, Combined],
+        known_height: true,
+        noise,
+        delta_r_factor,
+        placement_sigma_m: 0.0,
+        use_prior: false,
+        yaw_uncertainty_rad: 0.0,
+    }
+}
+
 /// The scenarios of the paper's Table 1 (and ours beside them).
 pub fn scenarios() -> Vec<Scenario> {
     let all_maps: &'static [&'static str] = &["audio_socket", "taskboard_probe", "taskboard_connector"];
@@ -141,30 +157,26 @@ pub fn scenarios() -> Vec<Scenario> {
         yaw_scenario("yaw_5_unknown", "object turned within +-5 deg, the search told 0", 5.0, false),
         yaw_scenario("yaw_20", "object turned within +-20 deg, the search told +-20 deg", 20.0, true),
         turned_scenario("yaw_20_still", "object not turned, the search told +-20 deg (what telling costs)", 0.0, 20.0),
-        Scenario {
-            name: "sliding",
-            about: "spiral vs combined, sliding in contact",
-            maps: &["taskboard_connector"],
-            strategies: &[Spiral, Combined],
-            known_height: true,
-            noise: Noise::NONE,
-            delta_r_factor: 1.0,
-            placement_sigma_m: 0.0,
-            use_prior: false,
-            yaw_uncertainty_rad: 0.0,
-        },
-        Scenario {
-            name: "sliding_coarse",
-            about: "spiral's δr set 2x too coarse",
-            maps: &["taskboard_connector"],
-            strategies: &[Spiral, Combined],
-            known_height: true,
-            noise: Noise::NONE,
-            delta_r_factor: 2.0,
-            placement_sigma_m: 0.0,
-            use_prior: false,
-            yaw_uncertainty_rad: 0.0,
-        },
+        sliding_scenario("sliding", "spiral vs combined, sliding in contact", Noise::NONE, 1.0),
+        sliding_scenario("sliding_coarse", "spiral's δr set 2x too coarse", Noise::NONE, 2.0),
+        sliding_scenario(
+            "sliding_noisy",
+            "sliding, the robot moves 1.2x the commanded displacement (and reads where it believes it is)",
+            Noise { displacement_scale: 1.2, ..Noise::NONE },
+            1.0,
+        ),
+        sliding_scenario(
+            "sliding_085",
+            "sliding, the robot moves 0.85x the commanded displacement",
+            Noise { displacement_scale: 0.85, ..Noise::NONE },
+            1.0,
+        ),
+        sliding_scenario(
+            "sliding_scale",
+            "sliding, the object 1.05x its map in the plane",
+            Noise { map_scale: 1.05, ..Noise::NONE },
+            1.0,
+        ),
         prior_scenario("prior_2mm", "placement ~ N(guess, 2 mm), prior used", 0.002, true),
         prior_scenario("prior_2mm_unused", "placement ~ N(guess, 2 mm), prior not used", 0.002, false),
         prior_scenario("prior_5mm", "placement ~ N(guess, 5 mm), prior used", 0.005, true),

@@ -191,6 +191,14 @@ impl TouchModel {
         p
     }
 
+    /// Where the arm believes it is at `p`: the displacement error undone in the plane.
+    fn believed(&self, p: Point3<f64>) -> Point3<f64> {
+        let n = self.normal();
+        let d = p - self.initial_guess;
+        let along = n * n.dot(&d);
+        self.initial_guess + along + (d - along) / self.noise.displacement_scale
+    }
+
     /// The surface point under `p`, and its region.
     fn surface_below(&self, p: &Point3<f64>) -> (Point3<f64>, RegionId) {
         let m = self.map_point(p);
@@ -234,7 +242,10 @@ impl TouchModel {
                 self.slide_m += len * i as f64 / steps as f64;
                 self.at = contact;
                 self.last_region = Some(region);
+                // The arm reads where it believes it is: a displacement error is invisible
+                // to it, as on the simulated arm (the search reads a slide where measured).
                 let measured = self.measured(contact);
+                let measured = self.believed(measured);
                 self.contacts.push((measured, region));
                 return Observation::Contact(measured);
             }

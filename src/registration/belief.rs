@@ -590,6 +590,35 @@ impl Belief {
         self.p.iter().filter(|&&v| v > floor && v > 0.0).count() * s * s
     }
 
+    /// The area of S_s for a belief: the fewest map cells that hold `mass` (0–1) of the
+    /// probability, the most probable first (a belief cell counts for its `scale²` map
+    /// cells). Eq. 9's union itself never shrinks below the spread of the last move, so
+    /// `combined` compares this credible region with the goal region (Sec. 4.3).
+    pub fn credible_cells(&self, mass: f64) -> usize {
+        let mut v: Vec<f32> = self.p.iter().copied().filter(|&x| x > 0.0).collect();
+        let total: f64 = v.iter().map(|&x| x as f64).sum();
+        if total <= 0.0 {
+            return 0;
+        }
+        v.sort_unstable_by(|a, b| b.total_cmp(a));
+        let want = mass.clamp(0.0, 1.0) * total;
+        let (mut acc, mut n) = (0.0f64, 0usize);
+        for x in v {
+            if acc >= want {
+                break;
+            }
+            acc += x as f64;
+            n += 1;
+        }
+        let s = self.scale as usize;
+        n * s * s
+    }
+
+    /// The probability that the probe is in `cells` moved by `shift` (map cells).
+    pub fn mass_in(&self, cells: &CellSet, shift: Cell) -> f64 {
+        cells.iter().map(|c| self.prob((c.0 + shift.0, c.1 + shift.1)) as f64).sum()
+    }
+
     /// Probability of the probe being in map cell `c` (a belief cell's mass shared evenly
     /// among its map cells).
     pub fn prob(&self, c: Cell) -> f32 {

@@ -5,24 +5,15 @@ use super::*;
 
 pub(super) enum Mode {
     /// paper, informed: exact elimination.
-    Discrete {
-        hyps: Option<Hypotheses>,
-    },
+    Discrete { hyps: Option<Hypotheses> },
     /// Alg. 2 (when needed), then the belief.
-    Probabilistic {
-        hyps: Option<Hypotheses>,
-        belief: Option<Belief>,
-    },
+    Probabilistic { hyps: Option<Hypotheses>, belief: Option<Belief> },
     /// Shuffled grid offsets; `hyps` only to tell the base height, when unknown.
-    Random {
-        order: Vec<Cell>,
-        next: usize,
-        hyps: Option<Hypotheses>,
-    },
-    Sweep {
-        sweep: sweep::Sweep,
-        hyps: Option<Hypotheses>,
-    },
+    Random { order: Vec<Cell>, next: usize, hyps: Option<Hypotheses> },
+    /// spiral, combined: `hyps` tell the base height, and are `combined`'s exact registration
+    /// while they explain every contact; `combined`'s belief (Eqs. 9–10 along the path) runs
+    /// beside them from one base height on, and alone after them ([`sweep`]).
+    Sweep { sweep: sweep::Sweep, hyps: Option<Hypotheses>, belief: Option<Belief> },
 }
 
 pub(super) enum Next {
@@ -84,9 +75,9 @@ pub(super) fn choose(
             }
             Next::Stop(Outcome::NotFound, "every grid point of the search area was touched")
         }
-        Mode::Sweep { sweep, hyps } => {
-            let jump = sweep.wants_jump(hyps.as_ref(), map);
-            match sweep.next(jump, hyps.as_ref(), map, rng) {
+        Mode::Sweep { sweep, hyps, belief } => {
+            let jump = sweep.jump_target(hyps.as_ref(), belief.as_ref(), at, map);
+            match sweep.next(jump, rng) {
                 sweep::Step::Slide(d) => Next::Slide(d),
                 sweep::Step::Touch(d) => Next::Touch(d, Phase::Moving),
                 sweep::Step::GiveUp(why) => Next::Stop(Outcome::NotFound, why),

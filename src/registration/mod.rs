@@ -89,6 +89,7 @@ impl Search {
             StrategyKind::Spiral | StrategyKind::Combined => Mode::Sweep {
                 sweep: sweep::Sweep::new(params.spiral, map.resolution_m, params.strategy == StrategyKind::Combined),
                 hyps: None,
+                belief: None,
             },
         };
         Ok(Search {
@@ -384,10 +385,13 @@ impl Search {
                 }
             }
             Mode::Random { hyps: h, .. } => *h = hyps,
-            Mode::Sweep { hyps: h, sweep } => {
+            Mode::Sweep { hyps: h, sweep, belief } => {
                 *h = hyps;
                 sweep.observed((0, 0), false);
                 sweep.started_at((0, 0));
+                if sweep.registers() {
+                    sweep::promote(sweep, h, belief, (0, 0), &self.params.sweep_spread(&map, self.setup.base_height_m));
+                }
             }
             Mode::Probabilistic { hyps: h, belief } => {
                 *h = hyps;
@@ -447,8 +451,9 @@ impl Search {
             Mode::Random { hyps: Some(h), .. } if !h.is_resolved() => {
                 h.observe(&map, delta, z);
             }
-            Mode::Sweep { sweep, hyps } => {
-                if let Some(z0) = sweep::update(sweep, hyps, &map, delta, z, slid) {
+            Mode::Sweep { sweep, hyps, belief } => {
+                let spread = params.sweep_spread(&map, self.setup.base_height_m);
+                if let Some(z0) = sweep::update(sweep, hyps, belief, &map, (delta, z, slid), &spread) {
                     self.kept_base_height_m = Some(z0);
                 }
             }
@@ -471,7 +476,9 @@ impl Search {
         match &self.mode {
             Mode::Discrete { hyps } => hyps.as_ref().is_none_or(|h| h.is_empty()),
             Mode::Probabilistic { hyps, belief } => belief.is_none() && hyps.as_ref().is_none_or(|h| h.is_empty()),
-            Mode::Sweep { sweep, hyps } => sweep.registers() && hyps.as_ref().is_none_or(|h| h.is_empty()),
+            Mode::Sweep { sweep, hyps, belief } => {
+                sweep.registers() && belief.is_none() && hyps.as_ref().is_none_or(|h| h.is_empty())
+            }
             Mode::Random { .. } => false,
         }
     }
@@ -532,6 +539,7 @@ impl Search {
     pub fn candidate_cells(&self) -> usize {
         match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => b.support_cells(),
+            Mode::Sweep { sweep, hyps: None, belief: Some(_) } => sweep.credible_cells().unwrap_or(0),
             _ if self.yaw_searched => self.hyps().map_or(0, yaw::union_count),
             _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
         }
@@ -542,10 +550,11 @@ impl Search {
         self.hyps()
     }
 
-    /// The belief, in probabilistic mode.
+    /// The belief, in probabilistic mode and `combined`'s once it goes on alone (while the
+    /// exact hypotheses explain every contact, they are S_s).
     pub fn belief(&self) -> Option<&Belief> {
         match &self.mode {
-            Mode::Probabilistic { belief, .. } => belief.as_ref(),
+            Mode::Probabilistic { belief, .. } | Mode::Sweep { belief, hyps: None, .. } => belief.as_ref(),
             _ => None,
         }
     }
@@ -555,7 +564,7 @@ impl Search {
     /// estimate moved back by the probe's offset in `probabilistic`.
     fn believed_first(&self) -> Option<(Cell, Option<&Hypothesis>)> {
         match &self.mode {
-            Mode::Probabilistic { belief: Some(b), .. } => {
+            Mode::Probabilistic { belief: Some(b), .. } | Mode::Sweep { hyps: None, belief: Some(b), .. } => {
                 let pe = b.estimate()?;
                 Some(((pe.0 - self.at.0, pe.1 - self.at.1), None))
             }

@@ -197,6 +197,16 @@ impl SearchParams {
         super::BeliefGrid::new(map_resolution_m, self.belief_resolution_m, self.belief_max_cells)
     }
 
+    /// `combined`'s probabilistic update along the path.
+    pub(super) fn sweep_spread(&self, map: &crate::map::Map, base_height_m: Option<f64>) -> super::sweep::Spread {
+        super::sweep::Spread {
+            sigma_d: self.sigma_d,
+            n_d: self.n_d,
+            grid: self.belief_grid(map.resolution_m),
+            base_height_m,
+        }
+    }
+
     /// Checks every range; the first violation is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         use tunable::*;
