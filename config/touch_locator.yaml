@@ -53,7 +53,7 @@ touch_locator:
     slide_lateral_limit: 5.0
     # A sliding goal ends NOT_FOUND once this much path was slid in contact. Range: (0, 100] m.
     max_slide_path: 1.0
-    # Once a touch finds the goal region, keep touching until the hole's centre is located to this, then report it as the hole frame and hole_pose (paper, informed; read when a goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the goal region, up to its radius from the centre. Range: [0, 0.01] m.
+    # Once a touch finds the goal region, keep touching until the hole's centre is located to this, then report it as the hole frame and hole_pose (paper, informed; read when a goal starts). spiral and combined, when > 0, feel the hole's walls from its floor after the drop and report the midpoint between them. 0 = stop at that touch (or drop), whose point is then the hole: anywhere in the goal region, up to its radius from the centre. Range: [0, 0.01] m.
     hole_tolerance: 0.0
     # With a goal's yaw_uncertainty: once a touch finds the goal region, keep touching until the object's yaw is known to ± this (map_yaw_spread; informed, robust; read when a goal starts). 0 = stop at that touch: map_yaw is then what the search's touches told. Range: [0, 0.5] rad.
     yaw_tolerance: 0.0

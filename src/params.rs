@@ -307,8 +307,9 @@ node_params! {
     max_slide_path_m: f64 = SpiralParams::default().max_path_m, search::MAX_SLIDE_PATH;
     /// Once a touch finds the goal region, keep touching until the hole's centre is located
     /// to this, then report it as the hole frame and hole_pose (paper, informed; read when a
-    /// goal starts). 0 = stop at that touch, whose point is then the hole: anywhere in the
-    /// goal region, up to its radius from the centre.
+    /// goal starts). spiral and combined, when > 0, feel the hole's walls from its floor after
+    /// the drop and report the midpoint between them. 0 = stop at that touch (or drop), whose
+    /// point is then the hole: anywhere in the goal region, up to its radius from the centre.
     hole_tolerance_m: f64 = SearchParams::default().hole_tolerance_m, search::HOLE_TOLERANCE;
     /// With a goal's yaw_uncertainty: once a touch finds the goal region, keep touching until
     /// the object's yaw is known to ± this (map_yaw_spread; informed, robust; read when a goal

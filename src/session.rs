@@ -474,7 +474,7 @@ impl Session {
         // A slide is recorded when it updated the registration (Eq. 12) or ended the search;
         // the points between are in the bag's setpoints and poses.
         let recorded = !slid || self.search.slide_updates() != updates || self.search.poll_finished();
-        if recorded && obs != Observation::Lifted {
+        if recorded && !matches!(obs, Observation::Lifted | Observation::Walled(_)) {
             events.push(SessionEvent::Touch(TouchRecord {
                 index: self.search.touches(),
                 target,

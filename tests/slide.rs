@@ -34,6 +34,8 @@ struct Slid {
     hole_error_m: f64,
     /// The reported hole lies in the true goal region.
     in_goal: bool,
+    /// Distance in the plane from hole_pose to the true hole centre (m).
+    centre_error_m: f64,
     /// Why slides stopped short (the node's notices).
     stops: Vec<String>,
     /// Feedback path lengths in the order sent, and the phases seen.
@@ -78,7 +80,10 @@ fn slide_with(strategy: &str, seed: u64, params: NodeParams, mut during: impl Fn
     let result = p.result.clone().unwrap();
     let h = Point3::new(result.hole_position.x, result.hole_position.y, result.hole_position.z);
     let d = h - p.arm.plant().truth().hole_center;
+    let c = &result.hole_pose.pose.position;
+    let dc = Point3::new(c.x, c.y, c.z) - p.arm.plant().truth().hole_center;
     Slid {
+        centre_error_m: (dc - n * n.dot(&dc)).norm(),
         in_goal: p.arm.plant().in_goal(&h),
         result,
         sim_s: p.now.as_secs_f64(),
@@ -344,6 +349,32 @@ fn under_a_displacement_error_combined_goes_on_with_the_probabilistic_update() {
             path[0] * 1e3,
             path[1] * 1e3
         );
+    }
+}
+
+/// With `hole_tolerance`, both sliding searches centre in the socket after the drop: steps
+/// on its floor towards each wall, the centre between them. Over 10 placements each,
+/// hole_pose lies within 1 mm of the true socket centre (in the plane; the drop is up to the
+/// goal region's 2 mm radius off), the drop stays `hole_position`, and no touch is added.
+#[test]
+fn with_hole_tolerance_the_sliding_searches_centre_between_the_socket_walls() {
+    let mut np = params();
+    np.hole_tolerance_m = 0.001;
+    for strategy in ["spiral", "combined"] {
+        let mut worst = 0.0f64;
+        for seed in 1..=10 {
+            let plain = slide(strategy, seed, params());
+            let r = slide(strategy, seed, np.clone());
+            let what = format!("{strategy} seed {seed}");
+            assert_eq!(r.result.outcome, Outcome::Succeeded.code(), "{what}: {}", r.result.message);
+            assert!(r.result.message.contains("centred between its walls"), "{what}: {}", r.result.message);
+            assert!(r.in_goal, "{what}: the drop is not in the socket");
+            assert_eq!(r.result.touches, plain.result.touches, "{what}: the centring touched");
+            worst = worst.max(r.centre_error_m);
+            assert!(r.centre_error_m < 0.001, "{what}: hole_pose {:.2} mm off", r.centre_error_m * 1e3);
+            assert!((r.tcp_end_m - r.safe_m).abs() < 0.001, "{what}: not lifted at the end");
+        }
+        println!("{strategy}: hole_pose at most {:.2} mm from the socket centre", worst * 1e3);
     }
 }
 

@@ -227,7 +227,8 @@ impl TouchModel {
         Observation::Contact(measured)
     }
 
-    /// A slide in contact to above `target`; stops where the probe drops into the goal.
+    /// A slide in contact to above `target`; stops where the probe drops into the goal, or
+    /// (from the goal's floor) against its wall.
     pub fn slide(&mut self, target: &Point3<f64>) -> Observation {
         let end = self.actual(target);
         let n = self.normal();
@@ -235,10 +236,23 @@ impl TouchModel {
         let len = lateral(&n, &step);
         let steps = ((len / (self.map.resolution_m * 0.5)).ceil() as usize).max(1);
         let start = self.at;
+        // From the goal's floor (centring in the hole), the first face that is not the goal's
+        // is its wall: the probe stops pressed against it, on the floor's last point.
+        let in_hole = self.last_region == Some(self.map.goal);
+        let mut floor = start;
         for i in 1..=steps {
             let p = start + step * (i as f64 / steps as f64);
             let (contact, region) = self.surface_below(&p);
-            if region == self.map.goal || i == steps {
+            if in_hole && region != self.map.goal {
+                self.slide_m += len * (i - 1) as f64 / steps as f64;
+                self.at = floor;
+                let measured = self.measured(floor);
+                let measured = self.believed(measured);
+                self.contacts.push((measured, self.map.goal));
+                return Observation::Pushed(measured);
+            }
+            floor = contact;
+            if (region == self.map.goal && !in_hole) || i == steps {
                 self.slide_m += len * i as f64 / steps as f64;
                 self.at = contact;
                 self.last_region = Some(region);

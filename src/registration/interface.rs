@@ -68,6 +68,10 @@ pub enum Observation {
     /// under it may be the wall's foot, not the one its cell has, so it is not read; the sweep
     /// goes on from there.
     Pushed(Point3<f64>),
+    /// A slide stopped by the lateral guard against a wall, the probe measured there (robot
+    /// frame); it was lifted to the safe height. The sweep goes on as after [`Observation::Lifted`];
+    /// while centring in the hole the point is a wall's ([`super::walls`]).
+    Walled(Point3<f64>),
 }
 
 /// How a search ended.

@@ -21,6 +21,7 @@ pub mod informed;
 mod params;
 pub mod robust;
 mod sweep;
+pub mod walls;
 pub mod yaw;
 
 pub use belief::Belief;
@@ -75,6 +76,8 @@ pub struct Search {
     /// `combined` whose registration gave up with the base height unknown: the best one it
     /// had, so that a drop into the goal is still read as one.
     kept_base_height_m: Option<f64>,
+    /// A sweep that dropped into the goal, feeling its walls ([`walls`]).
+    walls: Option<walls::Walls>,
 }
 
 impl Search {
@@ -113,6 +116,7 @@ impl Search {
             yaw_searched: false,
             yaw_progress: (f64::INFINITY, 0),
             kept_base_height_m: None,
+            walls: None,
         })
     }
 
@@ -154,6 +158,9 @@ impl Search {
         if self.touches == 0 {
             let phase = if self.setup.base_height_m.is_some() { Phase::Registration } else { Phase::HeightEstimation };
             return self.request_touch((0, 0), phase);
+        }
+        if let Some(w) = self.walls.take() {
+            return self.wall_move(w);
         }
         if let Some(found) = self.found {
             return self.centring_move(found);
@@ -259,7 +266,21 @@ impl Search {
     /// Feeds back the result of the request in flight.
     pub fn observe(&mut self, obs: Observation) -> Result<(), SearchError> {
         let (delta, req) = self.pending.take().ok_or(SearchError::NotWaiting)?;
-        if matches!(obs, Observation::Lifted | Observation::Pushed(_)) {
+        if let Some(w) = self.walls.take() {
+            if let Observation::Contact(p) = obs {
+                if !p.coords.iter().all(|v| v.is_finite()) {
+                    self.pending = Some((delta, req));
+                    self.walls = Some(w);
+                    return Err(SearchError::NonFinite([p.x, p.y, p.z]));
+                }
+                self.last_contact = Some(p);
+            }
+            let touch = matches!(req, Request::Touch { .. });
+            self.touches += u32::from(touch);
+            self.wall_observed(w, obs, touch);
+            return Ok(());
+        }
+        if matches!(obs, Observation::Lifted | Observation::Pushed(_) | Observation::Walled(_)) {
             return self.observe_unread(obs, delta, req);
         }
         let contact = match obs {
@@ -270,7 +291,7 @@ impl Search {
                 }
                 Some(p)
             }
-            Observation::NoContact | Observation::Lifted | Observation::Pushed(_) => None,
+            Observation::NoContact | Observation::Lifted | Observation::Pushed(_) | Observation::Walled(_) => None,
         };
         // A slide's contact is where the probe was measured, not the point it was sent to:
         // it trails the equilibrium, and a drop ends the slide between points.
@@ -307,6 +328,10 @@ impl Search {
         if let Some(found) = self.found {
             self.centring_observed(found);
         } else if self.reads_goal(z) {
+            if self.feels_walls() {
+                self.walls = Some(walls::Walls::new(contact, self.plane_cells(&contact)));
+                return Ok(());
+            }
             if self.centres() {
                 self.found = Some(contact);
                 self.centring_observed(contact);

@@ -321,7 +321,9 @@ impl Search {
             _ => None,
         };
         match (&mut self.mode, &req, obs, at) {
-            (Mode::Sweep { sweep, .. }, Request::Slide { .. }, Observation::Lifted, _) => sweep.lifted(),
+            (Mode::Sweep { sweep, .. }, Request::Slide { .. }, Observation::Lifted | Observation::Walled(_), _) => {
+                sweep.lifted()
+            }
             (Mode::Sweep { sweep, .. }, Request::Slide { .. }, Observation::Pushed(_), Some((cell, p))) => {
                 sweep.observed(cell, true);
                 self.at = cell;

@@ -685,3 +685,5 @@ fn a_placement_outside_the_prior_is_still_found() {
         }
     }
 }
+
+mod walls;

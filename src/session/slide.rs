@@ -44,6 +44,10 @@ impl Session {
 
     /// A slide its guard stopped: the probe is at the safe height; the search goes on.
     pub(super) fn slide_stopped(&mut self, stop: SlideStop, now_s: f64, events: &mut Vec<SessionEvent>) {
+        let obs = match stop {
+            SlideStop::Lateral { at, .. } => Observation::Walled(at),
+            _ => Observation::Lifted,
+        };
         let why = match stop {
             SlideStop::Lateral { peak_n, limit_n, at } => {
                 self.lateral_stops += 1;
@@ -67,7 +71,7 @@ impl Session {
         // is now.
         self.slid_to(self.last_pose.position);
         self.on_surface = None;
-        self.observed(Observation::Lifted, None, 0.0, now_s, events);
+        self.observed(obs, None, 0.0, now_s, events);
     }
 
     /// What the sliding did, for the result's message ("" for the touch strategies).
