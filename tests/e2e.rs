@@ -932,3 +932,68 @@ fn t25_a_wrench_gap_mid_slide_stops_the_slide_and_the_search_goes_on() {
     assert!(r.message.contains("1 sensor pauses ridden through"), "{}", r.message);
     assert!(run.feedback.iter().any(|f| f.sensor_pauses == 1), "feedback counts the pause");
 }
+
+/// The acceptance of the sliding searches over DDS at full size (about 30 minutes, so not in
+/// `tests/run.sh`): `../shared/bin/netns-run cargo test --release --offline --test e2e --
+/// --ignored t26` (`TL_E2E_SEEDS=N` for fewer placements). On 20 placements of the connector
+/// board (seeds 1–20), δr as tuned and 2× too coarse, `hole_tolerance` 1 mm: combined
+/// slides less and ends sooner than the spiral on average, succeeds in every trial the
+/// coarse spiral misses, every success is in the true socket, and hole_pose lies within 1 mm
+/// of its centre.
+#[test]
+#[ignore]
+fn t26_twenty_placements_spiral_against_combined_over_dds() {
+    let seeds: u64 = std::env::var("TL_E2E_SEEDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20);
+    let coarse = format!("delta_r:={}", 2.0 * touch_locator::registration::SpiralParams::default().delta_r_m);
+    for (k, factor) in ["1x", "2x"].into_iter().enumerate() {
+        let mut params = vec!["hole_tolerance:=0.001"];
+        if k == 1 {
+            params.push(&coarse);
+        }
+        // strategy -> (successes, path, time) summed; the seeds each missed.
+        let mut sums = [(0u32, 0.0f64, 0.0f64); 2];
+        let mut missed: [Vec<u64>; 2] = [Vec::new(), Vec::new()];
+        let mut worst_centre = 0.0f64;
+        for seed in 1..=seeds {
+            let domain = 100 + (2 * seed as u16 + k as u16) % 120;
+            let mut rig =
+                Rig::start(RigSpec { seed, node_params: &params, ..RigSpec::new(domain, "taskboard_connector") });
+            let (centre, _) = rig.truth();
+            for (i, strategy) in ["spiral", "combined"].into_iter().enumerate() {
+                let run = rig.run(&LocateHoleGoal { strategy: strategy.into(), ..rig.goal.clone() });
+                rig.check_alive();
+                let r = &run.result;
+                let path = run.feedback.last().map_or(0.0, |f| f.path_length);
+                eprintln!(
+                    "  δr {factor} seed {seed} {strategy}: {} {:.1} mm {:.1} s | {}",
+                    r.outcome,
+                    path * 1e3,
+                    r.elapsed_s,
+                    r.message
+                );
+                sums[i].1 += path;
+                sums[i].2 += r.elapsed_s;
+                if r.outcome == LocateHoleResult::SUCCEEDED {
+                    rig.assert_in_true_hole(r);
+                    let c: Point3<f64> = r.hole_pose.pose.position.into();
+                    let d = c - centre;
+                    let n = rig.normal();
+                    let off = (d - n * n.dot(&d)).norm();
+                    assert!(off < 0.001, "δr {factor} seed {seed} {strategy}: hole_pose {:.2} mm off", off * 1e3);
+                    worst_centre = worst_centre.max(off);
+                    sums[i].0 += 1;
+                } else {
+                    missed[i].push(seed);
+                }
+            }
+        }
+        let n = seeds as f64;
+        for (i, strategy) in ["spiral", "combined"].into_iter().enumerate() {
+            let (ok, path, time) = sums[i];
+            eprintln!("δr {factor} {strategy}: {ok}/{seeds}, mean {:.1} mm, {:.1} s", path / n * 1e3, time / n);
+        }
+        eprintln!("δr {factor}: hole_pose at most {:.2} mm from the socket centre", worst_centre * 1e3);
+        assert!(missed[1].is_empty(), "δr {factor}: combined missed seeds {:?}", missed[1]);
+        assert!(sums[1].1 < sums[0].1 && sums[1].2 < sums[0].2, "δr {factor}: combined not shorter: {sums:?}");
+    }
+}
