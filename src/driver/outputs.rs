@@ -86,8 +86,9 @@ pub fn touch_msg(t: &TouchRecord, stamp: Time, frame_id: &str) -> Touch {
 }
 
 /// The candidate region as an occupancy grid in the map frame: in the deterministic modes the
-/// cells where the first touch may have landed (100), in `probabilistic` the belief over the
-/// probe's current cell (0..100, relative to its maximum), on the belief's own grid (its
+/// cells where the first touch may have landed (100), in `probabilistic` (and in `combined`
+/// once its belief decides alone) the belief over the probe's cell (0..100, relative to its
+/// maximum), on the belief's own grid (its
 /// cells may be blocks of map cells on a fine map). Empty before the first touch.
 /// `map_frame`: the object frame the node broadcasts on `/tf_static` (x, y in the map plane,
 /// origin at its corner), where RViz places the grid.

@@ -614,11 +614,6 @@ impl Belief {
         n * s * s
     }
 
-    /// The probability that the probe is in `cells` moved by `shift` (map cells).
-    pub fn mass_in(&self, cells: &CellSet, shift: Cell) -> f64 {
-        cells.iter().map(|c| self.prob((c.0 + shift.0, c.1 + shift.1)) as f64).sum()
-    }
-
     /// Probability of the probe being in map cell `c` (a belief cell's mass shared evenly
     /// among its map cells).
     pub fn prob(&self, c: Cell) -> f32 {

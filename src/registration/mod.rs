@@ -253,6 +253,10 @@ impl Search {
     fn next_move(&mut self) -> Request {
         let map = self.map.clone();
         match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at, self.prior_rings.as_deref()) {
+            // A sweep's touches (its jumps, its touch-downs after a lift) count too.
+            Next::Touch(..) if self.touches >= self.params.max_touches => {
+                self.finish(Outcome::NotFound, None, format!("touch budget of {} spent", self.params.max_touches))
+            }
             Next::Touch(delta, phase) => self.request_touch(delta, phase),
             Next::Slide(delta) => {
                 let req = Request::Slide { to: self.target_of(delta) };
@@ -267,15 +271,26 @@ impl Search {
     pub fn observe(&mut self, obs: Observation) -> Result<(), SearchError> {
         let (delta, req) = self.pending.take().ok_or(SearchError::NotWaiting)?;
         if let Some(w) = self.walls.take() {
-            if let Observation::Contact(p) = obs {
-                if !p.coords.iter().all(|v| v.is_finite()) {
-                    self.pending = Some((delta, req));
-                    self.walls = Some(w);
-                    return Err(SearchError::NonFinite([p.x, p.y, p.z]));
+            let touch = matches!(req, Request::Touch { .. });
+            let refused = match obs {
+                Observation::Contact(p) | Observation::Pushed(p) | Observation::Walled(p)
+                    if !p.coords.iter().all(|v| v.is_finite()) =>
+                {
+                    Some(SearchError::NonFinite([p.x, p.y, p.z]))
                 }
+                Observation::Lifted | Observation::Pushed(_) | Observation::Walled(_) if touch => {
+                    Some(SearchError::LiftedTouch)
+                }
+                _ => None,
+            };
+            if let Some(e) = refused {
+                self.pending = Some((delta, req));
+                self.walls = Some(w);
+                return Err(e);
+            }
+            if let Observation::Contact(p) = obs {
                 self.last_contact = Some(p);
             }
-            let touch = matches!(req, Request::Touch { .. });
             self.touches += u32::from(touch);
             self.wall_observed(w, obs, touch);
             return Ok(());
@@ -477,7 +492,8 @@ impl Search {
                 h.observe(&map, delta, z);
             }
             Mode::Sweep { sweep, hyps, belief } => {
-                let spread = params.sweep_spread(&map, self.setup.base_height_m);
+                // Once the exact hypotheses are gone, the base height they had is kept.
+                let spread = params.sweep_spread(&map, self.setup.base_height_m.or(self.kept_base_height_m));
                 if let Some(z0) = sweep::update(sweep, hyps, belief, &map, (delta, z, slid), &spread) {
                     self.kept_base_height_m = Some(z0);
                 }
@@ -589,9 +605,14 @@ impl Search {
     /// estimate moved back by the probe's offset in `probabilistic`.
     fn believed_first(&self) -> Option<(Cell, Option<&Hypothesis>)> {
         match &self.mode {
-            Mode::Probabilistic { belief: Some(b), .. } | Mode::Sweep { hyps: None, belief: Some(b), .. } => {
+            Mode::Probabilistic { belief: Some(b), .. } => {
                 let pe = b.estimate()?;
                 Some(((pe.0 - self.at.0, pe.1 - self.at.1), None))
+            }
+            // The sweep's belief is over the probe's cell at its last update.
+            Mode::Sweep { hyps: None, belief: Some(b), sweep } => {
+                let (pe, at) = (b.estimate()?, sweep.belief_at()?);
+                Some(((pe.0 - at.0, pe.1 - at.1), None))
             }
             _ => {
                 let best = self.largest_hypothesis()?;

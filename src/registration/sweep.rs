@@ -20,7 +20,8 @@
 //! Why both: on the simulated arm with exact data the exact hypotheses shrink faster (their
 //! sets are not spread at each step), so they slide a third less (31 mm against 46 mm over
 //! 20 placements); under a 0.85× or 1.2× displacement error the belief carries on where the
-//! exact registration alone gave up to the plain spiral (43 and 35 mm against 85 and 56 mm).
+//! exact registration alone gave up to the plain spiral (43.7 and 35.4 mm against 85.0 and
+//! 56.4 mm, 20 placements).
 //! A step's spread is relative to its length, so the many short steps of a slide carry a
 //! systematic error as a random walk: the truth keeps weight, and the faces the probe
 //! crosses pull the belief back onto it.
@@ -58,6 +59,8 @@ pub(super) struct Sweep {
     credible_cells: Option<usize>,
     /// The measured cell of the belief's last update (its next step counts from there).
     belief_at: Option<Cell>,
+    /// A jump was made and no slide has updated the registration since.
+    jumped: bool,
     /// `combined`'s exact hypotheses were all eliminated after this many updates, and the
     /// belief went on alone.
     belief_alone_after: Option<u32>,
@@ -90,6 +93,7 @@ impl Sweep {
             gave_up_after: None,
             credible_cells: None,
             belief_at: None,
+            jumped: false,
             belief_alone_after: None,
         }
     }
@@ -103,6 +107,11 @@ impl Sweep {
         self.combined
     }
 
+    /// The measured cell of the belief's last update.
+    pub fn belief_at(&self) -> Option<Cell> {
+        self.belief_at
+    }
+
     /// The area of S_s after the last update of the belief (map cells).
     pub fn credible_cells(&self) -> Option<usize> {
         self.credible_cells
@@ -111,11 +120,13 @@ impl Sweep {
     /// `combined`: where to jump by Eq. 2 once S_s has become smaller than the goal region
     /// (`at`: the probe's offset now). While the exact hypotheses explain every contact,
     /// their one base height's cells are S_s and the jump aims from their paper point; after
-    /// that the belief's [`CREDIBLE_MASS`] region is S_s, and its estimate p_e the current
-    /// cell.
+    /// that the belief's [`CREDIBLE_MASS`] region is S_s, and its estimate p_e the probe's
+    /// cell at the belief's last update.
     pub fn jump_target(&self, hyps: Option<&Hypotheses>, belief: Option<&Belief>, at: Cell, map: &Map) -> Option<Cell> {
         let (goal, area) = (map.goal_cell, map.goal_region().area_cells());
-        if !self.combined {
+        // A jump whose touch missed: the spiral restarts around it and slides to the next
+        // update before the next jump (the belief is then moved by a slide's evidence too).
+        if !self.combined || self.jumped {
             return None;
         }
         let to = match (hyps, belief) {
@@ -124,8 +135,9 @@ impl Sweep {
                 (goal.0 - p.0, goal.1 - p.1)
             }
             (None, Some(b)) if self.credible_cells? < area => {
-                let pe = b.estimate()?;
-                (at.0 + goal.0 - pe.0, at.1 + goal.1 - pe.1)
+                // p_e is the probe's cell at the belief's last update, not necessarily now.
+                let (pe, from) = (b.estimate()?, self.belief_at?);
+                (from.0 + goal.0 - pe.0, from.1 + goal.1 - pe.1)
             }
             _ => return None,
         };
@@ -137,6 +149,7 @@ impl Sweep {
             self.origin = delta;
             self.k = 0;
             self.contact = false;
+            self.jumped = true;
             return Step::Touch(delta);
         }
         loop {
@@ -254,6 +267,7 @@ pub(super) fn update(
     }
     if updated {
         sweep.updated_at(delta);
+        sweep.jumped &= !slid;
     }
     if hyps.as_ref().is_some_and(|h| h.is_empty()) {
         // Every exact hypothesis eliminated: the belief goes on, or (none, or the plain

@@ -378,20 +378,30 @@ fn combined_succeeds_where_a_coarse_spiral_misses() {
 /// `combined` keeps the paper's probabilistic update (Eqs. 9–10) along the path beside its
 /// exact hypotheses from the first touch (shown as S_s once it decides). On exact data the exact ones decide to the end;
 /// with the arm moving 1.2× or 0.85× what it is told (and reading where it believes it is)
-/// they are eliminated in some searches, and the belief goes on alone: every search still
-/// ends in the goal, none gives up to the plain spiral.
+/// they are eliminated in some searches, and the belief goes on alone: every search with the
+/// base height given still ends in the goal, none gives up to the plain spiral.
 #[test]
 fn combined_goes_on_with_its_belief_under_a_displacement_error() {
     let map = bundled("taskboard_connector");
     let trials = 20;
     let scaled = |s| Noise { displacement_scale: s, ..Noise::NONE };
-    for (noise, off) in [(Noise::NONE, false), (scaled(1.2), true), (scaled(0.85), true)] {
-        let mut alone = 0;
+    let cases = [(Noise::NONE, false), (scaled(1.2), true), (scaled(0.85), true)];
+    // The base height given, and not (the exact hypotheses tell it, and the belief goes on
+    // with the one they kept).
+    for ((noise, off), known) in cases.into_iter().flat_map(|c| [(c, true), (c, false)]) {
+        let (mut alone, mut misses) = (0, 0);
         for seed in 0..trials {
             let params = SearchParams { strategy: StrategyKind::Combined, ..SearchParams::default() };
-            let mut w = world_with(&map, params, true, noise, seed);
+            let mut w = world_with(&map, params, known, noise, seed);
             let mut alone_at = None;
             let f = run(&mut w, |s, _| alone_at = alone_at.or(s.belief().map(|_| s.touches())));
+            // With the base height unknown as well, a search may settle on a wrong one (2 of
+            // 20 here): it then ends NOT_FOUND or gives up, never a success off the goal.
+            if !known && off && (f.outcome != Outcome::Succeeded || f.message.contains("gave up")) {
+                assert!(f.outcome != Outcome::Inconsistent, "seed {seed}: {}", f.message);
+                misses += 1;
+                continue;
+            }
             assert_eq!(f.outcome, Outcome::Succeeded, "seed {seed}: {}", f.message);
             assert_eq!(w.model.last_region(), Some(map.goal), "seed {seed}: not in the goal");
             assert!(!f.message.contains("gave up"), "seed {seed}: {}", f.message);
@@ -404,7 +414,8 @@ fn combined_goes_on_with_its_belief_under_a_displacement_error() {
             );
             alone += usize::from(said);
         }
-        println!("{noise:?}: the belief went on alone in {alone} of {trials}");
+        println!("{noise:?} known {known}: the belief went on alone in {alone} of {trials}, {misses} missed");
+        assert!(misses <= 2, "{noise:?}: {misses} of {trials} searches missed with the base height unknown");
         if off {
             assert!(alone > 0, "the displacement error never eliminated the exact hypotheses: the test shows nothing");
         } else {
@@ -413,10 +424,9 @@ fn combined_goes_on_with_its_belief_under_a_displacement_error() {
     }
 }
 
-/// S_s of a belief: a uniform belief needs 95 % of its cells to hold 95 % of its mass, and
-/// its mass in a set of cells is their share.
+/// S_s of a belief: a uniform belief needs 95 % of its cells to hold 95 % of its mass.
 #[test]
-fn a_beliefs_credible_area_and_mass_in_a_region() {
+fn a_beliefs_credible_area() {
     let map = bundled("taskboard_connector");
     let cells = &map.regions[map.goal].cells;
     let grid = SearchParams::default().belief_grid(map.resolution_m);
@@ -425,10 +435,6 @@ fn a_beliefs_credible_area_and_mass_in_a_region() {
     let area = b.credible_cells(0.95) as f64;
     assert!((area - 0.95 * n).abs() <= 1.0, "{area} of {n}");
     assert_eq!(b.credible_cells(1.0), cells.count());
-    assert!((b.mass_in(cells, (0, 0)) - 1.0).abs() < 1e-4);
-    // Moved by the region's width, nothing of it is left inside.
-    let (lo, hi) = cells.row_span().unwrap();
-    assert!(b.mass_in(cells, (0, (hi - lo + 1) as i32)) < 1e-6);
 }
 
 #[test]

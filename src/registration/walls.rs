@@ -5,23 +5,26 @@
 //! connector board). With `hole_tolerance` > 0 the sweep does not stop there. From the bottom
 //! of the hole it feels for each wall in turn in steps of [`STEP_M`], pressed on the floor:
 //! along the map's +x and −x through the drop, then along +y and −y through the midpoint of
-//! those two walls (so that the y walls are a diameter apart, not a chord). A step that ends
-//! short of its target by more than half a step met the wall: the probe, held by its lateral
-//! stiffness, rests against it there (a step's overshoot, at most [`STEP_M`], stays below the
-//! lateral guard's force). The hole's centre is the midpoint of the ±x walls and of the ±y
-//! walls, in the map plane, at the drop's height: exact for a hole symmetric about its axes
-//! (a round or rectangular socket). A step the lateral guard stops anyway (a stiffer wall
-//! than expected) measured its wall too; the probe is lifted then, and touches down on the
-//! floor it slid over before it goes on.
+//! those two walls (so that the y walls are a diameter apart, not a chord), and along x again
+//! when the first x walls were a short chord. The probe trails each step's target, and a
+//! step ends with the probe pushed sideways (the session's `Pushed`) only where a wall holds
+//! it: that is the wall, measured where the probe rests against it. A step's overshoot, at
+//! most [`STEP_M`], keeps the lateral force below the guard's limit; should the guard stop a
+//! step anyway (a stiffer wall), that too measured the wall, and the probe, lifted, touches
+//! down on the floor it slid over (halfway along it, or at the x walls' midpoint) before it
+//! goes on. The hole's centre is the midpoint of the x walls and of the y walls, in the map
+//! plane, at the drop's height: exact for a hole symmetric about its axes (a round or
+//! rectangular socket).
 //!
 //! Each wall is measured where the probe rests against it, a little inside the region, and
 //! opposite walls the same way, so the midpoint keeps little of it: a cell or so. The
 //! midpoint is the located centre whatever `hole_tolerance` asked (the search does not touch
 //! on to reach a finer one), and the message says how far apart the walls were.
 //!
-//! Should a slide find no wall within its reach, a touch-down at the drop point miss the
-//! goal, or the walls be farther apart than the goal region is wide, the search ends as it
-//! would have without centring: SUCCEEDED, the hole at the drop, and the message says why.
+//! Should the steps find no wall within a diameter, a touch-down miss the goal, the touch
+//! budget run out, or the walls be farther apart than the goal region is wide, the search
+//! ends as it would have without centring: SUCCEEDED, the hole at the drop, and the message
+//! says why.
 
 use super::{Observation, Outcome, Request, Search};
 use crate::map::{Cell, Map};
@@ -60,6 +63,8 @@ pub(super) struct Walls {
     /// towards the wall being felt started.
     aim: Plane,
     from: Plane,
+    /// Where the probe was last measured on the floor.
+    seen: Plane,
     /// The wall being felt (index into [`DIRS`]).
     next: usize,
     /// The walls measured so far, in the map plane.
@@ -78,7 +83,17 @@ fn round(p: Plane) -> Cell {
 impl Walls {
     /// After the drop at `drop` (robot frame), measured at `at` in the map plane.
     pub fn new(drop: Point3<f64>, at: Plane) -> Self {
-        Walls { drop, aim: at, from: at, next: 0, found: [None; 6], in_hole: true, floor: round(at), recentre: None }
+        Walls {
+            drop,
+            aim: at,
+            from: at,
+            seen: at,
+            next: 0,
+            found: [None; 6],
+            in_hole: true,
+            floor: round(at),
+            recentre: None,
+        }
     }
 
     /// A wall met at `at`; `lifted` when the lateral guard lifted the probe there.
@@ -89,6 +104,7 @@ impl Walls {
         self.floor = round(((self.from.0 + at.0) / 2.0, (self.from.1 + at.1) / 2.0));
         self.aim = at;
         self.from = at;
+        self.seen = at;
         self.in_hole = !lifted;
         let mid = match (self.next, self.found) {
             // Both x walls in: the y walls are felt through their midpoint.
@@ -129,6 +145,11 @@ impl Search {
         self.params.hole_tolerance_m > 0.0 && self.params.strategy.slides()
     }
 
+    /// Whether the search has found the hole and is feeling its walls.
+    pub fn centring(&self) -> bool {
+        self.walls.is_some()
+    }
+
     /// A robot-frame point in the map plane, in cells from the initial guess (not rounded).
     pub(super) fn plane_cells(&self, p: &Point3<f64>) -> Plane {
         let v = self.setup.base_from_map.inverse() * (p - self.setup.initial_guess);
@@ -142,8 +163,17 @@ impl Search {
         if w.done(goal_radius_m(&self.map) / self.map.resolution_m) {
             return self.walls_done(&w);
         }
+        if !w.in_hole && self.touches >= self.params.max_touches {
+            let msg = format!(
+                "touched the goal region `{}` after {} touches; centring between its walls stopped (the touch \
+                 budget was spent), so the hole is where the probe dropped in",
+                self.map.goal_region().name,
+                self.touches
+            );
+            return self.finish(Outcome::Succeeded, Some(w.drop), msg);
+        }
         let (req, to) = if !w.in_hole {
-            (Request::Touch { target: self.target_of(w.floor), phase: super::Phase::Spiral }, w.floor)
+            (Request::Touch { target: self.target_of(w.floor), phase: super::Phase::Moving }, w.floor)
         } else {
             let to = match w.recentre {
                 Some(mid) => round(mid),
@@ -180,9 +210,11 @@ impl Search {
             Observation::Pushed(p) => (p, !touch, false),
             Observation::Walled(p) if !touch => (p, true, true),
             Observation::Lifted => {
-                // Lifted for another reason (a sensor pause, the force band): down again.
+                // A slide lifted for another reason (a sensor pause, the force band): down
+                // again on the floor slid over (the midpoint, if it was going there).
                 w.in_hole = false;
-                w.floor = round(w.aim);
+                w.floor = round(w.recentre.unwrap_or(((w.from.0 + w.seen.0) / 2.0, (w.from.1 + w.seen.1) / 2.0)));
+                w.recentre = None;
                 self.walls = Some(w);
                 return;
             }
@@ -196,14 +228,22 @@ impl Search {
             return stop(self, &w, why);
         }
         let v = self.plane_cells(&p);
-        if touch || w.recentre.is_some() {
+        if let (Some(mid), true) = (w.recentre, lifted) {
+            // Stopped on the way to the midpoint: touch down there.
+            w.in_hole = false;
+            w.floor = round(mid);
+            w.recentre = None;
+        } else if touch || w.recentre.is_some() {
+            // On the floor where the next wall's steps start; the reach still counts from
+            // where they started.
             w.in_hole = true;
             w.aim = w.recentre.unwrap_or(v);
-            w.from = w.aim;
+            w.seen = v;
             w.recentre = None;
         } else if wall {
             w.wall_at(v, lifted);
         } else {
+            w.seen = v;
             let (dx, dy) = DIRS[w.next];
             let gone = (w.aim.0 - w.from.0) * dx as f64 + (w.aim.1 - w.from.1) * dy as f64;
             if gone > reach_cells(&self.map) as f64 {

@@ -13,7 +13,8 @@ impl Session {
         events: &mut Vec<SessionEvent>,
     ) -> Result<(), StartError> {
         let max_path_m = self.search.params().spiral.max_path_m;
-        if self.path_m > max_path_m {
+        // The steps feeling a found hole's walls are not part of the search for it.
+        if self.path_m > max_path_m && !self.search.centring() {
             let msg = format!("slid {:.1} mm without finding the goal, more than max_slide_path", self.path_m * 1e3);
             self.finish(GoalOutcome::NotFound, msg, now_s, events);
             return Ok(());

@@ -61,7 +61,6 @@ fn a_sweep_centres_between_the_hole_walls() {
             assert_eq!(touch_downs, 0, "{what}");
             assert!(slides >= 5, "{what}: {slides} slides");
             assert_eq!(f.hole_position, Some(drop), "{what}: the drop is the hole_position");
-            println!("{what}: {}", f.message);
             let c = f.hole_centre.unwrap();
             let e = (c - true_centre(&w)).xy().norm();
             assert!(e <= 1.5 * map.resolution_m, "{what}: centre {:.3} mm off", e * 1e3);
@@ -147,4 +146,32 @@ fn a_centring_that_fails_keeps_the_drop() {
     let bad = Point3::new(f64::NAN, 0.0, 0.0);
     assert!(w.search.observe(Observation::Contact(bad)).is_err());
     assert_eq!(w.search.poll(), req);
+}
+
+/// A step lifted for another reason (a sensor pause, the force band) is not a wall: the
+/// probe touches down on the floor it slid over and the steps go on, ending centred; a lift
+/// reported for a touch-down is refused as misuse.
+#[test]
+fn a_lift_while_centring_touches_down_and_goes_on() {
+    let (mut w, map, drop) = dropped(StrategyKind::Spiral, 1);
+    let Request::Slide { .. } = w.search.poll() else { panic!("expected a step") };
+    w.search.observe(Observation::Lifted).unwrap();
+    let Request::Touch { target, .. } = w.search.poll() else { panic!("expected a touch-down") };
+    let n = w.search.normal;
+    let down = target + n * (n.dot(&drop.coords) - n.dot(&target.coords));
+    // Within the region: halfway along what was slid, which was nothing yet: the drop.
+    assert!((down - drop).norm() < map.resolution_m, "touch-down {down:?}, drop {drop:?}");
+    assert_eq!(w.search.observe(Observation::Lifted), Err(SearchError::LiftedTouch));
+    w.search.observe(w.model.touch(&target)).unwrap();
+    let f = loop {
+        let obs = match w.search.poll() {
+            Request::Touch { target, .. } => w.model.touch(&target),
+            Request::Slide { to } => w.model.slide(&to),
+            Request::Finished(f) => break f,
+        };
+        w.search.observe(obs).unwrap();
+    };
+    assert!(f.message.contains("centred between its walls"), "{}", f.message);
+    let e = (f.hole_centre.unwrap() - w.model.true_goal()).xy().norm();
+    assert!(e <= 1.5 * map.resolution_m, "centre {:.3} mm off", e * 1e3);
 }
