@@ -164,13 +164,7 @@ impl Search {
             return self.walls_done(&w);
         }
         if !w.in_hole && self.touches >= self.params.max_touches {
-            let msg = format!(
-                "touched the goal region `{}` after {} touches; centring between its walls stopped (the touch \
-                 budget was spent), so the hole is where the probe dropped in",
-                self.map.goal_region().name,
-                self.touches
-            );
-            return self.finish(Outcome::Succeeded, Some(w.drop), msg);
+            return self.keep_drop(&w, "the touch budget was spent");
         }
         let (req, to) = if !w.in_hole {
             (Request::Touch { target: self.target_of(w.floor), phase: super::Phase::Moving }, w.floor)
@@ -191,17 +185,22 @@ impl Search {
         req
     }
 
+    /// Ends the search as without centring: SUCCEEDED, the hole at the drop, and why.
+    fn keep_drop(&mut self, w: &Walls, why: &str) -> Request {
+        let msg = format!(
+            "touched the goal region `{}` after {} touches; centring between its walls stopped ({why}), so the \
+             hole is where the probe dropped in",
+            self.map.goal_region().name,
+            self.touches
+        );
+        self.walls = None;
+        self.finish(Outcome::Succeeded, Some(w.drop), msg)
+    }
+
     /// What the centring's request in flight found. `touch` tells a touch-down from a slide.
     pub(super) fn wall_observed(&mut self, mut w: Walls, obs: Observation, touch: bool) {
         let stop = |s: &mut Search, w: &Walls, why: &str| {
-            let msg = format!(
-                "touched the goal region `{}` after {} touches; centring between its walls stopped ({why}), so the \
-                 hole is where the probe dropped in",
-                s.map.goal_region().name,
-                s.touches
-            );
-            s.walls = None;
-            s.finish(Outcome::Succeeded, Some(w.drop), msg);
+            s.keep_drop(w, why);
         };
         // Pressed against a wall: pushed sideways at a step's end, or stopped by the lateral
         // guard (and lifted).
