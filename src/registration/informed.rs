@@ -94,7 +94,7 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedPara
 
 /// [`choose`] with the hypotheses' cells weighted by a vision prior's rings (`None`: every
 /// cell alike, exactly [`choose`]): an outcome's probability is its share of the prior's mass,
-/// and its cost-to-go counts the cells the weights make effective ([`score_weighted`]).
+/// and its cost-to-go counts every cell it leaves ([`score_weighted`]).
 pub fn choose_weighted(
     map: &Map,
     hyps: &Hypotheses,
@@ -384,9 +384,13 @@ impl Pieces {
     }
 }
 
-/// [`score`] with weighted cells: an outcome of mass W (Σ weight · cells) and Σ weight² · cells
-/// = Q has probability W / total and costs as `W² / Q` cells would (the weights' effective
-/// number: the cell count when they are equal).
+/// [`score`] with weighted cells: an outcome of mass W (Σ weight · cells) has probability
+/// W / total, and its cost-to-go counts every cell it leaves, whatever its weight. The search
+/// ends only on a touch in the goal, and what stands between an outcome and that is the
+/// placements still to tell apart; the weights have had their say in the probability.
+/// (Counting the weights' effective number W² / Σ weight² · cells instead, tried first, cost
+/// `robust` 0.1–0.45 touches on the noisy rows, 400 trials, and the 2 mm prior 0.19 on the
+/// audio socket.)
 pub fn score_weighted(
     map: &Map,
     hyps: &Hypotheses,
@@ -395,8 +399,8 @@ pub fn score_weighted(
     goal_cells: f64,
     alpha: f64,
 ) -> Scored {
-    // (height relative to the first touch, mass, mass of squared weights, every cell in the goal)
-    let mut outcomes: Vec<(f64, f64, f64, bool)> = Vec::new();
+    // (height relative to the first touch, mass, every cell in the goal, cells)
+    let mut outcomes: Vec<(f64, f64, bool, usize)> = Vec::new();
     let mut goal_mass = 0.0;
     for (i, cells, w, count) in &pieces.list {
         let h0 = map.regions[hyps.list[*i].region0].height_m;
@@ -409,7 +413,7 @@ pub fn score_weighted(
             let n = cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
-                outcomes.push((region.height_m - h0, w * n as f64, w * w * n as f64, r == map.goal));
+                outcomes.push((region.height_m - h0, w * n as f64, r == map.goal, n));
                 if r == map.goal {
                     goal_mass += w * n as f64;
                 }
@@ -417,7 +421,7 @@ pub fn score_weighted(
         }
         if rest > 0 {
             let base = map.base;
-            outcomes.push((map.regions[base].height_m - h0, w * rest as f64, w * w * rest as f64, base == map.goal));
+            outcomes.push((map.regions[base].height_m - h0, w * rest as f64, base == map.goal, rest));
         }
     }
     outcomes.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -425,20 +429,56 @@ pub fn score_weighted(
     let mut cost = 0.0;
     let mut i = 0;
     while i < outcomes.len() {
-        let (key, mut m, mut q, mut all_goal) = outcomes[i];
+        let (key, mut m, mut all_goal, mut n) = outcomes[i];
         let mut j = i + 1;
         while j < outcomes.len() && outcomes[j].0 - key <= merge_within {
             m += outcomes[j].1;
-            q += outcomes[j].2;
-            all_goal &= outcomes[j].3;
+            all_goal &= outcomes[j].2;
+            n += outcomes[j].3;
             j += 1;
         }
-        if !all_goal && q > 0.0 {
-            let n_eff = m * m / q;
-            let t = 1.0 + alpha * (n_eff.max(goal_cells) / goal_cells).log2();
+        if !all_goal && m > 0.0 {
+            let t = 1.0 + alpha * ((n as f64).max(goal_cells) / goal_cells).log2();
             cost += m / pieces.mass * t;
         }
         i = j;
     }
     Scored { delta, expected_cost: cost, p_goal: goal_mass / pieces.mass }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::hypotheses::Hypothesis;
+    use super::super::tests::bundled;
+    use super::*;
+
+    /// A weighted outcome costs by every cell it leaves: two copies of the same hypotheses,
+    /// the second weighing 1 or 0.001, give the same outcome probabilities, so the same
+    /// expected cost; counting the weights' effective number would make the light copy almost
+    /// free. With equal weights the weighted score is the plain one.
+    #[test]
+    fn a_weighted_outcome_costs_by_every_cell_it_leaves() {
+        let map = bundled("taskboard_connector");
+        let z = map.regions[map.base].height_m;
+        let one = Hypotheses::after_first_touch(&map, z, Some(0.0)).expect("a base touch fits");
+        let goal_cells = map.goal_region().area_cells() as f64;
+        let twice = |w: f64| {
+            let mut h = one.clone();
+            let light: Vec<_> = one.list.iter().map(|x| Hypothesis { weight: w, ..x.clone() }).collect();
+            h.list.extend(light);
+            h
+        };
+        let (even, light) = (twice(1.0), twice(0.001));
+        let counts = Counts::of(&one);
+        for delta in [(0, 0), (37, -12), (-80, 45), (120, 130)] {
+            let plain = score(&map, &one, &counts, delta, goal_cells, 1.0);
+            let flat = score_weighted(&map, &one, &Pieces::of(&one, None), delta, goal_cells, 1.0);
+            assert!((plain.expected_cost - flat.expected_cost).abs() < 1e-9, "{delta:?}: {plain:?} {flat:?}");
+            let e = score_weighted(&map, &even, &Pieces::of(&even, None), delta, goal_cells, 1.0);
+            let l = score_weighted(&map, &light, &Pieces::of(&light, None), delta, goal_cells, 1.0);
+            assert!(e.expected_cost > plain.expected_cost, "{delta:?}: twice the cells cost more");
+            assert!((e.expected_cost - l.expected_cost).abs() < 1e-9, "{delta:?}: {e:?} against {l:?}");
+            assert!((e.p_goal - l.p_goal).abs() < 1e-9);
+        }
+    }
 }
