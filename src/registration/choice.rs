@@ -77,7 +77,7 @@ pub(super) fn choose(
         }
         Mode::Sweep { sweep, hyps, belief } => {
             let jump = sweep.jump_target(hyps.as_ref(), belief.as_ref(), at, map);
-            match sweep.next(jump, rng) {
+            match sweep.next(jump) {
                 sweep::Step::Slide(d) => Next::Slide(d),
                 sweep::Step::Touch(d) => Next::Touch(d, Phase::Moving),
                 sweep::Step::GiveUp(why) => Next::Stop(Outcome::NotFound, why),

@@ -34,7 +34,6 @@ use super::hypotheses::Hypotheses;
 use super::params::SpiralParams;
 use super::{Belief, BeliefGrid, Observation, Request, Search, SearchError};
 use crate::map::{Cell, Map};
-use crate::rng::Rng;
 use nalgebra::Point3;
 
 pub(super) enum Step {
@@ -144,7 +143,7 @@ impl Sweep {
         (to != at).then_some(to)
     }
 
-    pub fn next(&mut self, jump: Option<Cell>, _rng: &mut Rng) -> Step {
+    pub fn next(&mut self, jump: Option<Cell>) -> Step {
         if let Some(delta) = jump {
             self.origin = delta;
             self.k = 0;
