@@ -264,8 +264,8 @@ impl Counts {
 /// Expected cost of moving to offset `delta`.
 pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_cells: f64, alpha: f64) -> Scored {
     let total = counts.total;
-    // (height relative to the first touch, cells, every cell lands in the goal)
-    let mut outcomes: Vec<(f64, usize, bool)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
+    // (height relative to the first touch, mass = cells, every cell lands in the goal, cells)
+    let mut outcomes: Vec<(f64, f64, bool, usize)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
     let mut goal_hits = 0usize;
     for (h, &n_h) in hyps.list.iter().zip(&counts.each) {
         let h0 = map.regions[h.region0].height_m;
@@ -278,7 +278,7 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
             let n = h.cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
-                outcomes.push((region.height_m - h0, n, r == map.goal));
+                outcomes.push((region.height_m - h0, n as f64, r == map.goal, n));
                 if r == map.goal {
                     goal_hits += n;
                 }
@@ -286,27 +286,10 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
         }
         if rest > 0 {
             let base = map.base;
-            outcomes.push((map.regions[base].height_m - h0, rest, base == map.goal));
+            outcomes.push((map.regions[base].height_m - h0, rest as f64, base == map.goal, rest));
         }
     }
-    outcomes.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let merge_within = map.height_tolerance_m * 0.5;
-    let mut cost = 0.0;
-    let mut i = 0;
-    while i < outcomes.len() {
-        let (key, mut n, mut all_goal) = outcomes[i];
-        let mut j = i + 1;
-        while j < outcomes.len() && outcomes[j].0 - key <= merge_within {
-            n += outcomes[j].1;
-            all_goal &= outcomes[j].2;
-            j += 1;
-        }
-        if !all_goal {
-            let t = 1.0 + alpha * ((n as f64).max(goal_cells) / goal_cells).log2();
-            cost += n as f64 / total as f64 * t;
-        }
-        i = j;
-    }
+    let cost = expected_cost(outcomes, total as f64, map.height_tolerance_m * 0.5, goal_cells, alpha);
     Scored { delta, expected_cost: cost, p_goal: goal_hits as f64 / total as f64 }
 }
 
@@ -424,8 +407,22 @@ pub fn score_weighted(
             outcomes.push((map.regions[base].height_m - h0, w * rest as f64, base == map.goal, rest));
         }
     }
+    let cost = expected_cost(outcomes, pieces.mass, map.height_tolerance_m * 0.5, goal_cells, alpha);
+    Scored { delta, expected_cost: cost, p_goal: goal_mass / pieces.mass }
+}
+
+/// `Σ_o P(o) · T(o)` over the outcomes (height relative to the first touch, mass, every cell
+/// lands in the goal, cells): landings within `merge_within` of each other are one outcome,
+/// `P(o)` is its share of `total_mass`, `T(o)` counts its cells (the module's `T(n)`), 0 when
+/// all of them land in the goal.
+fn expected_cost(
+    mut outcomes: Vec<(f64, f64, bool, usize)>,
+    total_mass: f64,
+    merge_within: f64,
+    goal_cells: f64,
+    alpha: f64,
+) -> f64 {
     outcomes.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let merge_within = map.height_tolerance_m * 0.5;
     let mut cost = 0.0;
     let mut i = 0;
     while i < outcomes.len() {
@@ -439,11 +436,11 @@ pub fn score_weighted(
         }
         if !all_goal && m > 0.0 {
             let t = 1.0 + alpha * ((n as f64).max(goal_cells) / goal_cells).log2();
-            cost += m / pieces.mass * t;
+            cost += m / total_mass * t;
         }
         i = j;
     }
-    Scored { delta, expected_cost: cost, p_goal: goal_mass / pieces.mass }
+    cost
 }
 
 #[cfg(test)]

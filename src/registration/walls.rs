@@ -255,7 +255,7 @@ impl Search {
     /// Every wall in: the centre between them, when they fit the goal region.
     fn walls_done(&mut self, w: &Walls) -> Request {
         let Some([px, nx, py, ny]) = w.pairs() else {
-            return self.finish(Outcome::Succeeded, Some(w.drop), "a wall was not measured".into());
+            return self.keep_drop(w, "a wall was not measured");
         };
         let r = self.map.resolution_m;
         let (wide_x, wide_y) = ((px.0 - nx.0) * r, (py.1 - ny.1) * r);
@@ -265,15 +265,13 @@ impl Search {
         // a millimetre at 5 N on the simulated arm): a margin for it.
         let fits = |d: f64| d >= 0.0 && d <= diameter + REACH_MARGIN_M;
         if !(fits(wide_x) && fits(wide_y)) {
-            let msg = format!(
-                "touched the goal region `{name}` after {} touches; its walls were {:.2} mm (x) and {:.2} mm (y) \
-                 apart, more than the region's {:.2} mm and a margin, so the hole is where the probe dropped in",
-                self.touches,
+            let why = format!(
+                "its walls were {:.2} mm (x) and {:.2} mm (y) apart, more than the region's {:.2} mm and a margin",
                 wide_x * 1e3,
                 wide_y * 1e3,
                 diameter * 1e3
             );
-            return self.finish(Outcome::Succeeded, Some(w.drop), msg);
+            return self.keep_drop(w, &why);
         }
         let mid = Vector3::new((px.0 + nx.0) / 2.0 * r, (py.1 + ny.1) / 2.0 * r, 0.0);
         let centre = self.setup.initial_guess + self.setup.base_from_map * mid;
