@@ -5,20 +5,32 @@
 //! region `r` with probability `n_r / N` (cells), and given that, the true first-touch point
 //! is uniform over `r`'s cells. Every later touch observes one of the map's regions (off the
 //! grid reads as the base). A strategy, even a randomised one (a mixture of deterministic
-//! ones), is then a decision tree: the k-th touch after the first depends only on the
-//! k − 1 outcomes before it, so at most `b^(k−1)` different k-th touches exist, where `b` is
-//! the number of regions other than the goal (a goal outcome ends the search). One touch is a
-//! fixed displacement from the first; the first-touch points it sends into the goal are a
-//! translate of the goal region, `h` cells' worth of probability mass at most (a translate
-//! of a union of grid cells covers exactly its own area of any cell-periodic density). So
-//! after the first touch landed in `r`,
+//! ones), is then a decision tree: a node holds the first-touch points that its outcomes so
+//! far leave, of mass `m` (in cells of uniform density), and its touch is a fixed
+//! displacement `x` from the first. The points that send that touch into region `g` are
+//! `S ∩ (g − x)`, a part of a translate of `g`: at most `n_g` cells' worth of mass (a
+//! translate of a union of grid cells covers exactly its own area of any cell-periodic
+//! density), and the base's has no such cap (the table goes on past the grid). A touch into
+//! the goal (`h` cells at most) ends the search.
 //!
-//! `P(success within k more touches) ≤ h · (1 + b + … + b^(k−1)) / n_r`,
+//! So a node costs every point in it one touch, and its children at most `n_g` each. Let
+//! `F(m)` be the least total touches (summed over the points' mass) of any tree under a node
+//! of mass `m` that only knows these caps. Then
 //!
-//! and `E[touches | r] = 1 + Σ_{k≥0} P(more than k more) ≥ 1 + Σ_k max(0, 1 − h·N(k)/n_r)`.
-//! Averaged over `r` (a first touch in the goal costs exactly 1) this is the figure. It is
-//! loose where several regions are hard to reach from one place, never wrong: the bench
-//! checks every strategy's mean against it.
+//! `F(m) = m + min { Σ_g F(m_g) : Σ_g m_g = max(0, m − h), 0 ≤ m_g ≤ n_g }`,
+//!
+//! over the regions other than the goal, and `E[touches | first in r] ≥ 1 + F(n_r) / n_r`
+//! (a first touch in the goal costs exactly 1). Every real tree's split obeys the caps, so by
+//! induction on the depth no tree does better. [`mass_touches`] computes `F` from below:
+//! value iteration from `F_0 = 0` (the horizon-`k` values increase to `F`, each a bound),
+//! over whole cells (`F` rises with `m`, so `F(x) ≥ F(⌊x⌋)`), with the inner minimum taken
+//! over the convex minorant of that staircase, where it is a water level
+//! (`m_g = min(n_g, t)`: equal children, the small regions full).
+//!
+//! The earlier bound (kept in the tests as `branching_bound`, which this one is never far below and
+//! mostly well above) gave every node at depth k its full `h` of success, `b^(k−1)` nodes at
+//! most for `b` non-goal regions; it ignored that one outcome (the base) holds almost all
+//! the mass of a wide candidate set, which must then be searched a face's area at a time.
 
 use crate::map::Map;
 
@@ -30,38 +42,104 @@ pub fn touch_lower_bound(map: &Map) -> f64 {
         return f64::NAN;
     }
     let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
-    let h = cells[map.goal] as f64;
-    let b = (map.regions.len() - 1).max(1) as f64;
+    let h = cells[map.goal];
+    if h == 0 {
+        return f64::INFINITY;
+    }
+    let mut caps: Vec<f64> = (0..cells.len())
+        .filter(|&r| r != map.goal)
+        .map(|r| if r == map.base { f64::INFINITY } else { cells[r] as f64 })
+        .collect();
+    caps.sort_by(f64::total_cmp);
+    let top = (0..cells.len()).filter(|&r| r != map.goal).map(|r| cells[r]).max().unwrap_or(0);
+    let f = mass_touches(h, &caps, top);
     let mut mean = 0.0;
     for (r, &n) in cells.iter().enumerate() {
         if n == 0 {
             continue;
         }
         let p = n as f64 / total as f64;
-        let expected = if r == map.goal { 1.0 } else { 1.0 + more_touches_bound(h, n as f64, b) };
+        let expected = if r == map.goal { 1.0 } else { 1.0 + f[n] / n as f64 };
         mean += p * expected;
     }
     mean
 }
 
-/// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
-fn more_touches_bound(h: f64, n: f64, b: f64) -> f64 {
-    if h <= 0.0 {
-        return f64::INFINITY;
-    }
-    let mut sum = 0.0;
-    let mut nodes = 0.0;
-    let mut level = 1.0;
-    loop {
-        let term = 1.0 - h * nodes / n;
-        if term <= 0.0 {
+/// Iterations of [`mass_touches`] at most (each one a valid bound; the bundled maps settle
+/// in a few dozen).
+const MAX_ITERATIONS: usize = 10_000;
+
+/// `F(m)` from below for m = 0..=`top` whole cells (the module's recursion): goal `h` cells,
+/// the other regions' caps `caps` (ascending, the base's infinite).
+fn mass_touches(h: usize, caps: &[f64], top: usize) -> Vec<f64> {
+    let mut f = vec![0.0; top + 1];
+    for _ in 0..MAX_ITERATIONS {
+        let hull = Minorant::of(&f);
+        let next: Vec<f64> = (0..=top).map(|m| m as f64 + water(&hull, caps, m.saturating_sub(h) as f64)).collect();
+        let settled = next.iter().zip(&f).all(|(a, b)| a - b <= 1e-9 * a.max(1.0));
+        f = next;
+        if settled {
             break;
         }
-        sum += term;
-        nodes += level;
-        level *= b;
     }
-    sum
+    f
+}
+
+/// `min Σ_g φ(m_g)` with `Σ_g m_g = rest`, `0 ≤ m_g ≤ caps[g]`, for the convex `φ`: the
+/// children fill to a common level `t`, the regions smaller than it full.
+fn water(phi: &Minorant, caps: &[f64], rest: f64) -> f64 {
+    if rest <= 0.0 {
+        return 0.0;
+    }
+    let mut left = rest;
+    let mut sum = 0.0;
+    for (j, &c) in caps.iter().enumerate() {
+        let open = (caps.len() - j) as f64;
+        if c * open >= left {
+            return sum + open * phi.at(left / open);
+        }
+        left -= c;
+        sum += phi.at(c);
+    }
+    f64::INFINITY // the caps cannot hold the rest (no base region)
+}
+
+/// The convex minorant of the staircase `x ↦ f[⌊x⌋]` on `[0, f.len())`: the lower hull of
+/// `(0, f[0])` and `(i + 1, f[i])`.
+struct Minorant {
+    points: Vec<(f64, f64)>,
+}
+
+impl Minorant {
+    fn of(f: &[f64]) -> Minorant {
+        let mut points: Vec<(f64, f64)> = Vec::with_capacity(f.len() + 1);
+        let all = std::iter::once((0.0, f.first().copied().unwrap_or(0.0)))
+            .chain(f.iter().enumerate().map(|(i, &v)| ((i + 1) as f64, v)));
+        for p in all {
+            while points.len() >= 2 {
+                let (a, b) = (points[points.len() - 2], points[points.len() - 1]);
+                // b lies on or above the segment a–p: not on the lower hull.
+                if (b.1 - a.1) * (p.0 - a.0) >= (p.1 - a.1) * (b.0 - a.0) {
+                    points.pop();
+                } else {
+                    break;
+                }
+            }
+            points.push(p);
+        }
+        Minorant { points }
+    }
+
+    fn at(&self, x: f64) -> f64 {
+        let pts = &self.points;
+        let i = pts.partition_point(|p| p.0 <= x);
+        match (i.checked_sub(1).map(|k| pts[k]), pts.get(i)) {
+            (Some(a), Some(b)) => a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0),
+            (Some(a), None) => a.1,
+            (None, Some(b)) => b.1,
+            (None, None) => 0.0,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -69,28 +147,50 @@ mod tests {
     use super::*;
     use std::path::Path;
 
-    fn map(yaml: &str) -> Map {
-        Map::from_yaml(yaml, Path::new("bound_test.yaml")).unwrap()
+    /// The earlier, looser bound: every node at depth k after the first touch may find the hole
+    /// for `h` cells of mass, `b^(k−1)` nodes at most for `b` non-goal regions.
+    fn branching_bound(map: &Map) -> f64 {
+        let total = map.width * map.height;
+        if total == 0 {
+            return f64::NAN;
+        }
+        let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
+        let h = cells[map.goal] as f64;
+        let b = (map.regions.len() - 1).max(1) as f64;
+        let mut mean = 0.0;
+        for (r, &n) in cells.iter().enumerate() {
+            if n == 0 {
+                continue;
+            }
+            let p = n as f64 / total as f64;
+            let expected = if r == map.goal { 1.0 } else { 1.0 + more_touches_bound(h, n as f64, b) };
+            mean += p * expected;
+        }
+        mean
     }
 
-    /// Worked by hand: a 10 × 10 grid, a 2 × 2 goal (4 cells) in a single other region of 96
-    /// cells, so b = 1: one new touch per step, each at most 4/96 of success.
-    /// E = 0.04 · 1 + 0.96 · (1 + Σ_{k=0}^{24} (1 − 4k/96)) = 0.04 + 0.96 · (1 + 25 − 4·300/96).
-    #[test]
-    fn a_two_region_map_has_the_hand_computed_bound() {
-        let m = map(
-            "name: t\nresolution: 0.001\nsize: [0.01, 0.01]\ngoal: hole\nbase_name: table\nheight_tolerance: 0.0005\n\
-             regions:\n  - name: hole\n    height: -0.002\n    shape: {rect: {min: [0.004, 0.004], max: [0.006, 0.006]}}\n",
-        );
-        assert_eq!(m.regions.len(), 2);
-        let want = 0.04 + 0.96 * (1.0 + 25.0 - 4.0 * 300.0 / 96.0);
-        let got = touch_lower_bound(&m);
-        assert!((got - want).abs() < 1e-9, "bound {got}, by hand {want}");
-        assert!((got - 13.0).abs() < 1e-9, "{got}");
+    /// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
+    fn more_touches_bound(h: f64, n: f64, b: f64) -> f64 {
+        if h <= 0.0 {
+            return f64::INFINITY;
+        }
+        let mut sum = 0.0;
+        let mut nodes = 0.0;
+        let mut level = 1.0;
+        loop {
+            let term = 1.0 - h * nodes / n;
+            if term <= 0.0 {
+                break;
+            }
+            sum += term;
+            nodes += level;
+            level *= b;
+        }
+        sum
     }
 
     #[test]
-    fn more_regions_only_lower_the_bound_and_it_never_drops_below_one() {
+    fn more_regions_only_lower_the_branching_bound_and_it_never_drops_below_one() {
         for (h, n) in [(4.0, 96.0), (1257.0, 88_000.0), (100.0, 100.0), (1.0, 1e6)] {
             let mut last = f64::INFINITY;
             for b in 1..8 {
@@ -98,6 +198,96 @@ mod tests {
                 assert!(v <= last + 1e-12 && v >= 1.0, "h {h} n {n} b {b}: {v}");
                 last = v;
             }
+        }
+    }
+
+    fn map(yaml: &str) -> Map {
+        Map::from_yaml(yaml, Path::new("bound_test.yaml")).unwrap()
+    }
+
+    /// Worked by hand: a 100 × 100 grid, a 20 × 20 goal (400 cells) in a single other region
+    /// of 9 600 cells, so every touch after the first can only take 400 cells of the rest into
+    /// the goal: E = 0.04 · 1 + 0.96 · (1 + Σ_{k=0}^{23} (9600 − 400k) / 9600) = 13. The
+    /// whole-cell staircase costs the bound at most a cell a level (24 of 9 600 here).
+    #[test]
+    fn a_two_region_map_has_the_hand_computed_bound() {
+        let m = map(
+            "name: t\nresolution: 0.0001\nsize: [0.01, 0.01]\ngoal: hole\nbase_name: table\nheight_tolerance: 0.0005\n\
+             regions:\n  - name: hole\n    height: -0.002\n    shape: {rect: {min: [0.004, 0.004], max: [0.006, 0.006]}}\n",
+        );
+        assert_eq!(m.regions.len(), 2);
+        assert_eq!(m.regions[m.goal].area_cells(), 400);
+        let got = touch_lower_bound(&m);
+        assert!(got <= 13.0 + 1e-9 && got > 12.97, "bound {got}, by hand 13");
+        // With one non-goal region the earlier bound is the same sum.
+        assert!((branching_bound(&m) - 13.0).abs() < 1e-9, "{}", branching_bound(&m));
+    }
+
+    /// The water level is the least Σ φ(m_g) over every whole split of the rest, for a convex
+    /// φ and caps small and large.
+    #[test]
+    fn the_water_level_is_the_least_split() {
+        let f: Vec<f64> = (0..40).map(|i| (i as f64).powf(1.7) + 0.5 * i as f64).collect();
+        let phi = Minorant::of(&f);
+        for caps in [vec![3.0, 7.0, f64::INFINITY], vec![1.0, 1.0, 2.0, f64::INFINITY], vec![5.0, f64::INFINITY]] {
+            for rest in 0..30usize {
+                let mut best = f64::INFINITY;
+                let finite: Vec<usize> = caps.iter().filter(|c| c.is_finite()).map(|&c| c as usize).collect();
+                // Every whole split of the finite regions; the base takes what is left.
+                let mut split = vec![0usize; finite.len()];
+                loop {
+                    let used: usize = split.iter().sum();
+                    if used <= rest {
+                        let v: f64 =
+                            split.iter().map(|&x| phi.at(x as f64)).sum::<f64>() + phi.at((rest - used) as f64);
+                        best = best.min(v);
+                    }
+                    let mut k = 0;
+                    while k < split.len() && split[k] == finite[k] {
+                        split[k] = 0;
+                        k += 1;
+                    }
+                    if k == split.len() {
+                        break;
+                    }
+                    split[k] += 1;
+                }
+                let w = water(&phi, &caps, rest as f64);
+                assert!(w <= best + 1e-9, "caps {caps:?} rest {rest}: water {w} above a split's {best}");
+                assert!(w >= best - 2.0 * f[29], "caps {caps:?} rest {rest}: water {w} far below {best}");
+            }
+        }
+    }
+
+    /// Never above the recursion over whole splits, worked out by brute force on small masses
+    /// (whole splits are a subset of the real ones, so they cost at least as much), and close
+    /// to it; and at or above the earlier bound on every bundled map.
+    #[test]
+    fn the_recursion_is_bounded_by_brute_force_and_beats_the_branching_bound() {
+        let (h, caps) = (30usize, [20usize, 40]);
+        let top = 300;
+        let mut brute = vec![0.0f64; top + 1];
+        for m in 0..=top {
+            let rest = m.saturating_sub(h);
+            let mut best = f64::INFINITY;
+            for a in 0..=caps[0].min(rest) {
+                for b in 0..=caps[1].min(rest - a) {
+                    best = best.min(brute[a] + brute[b] + brute[rest - a - b]);
+                }
+            }
+            brute[m] = m as f64 + best;
+        }
+        let f = mass_touches(h, &[20.0, 40.0, f64::INFINITY], top);
+        for m in 0..=top {
+            assert!(f[m] <= brute[m] + 1e-9, "m {m}: {} above whole splits' {}", f[m], brute[m]);
+            // The staircase loses at most a cell or so a level: little against 30-cell steps.
+            assert!(f[m] >= 0.9 * brute[m], "m {m}: {} far below {}", f[m], brute[m]);
+        }
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
+            let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
+            let (new, old) = (touch_lower_bound(&m), branching_bound(&m));
+            assert!(new >= old, "{name}: {new} below the branching bound {old}");
         }
     }
 
