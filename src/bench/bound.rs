@@ -52,14 +52,16 @@ pub fn touch_lower_bound(map: &Map) -> f64 {
         .collect();
     caps.sort_by(f64::total_cmp);
     let top = (0..cells.len()).filter(|&r| r != map.goal).map(|r| cells[r]).max().unwrap_or(0);
-    let f = mass_touches(h, &caps, top);
+    let step = top.div_ceil(MAX_POINTS).max(1);
+    let f = mass_touches(h, &caps, top, step);
     let mut mean = 0.0;
     for (r, &n) in cells.iter().enumerate() {
         if n == 0 {
             continue;
         }
         let p = n as f64 / total as f64;
-        let expected = if r == map.goal { 1.0 } else { 1.0 + f[n] / n as f64 };
+        // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
+        let expected = if r == map.goal { 1.0 } else { 1.0 + f[n / step] / n as f64 };
         mean += p * expected;
     }
     mean
@@ -69,13 +71,20 @@ pub fn touch_lower_bound(map: &Map) -> f64 {
 /// in a few dozen).
 const MAX_ITERATIONS: usize = 10_000;
 
-/// `F(m)` from below for m = 0..=`top` whole cells (the module's recursion): goal `h` cells,
-/// the other regions' caps `caps` (ascending, the base's infinite).
-fn mass_touches(h: usize, caps: &[f64], top: usize) -> Vec<f64> {
-    let mut f = vec![0.0; top + 1];
+/// Masses at which [`mass_touches`] works out `F` at most: a map of more cells (1600², 4096²)
+/// takes them a few cells apart, which loses a few cells a level against goals of thousands,
+/// and keeps the bound to a fraction of a second and a few MB.
+const MAX_POINTS: usize = 200_000;
+
+/// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion): goal `h`
+/// cells, the other regions' caps `caps` (ascending, the base's infinite).
+fn mass_touches(h: usize, caps: &[f64], top: usize, step: usize) -> Vec<f64> {
+    let step = step.max(1);
+    let mut f = vec![0.0; top / step + 1];
     for _ in 0..MAX_ITERATIONS {
-        let hull = Minorant::of(&f);
-        let next: Vec<f64> = (0..=top).map(|m| m as f64 + water(&hull, caps, m.saturating_sub(h) as f64)).collect();
+        let hull = Minorant::of(&f, step as f64);
+        let next: Vec<f64> =
+            (0..f.len()).map(|i| (i * step) as f64 + water(&hull, caps, (i * step).saturating_sub(h) as f64)).collect();
         let settled = next.iter().zip(&f).all(|(a, b)| a - b <= 1e-9 * a.max(1.0));
         f = next;
         if settled {
@@ -104,17 +113,17 @@ fn water(phi: &Minorant, caps: &[f64], rest: f64) -> f64 {
     f64::INFINITY // the caps cannot hold the rest (no base region)
 }
 
-/// The convex minorant of the staircase `x ↦ f[⌊x⌋]` on `[0, f.len())`: the lower hull of
-/// `(0, f[0])` and `(i + 1, f[i])`.
+/// The convex minorant of the staircase `x ↦ f[⌊x / step⌋]` on `[0, f.len() · step)`: the
+/// lower hull of `(0, f[0])` and `((i + 1) · step, f[i])`.
 struct Minorant {
     points: Vec<(f64, f64)>,
 }
 
 impl Minorant {
-    fn of(f: &[f64]) -> Minorant {
+    fn of(f: &[f64], step: f64) -> Minorant {
         let mut points: Vec<(f64, f64)> = Vec::with_capacity(f.len() + 1);
         let all = std::iter::once((0.0, f.first().copied().unwrap_or(0.0)))
-            .chain(f.iter().enumerate().map(|(i, &v)| ((i + 1) as f64, v)));
+            .chain(f.iter().enumerate().map(|(i, &v)| ((i + 1) as f64 * step, v)));
         for p in all {
             while points.len() >= 2 {
                 let (a, b) = (points[points.len() - 2], points[points.len() - 1]);
@@ -228,7 +237,7 @@ mod tests {
     #[test]
     fn the_water_level_is_the_least_split() {
         let f: Vec<f64> = (0..40).map(|i| (i as f64).powf(1.7) + 0.5 * i as f64).collect();
-        let phi = Minorant::of(&f);
+        let phi = Minorant::of(&f, 1.0);
         for caps in [vec![3.0, 7.0, f64::INFINITY], vec![1.0, 1.0, 2.0, f64::INFINITY], vec![5.0, f64::INFINITY]] {
             for rest in 0..30usize {
                 let mut best = f64::INFINITY;
@@ -277,11 +286,16 @@ mod tests {
             }
             brute[m] = m as f64 + best;
         }
-        let f = mass_touches(h, &[20.0, 40.0, f64::INFINITY], top);
+        let f = mass_touches(h, &[20.0, 40.0, f64::INFINITY], top, 1);
         for m in 0..=top {
             assert!(f[m] <= brute[m] + 1e-9, "m {m}: {} above whole splits' {}", f[m], brute[m]);
             // The staircase loses at most a cell or so a level: little against 30-cell steps.
             assert!(f[m] >= 0.9 * brute[m], "m {m}: {} far below {}", f[m], brute[m]);
+        }
+        // Coarser masses (as on a large map) stay below, and near.
+        let coarse = mass_touches(h, &[20.0, 40.0, f64::INFINITY], top, 3);
+        for (i, &c) in coarse.iter().enumerate() {
+            assert!(c <= f[3 * i] + 1e-9 && c >= 0.8 * f[3 * i], "i {i}: {c} against {}", f[3 * i]);
         }
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
         for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
