@@ -27,7 +27,7 @@
 //! over the convex minorant of that staircase, where it is a water level
 //! (`m_g = min(n_g, t)`: equal children, the small regions full).
 //!
-//! The earlier bound (kept in the tests as `branching_bound`, which this one is never far below and
+//! The earlier bound ([`branching_bound`], which this one is never far below and
 //! mostly well above) gave every node at depth k its full `h` of success, `b^(k−1)` nodes at
 //! most for `b` non-goal regions; it ignored that one outcome (the base) holds almost all
 //! the mass of a wide candidate set, which must then be searched a face's area at a time.
@@ -35,8 +35,15 @@
 use crate::map::Map;
 
 /// Lower bound on the mean touches (the first included) of any strategy on `map`, known base
-/// height, exact touches, the first touch uniform over the map.
+/// height, exact touches, the first touch uniform over the map: the recursion's, or the
+/// earlier [`branching_bound`] where that is higher (a goal of a few cells, whose recursion
+/// is cut at [`MAX_ITERATIONS`] touches).
 pub fn touch_lower_bound(map: &Map) -> f64 {
+    recursion_bound(map).max(branching_bound(map))
+}
+
+/// The module's recursion, averaged over the first touch's region.
+fn recursion_bound(map: &Map) -> f64 {
     let total = map.width * map.height;
     if total == 0 {
         return f64::NAN;
@@ -67,9 +74,10 @@ pub fn touch_lower_bound(map: &Map) -> f64 {
     mean
 }
 
-/// Iterations of [`mass_touches`] at most (each one a valid bound; the bundled maps settle
-/// in a few dozen).
-const MAX_ITERATIONS: usize = 10_000;
+/// Iterations of [`mass_touches`] at most: the horizon-k value bounds the touches a search
+/// makes within k, so each is a bound. The bundled maps settle in 5 to 10; a one-cell goal
+/// would take as many as its candidate cells, and stops here after about a second.
+const MAX_ITERATIONS: usize = 100;
 
 /// Masses at which [`mass_touches`] works out `F` at most: a map of more cells (1600², 4096²)
 /// takes them a few cells apart, which loses a few cells a level against goals of thousands,
@@ -151,52 +159,52 @@ impl Minorant {
     }
 }
 
+/// The earlier, looser bound: every node at depth k after the first touch may find the hole
+/// for `h` cells of mass, `b^(k−1)` nodes at most for `b` non-goal regions.
+pub fn branching_bound(map: &Map) -> f64 {
+    let total = map.width * map.height;
+    if total == 0 {
+        return f64::NAN;
+    }
+    let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
+    let h = cells[map.goal] as f64;
+    let b = (map.regions.len() - 1).max(1) as f64;
+    let mut mean = 0.0;
+    for (r, &n) in cells.iter().enumerate() {
+        if n == 0 {
+            continue;
+        }
+        let p = n as f64 / total as f64;
+        let expected = if r == map.goal { 1.0 } else { 1.0 + more_touches_bound(h, n as f64, b) };
+        mean += p * expected;
+    }
+    mean
+}
+
+/// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
+fn more_touches_bound(h: f64, n: f64, b: f64) -> f64 {
+    if h <= 0.0 {
+        return f64::INFINITY;
+    }
+    let mut sum = 0.0;
+    let mut nodes = 0.0;
+    let mut level = 1.0;
+    loop {
+        let term = 1.0 - h * nodes / n;
+        if term <= 0.0 {
+            break;
+        }
+        sum += term;
+        nodes += level;
+        level *= b;
+    }
+    sum
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use std::path::Path;
-
-    /// The earlier, looser bound: every node at depth k after the first touch may find the hole
-    /// for `h` cells of mass, `b^(k−1)` nodes at most for `b` non-goal regions.
-    fn branching_bound(map: &Map) -> f64 {
-        let total = map.width * map.height;
-        if total == 0 {
-            return f64::NAN;
-        }
-        let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
-        let h = cells[map.goal] as f64;
-        let b = (map.regions.len() - 1).max(1) as f64;
-        let mut mean = 0.0;
-        for (r, &n) in cells.iter().enumerate() {
-            if n == 0 {
-                continue;
-            }
-            let p = n as f64 / total as f64;
-            let expected = if r == map.goal { 1.0 } else { 1.0 + more_touches_bound(h, n as f64, b) };
-            mean += p * expected;
-        }
-        mean
-    }
-
-    /// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
-    fn more_touches_bound(h: f64, n: f64, b: f64) -> f64 {
-        if h <= 0.0 {
-            return f64::INFINITY;
-        }
-        let mut sum = 0.0;
-        let mut nodes = 0.0;
-        let mut level = 1.0;
-        loop {
-            let term = 1.0 - h * nodes / n;
-            if term <= 0.0 {
-                break;
-            }
-            sum += term;
-            nodes += level;
-            level *= b;
-        }
-        sum
-    }
 
     #[test]
     fn more_regions_only_lower_the_branching_bound_and_it_never_drops_below_one() {
@@ -226,10 +234,26 @@ mod tests {
         );
         assert_eq!(m.regions.len(), 2);
         assert_eq!(m.regions[m.goal].area_cells(), 400);
-        let got = touch_lower_bound(&m);
+        let got = recursion_bound(&m);
         assert!(got <= 13.0 + 1e-9 && got > 12.97, "bound {got}, by hand 13");
         // With one non-goal region the earlier bound is the same sum.
         assert!((branching_bound(&m) - 13.0).abs() < 1e-9, "{}", branching_bound(&m));
+    }
+
+    /// A goal of one cell: the recursion would need a touch per candidate cell to settle, and
+    /// is cut at [`MAX_ITERATIONS`] (the bench does not wait minutes on such a map); the
+    /// branching bound, far higher there, is what the figure says.
+    #[test]
+    fn a_one_cell_goal_is_bounded_quickly_by_the_higher_of_the_two() {
+        let m = map(
+            "name: t\nresolution: 0.0001\nsize: [0.02, 0.02]\ngoal: hole\nbase_name: table\nheight_tolerance: 0.0005\n\
+             regions:\n  - name: hole\n    height: -0.002\n    shape: {rect: {min: [0.01, 0.01], max: [0.0101, 0.0101]}}\n",
+        );
+        assert_eq!(m.regions[m.goal].area_cells(), 1);
+        let (all, rec, old) = (touch_lower_bound(&m), recursion_bound(&m), branching_bound(&m));
+        assert!(rec <= MAX_ITERATIONS as f64 + 1.0, "{rec}");
+        assert!(old > rec && all == old, "{all} {rec} {old}");
+        assert!((old - 20_001.0).abs() < 1.0, "about half the 40 000 cells: {old}");
     }
 
     /// The water level is the least Σ φ(m_g) over every whole split of the rest, for a convex
@@ -300,8 +324,9 @@ mod tests {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
         for name in ["audio_socket", "taskboard_probe", "taskboard_connector"] {
             let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
-            let (new, old) = (touch_lower_bound(&m), branching_bound(&m));
-            assert!(new >= old, "{name}: {new} below the branching bound {old}");
+            let (new, old) = (recursion_bound(&m), branching_bound(&m));
+            assert!(new > old + 0.02, "{name}: {new} not above the branching bound {old}");
+            assert_eq!(touch_lower_bound(&m), new);
         }
     }
 
