@@ -27,10 +27,12 @@
 //! over the convex minorant of that staircase, where it is a water level
 //! (`m_g = min(n_g, t)`: equal children, the small regions full).
 //!
-//! The earlier bound ([`branching_bound`], which this one is never far below and
-//! mostly well above) gave every node at depth k its full `h` of success, `b^(k−1)` nodes at
-//! most for `b` non-goal regions; it ignored that one outcome (the base) holds almost all
-//! the mass of a wide candidate set, which must then be searched a face's area at a time.
+//! The earlier bound ([`branching_bound`]: 6.76 / 3.89 / 4.07 on the bundled maps against
+//! this one's 6.98 / 3.98 / 4.10) gave every node at depth k its full `h` of success,
+//! `b^(k−1)` nodes at most for `b` non-goal regions; it ignored that one outcome (the base)
+//! holds almost all the mass of a wide candidate set, which must then be searched a face's
+//! area at a time. It is still the figure where it is higher: a goal of a few cells, whose
+//! recursion is cut at [`MAX_ITERATIONS`] touches.
 
 use crate::map::Map;
 
