@@ -333,8 +333,10 @@ mod tests {
     }
 
     /// The bound holds against the strategies we have: on every bundled map, the mean
-    /// touches of `paper` and `informed` over 60 seeded trials are at or above it. (A bound
-    /// computed too high — a wrong b, h or n_r — fails here.)
+    /// touches of `paper` and `informed` over 60 seeded trials are at or above it, and on the
+    /// boards `informed`'s with the object turned within ±5° (the bench's `yaw_5` row carries
+    /// it; the round audio socket's does not, its turned first touches being redrawn). (A
+    /// bound computed too high — a wrong b, h or n_r — fails here.)
     #[test]
     fn no_strategy_beats_the_bound_on_the_bundled_maps() {
         use crate::bench::{plan_rows, run_row, BenchPlan};
@@ -359,6 +361,21 @@ mod tests {
                 let row = run_row(&map, &sc, st, &plan, || {});
                 assert_eq!(row.touch_lower_bound, Some(bound));
                 assert!(row.touches.mean >= bound, "{name} {st:?}: mean {} below the bound {bound}", row.touches.mean);
+            }
+            let turned = BenchPlan {
+                trials: 20,
+                strategies: Some(vec![StrategyKind::Informed]),
+                scenarios: Some(vec!["yaw_5".into()]),
+                ..plan
+            };
+            let rows = plan_rows(&turned);
+            assert_eq!(rows.len(), 1);
+            let row = run_row(&map, &rows[0].0, rows[0].2, &turned, || {});
+            if name == "audio_socket" {
+                assert_eq!(row.touch_lower_bound, None, "a round map's turned first touches are redrawn");
+            } else {
+                assert_eq!(row.touch_lower_bound, Some(bound));
+                assert!(row.touches.mean >= bound, "{name} yaw_5: mean {} below the bound {bound}", row.touches.mean);
             }
         }
     }

@@ -434,8 +434,22 @@ pub fn run_row_as(
         })
         .collect();
     let mut row = Row::new(scenario, label, strategy, &trials);
-    if scenario.known_height && scenario.noise == Noise::NONE {
+    if bound_applies(map, scenario) {
         row.touch_lower_bound = Some(bound::touch_lower_bound(map));
     }
     row
+}
+
+/// Whether [`bound::touch_lower_bound`]'s argument holds for the scenario's touches: a known
+/// base height and exact touches, the object perhaps turned. A turn is a fixed rotation of
+/// every commanded displacement, so each later touch is still a translate of the first in the
+/// object's frame, and the first touch is uniform over the map's cells; except on a round map,
+/// whose turned first touches are redrawn to stay on the map's square as the search lays it
+/// (fewer table cells, so the figure would not be the one computed), where it has none.
+fn bound_applies(map: &Map, scenario: &Scenario) -> bool {
+    let turned = scenario.noise.yaw_range_rad > 0.0;
+    let exact = Noise { yaw_range_rad: 0.0, ..scenario.noise } == Noise::NONE;
+    scenario.known_height
+        && exact
+        && (!turned || crate::registration::yaw::symmetry(map) != crate::registration::yaw::ROUND)
 }
