@@ -46,10 +46,6 @@ pub fn touch_lower_bound(map: &Map) -> f64 {
 
 /// The module's recursion, averaged over the first touch's region.
 fn recursion_bound(map: &Map) -> f64 {
-    let total = map.width * map.height;
-    if total == 0 {
-        return f64::NAN;
-    }
     let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
     let h = cells[map.goal];
     if h == 0 {
@@ -63,15 +59,25 @@ fn recursion_bound(map: &Map) -> f64 {
     let top = (0..cells.len()).filter(|&r| r != map.goal).map(|r| cells[r]).max().unwrap_or(0);
     let step = top.div_ceil(MAX_POINTS).max(1);
     let f = mass_touches(h, &caps, top, step);
+    // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
+    over_first_touch(map, |n| f[n / step] / n as f64)
+}
+
+/// The mean touches over the first touch's region (hit with probability `n_r / N`), a first
+/// touch in the goal costing 1 and one in a region of `n` cells `1 + more(n)`.
+fn over_first_touch(map: &Map, more: impl Fn(usize) -> f64) -> f64 {
+    let total = map.width * map.height;
+    if total == 0 {
+        return f64::NAN;
+    }
     let mut mean = 0.0;
-    for (r, &n) in cells.iter().enumerate() {
+    for (r, region) in map.regions.iter().enumerate() {
+        let n = region.area_cells();
         if n == 0 {
             continue;
         }
-        let p = n as f64 / total as f64;
-        // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
-        let expected = if r == map.goal { 1.0 } else { 1.0 + f[n / step] / n as f64 };
-        mean += p * expected;
+        let expected = if r == map.goal { 1.0 } else { 1.0 + more(n) };
+        mean += n as f64 / total as f64 * expected;
     }
     mean
 }
@@ -86,10 +92,9 @@ const MAX_ITERATIONS: usize = 100;
 /// and keeps the bound to a fraction of a second and a few MB.
 const MAX_POINTS: usize = 200_000;
 
-/// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion): goal `h`
-/// cells, the other regions' caps `caps` (ascending, the base's infinite).
+/// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion; `step` ≥ 1):
+/// goal `h` cells, the other regions' caps `caps` (ascending, the base's infinite).
 fn mass_touches(h: usize, caps: &[f64], top: usize, step: usize) -> Vec<f64> {
-    let step = step.max(1);
     let mut f = vec![0.0; top / step + 1];
     for _ in 0..MAX_ITERATIONS {
         let hull = Minorant::of(&f, step as f64);
@@ -164,23 +169,9 @@ impl Minorant {
 /// The earlier, looser bound: every node at depth k after the first touch may find the hole
 /// for `h` cells of mass, `b^(k−1)` nodes at most for `b` non-goal regions.
 pub fn branching_bound(map: &Map) -> f64 {
-    let total = map.width * map.height;
-    if total == 0 {
-        return f64::NAN;
-    }
-    let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
-    let h = cells[map.goal] as f64;
+    let h = map.regions[map.goal].area_cells() as f64;
     let b = (map.regions.len() - 1).max(1) as f64;
-    let mut mean = 0.0;
-    for (r, &n) in cells.iter().enumerate() {
-        if n == 0 {
-            continue;
-        }
-        let p = n as f64 / total as f64;
-        let expected = if r == map.goal { 1.0 } else { 1.0 + more_touches_bound(h, n as f64, b) };
-        mean += p * expected;
-    }
-    mean
+    over_first_touch(map, |n| more_touches_bound(h, n as f64, b))
 }
 
 /// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
