@@ -265,7 +265,7 @@ impl Counts {
 pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_cells: f64, alpha: f64) -> Scored {
     let total = counts.total;
     // (height relative to the first touch, mass = cells, every cell lands in the goal, cells)
-    let mut outcomes: Vec<(f64, f64, bool, usize)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
+    let mut outcomes: Vec<(f64, f64, bool, f64)> = Vec::with_capacity(hyps.list.len() * map.regions.len());
     let mut goal_hits = 0usize;
     for (h, &n_h) in hyps.list.iter().zip(&counts.each) {
         let h0 = map.regions[h.region0].height_m;
@@ -278,7 +278,7 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
             let n = h.cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
-                outcomes.push((region.height_m - h0, n as f64, r == map.goal, n));
+                outcomes.push((region.height_m - h0, n as f64, r == map.goal, n as f64));
                 if r == map.goal {
                     goal_hits += n;
                 }
@@ -286,7 +286,7 @@ pub fn score(map: &Map, hyps: &Hypotheses, counts: &Counts, delta: Cell, goal_ce
         }
         if rest > 0 {
             let base = map.base;
-            outcomes.push((map.regions[base].height_m - h0, rest as f64, base == map.goal, rest));
+            outcomes.push((map.regions[base].height_m - h0, rest as f64, base == map.goal, rest as f64));
         }
     }
     let cost = expected_cost(outcomes, total as f64, map.height_tolerance_m * 0.5, goal_cells, alpha);
@@ -332,9 +332,10 @@ pub fn prior_rings(map: &Map, centre: Cell, sigma: f64, sigmas: f64) -> Vec<Prio
         .collect()
 }
 
-/// Each hypothesis's cells split by ring, once per decision: (hypothesis, cells, weight, count).
+/// Each hypothesis's cells split by ring, once per decision: (hypothesis, cells, weight,
+/// count, the hypothesis's own weight).
 pub struct Pieces {
-    list: Vec<(usize, CellSet, f64, usize)>,
+    list: Vec<(usize, CellSet, f64, usize, f64)>,
     mass: f64,
 }
 
@@ -348,7 +349,7 @@ impl Pieces {
             let Some(rings) = rings else {
                 let n = h.cells.count();
                 mass += h.weight * n as f64;
-                list.push((i, h.cells.clone(), h.weight, n));
+                list.push((i, h.cells.clone(), h.weight, n, h.weight));
                 continue;
             };
             for ring in rings {
@@ -359,7 +360,7 @@ impl Pieces {
                     let w = ring.weight * h.weight;
                     mass += w * n as f64;
                     // Indexed: a ring is a thin band of the map, counted many times a decision.
-                    list.push((i, cells.indexed(), w, n));
+                    list.push((i, cells.indexed(), w, n, h.weight));
                 }
             }
         }
@@ -368,12 +369,13 @@ impl Pieces {
 }
 
 /// [`score`] with weighted cells: an outcome of mass W (Σ weight · cells) has probability
-/// W / total, and its cost-to-go counts every cell it leaves, whatever its weight. The search
-/// ends only on a touch in the goal, and what stands between an outcome and that is the
-/// placements still to tell apart; the weights have had their say in the probability.
-/// (Counting the weights' effective number W² / Σ weight² · cells instead, tried first, cost
-/// `robust` 0.1–0.45 touches on the noisy rows, 400 trials, and the 2 mm prior 0.19 on the
-/// audio socket.)
+/// W / total, and its cost-to-go counts the cells it leaves by their hypothesis's weight
+/// (`robust`'s scales and misses), not by a vision prior's rings: a ring's cells are all
+/// placements still to tell apart, while a scale's weight is how far it is believed at all.
+/// (Counting every cell alike gave `robust` over every scale 5.25 touches on
+/// taskboard_connector's exact rows against `informed`'s 4.59, 100 trials: the search worked
+/// at telling apart scales it hardly believed; counting the prior's rings too, or the
+/// weights' effective number W² / Σ weight² · cells, cost the prior rows 0.1–0.45 touches.)
 pub fn score_weighted(
     map: &Map,
     hyps: &Hypotheses,
@@ -382,10 +384,10 @@ pub fn score_weighted(
     goal_cells: f64,
     alpha: f64,
 ) -> Scored {
-    // (height relative to the first touch, mass, every cell in the goal, cells)
-    let mut outcomes: Vec<(f64, f64, bool, usize)> = Vec::new();
+    // (height relative to the first touch, mass, every cell in the goal, weighted cells)
+    let mut outcomes: Vec<(f64, f64, bool, f64)> = Vec::new();
     let mut goal_mass = 0.0;
-    for (i, cells, w, count) in &pieces.list {
+    for (i, cells, w, count, own) in &pieces.list {
         let h0 = map.regions[hyps.list[*i].region0].height_m;
         let shift = hyps.list[*i].shift(delta);
         let mut rest = *count;
@@ -396,7 +398,7 @@ pub fn score_weighted(
             let n = cells.count_shifted(&region.cells, shift);
             rest -= n;
             if n > 0 {
-                outcomes.push((region.height_m - h0, w * n as f64, r == map.goal, n));
+                outcomes.push((region.height_m - h0, w * n as f64, r == map.goal, own * n as f64));
                 if r == map.goal {
                     goal_mass += w * n as f64;
                 }
@@ -404,7 +406,7 @@ pub fn score_weighted(
         }
         if rest > 0 {
             let base = map.base;
-            outcomes.push((map.regions[base].height_m - h0, w * rest as f64, base == map.goal, rest));
+            outcomes.push((map.regions[base].height_m - h0, w * rest as f64, base == map.goal, own * rest as f64));
         }
     }
     let cost = expected_cost(outcomes, pieces.mass, map.height_tolerance_m * 0.5, goal_cells, alpha);
@@ -412,11 +414,11 @@ pub fn score_weighted(
 }
 
 /// `Σ_o P(o) · T(o)` over the outcomes (height relative to the first touch, mass, every cell
-/// lands in the goal, cells): landings within `merge_within` of each other are one outcome,
-/// `P(o)` is its share of `total_mass`, `T(o)` counts its cells (the module's `T(n)`), 0 when
-/// all of them land in the goal.
+/// lands in the goal, cells as the cost-to-go counts them): landings within `merge_within` of
+/// each other are one outcome, `P(o)` is its share of `total_mass`, `T(o)` counts its cells
+/// (the module's `T(n)`), 0 when all of them land in the goal.
 fn expected_cost(
-    mut outcomes: Vec<(f64, f64, bool, usize)>,
+    mut outcomes: Vec<(f64, f64, bool, f64)>,
     total_mass: f64,
     merge_within: f64,
     goal_cells: f64,
@@ -435,7 +437,7 @@ fn expected_cost(
             j += 1;
         }
         if !all_goal && m > 0.0 {
-            let t = 1.0 + alpha * ((n as f64).max(goal_cells) / goal_cells).log2();
+            let t = 1.0 + alpha * (n.max(goal_cells) / goal_cells).log2();
             cost += m / total_mass * t;
         }
         i = j;
@@ -449,12 +451,12 @@ mod tests {
     use super::super::tests::bundled;
     use super::*;
 
-    /// A weighted outcome costs by every cell it leaves: two copies of the same hypotheses,
-    /// the second weighing 1 or 0.001, give the same outcome probabilities, so the same
-    /// expected cost; counting the weights' effective number would make the light copy almost
-    /// free. With equal weights the weighted score is the plain one.
+    /// A weighted outcome costs by the weight of the cells it leaves: two copies of the same
+    /// hypotheses, the second weighing 1 or 0.001, give the same outcome probabilities, but
+    /// the light copy adds almost nothing to tell apart (a scale hardly believed is not worth
+    /// touches of its own). With equal weights the weighted score is the plain one.
     #[test]
-    fn a_weighted_outcome_costs_by_every_cell_it_leaves() {
+    fn a_weighted_outcome_costs_by_the_weight_of_the_cells_it_leaves() {
         let map = bundled("taskboard_connector");
         let z = map.regions[map.base].height_m;
         let one = Hypotheses::after_first_touch(&map, z, Some(0.0)).expect("a base touch fits");
@@ -473,8 +475,12 @@ mod tests {
             assert!((plain.expected_cost - flat.expected_cost).abs() < 1e-9, "{delta:?}: {plain:?} {flat:?}");
             let e = score_weighted(&map, &even, &Pieces::of(&even, None), delta, goal_cells, 1.0);
             let l = score_weighted(&map, &light, &Pieces::of(&light, None), delta, goal_cells, 1.0);
+            // A second copy at full weight doubles every outcome's cells to tell apart; one
+            // weighing a thousandth adds a thousandth of them (log2(1.001) < 0.0015).
             assert!(e.expected_cost > plain.expected_cost, "{delta:?}: twice the cells cost more");
-            assert!((e.expected_cost - l.expected_cost).abs() < 1e-9, "{delta:?}: {e:?} against {l:?}");
+            assert!(l.expected_cost >= plain.expected_cost - 1e-9, "{delta:?}: {l:?} against {plain:?}");
+            assert!(l.expected_cost < plain.expected_cost + 0.0015, "{delta:?}: {l:?} against {plain:?}");
+            assert!(e.expected_cost > l.expected_cost + 0.1, "{delta:?}: {e:?} against {l:?}");
             assert!((e.p_goal - l.p_goal).abs() < 1e-9);
         }
     }

@@ -65,8 +65,8 @@ pub struct Search {
     outside_prior: Option<Hypotheses>,
     /// The prior's weights over the trust region, for `informed` (dropped with it).
     prior_rings: Option<Vec<informed::PriorRing>>,
-    /// `robust`: the hypotheses of every displacement scale with misses to spare, observed
-    /// alongside; they take over once the touches rule out every exact one ([`robust`]).
+    /// `robust`: the hypotheses of every displacement scale with a miss to spare, observed
+    /// alongside; they take over once the touches rule out every scale ([`robust`]).
     fallback: Option<Hypotheses>,
     /// Yaw hypotheses were spread at the first touch (a range given, the map not round).
     yaw_searched: bool,
@@ -406,11 +406,17 @@ impl Search {
             Some(all) if yaws.len() > 1 => Some(yaw::spread(&all, &yaws)),
             other => other,
         };
-        if let (StrategyKind::Robust, Some(all)) = (self.params.strategy, &hyps) {
-            // Under yaw hypotheses, a miss each but no scales: the product would be thousands.
-            let (sigma_d, n_d) = if yaws.len() > 1 { (0.0, 1) } else { (self.params.sigma_d, self.params.n_d) };
-            self.fallback = Some(robust::spread(all, sigma_d, n_d));
-        }
+        // `robust`: every scale from the first touch, and the same with a miss each to take
+        // over should the touches rule them all out. Under yaw hypotheses no scales (the
+        // product would be thousands): the exact ones, and a miss each.
+        let hyps = match (self.params.strategy, hyps) {
+            (StrategyKind::Robust, Some(all)) => {
+                let (sigma_d, n_d) = if yaws.len() > 1 { (0.0, 1) } else { (self.params.sigma_d, self.params.n_d) };
+                self.fallback = Some(robust::spread(&all, sigma_d, n_d, robust::MISMATCHES));
+                Some(robust::spread(&all, sigma_d, n_d, 0))
+            }
+            (_, other) => other,
+        };
         match &mut self.mode {
             Mode::Discrete { hyps: h } => {
                 *h = hyps;
@@ -458,9 +464,8 @@ impl Search {
                 }
                 if let Some(spread) = &mut self.fallback {
                     spread.observe(&map, delta, z);
-                    // The exact hypotheses are ruled out (or explain the touches only by
-                    // luck): the scaled and missed ones go on.
-                    if self.outside_prior.is_none() && robust::takes_over(h, spread) {
+                    // No scale explains the touches: the hypotheses with a miss go on.
+                    if self.outside_prior.is_none() && h.is_empty() {
                         *h = std::mem::replace(spread, Hypotheses { list: Vec::new() });
                         self.fallback = None;
                         self.prior_rings = None;
@@ -581,7 +586,10 @@ impl Search {
         match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => b.support_cells(),
             Mode::Sweep { sweep, hyps: None, belief: Some(_) } => sweep.credible_cells().unwrap_or(0),
-            _ if self.yaw_searched => self.hyps().map_or(0, yaw::union_count),
+            // Several yaws or scales hold the same cell: it is one placement to the operator.
+            _ if self.yaw_searched || self.params.strategy == StrategyKind::Robust => {
+                self.hyps().map_or(0, yaw::union_count)
+            }
             _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
         }
     }

@@ -12,53 +12,40 @@
 //! Eq. 10 (spread evenly over ±2.45 σ_d, weighted by the Gaussian, an odd count so that 1 is
 //! one of them) become hypotheses of a *scale*: the arm moves `s ×` the commanded offset on
 //! the object, for every touch. A hypothesis (first face, base height, scale) keeps its
-//! candidate cells exactly as `informed` does, shifted by `s · Δ`, and it may miss
-//! [`MISMATCHES`] touch: the cells a touch rules out pass to a sibling hypothesis that has
-//! no miss left, weighing [`MISMATCH_WEIGHT`] as much (a touch off by position noise, or an
-//! offset between two scales of the grid, costs one miss instead of the truth).
+//! candidate cells exactly as `informed` does, shifted by `s · Δ`.
 //!
-//! The search starts as `informed` (scale 1, no miss): on exact data it makes the same
-//! touches while the exact hypotheses explain them best, because the true placement is
-//! never ruled out. The other hypotheses are updated alongside at every touch (a shifted
-//! AND per face, microseconds), and take over the moment the touches rule out every exact
-//! one, or earlier once the other scales' weighted cells outnumber the exact ones a hundred
-//! to one ([`SWITCH_ODDS`]: on exact data that happens in a few searches, and costs them a
-//! touch or two); the probe choice then weighs every
-//! (scale, cell) pair by its hypothesis's weight ([`super::informed::score_weighted`]),
-//! moves aim the goal at a cell under that cell's scale, and the search goes on where
-//! `informed` would have stopped.
+//! From the first touch the probe choice weighs every (scale, cell) pair
+//! ([`super::informed::score_weighted`]): scale 1 weighs 1, another scale its Gaussian weight
+//! times [`OTHER_SCALES`] (so with σ_d = 0.2 and N_d = 20 the arm is believed exact with
+//! probability 0.35 before the first touch, and the touches then say which scale it is), an
+//! outcome's cost-to-go counts its cells by those weights, and a move aims the goal at a
+//! cell under that cell's scale. Choosing over every scale from the start is what keeps the
+//! scale error cheap: a search that first trusts scale 1 chases the placements that a 20 %
+//! error makes look right, and learns the scale only when they run out (six touches on the
+//! task board's connector).
+//!
+//! Touches that no scale explains (a touch 0.3 mm off at an edge, a map 5 % off) are what
+//! the second set is for: the same hypotheses, each allowed [`MISMATCHES`] touch it does not
+//! fit (the cells a touch rules out pass to a sibling hypothesis with no miss left, weighing
+//! [`MISMATCH_WEIGHT`] as much), updated alongside at every touch and taking over the moment
+//! the touches rule out every hypothesis of the first.
 
 use super::hypotheses::{Hypotheses, Hypothesis};
 
-/// Touches a hypothesis may fail to explain before its cells are ruled out.
+/// Touches a hypothesis of the second set may fail to explain before its cells are ruled out.
 pub const MISMATCHES: u8 = 1;
 /// Weight of a cell that has missed a touch, against one that has not.
 pub const MISMATCH_WEIGHT: f64 = 0.1;
-/// The other scales take over early once their weighted cells outnumber the exact ones by
-/// `1 / SWITCH_ODDS` (a touch pattern that the exact ones explain only by luck).
-pub const SWITCH_ODDS: f64 = 0.01;
-
-/// Whether `spread` should take over from the exact hypotheses `exact` now: they are all
-/// ruled out, or the weighted cells of the other scales outweigh them by `1 / SWITCH_ODDS`.
-/// Cells that have missed a touch do not count: while an exact hypothesis explains every
-/// touch nothing says a touch was off, and they grow with every placement a touch rules out
-/// (a whole base height at once, when it is unknown), so counting them would switch
-/// searches on exact data (9 of 100 on audio_socket with an unknown base height, 0.57
-/// touches on the mean).
-pub fn takes_over(exact: &Hypotheses, spread: &Hypotheses) -> bool {
-    let other: f64 = spread
-        .list
-        .iter()
-        .filter(|h| h.scale != 1.0 && h.mismatches_left == MISMATCHES)
-        .map(|h| h.weight * h.cells.count() as f64)
-        .sum();
-    exact.is_empty() || other * SWITCH_ODDS > exact.count() as f64
-}
+/// A scale other than 1 weighs its Gaussian weight times this: the prior that the arm is off
+/// at all. Measured (400 trials, seed 7, σ_d = 0.2, N_d = 20): 0.2 meets 1.25 × `informed`'s
+/// exact mean in more of the noisy rows than 0.1 (5 of 6 against 4), and costs the same on
+/// exact data (8.79 against 8.77 on the audio socket).
+pub const OTHER_SCALES: f64 = 0.2;
 
 /// The scales (`s`, Gaussian weight relative to s = 1): `N_d` rounded up to odd, evenly
-/// over `1 ± 2.45 σ_d` (Eq. 10's sampling), kept above 0.1.
+/// over `1 ± 2.45 σ_d` (Eq. 10's sampling), kept above 0.1; only 1 when σ_d is 0.
 pub fn scales(sigma_d: f64, n_d: u32) -> Vec<(f64, f64)> {
-    let n = (n_d.max(1) | 1) as usize;
+    let n = if sigma_d == 0.0 { 1 } else { (n_d.max(1) | 1) as usize };
     (0..n)
         .map(|i| if n == 1 { 0.0 } else { -2.45 + 4.9 * i as f64 / (n - 1) as f64 })
         .map(|t| (1.0 + sigma_d * t, (-0.5 * t * t).exp()))
@@ -66,8 +53,9 @@ pub fn scales(sigma_d: f64, n_d: u32) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Every hypothesis of `exact` under every scale, each with its misses to spare.
-pub fn spread(exact: &Hypotheses, sigma_d: f64, n_d: u32) -> Hypotheses {
+/// Every hypothesis of `exact` under every scale, each with `mismatches` touches to spare;
+/// scale 1 keeps its weight, another scale weighs its Gaussian weight times [`OTHER_SCALES`].
+pub fn spread(exact: &Hypotheses, sigma_d: f64, n_d: u32, mismatches: u8) -> Hypotheses {
     let scales = scales(sigma_d, n_d);
     let list = exact
         .list
@@ -75,8 +63,8 @@ pub fn spread(exact: &Hypotheses, sigma_d: f64, n_d: u32) -> Hypotheses {
         .flat_map(|h| {
             scales.iter().map(move |&(scale, w)| Hypothesis {
                 scale,
-                mismatches_left: MISMATCHES,
-                weight: h.weight * w,
+                mismatches_left: mismatches,
+                weight: if scale == 1.0 { h.weight } else { h.weight * w * OTHER_SCALES },
                 ..h.clone()
             })
         })
@@ -99,7 +87,7 @@ mod tests {
             assert!(near < 0.005, "no scale within 0.005 of {want}");
         }
         assert!(s.windows(2).all(|w| w[0].0 < w[1].0));
-        assert_eq!(scales(0.0, 20).iter().filter(|&&(v, _)| v == 1.0).count(), 21);
+        assert_eq!(scales(0.0, 20), vec![(1.0, 1.0)], "σ_d = 0: one scale, not 21 copies of it");
         assert_eq!(scales(0.2, 1), vec![(1.0, 1.0)]);
     }
 
@@ -129,26 +117,28 @@ mod tests {
         assert!(e.is_empty());
     }
 
-    /// Missed cells, however many, do not make the other hypotheses take over while an
-    /// exact one explains every touch; cells of another scale do.
+    /// The first set holds every scale with no miss, scale 1 at its own weight and the
+    /// others at the Gaussian's times [`OTHER_SCALES`]; the second the same with a miss each.
     #[test]
-    fn only_other_scales_outweigh_the_exact_hypotheses() {
+    fn every_scale_is_weighed_from_the_first_touch() {
         let map = bundled("audio_socket");
         let exact = Hypotheses::after_first_touch(&map, map.regions[map.base].height_m, Some(0.0)).expect("hyps");
-        let n = exact.count();
-        let mut few = exact.clone();
-        let keep: Vec<_> = few.list[0].cells.iter().take(10).collect();
-        few.list[0].cells =
-            crate::map::CellSet::from_fn(map.width, map.height, false, |x, y| keep.contains(&(x as i32, y as i32)));
-        let with = |scale: f64, mismatches_left: u8| Hypotheses {
-            list: vec![Hypothesis { scale, mismatches_left, weight: 1.0, ..exact.list[0].clone() }],
-        };
-        assert!(n as f64 * SWITCH_ODDS > 10.0, "the table holds enough cells");
-        assert!(!takes_over(&few, &with(1.0, 0)), "missed cells of scale 1");
-        assert!(!takes_over(&few, &with(1.2, 0)), "missed cells of another scale");
-        assert!(!takes_over(&few, &with(1.0, MISMATCHES)), "the exact ones' own copy");
-        assert!(takes_over(&few, &with(1.2, MISMATCHES)), "another scale, no miss");
-        assert!(takes_over(&Hypotheses { list: Vec::new() }, &with(1.0, 0)), "exact ones all ruled out");
+        let want = scales(0.2, 20);
+        for misses in [0, MISMATCHES] {
+            let all = spread(&exact, 0.2, 20, misses);
+            assert_eq!(all.list.len(), exact.list.len() * want.len());
+            for (h, &(s, w)) in all.list.iter().zip(&want) {
+                assert_eq!((h.scale, h.mismatches_left), (s, misses));
+                let expected = if s == 1.0 { 1.0 } else { w * OTHER_SCALES };
+                assert!((h.weight - expected).abs() < 1e-12, "scale {s}: weight {}", h.weight);
+                assert_eq!(h.cells.count(), exact.list[0].cells.count());
+            }
+        }
+        // The exact scale is believed less than even odds at first, and more than any other.
+        let others: f64 = want.iter().filter(|p| p.0 != 1.0).map(|p| p.1 * OTHER_SCALES).sum();
+        let p_exact = 1.0 / (1.0 + others);
+        assert!(p_exact > 0.3 && p_exact < 0.5, "P(exact) {p_exact}");
+        assert_eq!(spread(&exact, 0.0, 20, 0).list.len(), exact.list.len(), "σ_d = 0: the exact hypotheses");
     }
 
     /// Under a scale, a touch lands at the scaled offset: the hypothesis of the true scale
@@ -161,7 +151,7 @@ mod tests {
         let start = (goal.0 - 150, goal.1 - 40);
         let r0 = map.region_at(start);
         let exact = Hypotheses::after_first_touch(&map, z0 + map.regions[r0].height_m, Some(z0)).expect("hyps");
-        let mut all = spread(&exact, 0.2, 20);
+        let mut all = spread(&exact, 0.2, 20, 0);
         // Commanded to the goal as if the scale were 1; the arm moves 1.196 ×.
         let s = all.list.iter().map(|h| h.scale).min_by(|a, b| (a - 1.2).abs().total_cmp(&(b - 1.2).abs()));
         let s = s.expect("scales");
@@ -171,7 +161,7 @@ mod tests {
         let z = z0 + map.regions[map.region_at(landed)].height_m;
         all.observe(&map, delta, z);
         let keeps = |h: &Hypothesis| h.cells.contains(start);
-        assert!(all.list.iter().any(|h| h.scale == s && h.mismatches_left == MISMATCHES && keeps(h)));
+        assert!(all.list.iter().any(|h| h.scale == s && keeps(h)), "the true scale keeps it with no miss");
         let mut one = exact.clone();
         one.observe(&map, delta, z);
         assert!(!one.list.iter().any(keeps), "the exact hypothesis should lose the start");

@@ -43,7 +43,7 @@ fn benches(c: &mut Criterion) {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&map, &first, &mut rng, &params))
     });
-    let every_scale = robust::spread(&first, 0.2, 20);
+    let every_scale = robust::spread(&first, 0.2, 20, 0);
     c.bench_function("robust decision, 21 scales (400x400, S_s = table)", |b| {
         let mut rng = Rng::new(1);
         b.iter(|| informed::choose(&map, &every_scale, &mut rng, &params))
@@ -53,7 +53,7 @@ fn benches(c: &mut Criterion) {
     let board = bundled("taskboard_connector");
     let base = board.regions[board.base].height_m;
     let on_base = Hypotheses::after_first_touch(&board, base, Some(0.0)).expect("base touch");
-    let mut board_scales = robust::spread(&on_base, 0.2, 20);
+    let mut board_scales = robust::spread(&on_base, 0.2, 20, robust::MISMATCHES);
     let top = (0..board.regions.len()).max_by_key(|&r| if r == board.base { 0 } else { board.regions[r].area_cells() });
     let top = board.regions[top.expect("a face")].height_m;
     board_scales.observe(&board, (40, -30), top);
