@@ -2,6 +2,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
 use touch_locator::bench::{self, BenchPlan};
@@ -608,14 +609,26 @@ fn run_bench(args: BenchArgs) -> Result<()> {
         out.push(bench::run_row_as(label, &maps[m], sc, *st, &plan, || bar.inc(1)));
     }
     bar.finish_and_clear();
-    let mut stdout = std::io::stdout().lock();
-    if args.json {
-        serde_json::to_writer_pretty(&mut stdout, &out)?;
-        println!();
-    } else {
-        println!("touch_locator bench: {} trials per row, seed {}", plan.trials, plan.seed);
-        bench::print_table(&out, &mut stdout)?;
-        println!("touches: descents, first included; path: lateral travel and sliding; time: motion model (travel 50 mm/s, approach and slide 10 mm/s, 5 mm lift); decide: wall clock per decision; bound: no strategy can average fewer touches on that map (known height, exact touches; see src/bench/bound.rs)");
+    let write = || -> std::io::Result<()> {
+        let mut stdout = std::io::stdout().lock();
+        if args.json {
+            serde_json::to_writer_pretty(&mut stdout, &out)?;
+            writeln!(stdout)?;
+        } else {
+            writeln!(stdout, "touch_locator bench: {} trials per row, seed {}", plan.trials, plan.seed)?;
+            bench::print_table(&out, &mut stdout)?;
+            writeln!(stdout, "touches: descents, first included; path: lateral travel and sliding; time: motion model (travel 50 mm/s, approach and slide 10 mm/s, 5 mm lift); decide: wall clock per decision; bound: no strategy can average fewer touches on that map (known height, exact touches; see src/bench/bound.rs)")?;
+        }
+        stdout.flush()
+    };
+    unless_reader_left(write())
+}
+
+/// A write's result, except that a reader that closed the pipe early (`bench | head`) is
+/// not an error: the output it wanted has been written.
+fn unless_reader_left(r: std::io::Result<()>) -> Result<()> {
+    match r {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
     }
-    Ok(())
 }

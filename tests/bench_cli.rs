@@ -68,3 +68,27 @@ fn a_broken_map_file_or_an_unknown_name_is_an_error_naming_it() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--map no_such_map: not a bundled map"), "{err}");
 }
+
+/// `bench | head -1`: the reader closes the pipe after a line; the bench ends with status 0
+/// and says nothing of a broken pipe (no "Error:", no backtrace).
+#[test]
+fn a_reader_that_leaves_early_is_not_an_error() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = Command::new(EXE)
+        .arg("bench")
+        .arg("--maps-dir")
+        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/maps"))
+        .args(["--trials", "2", "--strategy", "informed", "--scenario", "known,unknown"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Read nothing and close: every line the bench then writes meets a closed pipe.
+    drop(child.stdout.take());
+    let mut err = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    let status = child.wait().unwrap();
+    assert!(status.success(), "status {status}: {err}");
+    assert!(!err.contains("Error") && !err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
+}
