@@ -37,9 +37,12 @@ pub const MISMATCHES: u8 = 1;
 /// Weight of a cell that has missed a touch, against one that has not.
 pub const MISMATCH_WEIGHT: f64 = 0.1;
 /// A scale other than 1 weighs its Gaussian weight times this: the prior that the arm is off
-/// at all. Measured (400 trials, seed 7, σ_d = 0.2, N_d = 20): 0.2 meets 1.25 × `informed`'s
-/// exact mean in more of the noisy rows than 0.1 (5 of 6 against 4), and costs the same on
-/// exact data (8.79 against 8.77 on the audio socket).
+/// at all. Measured (400 trials, seed 7, σ_d = 0.2, N_d = 20; exact, ×1.2, ×0.85 on
+/// audio_socket / taskboard_probe / taskboard_connector): 0.2 gives 8.79 / 4.84 / 4.96,
+/// 10.13 / 5.39 / 5.74, 10.48 / 5.32 / 5.61; 0.1 costs the noisy rows 0.1–0.5 touches
+/// (10.44 / 5.48 / 5.76, 10.96 / 5.34 / 5.80) for nothing on exact data (8.77 / 4.76 / 4.92);
+/// 0.3 gains the noisy rows at most 0.1 (10.03 / 5.36 / 5.68, 10.38 / 5.22 / 5.66) and costs
+/// exact data 0.33 on the audio socket (9.12 / 4.81 / 5.06).
 pub const OTHER_SCALES: f64 = 0.2;
 
 /// The scales (`s`, Gaussian weight relative to s = 1): `N_d` rounded up to odd, evenly
