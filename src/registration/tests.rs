@@ -198,9 +198,10 @@ fn probabilistic_survives_the_displacement_error_that_breaks_deterministic() {
     assert!(ok[1] > ok[0], "deterministic {} vs probabilistic {}", ok[0], ok[1]);
 }
 
-/// `robust` on exact touches: the true first-touch point is never ruled out (it stays in
-/// the candidates at every step, before and after the scaled hypotheses take over), and
-/// every search ends in the hole.
+/// `robust` on exact touches, step by step: the true first-touch point is never ruled out,
+/// and the candidates never grow (scale 1 explains every exact touch, so the missed-touch
+/// set never takes over with cells the touches had ruled out), and every search ends in the
+/// hole.
 #[test]
 fn robust_keeps_the_true_point_on_exact_touches() {
     for name in MAPS {
@@ -208,9 +209,14 @@ fn robust_keeps_the_true_point_on_exact_touches() {
         for seed in 0..15 {
             let mut w = world(&map, StrategyKind::Robust, true, Noise::NONE, seed);
             let p0 = w.true_p0;
+            let mut prev: Option<CellSet> = None;
             let f = run(&mut w, |s, _| {
                 let Some(cur) = candidate_union(s) else { return };
                 assert!(cur.contains(p0), "{name} seed {seed}: the true point was ruled out");
+                if let Some(p) = &prev {
+                    assert!(cur.is_subset_of(p), "{name} seed {seed}: the candidates grew");
+                }
+                prev = Some(cur);
             });
             assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
             assert_eq!(w.model.last_region(), Some(map.goal), "{name} seed {seed}");
