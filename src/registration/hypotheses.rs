@@ -38,6 +38,11 @@ pub struct Hypothesis {
 }
 
 impl Hypothesis {
+    /// Weight × cells: how much of the belief this hypothesis holds.
+    pub fn mass(&self) -> f64 {
+        self.weight * self.cells.count() as f64
+    }
+
     /// An exact hypothesis (scale 1, no mismatch allowed, weight 1).
     pub fn exact(region0: RegionId, base_height_m: f64, cells: CellSet) -> Self {
         Hypothesis { region0, base_height_m, cells, scale: 1.0, yaw: 0.0, mismatches_left: 0, weight: 1.0, near: false }
@@ -200,9 +205,15 @@ impl Hypotheses {
         !self.list.is_empty() && self.list.iter().all(|h| map.classify_height(z_m - h.base_height_m) == Some(map.goal))
     }
 
-    /// The base height if resolved, else the one with most cells.
+    /// The base height if resolved, else that of the hypothesis with most mass.
     pub fn best_base_height(&self) -> Option<f64> {
-        self.list.iter().max_by_key(|h| h.cells.count()).map(|h| h.base_height_m)
+        self.heaviest().map(|h| h.base_height_m)
+    }
+
+    /// The hypothesis of most mass (weight × cells; most cells when none is weighted, the
+    /// last of equals): not one of `robust`'s unlikely scales because it holds as many cells.
+    pub fn heaviest(&self) -> Option<&Hypothesis> {
+        self.list.iter().max_by(|a, b| a.mass().total_cmp(&b.mass()))
     }
 
     /// All candidate cells of all hypotheses.

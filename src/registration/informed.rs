@@ -93,8 +93,9 @@ pub fn choose(map: &Map, hyps: &Hypotheses, rng: &mut Rng, params: &InformedPara
 }
 
 /// [`choose`] with the hypotheses' cells weighted by a vision prior's rings (`None`: every
-/// cell alike, exactly [`choose`]): an outcome's probability is its share of the prior's mass,
-/// and its cost-to-go counts every cell it leaves ([`score_weighted`]).
+/// cell alike, exactly [`choose`] when no hypothesis is weighted): an outcome's probability is
+/// its share of the mass, and its cost-to-go counts the cells it leaves by their hypothesis's
+/// weight ([`score_weighted`]).
 pub fn choose_weighted(
     map: &Map,
     hyps: &Hypotheses,
@@ -217,8 +218,9 @@ fn outcome_groups(map: &Map, hyps: &Hypotheses, delta: Cell) -> Vec<(f64, Vec<(u
     groups
 }
 
+/// The hypothesis of most mass ([`Hypotheses::heaviest`]), by index.
 fn largest(hyps: &Hypotheses) -> usize {
-    (0..hyps.list.len()).max_by_key(|&i| hyps.list[i].cells.count()).unwrap_or(0)
+    (0..hyps.list.len()).max_by(|&a, &b| hyps.list[a].mass().total_cmp(&hyps.list[b].mass())).unwrap_or(0)
 }
 
 /// K cells drawn uniformly from all hypotheses' cells (all of them when there are few),
@@ -333,7 +335,7 @@ pub fn prior_rings(map: &Map, centre: Cell, sigma: f64, sigmas: f64) -> Vec<Prio
 }
 
 /// Each hypothesis's cells split by ring, once per decision: (hypothesis, cells, weight,
-/// count, the hypothesis's own weight).
+/// count, the hypothesis's own weight over the largest of them).
 pub struct Pieces {
     list: Vec<(usize, CellSet, f64, usize, f64)>,
     mass: f64,
@@ -341,15 +343,21 @@ pub struct Pieces {
 
 impl Pieces {
     /// Each hypothesis's cells split by the rings, a piece weighing the ring's weight times
-    /// the hypothesis's; without rings, one piece per hypothesis.
+    /// the hypothesis's; without rings, one piece per hypothesis. The cost-to-go's own
+    /// weight is relative to the heaviest hypothesis left, so the choice is the same whatever
+    /// the weights' common factor (after scale 1 is ruled out, or the missed-touch set takes
+    /// over at a tenth of the weight, the most likely cells still count as one each).
     pub fn of(hyps: &Hypotheses, rings: Option<&[PriorRing]>) -> Pieces {
         let mut list = Vec::new();
         let mut mass = 0.0;
+        let top = hyps.list.iter().filter(|h| !h.cells.is_empty()).map(|h| h.weight).fold(0.0, f64::max);
+        let top = if top > 0.0 && top.is_finite() { top } else { 1.0 };
         for (i, h) in hyps.list.iter().enumerate() {
+            let own = h.weight / top;
             let Some(rings) = rings else {
                 let n = h.cells.count();
                 mass += h.weight * n as f64;
-                list.push((i, h.cells.clone(), h.weight, n, h.weight));
+                list.push((i, h.cells.clone(), h.weight, n, own));
                 continue;
             };
             for ring in rings {
@@ -360,7 +368,7 @@ impl Pieces {
                     let w = ring.weight * h.weight;
                     mass += w * n as f64;
                     // Indexed: a ring is a thin band of the map, counted many times a decision.
-                    list.push((i, cells.indexed(), w, n, h.weight));
+                    list.push((i, cells.indexed(), w, n, own));
                 }
             }
         }
@@ -454,7 +462,8 @@ mod tests {
     /// A weighted outcome costs by the weight of the cells it leaves: two copies of the same
     /// hypotheses, the second weighing 1 or 0.001, give the same outcome probabilities, but
     /// the light copy adds almost nothing to tell apart (a scale hardly believed is not worth
-    /// touches of its own). With equal weights the weighted score is the plain one.
+    /// touches of its own). With equal weights, whatever their value, the weighted score is
+    /// the plain one.
     #[test]
     fn a_weighted_outcome_costs_by_the_weight_of_the_cells_it_leaves() {
         let map = bundled("taskboard_connector");
@@ -473,6 +482,9 @@ mod tests {
             let plain = score(&map, &one, &counts, delta, goal_cells, 1.0);
             let flat = score_weighted(&map, &one, &Pieces::of(&one, None), delta, goal_cells, 1.0);
             assert!((plain.expected_cost - flat.expected_cost).abs() < 1e-9, "{delta:?}: {plain:?} {flat:?}");
+            let half = Hypotheses { list: one.list.iter().map(|x| Hypothesis { weight: 0.5, ..x.clone() }).collect() };
+            let h = score_weighted(&map, &half, &Pieces::of(&half, None), delta, goal_cells, 1.0);
+            assert!((plain.expected_cost - h.expected_cost).abs() < 1e-9, "{delta:?}: a common factor changed {h:?}");
             let e = score_weighted(&map, &even, &Pieces::of(&even, None), delta, goal_cells, 1.0);
             let l = score_weighted(&map, &light, &Pieces::of(&light, None), delta, goal_cells, 1.0);
             // A second copy at full weight doubles every outcome's cells to tell apart; one

@@ -580,15 +580,16 @@ impl Search {
         }
     }
 
-    /// Cells in S_s now: under yaw hypotheses the cells some yaw still allows (each once),
-    /// else the hypotheses' cells summed (one per base height when it is unknown).
+    /// Cells in S_s now: the hypotheses' cells summed over base heights (one per base
+    /// height when it is unknown), a cell that several yaws or `robust`'s scales hold counted
+    /// once; the whole map before the first touch.
     pub fn candidate_cells(&self) -> usize {
         match &self.mode {
             Mode::Probabilistic { belief: Some(b), .. } => b.support_cells(),
             Mode::Sweep { sweep, hyps: None, belief: Some(_) } => sweep.credible_cells().unwrap_or(0),
             // Several yaws or scales hold the same cell: it is one placement to the operator.
             _ if self.yaw_searched || self.params.strategy == StrategyKind::Robust => {
-                self.hyps().map_or(0, yaw::union_count)
+                self.hyps().map_or(self.map.width * self.map.height, yaw::union_count_per_base_height)
             }
             _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
         }
@@ -629,8 +630,9 @@ impl Search {
         }
     }
 
+    /// The hypothesis of most mass ([`Hypotheses::heaviest`]).
     pub(super) fn largest_hypothesis(&self) -> Option<&Hypothesis> {
-        self.hyps()?.list.iter().max_by_key(|x| x.cells.count())
+        self.hyps()?.heaviest()
     }
 
     /// Believed goal point in the robot frame.
@@ -648,7 +650,14 @@ impl Search {
     /// ([`Setup::base_from_map`]). The same belief as [`Search::estimate`]: the goal cell's
     /// centre at the goal face's height lies at the estimate.
     pub fn map_origin(&self) -> Option<Point3<f64>> {
-        let (p, _) = self.believed_first()?;
+        let (p, best) = self.believed_first()?;
+        if best.is_some_and(|h| h.scale != 1.0) {
+            // Under a scale the arm's frame is not the object's (no rigid frame maps every
+            // cell): the frame that puts the goal where the search would send the probe.
+            let c = self.map.cell_center(self.map.goal_cell);
+            let goal = Vector3::new(c.x, c.y, self.map.goal_region().height_m);
+            return Some(self.estimate()? - self.map_rotation() * goal);
+        }
         let r = self.map.resolution_m;
         // The first touch landed at the centre of cell p, at offset (0, 0).
         let corner = Vector3::new(-(p.0 as f64 + 0.5) * r, -(p.1 as f64 + 0.5) * r, 0.0);

@@ -15,9 +15,9 @@
 //! candidate cells exactly as `informed` does, shifted by `s · Δ`.
 //!
 //! From the first touch the probe choice weighs every (scale, cell) pair
-//! ([`super::informed::score_weighted`]): scale 1 weighs 1, another scale its Gaussian weight
-//! times [`OTHER_SCALES`] (so with σ_d = 0.2 and N_d = 20 the arm is believed exact with
-//! probability 0.35 before the first touch, and the touches then say which scale it is), an
+//! ([`super::informed::score_weighted`]): scale 1 weighs 1, the others share [`OTHER_ODDS`]
+//! by their Gaussian weights (the arm is believed exact with probability 0.35 before the
+//! first touch, and the touches then say which scale it is), an
 //! outcome's cost-to-go counts its cells by those weights, and a move aims the goal at a
 //! cell under that cell's scale. Choosing over every scale from the start is what keeps the
 //! scale error cheap: a search that first trusts scale 1 chases the placements that a 20 %
@@ -36,30 +36,37 @@ use super::hypotheses::{Hypotheses, Hypothesis};
 pub const MISMATCHES: u8 = 1;
 /// Weight of a cell that has missed a touch, against one that has not.
 pub const MISMATCH_WEIGHT: f64 = 0.1;
-/// A scale other than 1 weighs its Gaussian weight times this: the prior that the arm is off
-/// at all. Measured (400 trials, seed 7, σ_d = 0.2, N_d = 20; exact, ×1.2, ×0.85 on
-/// audio_socket / taskboard_probe / taskboard_connector): 0.2 gives 8.79 / 4.84 / 4.96,
-/// 10.13 / 5.39 / 5.74, 10.48 / 5.32 / 5.61; 0.1 costs the noisy rows 0.1–0.5 touches
-/// (10.44 / 5.48 / 5.76, 10.96 / 5.34 / 5.80) for nothing on exact data (8.77 / 4.76 / 4.92);
-/// 0.3 gains the noisy rows at most 0.1 (10.03 / 5.36 / 5.68, 10.38 / 5.22 / 5.66) and costs
-/// exact data 0.33 on the audio socket (9.12 / 4.81 / 5.06).
-pub const OTHER_SCALES: f64 = 0.2;
+/// The prior odds that the arm is off at all: the scales other than 1 weigh this much
+/// together (each its share of their Gaussian weights), against 1 for scale 1, so the arm
+/// is believed exact with probability 1 / (1 + 1.83) = 0.35 whatever N_d (a finer grid of
+/// scales splits the same belief finer). Measured as each other scale's Gaussian weight × κ
+/// at N_d = 20 (odds 9.13 κ; 400 trials, seed 7, σ_d = 0.2; exact, ×1.2, ×0.85 on
+/// audio_socket / taskboard_probe / taskboard_connector): κ = 0.2 (these odds) gives 8.79 /
+/// 4.84 / 4.96, 10.13 / 5.39 / 5.74, 10.48 / 5.32 / 5.61; κ = 0.1 costs the noisy rows 0.1–0.5
+/// touches (10.44 / 5.48 / 5.76, 10.96 / 5.34 / 5.80) for nothing on exact data (8.77 / 4.76 /
+/// 4.92); κ = 0.3 gains the noisy rows at most 0.1 (10.03 / 5.36 / 5.68, 10.38 / 5.22 / 5.66)
+/// and costs exact data 0.33 on the audio socket (9.12 / 4.81 / 5.06).
+pub const OTHER_ODDS: f64 = 1.83;
 
 /// The scales (`s`, Gaussian weight relative to s = 1): `N_d` rounded up to odd, evenly
 /// over `1 ± 2.45 σ_d` (Eq. 10's sampling), kept above 0.1; only 1 when σ_d is 0.
 pub fn scales(sigma_d: f64, n_d: u32) -> Vec<(f64, f64)> {
     let n = if sigma_d == 0.0 { 1 } else { (n_d.max(1) | 1) as usize };
     (0..n)
-        .map(|i| if n == 1 { 0.0 } else { -2.45 + 4.9 * i as f64 / (n - 1) as f64 })
+        // Symmetric about the middle one, which is exactly 0 (so one scale is exactly 1).
+        .map(|i| if n == 1 { 0.0 } else { 2.45 * (2.0 * i as f64 - (n - 1) as f64) / (n - 1) as f64 })
         .map(|t| (1.0 + sigma_d * t, (-0.5 * t * t).exp()))
         .filter(|&(s, _)| s > 0.1)
         .collect()
 }
 
 /// Every hypothesis of `exact` under every scale, each with `mismatches` touches to spare;
-/// scale 1 keeps its weight, another scale weighs its Gaussian weight times [`OTHER_SCALES`].
+/// scale 1 keeps its weight, the others share [`OTHER_ODDS`] times it by their Gaussian
+/// weights.
 pub fn spread(exact: &Hypotheses, sigma_d: f64, n_d: u32, mismatches: u8) -> Hypotheses {
     let scales = scales(sigma_d, n_d);
+    let others: f64 = scales.iter().filter(|s| s.0 != 1.0).map(|s| s.1).sum();
+    let each = if others > 0.0 { OTHER_ODDS / others } else { 0.0 };
     let list = exact
         .list
         .iter()
@@ -67,7 +74,7 @@ pub fn spread(exact: &Hypotheses, sigma_d: f64, n_d: u32, mismatches: u8) -> Hyp
             scales.iter().map(move |&(scale, w)| Hypothesis {
                 scale,
                 mismatches_left: mismatches,
-                weight: if scale == 1.0 { h.weight } else { h.weight * w * OTHER_SCALES },
+                weight: if scale == 1.0 { h.weight } else { h.weight * w * each },
                 ..h.clone()
             })
         })
@@ -120,27 +127,39 @@ mod tests {
         assert!(e.is_empty());
     }
 
-    /// The first set holds every scale with no miss, scale 1 at its own weight and the
-    /// others at the Gaussian's times [`OTHER_SCALES`]; the second the same with a miss each.
+    /// The first set holds every scale with no miss, the second the same with a miss each;
+    /// scale 1 weighs as much as the exact hypothesis and more than any other scale, the
+    /// others together [`OTHER_ODDS`] times it, in the Gaussian's proportions, for any N_d.
     #[test]
     fn every_scale_is_weighed_from_the_first_touch() {
         let map = bundled("audio_socket");
         let exact = Hypotheses::after_first_touch(&map, map.regions[map.base].height_m, Some(0.0)).expect("hyps");
-        let want = scales(0.2, 20);
-        for misses in [0, MISMATCHES] {
-            let all = spread(&exact, 0.2, 20, misses);
-            assert_eq!(all.list.len(), exact.list.len() * want.len());
-            for (h, &(s, w)) in all.list.iter().zip(&want) {
-                assert_eq!((h.scale, h.mismatches_left), (s, misses));
-                let expected = if s == 1.0 { 1.0 } else { w * OTHER_SCALES };
-                assert!((h.weight - expected).abs() < 1e-12, "scale {s}: weight {}", h.weight);
-                assert_eq!(h.cells.count(), exact.list[0].cells.count());
+        for n_d in [4, 20, 50, 107] {
+            let want = scales(0.2, n_d);
+            for misses in [0, MISMATCHES] {
+                let all = spread(&exact, 0.2, n_d, misses);
+                assert_eq!(all.list.len(), exact.list.len() * want.len());
+                let one: Vec<_> = all.list.iter().filter(|h| h.scale == 1.0).collect();
+                assert_eq!(one.len(), exact.list.len(), "N_d {n_d}: one hypothesis of scale exactly 1 each");
+                assert!(one.iter().all(|h| h.weight == 1.0 && h.mismatches_left == misses));
+                let others: Vec<_> = all.list.iter().filter(|h| h.scale != 1.0).collect();
+                let odds: f64 = others.iter().map(|h| h.weight).sum::<f64>() / exact.list.len() as f64;
+                assert!((odds - OTHER_ODDS).abs() < 1e-9, "N_d {n_d}: the other scales weigh {odds}");
+                assert!(others.iter().all(|h| h.weight < 1.0 && h.mismatches_left == misses));
+                // In the Gaussian's proportions: weight / Gaussian weight is one number.
+                let ratio: Vec<f64> = all
+                    .list
+                    .iter()
+                    .zip(want.iter().cycle())
+                    .filter(|(h, _)| h.scale != 1.0)
+                    .map(|(h, &(s, w))| {
+                        assert_eq!(h.scale, s);
+                        h.weight / w
+                    })
+                    .collect();
+                assert!(ratio.iter().all(|r| (r - ratio[0]).abs() < 1e-12), "N_d {n_d}: {ratio:?}");
             }
         }
-        // The exact scale is believed less than even odds at first, and more than any other.
-        let others: f64 = want.iter().filter(|p| p.0 != 1.0).map(|p| p.1 * OTHER_SCALES).sum();
-        let p_exact = 1.0 / (1.0 + others);
-        assert!(p_exact > 0.3 && p_exact < 0.5, "P(exact) {p_exact}");
         assert_eq!(spread(&exact, 0.0, 20, 0).list.len(), exact.list.len(), "σ_d = 0: the exact hypotheses");
     }
 

@@ -321,9 +321,9 @@ fn yaw_tolerance_touches_on_until_the_yaw_is_known() {
 }
 
 /// The errors of a real cell (the arm's displacement 1.2× and 0.85× the commanded one, the
-/// part 5 % larger than its map, every touch 0.3 mm off): `robust` ends every search in the
-/// hole, and `informed`, which rules the truth out, fails some of those with the
-/// displacement errors.
+/// part 5 % larger than its map, every touch 0.3 mm off): `robust` ends each of these 20
+/// searches in the hole (the bench's 100 with 0.3 mm on the connector: 99 %), and
+/// `informed`, which rules the truth out, fails some of those with the displacement errors.
 #[test]
 fn robust_survives_the_errors_that_break_informed() {
     let noises = [
@@ -598,8 +598,14 @@ fn centring_locates_the_goal_point_to_the_tolerance() {
 fn the_believed_map_origin_puts_the_goal_cell_at_the_estimate() {
     for name in MAPS {
         let map = bundled(name);
-        for strategy in [StrategyKind::Informed, StrategyKind::Probabilistic] {
-            let mut w = world(&map, strategy, true, Noise::NONE, 3);
+        let x12 = Noise { displacement_scale: 1.2, ..Noise::NONE };
+        for (strategy, noise) in [
+            (StrategyKind::Informed, Noise::NONE),
+            (StrategyKind::Probabilistic, Noise::NONE),
+            (StrategyKind::Robust, Noise::NONE),
+            (StrategyKind::Robust, x12),
+        ] {
+            let mut w = world(&map, strategy, true, noise, 3);
             let r0 = w.search.setup().base_from_map;
             run(&mut w, |s, _| {
                 let (Some(o), Some(e)) = (s.map_origin(), s.estimate()) else { return };
@@ -699,3 +705,72 @@ fn a_placement_outside_the_prior_is_still_found() {
 }
 
 mod walls;
+
+/// `robust`'s estimate is its heaviest hypothesis's: scale 1 after the first touch (all 21
+/// scales hold the same cells then, and the unlikely ones must not win the tie) and on
+/// exact touches throughout, and on an arm 1.2× off another scale once the touches rule
+/// scale 1 out.
+#[test]
+fn robust_estimates_with_its_most_believed_scale() {
+    let map = bundled("taskboard_connector");
+    let x12 = Noise { displacement_scale: 1.2, ..Noise::NONE };
+    let mut turned_to = Vec::new();
+    for seed in 0..10 {
+        for (noise, label) in [(Noise::NONE, "exact"), (x12, "x1.2")] {
+            let mut w = world(&map, StrategyKind::Robust, true, noise, seed);
+            let mut first = true;
+            let mut last = None;
+            run(&mut w, |s, _| {
+                let Some(best) = s.largest_hypothesis() else { return };
+                let top = s.hyps().unwrap().list.iter().map(|h| h.mass()).fold(0.0, f64::max);
+                assert_eq!(best.mass(), top, "{label} seed {seed}");
+                if first {
+                    assert_eq!(best.scale, 1.0, "{label} seed {seed}: the first estimate under scale {}", best.scale);
+                    first = false;
+                }
+                if label == "exact" {
+                    assert_eq!(best.scale, 1.0, "{label} seed {seed}");
+                }
+                last = Some(best.scale);
+            });
+            if label == "x1.2" {
+                turned_to.extend(last);
+            }
+        }
+    }
+    // Most of them find the hole before the touches rule scale 1 out; some do not.
+    assert!(turned_to.iter().any(|&s| s > 1.0), "no x1.2 search left scale 1: {turned_to:?}");
+}
+
+/// Touches that no scale explains (each 0.3 mm off near an edge): the set with a miss to
+/// spare takes over, with the cells the first set had ruled out, and the search goes on to
+/// the hole. The seeds are searched until such a take-over happens.
+#[test]
+fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
+    let map = bundled("taskboard_connector");
+    let noise = Noise { position_sigma_m: 0.0003, ..Noise::NONE };
+    let (mut took, mut ok) = (0, 0);
+    for seed in 0..60 {
+        let mut w = world(&map, StrategyKind::Robust, true, noise, seed);
+        let mut before: Option<usize> = None;
+        let mut over = false;
+        let f = run(&mut w, |s, _| {
+            let n = s.candidate_cells();
+            if s.fallback.is_some() {
+                before = Some(n);
+            } else if before.is_some() && !over {
+                over = true;
+                let h = s.hyps().expect("the fallback's hypotheses");
+                assert!(!h.is_empty(), "seed {seed}: the fallback took over empty");
+                assert!(h.list.iter().all(|x| x.mismatches_left <= super::robust::MISMATCHES));
+                assert!(h.list.iter().any(|x| x.mismatches_left == 0), "seed {seed}: no hypothesis used its miss");
+            }
+        });
+        if over {
+            took += 1;
+            ok += (f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal)) as u32;
+        }
+    }
+    assert!(took >= 1, "no search of 60 needed the missed-touch set: the test shows nothing");
+    assert!(ok * 2 >= took, "{ok} of {took} searches that fell back found the hole");
+}
