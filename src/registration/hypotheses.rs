@@ -213,15 +213,34 @@ impl Hypotheses {
     /// The hypothesis of most mass (weight × cells; most cells when none is weighted, the
     /// last of equals): not one of `robust`'s unlikely scales because it holds as many cells.
     pub fn heaviest(&self) -> Option<&Hypothesis> {
-        self.list.iter().max_by(|a, b| a.mass().total_cmp(&b.mass()))
+        self.heaviest_index().map(|i| &self.list[i])
+    }
+
+    /// [`Hypotheses::heaviest`]'s index in the list.
+    pub fn heaviest_index(&self) -> Option<usize> {
+        (0..self.list.len()).max_by(|&a, &b| self.list[a].mass().total_cmp(&self.list[b].mass()))
     }
 
     /// All candidate cells of all hypotheses.
     pub fn union(&self, map: &Map) -> CellSet {
+        self.union_where(map, |_| true)
+    }
+
+    fn union_where(&self, map: &Map, keep: impl Fn(&Hypothesis) -> bool) -> CellSet {
         let mut u = CellSet::empty(map.width, map.height, false);
-        for h in &self.list {
+        for h in self.list.iter().filter(|h| keep(h)) {
             u.union_with(&h.cells);
         }
         u
+    }
+
+    /// The placements left: the cells some hypothesis holds, summed over base heights (a cell
+    /// held under several yaws or scales of one base height counts once, and once per base
+    /// height as [`Hypotheses::count`] has it).
+    pub fn placements(&self, map: &Map) -> usize {
+        let mut heights: Vec<u64> = self.list.iter().map(|h| h.base_height_m.to_bits()).collect();
+        heights.sort_unstable();
+        heights.dedup();
+        heights.iter().map(|&b| self.union_where(map, |h| h.base_height_m.to_bits() == b).count()).sum()
     }
 }

@@ -118,7 +118,7 @@ pub fn choose_weighted(
             deltas.push(hyps.list[i].aim(c, from));
         }
     }
-    let big = &hyps.list[largest(hyps)];
+    let big = &hyps.list[hyps.heaviest_index().unwrap_or(0)];
     if let Some(p) = super::paper_point(&big.cells) {
         deltas.push(big.aim(map.goal_cell, p));
     }
@@ -216,11 +216,6 @@ fn outcome_groups(map: &Map, hyps: &Hypotheses, delta: Cell) -> Vec<(f64, Vec<(u
         }
     }
     groups
-}
-
-/// The hypothesis of most mass ([`Hypotheses::heaviest`]), by index.
-fn largest(hyps: &Hypotheses) -> usize {
-    (0..hyps.list.len()).max_by(|&a, &b| hyps.list[a].mass().total_cmp(&hyps.list[b].mass())).unwrap_or(0)
 }
 
 /// K cells drawn uniformly from all hypotheses' cells (all of them when there are few),

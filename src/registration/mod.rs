@@ -589,7 +589,7 @@ impl Search {
             Mode::Sweep { sweep, hyps: None, belief: Some(_) } => sweep.credible_cells().unwrap_or(0),
             // Several yaws or scales hold the same cell: it is one placement to the operator.
             _ if self.yaw_searched || self.params.strategy == StrategyKind::Robust => {
-                self.hyps().map_or(self.map.width * self.map.height, yaw::union_count_per_base_height)
+                self.hyps().map_or(self.map.width * self.map.height, |h| h.placements(&self.map))
             }
             _ => self.hyps().map_or(self.map.width * self.map.height, |h| h.count()),
         }

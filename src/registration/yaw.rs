@@ -116,30 +116,6 @@ pub fn turned(base_from_map: &Rotation3<f64>, yaw: f64) -> Rotation3<f64> {
     base_from_map * Rotation3::from_axis_angle(&Vector3::z_axis(), yaw)
 }
 
-/// How many cells some hypothesis holds (a cell held under several yaws counts once).
-pub fn union_count(hyps: &Hypotheses) -> usize {
-    union_of(hyps.list.iter())
-}
-
-fn union_of<'a>(list: impl Iterator<Item = &'a Hypothesis>) -> usize {
-    let mut live = list.filter(|h| h.cells.count() > 0);
-    let Some(first) = live.next() else { return 0 };
-    let mut all = first.cells.clone();
-    for h in live {
-        all.union_with(&h.cells);
-    }
-    all.count()
-}
-
-/// [`union_count`] per base height, summed: a cell held under several yaws or scales of one
-/// base height counts once, and once per base height as the plain count has it.
-pub fn union_count_per_base_height(hyps: &Hypotheses) -> usize {
-    let mut heights: Vec<u64> = hyps.list.iter().map(|h| h.base_height_m.to_bits()).collect();
-    heights.sort_unstable();
-    heights.dedup();
-    heights.iter().map(|&b| union_of(hyps.list.iter().filter(|h| h.base_height_m.to_bits() == b))).sum()
-}
-
 /// How many distinct yaws the hypotheses that hold cells have.
 pub fn count(hyps: &Hypotheses) -> usize {
     let mut yaws: Vec<u64> = hyps.list.iter().filter(|h| h.cells.count() > 0).map(|h| h.yaw.to_bits()).collect();
