@@ -23,6 +23,10 @@ use nalgebra::{Point3, Vector3};
 /// before the search gives up on `yaw_tolerance` (the hole stays found).
 const YAW_STALL: u32 = 4;
 
+/// The same for the particles below the grid's play ([`super::yaw_fine`]): their expected cut
+/// is scored on a sample, and a turned edge needs a few touches to bracket.
+const FINE_YAW_STALL: u32 = 8;
+
 /// Hypothesis cells sampled as move origins.
 const ORIGINS: usize = 16;
 /// Rim cells sampled as move targets.
@@ -237,19 +241,21 @@ impl Search {
         let map = self.map.clone();
         let yaw_first = !self.yaw_settled();
         if yaw_first {
-            // Progress is the yaw's variance over the cells left: the extremes of the spread
-            // may stay while the touches part the placements first.
-            let now = self.hyps().and_then(super::yaw::stats).map_or(0.0, |y| y.variance);
+            self.try_fine_yaw();
+            // Progress is the yaw's variance over the cells (or particles) left: the extremes
+            // of the spread may stay while the touches part the placements first.
+            let now = self.yaw_variance();
             let (least, since) = self.yaw_progress;
             self.yaw_progress = if now < least * 0.99 { (now, 0) } else { (least, since + 1) };
-            if self.yaw_progress.1 >= YAW_STALL {
-                let why = format!("the last {YAW_STALL} touches did not narrow the yaw");
+            let stall = if self.fine_yaw.is_some() { FINE_YAW_STALL } else { YAW_STALL };
+            if self.yaw_progress.1 >= stall {
+                let why = format!("the last {stall} touches did not narrow the yaw");
                 let msg = self.short_of(&name, spread, &why);
                 return self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg);
             }
         }
         let delta = match &self.mode {
-            Mode::Discrete { hyps: Some(h) } if yaw_first => super::yaw::refine(&map, h, &mut self.rng),
+            Mode::Discrete { hyps: Some(_) } if yaw_first => self.yaw_refining_touch(),
             Mode::Discrete { hyps: Some(h) } => choose(&map, h, &mut self.rng),
             _ => None,
         };

@@ -23,6 +23,7 @@ pub mod robust;
 mod sweep;
 pub mod walls;
 pub mod yaw;
+pub mod yaw_fine;
 
 pub use belief::Belief;
 pub use belief_grid::BeliefGrid;
@@ -78,6 +79,13 @@ pub struct Search {
     kept_base_height_m: Option<f64>,
     /// A sweep that dropped into the goal, feeling its walls ([`walls`]).
     walls: Option<walls::Walls>,
+    /// Every contact read so far: its lateral offset from the initial guess (cells, map
+    /// axes, as measured) and its normal height, for [`yaw_fine`].
+    contacts: Vec<((f64, f64), f64)>,
+    /// While refining the yaw below the grid's play: its particles ([`yaw_fine`]), and
+    /// whether they were made once and ruled out (the grid's hypotheses go on alone).
+    fine_yaw: Option<yaw_fine::FineYaw>,
+    fine_yaw_failed: bool,
 }
 
 impl Search {
@@ -117,6 +125,9 @@ impl Search {
             yaw_progress: (f64::INFINITY, 0),
             kept_base_height_m: None,
             walls: None,
+            contacts: Vec::new(),
+            fine_yaw: None,
+            fine_yaw_failed: false,
         })
     }
 
@@ -330,11 +341,15 @@ impl Search {
             return Ok(());
         };
         let z = self.normal.dot(&contact.coords);
+        let lateral = self.setup.base_from_map.inverse() * (contact - self.setup.initial_guess);
+        let r = self.map.resolution_m;
+        self.contacts.push(((lateral.x / r, lateral.y / r), z));
         if self.z_first.is_none() {
             self.z_first = Some(z);
             self.start(z);
         } else {
             self.update(prev_at, delta, z, matches!(req, Request::Slide { .. }));
+            self.fine_yaw_observed();
         }
         if self.finished.is_some() {
             return Ok(());

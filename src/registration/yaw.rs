@@ -165,7 +165,7 @@ const MIN_GAIN: f64 = 0.05;
 
 /// Cells with a 4-neighbour on another face, the farthest from the goal first: a turn moves
 /// an edge under the probe the more the farther it lies from the pivot.
-fn edges(map: &Map) -> Vec<Cell> {
+pub(super) fn edges(map: &Map) -> Vec<Cell> {
     let mut out: Vec<(i64, Cell)> = Vec::new();
     let g = map.goal_cell;
     for y in 0..map.height as i32 {
@@ -246,7 +246,74 @@ impl Search {
     /// (rad, each weighed by its cells), and the least and greatest yaw among them; all 0
     /// when the yaw is not searched, `None` before the first touch or with no hypothesis left.
     pub fn yaw_estimate(&self) -> Option<(f64, f64, f64)> {
-        estimate(self.hyps()?)
+        match &self.fine_yaw {
+            Some(f) => f.estimate(),
+            None => estimate(self.hyps()?),
+        }
+    }
+
+    /// The yaw's variance over what is left (rad²): the particles while refining below the
+    /// grid's play, else the hypotheses' cells.
+    pub(super) fn yaw_variance(&self) -> f64 {
+        match &self.fine_yaw {
+            Some(f) => f.stats().map_or(0.0, |s| s.variance),
+            None => self.hyps().and_then(stats).map_or(0.0, |y| y.variance),
+        }
+    }
+
+    /// The spacing of the searched yaws (rad; the grid's [`yaw_step`] when one yaw only).
+    fn grid_spacing(&self) -> f64 {
+        let ys = yaws(&self.map, self.setup.yaw_uncertainty_rad);
+        if ys.len() > 1 {
+            ys[1] - ys[0]
+        } else {
+            yaw_step(&self.map)
+        }
+    }
+
+    /// Makes the particles of [`super::yaw_fine`] from the hypotheses left once they are few
+    /// enough, replaying every contact; a set the contacts rule out is not made again.
+    pub(super) fn try_fine_yaw(&mut self) {
+        if self.fine_yaw.is_some() || self.fine_yaw_failed || self.contacts.is_empty() {
+            return;
+        }
+        let Some(hyps) = self.hyps() else { return };
+        let first = self.contacts[0].0;
+        let touches: Vec<((f64, f64), f64)> =
+            self.contacts.iter().map(|&((x, y), z)| ((x - first.0, y - first.1), z)).collect();
+        if let Some(f) = super::yaw_fine::FineYaw::build(&self.map, hyps, self.grid_spacing(), &touches) {
+            if f.is_empty() {
+                self.fine_yaw_failed = true;
+            } else {
+                self.fine_yaw = Some(f);
+                self.yaw_progress = (f64::INFINITY, 0);
+            }
+        }
+    }
+
+    /// The last contact on the particles, if any; ruled out, they are dropped for good.
+    pub(super) fn fine_yaw_observed(&mut self) {
+        let (Some(f), Some(&((x, y), z)), Some(&(first, _))) =
+            (&mut self.fine_yaw, self.contacts.last(), self.contacts.first())
+        else {
+            return;
+        };
+        if f.observe(&self.map, (x - first.0, y - first.1), z) == 0 {
+            self.fine_yaw = None;
+            self.fine_yaw_failed = true;
+            self.yaw_progress = (f64::INFINITY, 0);
+        }
+    }
+
+    /// The yaw-refining touch: from the particles when they are made, else the grid's.
+    pub(super) fn yaw_refining_touch(&mut self) -> Option<Cell> {
+        let map = self.map.clone();
+        if let Some(f) = &self.fine_yaw {
+            let origin = self.contacts.first().map_or((0.0, 0.0), |c| c.0);
+            return f.choose(&map, &edges(&map), origin, &mut self.rng);
+        }
+        let hyps = self.hyps()?.clone();
+        refine(&map, &hyps, &mut self.rng)
     }
 
     /// The result's `map_yaw` and `map_yaw_spread` (rad): the weighted yaw of the surviving
@@ -257,8 +324,12 @@ impl Search {
         if !self.yaw_searched {
             return (0.0, 0.0);
         }
+        let half = match &self.fine_yaw {
+            Some(f) => f.half_sub_step(),
+            None => yaw_step(&self.map) / 2.0,
+        };
         match self.yaw_estimate() {
-            Some((yaw, lo, hi)) => (yaw, (hi - yaw).max(yaw - lo) + yaw_step(&self.map) / 2.0),
+            Some((yaw, lo, hi)) => (yaw, (hi - yaw).max(yaw - lo) + half),
             None => (0.0, self.setup.yaw_uncertainty_rad),
         }
     }

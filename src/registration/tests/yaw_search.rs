@@ -99,3 +99,27 @@ fn yaw_tolerance_touches_on_until_the_yaw_is_known() {
         assert!(f.message.contains("found its yaw"), "{}", f.message);
     }
 }
+
+/// Below the grid's cell of play: `yaw_tolerance` one grid step (0.2° on a 400² board). The
+/// grid's hypotheses alone stop near ±0.5°; the particles ([`super::super::yaw_fine`]) take
+/// over and every search ends SUCCEEDED in the hole with the true yaw within the step of
+/// `map_yaw` and within its spread.
+#[test]
+fn yaw_tolerance_of_one_step_finds_the_yaw_within_the_step() {
+    for (name, yaw_deg) in [("taskboard_connector", 3.37), ("taskboard_probe", -4.21), ("taskboard_connector", -0.93)] {
+        let map = bundled(name);
+        let step = yaw::yaw_step(&map);
+        for seed in 0..3 {
+            let mut w = yawed_world(&map, StrategyKind::Informed, yaw_deg, 5.0, seed);
+            let params = SearchParams { yaw_tolerance_rad: step, max_touches: 60, ..SearchParams::default() };
+            w.search = Search::new(map.clone(), params, w.search.setup().clone(), seed).unwrap();
+            let f = run(&mut w, |_, _| {});
+            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
+            let found = f.hole_position.and_then(|p| w.model.region_of_contact(&p));
+            assert_eq!(found, Some(map.goal), "{name} seed {seed}: the reported hole is not in the hole");
+            let err = (f.yaw_rad - yaw_deg.to_radians()).abs();
+            assert!(f.message.contains("found its yaw"), "{name} seed {seed}: {}", f.message);
+            assert!(err <= f.yaw_spread_rad && f.yaw_spread_rad <= step, "{name} seed {seed}: {f:?}");
+        }
+    }
+}
