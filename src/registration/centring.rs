@@ -262,7 +262,12 @@ impl Search {
         match delta {
             Some(d) => self.request_touch(d, Phase::Registration),
             None => {
-                let msg = self.short_of(&name, spread, "no touch tells the placements left apart");
+                let why = if yaw_first {
+                    "no touch is expected to narrow the yaw"
+                } else {
+                    "no touch tells the placements left apart"
+                };
+                let msg = self.short_of(&name, spread, why);
                 self.finish_centred(Outcome::Succeeded, Some(found), Some(centre), msg)
             }
         }

@@ -261,16 +261,6 @@ impl Search {
         }
     }
 
-    /// The spacing of the searched yaws (rad; the grid's [`yaw_step`] when one yaw only).
-    fn grid_spacing(&self) -> f64 {
-        let ys = yaws(&self.map, self.setup.yaw_uncertainty_rad);
-        if ys.len() > 1 {
-            ys[1] - ys[0]
-        } else {
-            yaw_step(&self.map)
-        }
-    }
-
     /// Makes the particles of [`super::yaw_fine`] from the hypotheses left once they are few
     /// enough, replaying every contact; a set the contacts rule out is not made again.
     pub(super) fn try_fine_yaw(&mut self) {
@@ -281,7 +271,8 @@ impl Search {
         let first = self.contacts[0].0;
         let touches: Vec<((f64, f64), f64)> =
             self.contacts.iter().map(|&((x, y), z)| ((x - first.0, y - first.1), z)).collect();
-        if let Some(f) = super::yaw_fine::FineYaw::build(&self.map, hyps, self.grid_spacing(), &touches) {
+        let grid = yaws(&self.map, self.setup.yaw_uncertainty_rad);
+        if let Some(f) = super::yaw_fine::FineYaw::build(&self.map, hyps, &grid, &touches) {
             if f.is_empty() {
                 self.fine_yaw_failed = true;
             } else {
@@ -305,12 +296,15 @@ impl Search {
         }
     }
 
-    /// The yaw-refining touch: from the particles when they are made, else the grid's.
+    /// The yaw-refining touch: from the particles when they are made (the grid's when they
+    /// expect no touch to narrow the yaw), else the grid's.
     pub(super) fn yaw_refining_touch(&mut self) -> Option<Cell> {
         let map = self.map.clone();
         if let Some(f) = &self.fine_yaw {
             let origin = self.contacts.first().map_or((0.0, 0.0), |c| c.0);
-            return f.choose(&map, &edges(&map), origin, &mut self.rng);
+            if let Some(d) = f.choose(&map, &edges(&map), origin, &mut self.rng) {
+                return Some(d);
+            }
         }
         let hyps = self.hyps()?.clone();
         refine(&map, &hyps, &mut self.rng)

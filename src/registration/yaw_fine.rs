@@ -6,18 +6,24 @@
 //! spread near ±0.5° on a 400² map of 0.1 mm cells: a far edge moves by a cell for every
 //! 0.2°, and a cell off is forgiven.
 //!
-//! Here, once the pairs are few, each one becomes particles: yaws every `step / L` across
-//! its grid step and first-touch points every quarter cell inside its cell, `L` so fine that
-//! the particle nearest the truth predicts every touch within [`PLAY`] (0.3 cells) per axis of
-//! where the truth's lands, out to the map's diagonal. A particle is kept while a touch's face
-//! lies under some corner of the `±PLAY` square about its predicted point (at most four cells,
-//! so one of them is the truth's). Every touch made so far is replayed on them, from the
-//! measured contacts (not the commanded offsets), and the probe then aims at far edges where
-//! their yaws disagree most. The truth lies within `[lo − step/2L, hi + step/2L]` of the yaws
-//! left, so the yaw is known as far as the touches tell it, not to the cell of play.
+//! Here, once the pairs are few, they become particles: yaws every `step / L` and first-touch
+//! points every quarter cell, over each pair's cell grown by a cell and its grid yaw's step
+//! either side (the grid's play may have ruled out the truth's own pair and kept a
+//! neighbour's), `L` so fine that the particle nearest the truth predicts every touch within
+//! [`PLAY`] (0.3 cells) per axis of where the truth's lands, out to the map's diagonal. A
+//! particle is kept while a touch's face lies under some corner of the `±PLAY` square about
+//! its predicted point (at most four cells, so one of them is the truth's). Every touch made
+//! so far is replayed on them, from the measured contacts (not the commanded offsets), and
+//! the probe then aims at far edges where their yaws disagree most. With exact touches and
+//! some pair left within a cell and a step of the truth, the truth lies within
+//! `[lo − step/2L, hi + step/2L]` of the yaws left, so the yaw is known as far as the touches
+//! tell it, not to the cell of play. Touches off by more than the play (a real arm's lateral
+//! error above 0.03 mm at 0.1 mm cells) can rule the truth out: then every particle may go
+//! (the grid's hypotheses go on alone) or a wrong narrow yaw may be left, so this is for
+//! touches as exact as the map's cells.
 
 use super::hypotheses::Hypotheses;
-use crate::map::{Cell, Map, RegionId};
+use crate::map::{Cell, CellSet, Map, RegionId};
 use crate::rng::Rng;
 
 /// First-touch points per cell and axis.
@@ -79,13 +85,21 @@ fn cell_at(x: f64, y: f64) -> Cell {
 }
 
 impl FineYaw {
-    /// Particles for the pairs of `hyps` (their yaws on a grid `grid_step` apart), every touch
-    /// of `touches` (offset from the first contact in cells, map axes; normal height) replayed
-    /// on them. `None` when the pairs would make more than [`MAX_PARTICLES`], a hypothesis has
-    /// a scale other than 1, or the touches reach so far that [`MAX_SUB_YAWS`] is too few.
-    pub fn build(map: &Map, hyps: &Hypotheses, grid_step: f64, touches: &[((f64, f64), f64)]) -> Option<FineYaw> {
+    /// Particles for the pairs of `hyps` (their yaws on `grid`, the searched yaws, evenly
+    /// spaced), every touch of `touches` (offset from the first contact in cells, map axes;
+    /// normal height) replayed on them. The grid forgives a cell of play, so it may have ruled
+    /// out the truth's own pair and kept a neighbour's: each pair's cells are grown by a cell
+    /// and its yaws reach a grid step either side, so the particles hold the truth whenever
+    /// some pair within a step and a cell of it is left. `None` when that would make more
+    /// than [`MAX_PARTICLES`], a hypothesis has a scale other than 1, or the touches reach so
+    /// far that [`MAX_SUB_YAWS`] is too few.
+    pub fn build(map: &Map, hyps: &Hypotheses, grid: &[f64], touches: &[((f64, f64), f64)]) -> Option<FineYaw> {
         let live: Vec<_> = hyps.list.iter().filter(|h| h.cells.count() > 0).collect();
-        if live.is_empty() || live.iter().any(|h| h.scale != 1.0) || !(grid_step > 0.0 && grid_step.is_finite()) {
+        let step = match grid {
+            [a, b, ..] => b - a,
+            _ => return None,
+        };
+        if live.is_empty() || live.iter().any(|h| h.scale != 1.0) || !(step > 0.0 && step.is_finite()) {
             return None;
         }
         let diag = (map.width as f64).hypot(map.height as f64);
@@ -95,39 +109,63 @@ impl FineYaw {
         // first point, at most half a sub-step in yaw, which moves a touch `reach` away by
         // `reach · step / 2L`; together within PLAY.
         let spare = PLAY - 0.5 / SUB_CELL as f64;
-        let sub = (reach * grid_step / (2.0 * spare)).ceil().max(1.0) as usize;
+        let sub = (reach * step / (2.0 * spare)).ceil().max(1.0) as usize;
         if sub > MAX_SUB_YAWS {
             return None;
         }
-        let pairs: usize = live.iter().map(|h| h.cells.count()).sum();
-        if pairs.saturating_mul(sub * SUB_CELL * SUB_CELL) > MAX_PARTICLES {
-            return None;
-        }
-        let mut grid: Vec<f64> = live.iter().map(|h| h.yaw).collect();
-        grid.sort_by(f64::total_cmp);
-        grid.dedup();
         let mut bases: Vec<f64> = live.iter().map(|h| h.base_height_m).collect();
         bases.sort_by(f64::total_cmp);
         bases.dedup();
-        if grid.len() * sub > usize::from(u16::MAX) || bases.len() > usize::from(u16::MAX) {
+        let index = |yaw: f64| (((yaw - grid[0]) / step).round().max(0.0) as usize).min(grid.len() - 1);
+        // Per base height and grid yaw: the cells left, grown by a cell.
+        let mut grown: Vec<Vec<Option<CellSet>>> = vec![vec![None; grid.len()]; bases.len()];
+        for h in &live {
+            let b = bases.partition_point(|&v| v < h.base_height_m);
+            let set = grown[b][index(h.yaw)].get_or_insert_with(|| CellSet::empty(map.width, map.height, false));
+            for (x, y) in h.cells.iter() {
+                for (dx, dy) in (-1..=1).flat_map(|dx| (-1..=1).map(move |dy| (dx, dy))) {
+                    let (nx, ny) = (x + dx, y + dy);
+                    if nx >= 0 && ny >= 0 && (nx as usize) < map.width && (ny as usize) < map.height {
+                        set.insert(nx as usize, ny as usize);
+                    }
+                }
+            }
+        }
+        // Every grid yaw within a step of one left, with the grown cells of those within a step.
+        let mut sets: Vec<(usize, usize, CellSet)> = Vec::new();
+        for (b, per_yaw) in grown.iter().enumerate() {
+            for e in 0..grid.len() {
+                let mut cells: Option<CellSet> = None;
+                for set in per_yaw[e.saturating_sub(1)..=(e + 1).min(grid.len() - 1)].iter().flatten() {
+                    match &mut cells {
+                        Some(c) => c.union_with(set),
+                        None => cells = Some(set.clone()),
+                    }
+                }
+                if let Some(c) = cells {
+                    sets.push((b, e, c));
+                }
+            }
+        }
+        let count: usize = sets.iter().map(|(_, _, c)| c.count()).sum();
+        if count.saturating_mul(sub * SUB_CELL * SUB_CELL) > MAX_PARTICLES
+            || grid.len() * sub > usize::from(u16::MAX)
+            || bases.len() > usize::from(u16::MAX)
+        {
             return None;
         }
-        let sub_step = grid_step / sub as f64;
-        let yaws: Vec<f64> = grid
-            .iter()
-            .flat_map(|&g| (0..sub).map(move |l| g + sub_step * (l as f64 + 0.5) - grid_step / 2.0))
-            .collect();
-        let mut particles = Vec::with_capacity(pairs * sub * SUB_CELL * SUB_CELL);
-        for h in &live {
-            let g = grid.partition_point(|&y| y < h.yaw);
-            let o = bases.partition_point(|&b| b < h.base_height_m) as u16;
-            for (cx, cy) in h.cells.iter() {
+        let sub_step = step / sub as f64;
+        let yaws: Vec<f64> =
+            grid.iter().flat_map(|&g| (0..sub).map(move |l| g + sub_step * (l as f64 + 0.5) - step / 2.0)).collect();
+        let mut particles = Vec::with_capacity(count * sub * SUB_CELL * SUB_CELL);
+        for (b, e, cells) in &sets {
+            for (cx, cy) in cells.iter() {
                 for l in 0..sub {
                     for kx in 0..SUB_CELL {
                         for ky in 0..SUB_CELL {
                             particles.push(Particle {
-                                yaw: (g * sub + l) as u16,
-                                origin: o,
+                                yaw: (e * sub + l) as u16,
+                                origin: *b as u16,
                                 x: (cx as f64 + (kx as f64 + 0.5) / SUB_CELL as f64) as f32,
                                 y: (cy as f64 + (ky as f64 + 0.5) / SUB_CELL as f64) as f32,
                             });
@@ -269,7 +307,7 @@ impl FineYaw {
 mod tests {
     use super::super::hypotheses::Hypothesis;
     use super::super::tests::bundled;
-    use super::super::yaw::{yaw_step, yaws};
+    use super::super::yaw::yaws;
     use super::*;
     use crate::map::CellSet;
 
@@ -280,56 +318,75 @@ mod tests {
         map.regions[map.region_at(cell_at(u.0 + dx, u.1 + dy))].height_m
     }
 
-    /// The truth anywhere between two grid yaws and anywhere in its cell: built from the pair
-    /// of the nearest grid yaw (and its neighbours, with the cells about it), the particles
-    /// keep it through touches as far as the map's diagonal, so the true yaw always lies
-    /// within `[lo − step/2L, hi + step/2L]` of the yaws left (checked to fail with a play
-    /// of 0.05 cells).
+    /// The truth anywhere between two grid yaws and anywhere in its cell is never ruled out
+    /// (the true yaw stays within `[lo − step/2L, hi + step/2L]` of the yaws left) through
+    /// far touches, whether the grid kept the truth's own pair (with its neighbours, cells
+    /// about it) or only a neighbour's a cell off, as its play can leave it: the particles
+    /// reach a cell and a grid step beyond the pairs. Checked by hand to fail with a play of
+    /// 0.05 cells, and with the pairs not grown.
     #[test]
     fn the_particles_keep_a_truth_between_grid_yaws_and_cells() {
         let map = bundled("taskboard_connector");
         let grid = yaws(&map, 5f64.to_radians());
         let step = grid[1] - grid[0];
         let diag = (map.width as f64).hypot(map.height as f64);
+        let edges = super::super::yaw::edges(&map);
         let mut rng = Rng::new(5);
         let mut narrowed = 0;
         for case in 0..60 {
-            let yaw = rng.range(-5f64.to_radians(), 5f64.to_radians());
+            let yaw = rng.range(-4.5f64.to_radians(), 4.5f64.to_radians());
             let u = (rng.range(100.0, 300.0), rng.range(100.0, 300.0));
             let c = cell_at(u.0, u.1);
             let nearest = grid.iter().copied().min_by(|a, b| (a - yaw).abs().total_cmp(&(b - yaw).abs())).unwrap();
-            let cells = CellSet::from_fn(map.width, map.height, false, |x, y| {
+            let region0 = map.region_at(c);
+            let hyp = |yaw: f64, cells: CellSet| Hypothesis { yaw, ..Hypothesis::exact(region0, 0.0, cells) };
+            let near = CellSet::from_fn(map.width, map.height, false, |x, y| {
                 (x as i32 - c.0).abs() <= 2 && (y as i32 - c.1).abs() <= 2
             });
-            let region0 = map.region_at(c);
-            let list = [nearest - step, nearest, nearest + step]
-                .iter()
-                .map(|&g| Hypothesis { yaw: g, ..Hypothesis::exact(region0, 0.0, cells.clone()) })
-                .collect();
-            let hyps = Hypotheses { list };
-            // A first touch, a few anywhere out to 0.7 diagonals, then the particles' own
-            // choice of far edges, each read off the truth.
-            let mut touches = vec![((0.0, 0.0), read(&map, u, yaw, (0.0, 0.0)))];
-            for _ in 0..5 {
-                let r = rng.range(0.2, 1.0) * diag * 0.7;
-                let a = rng.range(0.0, std::f64::consts::TAU);
-                let o = (r * a.cos(), r * a.sin());
-                touches.push((o, read(&map, u, yaw, o)));
-            }
-            let mut fine = FineYaw::build(&map, &hyps, step, &touches).expect("few pairs");
-            let edges = super::super::yaw::edges(&map);
-            for _ in 0..20 {
-                let Some(d) = fine.choose(&map, &edges, (0.0, 0.0), &mut rng) else { break };
-                let o = (d.0 as f64, d.1 as f64);
-                fine.observe(&map, o, read(&map, u, yaw, o));
-                let s =
-                    fine.stats().unwrap_or_else(|| panic!("case {case}: the truth (yaw {yaw}, {u:?}) was ruled out"));
+            let own =
+                Hypotheses { list: [nearest - step, nearest, nearest + step].map(|g| hyp(g, near.clone())).to_vec() };
+            // Only a neighbour's pair, a cell off diagonally.
+            let side = if rng.below(2) == 0 { -1 } else { 1 };
+            let off = (c.0 + if rng.below(2) == 0 { -1 } else { 1 }, c.1 + if rng.below(2) == 0 { -1 } else { 1 });
+            let one = CellSet::from_fn(map.width, map.height, false, |x, y| (x as i32, y as i32) == off);
+            let neighbour = Hypotheses { list: vec![hyp(nearest + side as f64 * step, one)] };
+            for (what, hyps) in [("own", &own), ("neighbour", &neighbour)] {
+                // A first touch, a few anywhere out to 0.7 diagonals, then the particles' own
+                // choice of far edges, each read off the truth.
+                let mut touches = vec![((0.0, 0.0), read(&map, u, yaw, (0.0, 0.0)))];
+                for _ in 0..5 {
+                    let r = rng.range(0.2, 1.0) * diag * 0.7;
+                    let a = rng.range(0.0, std::f64::consts::TAU);
+                    let o = (r * a.cos(), r * a.sin());
+                    touches.push((o, read(&map, u, yaw, o)));
+                }
+                let mut fine = FineYaw::build(&map, hyps, &grid, &touches).expect("few pairs");
+                for _ in 0..20 {
+                    let s = fine
+                        .stats()
+                        .unwrap_or_else(|| panic!("case {case} ({what}): the truth (yaw {yaw}, {u:?}) was ruled out"));
+                    let half = fine.half_sub_step();
+                    assert!(
+                        s.lo - half <= yaw && yaw <= s.hi + half,
+                        "case {case} ({what}): yaw {yaw} outside {}..{}",
+                        s.lo,
+                        s.hi
+                    );
+                    let Some(d) = fine.choose(&map, &edges, (0.0, 0.0), &mut rng) else { break };
+                    let o = (d.0 as f64, d.1 as f64);
+                    fine.observe(&map, o, read(&map, u, yaw, o));
+                }
+                let s = fine.stats().unwrap_or_else(|| panic!("case {case} ({what}): the truth was ruled out"));
                 let half = fine.half_sub_step();
-                assert!(s.lo - half <= yaw && yaw <= s.hi + half, "case {case}: yaw {yaw} outside {}..{}", s.lo, s.hi);
-            }
-            let s = fine.stats().expect("particles left");
-            if s.hi - s.lo < 2.0 * step {
-                narrowed += 1;
+                assert!(
+                    s.lo - half <= yaw && yaw <= s.hi + half,
+                    "case {case} ({what}): yaw {yaw} outside {}..{}",
+                    s.lo,
+                    s.hi
+                );
+                if what == "own" && s.hi - s.lo < 2.0 * step {
+                    narrowed += 1;
+                }
             }
         }
         assert!(narrowed > 40, "20 chosen touches narrowed the yaw to ±1 grid step in only {narrowed} of 60 cases");
@@ -340,17 +397,17 @@ mod tests {
     #[test]
     fn too_many_pairs_or_a_scale_make_no_particles() {
         let map = bundled("taskboard_connector");
-        let step = yaw_step(&map);
+        let grid = yaws(&map, 5f64.to_radians());
         let all = CellSet::from_fn(map.width, map.height, false, |_, _| true);
         let region0 = map.base;
         let wide = Hypotheses { list: vec![Hypothesis::exact(region0, 0.0, all)] };
-        assert!(FineYaw::build(&map, &wide, step, &[]).is_none());
+        assert!(FineYaw::build(&map, &wide, &grid, &[]).is_none());
         let one = CellSet::from_fn(map.width, map.height, false, |x, y| x == 10 && y == 10);
         let scaled =
             Hypotheses { list: vec![Hypothesis { scale: 1.2, ..Hypothesis::exact(region0, 0.0, one.clone()) }] };
-        assert!(FineYaw::build(&map, &scaled, step, &[]).is_none());
+        assert!(FineYaw::build(&map, &scaled, &grid, &[]).is_none());
         let exact = Hypotheses { list: vec![Hypothesis::exact(region0, 0.0, one)] };
-        let f = FineYaw::build(&map, &exact, step, &[]).expect("one pair");
+        let f = FineYaw::build(&map, &exact, &grid, &[]).expect("one pair");
         assert_eq!(f.len() % (SUB_CELL * SUB_CELL), 0);
         assert!(f.len() >= 6 * SUB_CELL * SUB_CELL, "at least six yaws a step: {}", f.len());
     }
