@@ -361,29 +361,22 @@ mod tests {
                     touches.push((o, read(&map, u, yaw, o)));
                 }
                 let mut fine = FineYaw::build(&map, hyps, &grid, &touches).expect("few pairs");
-                for _ in 0..20 {
+                // The truth within the yaws left, after every touch.
+                let holds = |fine: &FineYaw| {
                     let s = fine
                         .stats()
                         .unwrap_or_else(|| panic!("case {case} ({what}): the truth (yaw {yaw}, {u:?}) was ruled out"));
                     let half = fine.half_sub_step();
-                    assert!(
-                        s.lo - half <= yaw && yaw <= s.hi + half,
-                        "case {case} ({what}): yaw {yaw} outside {}..{}",
-                        s.lo,
-                        s.hi
-                    );
+                    assert!(s.lo - half <= yaw && yaw <= s.hi + half, "case {case} ({what}): yaw {yaw} outside {s:?}");
+                    s
+                };
+                for _ in 0..20 {
+                    holds(&fine);
                     let Some(d) = fine.choose(&map, &edges, (0.0, 0.0), &mut rng) else { break };
                     let o = (d.0 as f64, d.1 as f64);
                     fine.observe(&map, o, read(&map, u, yaw, o));
                 }
-                let s = fine.stats().unwrap_or_else(|| panic!("case {case} ({what}): the truth was ruled out"));
-                let half = fine.half_sub_step();
-                assert!(
-                    s.lo - half <= yaw && yaw <= s.hi + half,
-                    "case {case} ({what}): yaw {yaw} outside {}..{}",
-                    s.lo,
-                    s.hi
-                );
+                let s = holds(&fine);
                 if what == "own" && s.hi - s.lo < 2.0 * step {
                     narrowed += 1;
                 }
