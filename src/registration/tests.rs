@@ -86,28 +86,35 @@ fn paper_invariants_hold_step_by_step() {
     }
 }
 
-#[test]
-fn informed_keeps_the_true_point_and_never_grows_the_set() {
+/// On exact touches, step by step for `seeds` searches on every map: the true first-touch
+/// point is never ruled out, the candidates never grow, and the search ends in the hole; the
+/// hole it reports lies in the goal region.
+pub(super) fn keeps_the_true_point_and_never_grows(strategy: StrategyKind, seeds: u64) {
     for name in MAPS {
         let map = bundled(name);
-        for seed in 0..25 {
-            let mut w = world(&map, StrategyKind::Informed, true, Noise::NONE, seed);
+        for seed in 0..seeds {
+            let mut w = world(&map, strategy, true, Noise::NONE, seed);
             let p0 = w.true_p0;
             let mut prev: Option<CellSet> = None;
             let f = run(&mut w, |s, _| {
                 let Some(cur) = candidate_union(s) else { return };
-                assert!(cur.contains(p0), "{name} seed {seed}: true point eliminated");
+                assert!(cur.contains(p0), "{strategy} {name} seed {seed}: the true point was ruled out");
                 if let Some(p) = &prev {
-                    assert!(cur.is_subset_of(p), "{name} seed {seed}: set grew");
+                    assert!(cur.is_subset_of(p), "{strategy} {name} seed {seed}: the candidates grew");
                 }
                 prev = Some(cur);
             });
-            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
-            assert_eq!(w.model.last_region(), Some(map.goal));
-            let hole = f.hole_position.unwrap();
+            assert_eq!(f.outcome, Outcome::Succeeded, "{strategy} {name} seed {seed}: {}", f.message);
+            assert_eq!(w.model.last_region(), Some(map.goal), "{strategy} {name} seed {seed}");
+            let hole = f.hole_position.expect("a hole");
             assert_eq!(map.region_at(map.cell_of(w.model.map_point(&hole).xy())), map.goal);
         }
     }
+}
+
+#[test]
+fn informed_keeps_the_true_point_and_never_grows_the_set() {
+    keeps_the_true_point_and_never_grows(StrategyKind::Informed, 25);
 }
 
 #[test]

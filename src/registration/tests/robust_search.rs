@@ -10,24 +10,7 @@ use super::*;
 /// hole.
 #[test]
 fn robust_keeps_the_true_point_on_exact_touches() {
-    for name in MAPS {
-        let map = bundled(name);
-        for seed in 0..15 {
-            let mut w = world(&map, StrategyKind::Robust, true, Noise::NONE, seed);
-            let p0 = w.true_p0;
-            let mut prev: Option<CellSet> = None;
-            let f = run(&mut w, |s, _| {
-                let Some(cur) = candidate_union(s) else { return };
-                assert!(cur.contains(p0), "{name} seed {seed}: the true point was ruled out");
-                if let Some(p) = &prev {
-                    assert!(cur.is_subset_of(p), "{name} seed {seed}: the candidates grew");
-                }
-                prev = Some(cur);
-            });
-            assert_eq!(f.outcome, Outcome::Succeeded, "{name} seed {seed}: {}", f.message);
-            assert_eq!(w.model.last_region(), Some(map.goal), "{name} seed {seed}");
-        }
-    }
+    keeps_the_true_point_and_never_grows(StrategyKind::Robust, 15);
 }
 
 /// The errors of a real cell (the arm's displacement 1.2× and 0.85× the commanded one, the
