@@ -27,45 +27,82 @@
 //! over the convex minorant of that staircase, where it is a water level
 //! (`m_g = min(n_g, t)`: equal children, the small regions full).
 //!
+//! Sharper caps per first region: every node under a first touch in `r` holds points of `r`
+//! alone, so its child into `g` is at most `c_rg`, the most of `r` that a translate of `g`
+//! covers ([`largest_overlap`]), and the recursion is worked out per first region with those
+//! caps (`F_r`). On the audio socket the table (a square less the housing) holds no whole
+//! translate of the housing: at most 25 484 of its 30 476 cells, which is most of what moved
+//! the figures from 6.98 / 3.98 / 4.10 to 7.15 / 4.00 / 4.15.
+//!
 //! The earlier bound ([`branching_bound`]: 6.76 / 3.89 / 4.07 on the bundled maps against
-//! this one's 6.98 / 3.98 / 4.10) gave every node at depth k its full `h` of success,
+//! this one's 7.15 / 4.00 / 4.15) gave every node at depth k its full `h` of success,
 //! `b^(k−1)` nodes at most for `b` non-goal regions; it ignored that one outcome (the base)
 //! holds almost all the mass of a wide candidate set, which must then be searched a face's
 //! area at a time. It is still the figure where it is higher: a goal of a few cells, whose
 //! recursion is cut at [`MAX_ITERATIONS`] touches.
 
-use crate::map::Map;
+use crate::map::{CellSet, Map};
 
 /// Lower bound on the mean touches (the first included) of any strategy on `map`, known base
 /// height, exact touches, the first touch uniform over the map: the recursion's, or the
 /// earlier [`branching_bound`] where that is higher (a goal of a few cells, whose recursion
 /// is cut at [`MAX_ITERATIONS`] touches).
+///
+/// It depends on the map's cells alone and takes up to half a second (the caps' overlaps), so
+/// it is worked out once per map in a process (a bench asks for it on every row).
 pub fn touch_lower_bound(map: &Map) -> f64 {
-    recursion_bound(map).max(branching_bound(map))
+    use std::hash::{Hash, Hasher};
+    static KNOWN: std::sync::Mutex<Vec<(u64, f64)>> = std::sync::Mutex::new(Vec::new());
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    (map.width, map.height, map.goal, map.base, map.regions.len(), &map.labels).hash(&mut hasher);
+    let key = hasher.finish();
+    let known = |k: u64| KNOWN.lock().ok().and_then(|v| v.iter().find(|e| e.0 == k).map(|e| e.1));
+    if let Some(b) = known(key) {
+        return b;
+    }
+    let b = recursion_bound(map).max(branching_bound(map));
+    if let Ok(mut v) = KNOWN.lock() {
+        v.push((key, b));
+    }
+    b
 }
 
-/// The module's recursion, averaged over the first touch's region.
+/// The module's recursion, averaged over the first touch's region, each region's caps those
+/// of its own points: a node under a first touch in `r` holds points of `r` only, so a child
+/// into `g` is at most the largest overlap of `r` with a translate of `g`
+/// ([`largest_overlap`]), which can be well under `g`'s area (the audio socket's table, a
+/// square less the housing, holds no whole translate of the housing).
 fn recursion_bound(map: &Map) -> f64 {
     let cells: Vec<usize> = map.regions.iter().map(|r| r.area_cells()).collect();
-    let h = cells[map.goal];
-    if h == 0 {
+    if cells[map.goal] == 0 {
         return f64::INFINITY;
     }
-    let mut caps: Vec<f64> = (0..cells.len())
-        .filter(|&r| r != map.goal)
-        .map(|r| if r == map.base { f64::INFINITY } else { cells[r] as f64 })
+    let (w, h) = (map.width, map.height);
+    let sets: Vec<CellSet> = (0..map.regions.len())
+        .map(|r| CellSet::from_fn(w, h, false, |x, y| map.labels[y * w + x] == r).indexed())
         .collect();
-    caps.sort_by(f64::total_cmp);
-    let top = (0..cells.len()).filter(|&r| r != map.goal).map(|r| cells[r]).max().unwrap_or(0);
+    let top = cells.iter().copied().max().unwrap_or(0);
     let step = top.div_ceil(MAX_POINTS).max(1);
-    let f = mass_touches(h, &caps, top, step);
-    // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
-    over_first_touch(map, |n| f[n / step] / n as f64)
+    over_first_touch(map, |r, n| {
+        let cap = |g: usize| largest_overlap(&sets[r], &sets[g]).min(cells[g]);
+        let goal = cap(map.goal);
+        if goal == 0 {
+            return f64::INFINITY;
+        }
+        let mut caps: Vec<f64> = (0..cells.len())
+            .filter(|&g| g != map.goal)
+            .map(|g| if g == map.base { f64::INFINITY } else { cap(g) as f64 })
+            .collect();
+        caps.sort_by(f64::total_cmp);
+        let f = mass_touches(goal, &caps, n, step);
+        // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
+        f[n / step] / n as f64
+    })
 }
 
 /// The mean touches over the first touch's region (hit with probability `n_r / N`), a first
-/// touch in the goal costing 1 and one in a region of `n` cells `1 + more(n)`.
-fn over_first_touch(map: &Map, more: impl Fn(usize) -> f64) -> f64 {
+/// touch in the goal costing 1 and one in region `r` of `n` cells `1 + more(r, n)`.
+fn over_first_touch(map: &Map, more: impl Fn(usize, usize) -> f64) -> f64 {
     let total = map.width * map.height;
     if total == 0 {
         return f64::NAN;
@@ -76,10 +113,69 @@ fn over_first_touch(map: &Map, more: impl Fn(usize) -> f64) -> f64 {
         if n == 0 {
             continue;
         }
-        let expected = if r == map.goal { 1.0 } else { 1.0 + more(n) };
+        let expected = if r == map.goal { 1.0 } else { 1.0 + more(r, n) };
         mean += n as f64 / total as f64 * expected;
     }
     mean
+}
+
+/// The most cells of `a` that a translate of `b` by a whole-cell shift can hold: the largest
+/// `#{p ∈ a : p + s ∈ b}` over integer `s` (both sets' outside empty). A translate by any real
+/// shift holds no more: the overlap of two unions of unit cells is bilinear in the shift
+/// between whole cells, so its largest value is at a whole one.
+///
+/// Branch and bound over blocks of shifts: moving `s` a cell along an axis changes the count
+/// by at most the cells of `b` whose neighbour that way is not in `b` (its edge along that
+/// axis), so a block's count is at most its centre's plus that edge times the block's half
+/// width per axis (or `a`'s edge, whichever is less); blocks whose bound is not above the
+/// best count found are dropped, the others split in four down to single shifts.
+fn largest_overlap(a: &CellSet, b: &CellSet) -> usize {
+    let (w, h) = (a.width() as i32, a.height() as i32);
+    if a.is_empty() || b.is_empty() {
+        return 0;
+    }
+    let edge = |set: &CellSet, e: (i32, i32)| {
+        set.iter().filter(|&(x, y)| !set.contains((x + e.0, y + e.1)) || !set.contains((x - e.0, y - e.1))).count()
+    };
+    // Counted from either set: the same count is `#{q ∈ b : q − s ∈ a}`.
+    let (lx, ly) = (edge(a, (1, 0)).min(edge(b, (1, 0))), edge(a, (0, 1)).min(edge(b, (0, 1))));
+    let count = |s: (i32, i32)| a.count_shifted(b, s);
+    // A block: shifts [x0, x0 + k) × [y0, y0 + k), its bound from its centre.
+    let bound_of = |x0: i32, y0: i32, k: i32| {
+        let c = (x0 + k / 2, y0 + k / 2);
+        let n = count(c);
+        let far = |lo: i32, mid: i32| (mid - lo).max(lo + k - 1 - mid) as usize;
+        (n, n + far(x0, c.0) * lx + far(y0, c.1) * ly)
+    };
+    let mut best = 0;
+    let mut heap = std::collections::BinaryHeap::new();
+    const START: i32 = 32;
+    let mut y0 = -(h - 1);
+    while y0 < h {
+        let mut x0 = -(w - 1);
+        while x0 < w {
+            let (n, ub) = bound_of(x0, y0, START);
+            best = best.max(n);
+            heap.push((ub, x0, y0, START));
+            x0 += START;
+        }
+        y0 += START;
+    }
+    while let Some((ub, x0, y0, k)) = heap.pop() {
+        if ub <= best {
+            break;
+        }
+        let half = k / 2;
+        for (dx, dy) in [(0, 0), (half, 0), (0, half), (half, half)] {
+            let (bx, by) = (x0 + dx, y0 + dy);
+            let (n, ub) = bound_of(bx, by, half);
+            best = best.max(n);
+            if half > 1 && ub > best {
+                heap.push((ub, bx, by, half));
+            }
+        }
+    }
+    best
 }
 
 /// Iterations of [`mass_touches`] at most: the horizon-k value bounds the touches a search
@@ -171,7 +267,7 @@ impl Minorant {
 pub fn branching_bound(map: &Map) -> f64 {
     let h = map.regions[map.goal].area_cells() as f64;
     let b = (map.regions.len() - 1).max(1) as f64;
-    over_first_touch(map, |n| more_touches_bound(h, n as f64, b))
+    over_first_touch(map, |_, n| more_touches_bound(h, n as f64, b))
 }
 
 /// `Σ_{k≥0} max(0, 1 − h·N(k)/n)` with `N(k) = 1 + b + … + b^(k−1)` (`N(0) = 0`).
@@ -320,6 +416,82 @@ mod tests {
             let (new, old) = (recursion_bound(&m), branching_bound(&m));
             assert!(new > old + 0.02, "{name}: {new} not above the branching bound {old}");
             assert_eq!(touch_lower_bound(&m), new);
+        }
+    }
+
+    /// [`largest_overlap`]'s pruning loses no shift: on random sets (blobs, speckle whose edges
+    /// are most of its cells, and speckle against its own translate) it is the largest count
+    /// over every whole shift (checked by hand to fail with a sub-block skipped, or a twentieth
+    /// of the edges as the slack), and no shift between whole cells (the exact overlap of the
+    /// cells' squares) is above it.
+    #[test]
+    fn the_largest_overlap_is_the_brute_force_one_and_no_real_shift_beats_it() {
+        let mut rng = crate::rng::Rng::new(11);
+        for case in 0..24 {
+            let (w, h) = (20 + rng.below(30), 16 + rng.below(30));
+            let mut set = |speckle: bool| {
+                let (cx, cy, r) = (rng.below(w) as f64, rng.below(h) as f64, 2.0 + rng.below(12) as f64);
+                let p = 0.2 + 0.6 * rng.uniform();
+                let noise: Vec<bool> = (0..w * h).map(|_| rng.uniform() < p).collect();
+                CellSet::from_fn(w, h, false, |x, y| {
+                    let inside = (x as f64 - cx).hypot(y as f64 - cy) <= r;
+                    if speckle {
+                        noise[y * w + x]
+                    } else {
+                        inside
+                    }
+                })
+                .indexed()
+            };
+            let a = set(case % 3 == 0);
+            // Every other case: `b` a translate of speckle `a`, its one sharp peak at a shift
+            // the coarse blocks' centres miss.
+            let b = if case % 2 == 1 {
+                let t = (rng.below(9) as i32 - 4, rng.below(9) as i32 - 4);
+                CellSet::from_fn(w, h, false, |x, y| a.contains((x as i32 - t.0, y as i32 - t.1))).indexed()
+            } else {
+                set(case % 4 == 0)
+            };
+            let mut brute = 0;
+            for sy in -(h as i32)..=h as i32 {
+                for sx in -(w as i32)..=w as i32 {
+                    brute = brute.max(a.count_shifted(&b, (sx, sy)));
+                }
+            }
+            let got = largest_overlap(&a, &b);
+            assert_eq!(got, brute, "case {case} ({w} × {h})");
+            // The overlap of the cells' squares at a real shift: per pair of cells the product
+            // of the two axes' overlaps.
+            let (ca, cb): (Vec<_>, Vec<_>) = (a.iter().collect(), b.iter().collect());
+            for _ in 0..40 {
+                let s = ((rng.uniform() - 0.5) * w as f64, (rng.uniform() - 0.5) * h as f64);
+                let along = |d: f64| (1.0 - d.abs()).max(0.0);
+                let real: f64 = ca
+                    .iter()
+                    .flat_map(|p| cb.iter().map(move |q| (p, q)))
+                    .map(|(p, q)| along(q.0 as f64 - p.0 as f64 - s.0) * along(q.1 as f64 - p.1 as f64 - s.1))
+                    .sum();
+                assert!(real <= got as f64 + 1e-9, "case {case}: shift {s:?} holds {real} > {got}");
+            }
+        }
+    }
+
+    /// The caps per first region are what the figures rest on: the audio socket's table holds
+    /// at most 25 484 of the housing's 30 476 cells, and the bound is above the one with the
+    /// regions' own areas as caps (6.98 / 3.98 / 4.10).
+    #[test]
+    fn the_caps_per_first_region_raise_the_bound() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        let m = Map::load(dir.join("audio_socket.yaml")).unwrap();
+        let id = |name: &str| m.regions.iter().position(|r| r.name == name).unwrap();
+        let only = |r: usize| CellSet::from_fn(m.width, m.height, false, |x, y| m.labels[y * m.width + x] == r);
+        let (table, housing) = (only(id("table")), only(id("housing")));
+        assert_eq!(housing.count(), 30_476);
+        assert_eq!(largest_overlap(&table, &housing), 25_484);
+        for (name, before) in [("audio_socket", 6.98), ("taskboard_probe", 3.98), ("taskboard_connector", 4.10)] {
+            let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
+            let b = touch_lower_bound(&m);
+            assert!(b > before + 0.015, "{name}: {b} not above {before}");
         }
     }
 
