@@ -77,14 +77,34 @@ fn recursion_bound(map: &Map) -> f64 {
     if cells[map.goal] == 0 {
         return f64::INFINITY;
     }
+    // On a large map the overlaps are those of blocks of k × k cells, a block in a face's set
+    // when any of its cells is: each set only grows, so the caps only rise (the bound stays
+    // one), and the cost stays that of a map of COARSE_SIDE cells a side.
     let (w, h) = (map.width, map.height);
-    let sets: Vec<CellSet> = (0..map.regions.len())
-        .map(|r| CellSet::from_fn(w, h, false, |x, y| map.labels[y * w + x] == r).indexed())
-        .collect();
+    let k = w.max(h).div_ceil(COARSE_SIDE).max(1);
+    let (cw, ch) = (w.div_ceil(k), h.div_ceil(k));
+    let mut blocks: Vec<Vec<bool>> = vec![vec![false; cw * ch]; map.regions.len()];
+    for y in 0..h {
+        for x in 0..w {
+            blocks[map.labels[y * w + x]][(y / k) * cw + x / k] = true;
+        }
+    }
+    let sets: Vec<CellSet> =
+        blocks.iter().map(|b| CellSet::from_fn(cw, ch, false, |x, y| b[y * cw + x]).indexed()).collect();
+    // The overlap is symmetric (a shift of one is the other's opposite); a face with itself
+    // is its whole area (no shift), left to the area's cap below.
+    let mut overlaps = vec![vec![usize::MAX; sets.len()]; sets.len()];
+    for r in 0..sets.len() {
+        for g in r + 1..sets.len() {
+            let o = largest_overlap(&sets[r], &sets[g]).saturating_mul(k * k);
+            overlaps[r][g] = o;
+            overlaps[g][r] = o;
+        }
+    }
     let top = cells.iter().copied().max().unwrap_or(0);
     let step = top.div_ceil(MAX_POINTS).max(1);
     over_first_touch(map, |r, n| {
-        let cap = |g: usize| largest_overlap(&sets[r], &sets[g]).min(cells[g]);
+        let cap = |g: usize| overlaps[r][g].min(cells[g]);
         let goal = cap(map.goal);
         if goal == 0 {
             return f64::INFINITY;
@@ -187,6 +207,10 @@ const MAX_ITERATIONS: usize = 100;
 /// takes them a few cells apart, which loses a few cells a level against goals of thousands,
 /// and keeps the bound to a fraction of a second and a few MB.
 const MAX_POINTS: usize = 200_000;
+
+/// The most cells a side of the grid on which [`recursion_bound`] finds the caps' overlaps
+/// (a map of more is taken in blocks).
+const COARSE_SIDE: usize = 512;
 
 /// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion; `step` ≥ 1):
 /// goal `h` cells, the other regions' caps `caps` (ascending, the base's infinite).
@@ -460,6 +484,18 @@ mod tests {
             }
             let got = largest_overlap(&a, &b);
             assert_eq!(got, brute, "case {case} ({w} × {h})");
+            if case < 6 {
+                // And by membership alone, not through `count_shifted`.
+                let (ca, cb): (Vec<_>, Vec<_>) = (a.iter().collect(), b.iter().collect());
+                let mut by_cells = 0;
+                for p in &ca {
+                    for q in &cb {
+                        let s = (q.0 - p.0, q.1 - p.1);
+                        by_cells = by_cells.max(ca.iter().filter(|c| b.contains((c.0 + s.0, c.1 + s.1))).count());
+                    }
+                }
+                assert_eq!(got, by_cells, "case {case}: membership");
+            }
             // The overlap of the cells' squares at a real shift: per pair of cells the product
             // of the two axes' overlaps.
             let (ca, cb): (Vec<_>, Vec<_>) = (a.iter().collect(), b.iter().collect());
@@ -493,6 +529,21 @@ mod tests {
             let b = touch_lower_bound(&m);
             assert!(b > before + 0.015, "{name}: {b} not above {before}");
         }
+    }
+
+    /// A map drawn finer than [`COARSE_SIDE`] cells a side has its caps' overlaps found on
+    /// blocks of cells (each face's blocks a superset of it, so the caps can only rise): the
+    /// audio socket at 1 200² (blocks of 3 × 3) is bounded within 0.1 of the bundled 400²'s
+    /// figure (the bench: 7.13 at 1 600² and 4 096², 7.15 at 400²), quickly.
+    #[test]
+    fn a_finer_map_is_bounded_on_blocks_near_the_bundled_figure() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        let text = std::fs::read_to_string(dir.join("audio_socket.yaml")).unwrap();
+        let fine = map(&text.replace("resolution: 0.0001 ", &format!("resolution: {} ", 0.04 / 1200.0)));
+        assert_eq!((fine.width, fine.height), (1200, 1200));
+        let coarse = Map::load(dir.join("audio_socket.yaml")).unwrap();
+        let (a, b) = (touch_lower_bound(&fine), touch_lower_bound(&coarse));
+        assert!(a <= b + 0.02 && a > b - 0.1, "1200²: {a}, 400²: {b}");
     }
 
     /// The bound holds against the strategies we have: on every bundled map, the mean
