@@ -31,8 +31,10 @@
 //! alone, so its child into `g` is at most `c_rg`, the most of `r` that a translate of `g`
 //! covers ([`largest_overlap`]), and the recursion is worked out per first region with those
 //! caps (`F_r`). On the audio socket the table (a square less the housing) holds no whole
-//! translate of the housing: at most 25 484 of its 30 476 cells, which is most of what moved
-//! the figures from 6.98 / 3.98 / 4.10 to 7.15 / 4.00 / 4.15.
+//! translate of the housing: at most 25 484 of its 30 476 cells, which moved its figure from
+//! 6.98 to 7.15 (the boards' faces overlap each other less than their areas alike: 3.98 /
+//! 4.10 to 4.00 / 4.15). A map over [`COARSE_SIDE`] cells a side has the overlaps found on
+//! blocks of cells, each face's blocks a superset of it, which only raises the caps.
 //!
 //! The earlier bound ([`branching_bound`]: 6.76 / 3.89 / 4.07 on the bundled maps against
 //! this one's 7.15 / 4.00 / 4.15) gave every node at depth k its full `h` of success,

@@ -30,6 +30,8 @@ use crate::rng::Rng;
 pub const SUB_CELL: usize = 4;
 /// How far (cells, per axis) a particle's predicted touch may lie from the face it read.
 pub const PLAY: f64 = 0.3;
+/// The corners of the ±[`PLAY`] square about a particle's predicted point.
+const CORNERS: [(f64, f64); 4] = [(-PLAY, -PLAY), (PLAY, -PLAY), (-PLAY, PLAY), (PLAY, PLAY)];
 /// Most particles made: 12 bytes each, 24 MB. Above it the pairs are narrowed first.
 pub const MAX_PARTICLES: usize = 2_000_000;
 /// Most yaws per grid step (a touch farther than ~12 diagonals would need more).
@@ -37,7 +39,7 @@ const MAX_SUB_YAWS: usize = 64;
 /// Particles that score the candidate touches (all of them are observed).
 const SCORE_SAMPLE: usize = 4096;
 /// Candidate targets and the particles that aim at them.
-const TARGETS: usize = 48;
+const TARGETS: usize = 96;
 const AIMS: usize = 3;
 /// A touch must be expected to cut the yaw's variance by this share.
 const MIN_GAIN: f64 = 0.05;
@@ -78,6 +80,21 @@ pub struct FineStats {
 fn rotate(v: (f64, f64), angle: f64) -> (f64, f64) {
     let (s, c) = angle.sin_cos();
     (c * v.0 - s * v.1, s * v.0 + c * v.1)
+}
+
+/// An outcome's tally in [`FineYaw::choose`]: its height key; the particles that read it
+/// exactly (its odds); and the particles it leaves, their yaws' sum and sum of squares.
+type Tally = (i64, f64, f64, f64, f64);
+
+fn group(groups: &mut Vec<Tally>, key: i64) -> &mut Tally {
+    match groups.iter().position(|g| g.0 == key) {
+        Some(i) => &mut groups[i],
+        None => {
+            let i = groups.len();
+            groups.push((key, 0.0, 0.0, 0.0, 0.0));
+            &mut groups[i]
+        }
+    }
 }
 
 fn cell_at(x: f64, y: f64) -> Cell {
@@ -196,9 +213,7 @@ impl FineYaw {
                 // (such a touch is not made by [`FineYaw::choose`], and tells nothing here).
                 return true;
             }
-            [(-PLAY, -PLAY), (PLAY, -PLAY), (-PLAY, PLAY), (PLAY, PLAY)]
-                .iter()
-                .any(|&(ex, ey)| map.region_at(cell_at(x + ex, y + ey)) == face)
+            CORNERS.iter().any(|&(ex, ey)| map.region_at(cell_at(x + ex, y + ey)) == face)
         });
         self.particles.len()
     }
@@ -267,7 +282,7 @@ impl FineYaw {
         targets.extend((0..TARGETS / 2).map(|_| edges[rng.below(edges.len())]));
         let aims: Vec<Particle> = (0..AIMS).map(|_| sample[rng.below(sample.len())]).collect();
         let mut best: Option<(f64, Cell)> = None;
-        let mut groups: Vec<(i64, f64, f64, f64)> = Vec::new();
+        let mut groups: Vec<Tally> = Vec::new();
         for a in &aims {
             for t in &targets {
                 let to = (t.0 as f64 + 0.5 - f64::from(a.x), t.1 as f64 + 0.5 - f64::from(a.y));
@@ -277,29 +292,52 @@ impl FineYaw {
                 if offset.0.hypot(offset.1) > self.reach {
                     continue;
                 }
-                groups.clear();
-                for p in &sample {
-                    let y = yaw_of(p);
-                    let (dx, dy) = rotate(offset, -y);
-                    let face = map.region_at(cell_at(f64::from(p.x) + dx, f64::from(p.y) + dy));
-                    let z = self.base_heights[usize::from(p.origin)] + map.regions[face].height_m;
-                    let key = (z / (map.height_tolerance_m * 0.5)).round() as i64;
-                    match groups.iter_mut().find(|g| g.0 == key) {
-                        Some(g) => {
-                            g.1 += 1.0;
-                            g.2 += y;
-                            g.3 += y * y;
-                        }
-                        None => groups.push((key, 1.0, y, y * y)),
-                    }
-                }
-                let within: f64 = groups.iter().map(|g| g.3 - g.2 * g.2 / g.1).sum::<f64>() / sample.len() as f64;
+                let within = self.expected_variance(map, &sample, offset, &mut groups);
                 if best.is_none_or(|(b, _)| within < b - 1e-18) {
                     best = Some((within, delta));
                 }
             }
         }
         best.filter(|(v, _)| *v < before * (1.0 - MIN_GAIN)).map(|(_, d)| d)
+    }
+
+    /// The yaw's variance (rad²) expected after a touch at `offset` (cells from the first
+    /// contact, map axes), over `sample`: an outcome's odds are the share of particles that
+    /// read it exactly (were one of them the truth, the touch reads its face), and it leaves
+    /// every particle [`FineYaw::observe`] would keep, those with the face under a corner of
+    /// their ±[`PLAY`] square. So a touch whose readings part the yaws only within the play
+    /// is expected to cut nothing (scored on the exact readings alone, such touches were
+    /// chosen again and again near the end, each leaving every particle).
+    fn expected_variance(&self, map: &Map, sample: &[Particle], offset: (f64, f64), groups: &mut Vec<Tally>) -> f64 {
+        groups.clear();
+        for p in sample {
+            let y = self.yaws[usize::from(p.yaw)];
+            let (dx, dy) = rotate(offset, -y);
+            let (x, yy) = (f64::from(p.x) + dx, f64::from(p.y) + dy);
+            let base = self.base_heights[usize::from(p.origin)];
+            let key_of =
+                |face: RegionId| ((base + map.regions[face].height_m) / (map.height_tolerance_m * 0.5)).round() as i64;
+            let exact = key_of(map.region_at(cell_at(x, yy)));
+            let mut kept: [i64; 4] = [i64::MIN; 4];
+            for (i, &(ex, ey)) in CORNERS.iter().enumerate() {
+                let k = key_of(map.region_at(cell_at(x + ex, yy + ey)));
+                if !kept[..i].contains(&k) {
+                    kept[i] = k;
+                }
+            }
+            group(groups, exact).1 += 1.0;
+            for k in kept.into_iter().filter(|&k| k != i64::MIN) {
+                let g = group(groups, k);
+                g.2 += 1.0;
+                g.3 += y;
+                g.4 += y * y;
+            }
+        }
+        groups
+            .iter()
+            .filter(|g| g.1 > 0.0 && g.2 > 0.0)
+            .map(|g| g.1 / sample.len() as f64 * (g.4 / g.2 - (g.3 / g.2).powi(2)).max(0.0))
+            .sum()
     }
 }
 
@@ -383,6 +421,43 @@ mod tests {
             }
         }
         assert!(narrowed > 40, "20 chosen touches narrowed the yaw to ±1 grid step in only {narrowed} of 60 cases");
+    }
+
+    /// A touch's expected cut counts the play: two particles 0.02 rad apart, a touch whose
+    /// readings for them part only within ±PLAY of an edge (0.2 cells apart there) leaves both
+    /// whatever it reads, so it is expected to cut nothing; one 0.8 cells apart there parts
+    /// them. Scored on the exact readings alone (as before), the first looked as good as the
+    /// second.
+    #[test]
+    fn a_touch_that_parts_the_yaws_only_within_the_play_is_expected_to_cut_nothing() {
+        let yaml = "name: edge\nresolution: 0.0001\nsize: [0.01, 0.01]\ngoal: hole\nbase_name: table\n\
+                    regions:\n  - name: plate\n    height: 0.005\n    shape: {rect: {min: [0.0, 0.0], max: [0.005, 0.01]}}\n\
+                    \x20 - name: hole\n    height: 0.002\n    shape: {rect: {min: [0.0005, 0.0005], max: [0.0015, 0.0015]}}\n";
+        let map = Map::from_yaml(yaml, std::path::Path::new("edge.yaml")).expect("edge map");
+        let theta = 0.02;
+        let particles = (0..2).map(|yaw| Particle { yaw, origin: 0, x: 20.5, y: 50.5 }).collect::<Vec<_>>();
+        let fine = FineYaw { yaws: vec![0.0, theta], base_heights: vec![0.0], particles, sub_step: theta, reach: 1e3 };
+        let before = fine.stats().expect("two particles").variance;
+        assert!(before > 0.0);
+        // Where each yaw puts the touch: x moves by about θ·v₁ between them.
+        let at = |v: (f64, f64), yaw: f64| f64::from(20.5f32) + rotate(v, -yaw).0;
+        let close = (29.4, 10.0);
+        let apart = (29.1, 40.0);
+        assert!((at(close, 0.0) - 49.9).abs() < 0.02 && (at(close, theta) - 50.1).abs() < 0.02);
+        assert!((at(apart, 0.0) - 49.6).abs() < 0.02 && (at(apart, theta) - 50.4).abs() < 0.02);
+        let mut groups = Vec::new();
+        let sample = fine.particles.clone();
+        let close_cut = fine.expected_variance(&map, &sample, close, &mut groups);
+        let apart_cut = fine.expected_variance(&map, &sample, apart, &mut groups);
+        assert!((close_cut - before).abs() < 1e-12 * before.max(1e-12), "{close_cut} against {before}");
+        assert!(apart_cut < 1e-12, "{apart_cut}");
+        // And `observe` agrees: the close touch keeps both whatever it reads, the other one.
+        for z in [0.0, 0.005] {
+            let mut f = fine.clone();
+            assert_eq!(f.observe(&map, close, z), 2, "close, read {z}");
+            let mut f = fine.clone();
+            assert_eq!(f.observe(&map, apart, z), 1, "apart, read {z}");
+        }
     }
 
     /// Particles are not made for pairs too many (the grid's hypotheses narrow them first), nor
