@@ -318,15 +318,15 @@ impl FineYaw {
             let key_of =
                 |face: RegionId| ((base + map.regions[face].height_m) / (map.height_tolerance_m * 0.5)).round() as i64;
             let exact = key_of(map.region_at(cell_at(x, yy)));
-            let mut kept: [i64; 4] = [i64::MIN; 4];
+            let mut kept: [Option<i64>; 4] = [None; 4];
             for (i, &(ex, ey)) in CORNERS.iter().enumerate() {
                 let k = key_of(map.region_at(cell_at(x + ex, yy + ey)));
-                if !kept[..i].contains(&k) {
-                    kept[i] = k;
+                if !kept[..i].contains(&Some(k)) {
+                    kept[i] = Some(k);
                 }
             }
             group(groups, exact).1 += 1.0;
-            for k in kept.into_iter().filter(|&k| k != i64::MIN) {
+            for k in kept.into_iter().flatten() {
                 let g = group(groups, k);
                 g.2 += 1.0;
                 g.3 += y;
