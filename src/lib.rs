@@ -16,6 +16,10 @@
 //! No I/O and no clock below the pumps: the wall clock is read only in `ros`, `sim`'s node,
 //! `tools`, `main.rs` and the bench's decision timing.
 
+// A node driving an arm reports errors instead of panicking: no `unwrap` or `expect` outside
+// tests (clippy fails the build on one).
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
 pub mod bag;
 pub mod bench;
 pub mod driver;

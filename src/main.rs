@@ -1,5 +1,9 @@
 //! The `touch_locator` command line: parses arguments and hands over to the library.
 
+// A node driving an arm reports errors instead of panicking: no `unwrap` or `expect` outside
+// tests (clippy fails the build on one).
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use std::io::Write;
