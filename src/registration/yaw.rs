@@ -24,7 +24,7 @@
 //! yaw at all ([`symmetry`]).
 
 use super::hypotheses::{Hypotheses, Hypothesis};
-use super::Search;
+use super::{Mode, Search};
 use crate::map::{Cell, Map};
 use nalgebra::{Rotation3, Vector3};
 
@@ -306,8 +306,10 @@ impl Search {
                 return Some(d);
             }
         }
-        let hyps = self.hyps()?.clone();
-        refine(&map, &hyps, &mut self.rng)
+        // Reached in the discrete mode alone (centring's yaw-first arm); the hypotheses and the
+        // generator are borrowed apart, so they are not copied for the choice.
+        let Mode::Discrete { hyps: Some(hyps) } = &self.mode else { return None };
+        refine(&map, hyps, &mut self.rng)
     }
 
     /// The result's `map_yaw` and `map_yaw_spread` (rad): the weighted yaw of the surviving
