@@ -52,6 +52,28 @@ enum Command {
     Soak(SoakArgs),
     /// PNG figures: one per touch of a re-run bench trial (Figs. 3/6), or convergence curves from `bench --json` (Figs. 8-13).
     Plot(PlotArgs),
+    /// Build a map's opening book (NAME.book.yaml beside NAME.yaml): `informed`'s first moves
+    /// worked out once, offline; or, with --check, the exact expected touches with and without it.
+    Book(BookArgs),
+}
+
+#[derive(clap::Args)]
+struct BookArgs {
+    /// Bundled map name or path to a map YAML.
+    map: String,
+    /// Folder of the bundled maps.
+    #[arg(long, default_value = "maps")]
+    maps_dir: PathBuf,
+    /// One-step moves played out exactly at each candidate set (1 to 1024).
+    #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    candidates: u64,
+    /// Candidate sets of fewer cells are left to the one-step choice.
+    #[arg(long, default_value_t = 1)]
+    min_cells: usize,
+    /// Build nothing: print the exact expected touches of `informed` alone and with the map's
+    /// book (which must be current); exit 1 when there is no book.
+    #[arg(long)]
+    check: bool,
 }
 
 #[derive(clap::Args)]
@@ -283,6 +305,9 @@ struct BenchArgs {
     /// Informed: look two touches ahead below this many candidate cells (0: never).
     #[arg(long)]
     lookahead_below: Option<usize>,
+    /// Informed: leave the maps' opening books unplayed (`touch_locator book`).
+    #[arg(long)]
+    no_book: bool,
     /// The yaw scenarios: once the hole is found, touch on until the yaw is known to ± this
     /// (degrees; the node's `yaw_tolerance`, in rad there). 0 = stop at the hole.
     #[arg(long, default_value_t = 0.0)]
@@ -326,7 +351,65 @@ fn main() -> Result<()> {
             Ok(())
         }
         Command::Plot(args) => run_plot(args),
+        Command::Book(args) => run_book(args),
     }
+}
+
+fn run_book(args: BookArgs) -> Result<()> {
+    use touch_locator::registration::{book, InformedParams};
+    let path = Map::resolve(&args.map, &args.maps_dir);
+    let out = touch_locator::map::book_path(&path);
+    let params = InformedParams::default();
+    if args.check {
+        let map = Map::load(&path).with_context(|| format!("loading map {}", path.display()))?;
+        let alone = book::exact_touches(&map, &params, None);
+        println!(
+            "{}: informed alone {alone:.4} touches (exact expectation, first touch uniform, known base height)",
+            map.name
+        );
+        let Some(b) = map.book.as_deref() else {
+            bail!("{}: no opening book ({} does not exist)", map.name, out.display());
+        };
+        let with = book::exact_touches(&map, &params, Some(b));
+        println!("{}: with its book ({}, {} moves) {with:.4} touches", map.name, out.display(), b.len());
+        return Ok(());
+    }
+    // The map without its book: a stale one must not stop its own rebuild.
+    let sources = touch_locator::map::MapSources::read(&path)
+        .map(|s| touch_locator::map::MapSources { book: None, ..s })
+        .with_context(|| format!("loading map {}", path.display()))?;
+    let map = Map::from_sources(&sources).with_context(|| format!("loading map {}", path.display()))?;
+    let bar = indicatif::ProgressBar::new_spinner();
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} {spinner} {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    let started = std::time::Instant::now();
+    let b = book::build(&map, &params, args.candidates as usize, args.min_cells, &mut |p| {
+        bar.set_message(format!(
+            "face {} ({} of {}): {} candidate sets decided",
+            p.face,
+            p.faces_done + 1,
+            p.faces,
+            p.sets
+        ));
+        bar.tick();
+    });
+    bar.finish_and_clear();
+    let text = b.to_yaml(&map).context("writing the book")?;
+    let tmp = out.with_extension("yaml.tmp");
+    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, &out).with_context(|| format!("writing {}", out.display()))?;
+    println!(
+        "{}: {} moves in {:.1} s; exact expected touches {:.4} -> {:.4} (informed alone -> with the book); wrote {}",
+        map.name,
+        b.len(),
+        started.elapsed().as_secs_f64(),
+        b.built.informed_touches,
+        b.built.book_touches,
+        out.display()
+    );
+    Ok(())
 }
 
 fn run_plot(args: PlotArgs) -> Result<()> {
@@ -552,6 +635,7 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     if let Some(l) = args.lookahead_below {
         params.informed.lookahead_below_cells = l;
     }
+    params.informed.use_book = !args.no_book;
     params.yaw_tolerance_rad = args.yaw_tolerance_deg.to_radians();
     if let Some(e) = args.explore {
         params.informed.explore = e;

@@ -211,6 +211,13 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
     let yaml_path = maps.join("scanned_socket.yaml");
     std::fs::write(&yaml_path, yaml).unwrap();
     let map = touch_locator::map::Map::load(&yaml_path).unwrap();
+    // An opening book beside it (the large sets only, two moves tried each: built in seconds).
+    let params = touch_locator::registration::InformedParams::default();
+    let book = touch_locator::registration::book::build(&map, &params, 2, 20_000, &mut |_| {});
+    assert!(!book.is_empty());
+    std::fs::write(maps.join("scanned_socket.book.yaml"), book.to_yaml(&map).unwrap()).unwrap();
+    let map = touch_locator::map::Map::load(&yaml_path).unwrap();
+    assert!(map.book.is_some());
     let sim = SimOptions { seed: 2, ..SimOptions::for_map(&yaml_path).unwrap() };
     let bags = dir.path().join("bags");
     let params = NodeParams {
@@ -233,6 +240,8 @@ fn a_recorded_bag_is_self_contained_and_replays_without_the_map_files() {
     let bag = read_bag(&std::fs::read(&path).unwrap()).unwrap();
     assert!(bag.truncated.is_none(), "{:?}", bag.truncated);
     assert_eq!(bag.attachments.len(), 1, "the height image is attached");
+    let meta = bag.metadata("touch_locator").unwrap();
+    assert!(meta.get("map_book").is_some_and(|b| b.contains("touch_locator book 1")), "the book is recorded");
     let report = replay(&bag).unwrap();
     assert!(report.matched(), "{}", report.summary());
     assert!(report.compared.values().sum::<usize>() > 100, "{}", report.summary());

@@ -210,6 +210,7 @@ fn map_image_parsing() {
         path: "/fuzz/img.yaml".into(),
         yaml: yaml.into(),
         image: Some(image),
+        book: None,
     };
     touch_locator::map::Map::from_sources(&sources(png.clone())).expect("the unmutated image loads");
     let (mut loaded, n) = (0, 5_000);

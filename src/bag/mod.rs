@@ -55,8 +55,16 @@ pub fn recorded_map(bag: &read::Bag) -> Result<crate::map::MapSources, BagError>
                 .ok_or_else(|| BagError::Format(format!("the map's height image `{name}` is not attached")))?,
         ),
     };
-    Ok(crate::map::MapSources { path: get("map_path")?.into(), yaml: get("map_yaml")?.clone(), image })
+    Ok(crate::map::MapSources {
+        path: get("map_path")?.into(),
+        yaml: get("map_yaml")?.clone(),
+        image,
+        book: m.get(MAP_BOOK_KEY).cloned(),
+    })
 }
+
+/// The `touch_locator` metadata key holding the map's opening book, when it had one.
+pub const MAP_BOOK_KEY: &str = "map_book";
 
 /// The `touch_locator` metadata key naming the attachment that holds the map's height image.
 pub const MAP_IMAGE_KEY: &str = "map_image";

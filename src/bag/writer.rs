@@ -74,6 +74,9 @@ impl<W: Write + Seek> BagWriter<W> {
             ("topics", serde_json::to_string(&topics).map_err(|e| BagError::Format(e.to_string()))?),
         ];
         let mut metadata: BTreeMap<String, String> = fields.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+        if let Some(book) = &start.map.book {
+            metadata.insert(super::MAP_BOOK_KEY.into(), book.clone());
+        }
         if let Some(image) = &start.map.image {
             let name = "map_height_image.png".to_string();
             metadata.insert(MAP_IMAGE_KEY.into(), name.clone());

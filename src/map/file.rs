@@ -117,6 +117,8 @@ pub struct MapSources {
     pub yaml: String,
     /// The `height_image` file's bytes, when the YAML names one.
     pub image: Option<Vec<u8>>,
+    /// The opening book's text, when one lies beside the map ([`super::book_path`]).
+    pub book: Option<String>,
 }
 
 /// Largest map YAML read (bytes): a map is a few kB; anything much larger is not one.
@@ -127,7 +129,7 @@ pub const MAX_IMAGE_BYTES: u64 = 40 << 20;
 /// A YAML error as the operator may see it: where it is and what was expected, with every
 /// quoted piece of the file's text left out (a goal may name any file; its content must not
 /// come back in the answer).
-fn without_content(e: &serde_yaml::Error) -> String {
+pub(super) fn without_content(e: &serde_yaml::Error) -> String {
     let text = e.to_string();
     let location = e.location().map_or(String::new(), |l| format!(" at line {} column {}", l.line(), l.column()));
     if text.contains("missing field `") {
@@ -207,7 +209,9 @@ impl MapSources {
         let yaml = String::from_utf8(bytes).map_err(|_| read_err("not UTF-8 text".into()))?;
         // A byte-order mark is not YAML content; without this serde reports a missing field.
         let yaml = yaml.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(yaml);
-        MapSources::with_image_from_disk(yaml, path)
+        let mut sources = MapSources::with_image_from_disk(yaml, path)?;
+        sources.book = read_book(path)?;
+        Ok(sources)
     }
 
     /// `yaml` (as if read from `path`) with the height image it names read from disk.
@@ -236,8 +240,28 @@ impl MapSources {
                 Some(bytes)
             }
         };
-        Ok(MapSources { path: path.into(), yaml, image })
+        Ok(MapSources { path: path.into(), yaml, image, book: None })
     }
+}
+
+/// The book beside the map at `path`, if there is one.
+fn read_book(path: &Path) -> Result<Option<String>, MapError> {
+    let file = super::book_path(path);
+    if std::fs::symlink_metadata(&file).is_err() {
+        return Ok(None);
+    }
+    let read_err = |reason: String| MapError::Read { file: file.clone(), reason: format!("opening book: {reason}") };
+    // Beside the map or below its folder, as the height image: a link cannot reach elsewhere.
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let inside = match (file.canonicalize(), dir.canonicalize()) {
+        (Ok(f), Ok(d)) => f.starts_with(d),
+        _ => false,
+    };
+    if !inside {
+        return Err(read_err("not a readable file in the map's folder (a link out of it is not followed)".into()));
+    }
+    let bytes = read_capped(&file, super::MAX_BOOK_BYTES).map_err(read_err)?;
+    String::from_utf8(bytes).map(Some).map_err(|_| read_err("not UTF-8 text".into()))
 }
 
 pub(super) fn load(path: &Path) -> Result<Map, MapError> {
@@ -245,6 +269,15 @@ pub(super) fn load(path: &Path) -> Result<Map, MapError> {
 }
 
 pub(super) fn parse(sources: &MapSources, budget: LoadBudget<'_>) -> Result<Map, MapError> {
+    let mut map = parse_map(sources, budget)?;
+    if let Some(text) = &sources.book {
+        let file = super::book_path(&sources.path);
+        map.book = Some(std::sync::Arc::new(super::Book::parse(text, &map, &file)?));
+    }
+    Ok(map)
+}
+
+fn parse_map(sources: &MapSources, budget: LoadBudget<'_>) -> Result<Map, MapError> {
     let (text, file) = (sources.yaml.as_str(), sources.path.as_path());
     check_nesting(text)
         .map_err(|reason| MapError::Syntax { file: file.into(), reason: format!("not a valid map file: {reason}") })?;
@@ -544,6 +577,7 @@ fn assemble(
         base_from_map,
         symmetry: std::sync::OnceLock::new(),
         near: std::sync::OnceLock::new(),
+        book: None,
     })
 }
 

@@ -6,11 +6,13 @@
 //! centroid (or the goal cell closest to it) is the goal point p_g. Everything outside the
 //! map's extent is the base plane.
 
+mod book;
 mod cellset;
 mod file;
 mod shape;
 
-pub use cellset::{set_sparse_shifts, Cell, CellSet};
+pub use book::{book_path, Book, Built, BOOK_FORMAT, MAX_BOOK_BYTES};
+pub use cellset::{set_sparse_shifts, Cell, CellSet, Fnv};
 pub use file::{
     check_nesting as check_yaml_nesting, read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES,
 };
@@ -66,6 +68,8 @@ pub struct Map {
     pub(crate) symmetry: std::sync::OnceLock<u32>,
     /// Every region grown by a cell ([`Map::near_regions`]), made the first time asked.
     pub(crate) near: std::sync::OnceLock<Vec<CellSet>>,
+    /// The opening book read beside the map file ([`Book`]), checked against it.
+    pub book: Option<std::sync::Arc<Book>>,
 }
 
 impl Map {
@@ -176,6 +180,26 @@ impl Map {
 
     pub fn goal_region(&self) -> &Region {
         &self.regions[self.goal]
+    }
+
+    /// A stable fingerprint of what a search sees of the map (grid, resolution, goal, base,
+    /// every region's name, height, tolerance and cells): a book is checked against it.
+    pub fn fingerprint(&self) -> u64 {
+        let mut f = Fnv::new();
+        for v in [self.width as u64, self.height as u64, self.goal as u64, self.base as u64] {
+            f.u64(v);
+        }
+        f.u64(self.resolution_m.to_bits());
+        f.u64(self.height_tolerance_m.to_bits());
+        f.u64(self.goal_cell.0 as i64 as u64);
+        f.u64(self.goal_cell.1 as i64 as u64);
+        for r in &self.regions {
+            f.bytes(r.name.as_bytes());
+            f.u64(r.name.len() as u64);
+            f.u64(r.height_m.to_bits());
+            f.u64(r.cells.fingerprint());
+        }
+        f.finish()
     }
 }
 

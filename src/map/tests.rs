@@ -240,7 +240,7 @@ fn deep_nesting_is_refused_before_parsing() {
 /// A load past its budget ends with the budget and the stage named, not a hang.
 #[test]
 fn a_spent_budget_ends_the_load_naming_the_stage() {
-    let sources = MapSources { path: "/tmp/budget.yaml".into(), yaml: GOOD.into(), image: None };
+    let sources = MapSources { path: "/tmp/budget.yaml".into(), yaml: GOOD.into(), image: None, book: None };
     let e = Map::from_sources_within(&sources, LoadBudget::new(2.0, &|| true)).unwrap_err();
     assert!(matches!(e, MapError::OverBudget { .. }), "{e}");
     let text = e.to_string();
@@ -307,4 +307,43 @@ fn near_regions_grow_every_face_by_one_cell() {
     assert!(grown.contains((last + 1, gy + 1)), "a diagonal neighbour of the rim");
     let (top, _) = (gy..).map(|y| (y, hole.cells.contains((gx, y)))).take_while(|&(_, inside)| inside).last().unwrap();
     assert!(grown.contains((gx, top + 1)) && !grown.contains((gx, top + 2)));
+}
+
+/// A book beside the map is read with it: a bundled map's book loads; a book that is too
+/// large, not a file, not UTF-8 or stale makes the load fail naming the book's file, and a
+/// map with no book loads without one.
+#[test]
+fn the_book_beside_a_map_is_read_and_checked() {
+    assert!(bundled("audio_socket").book.is_some());
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("t.yaml");
+    std::fs::write(&map, GOOD).unwrap();
+    assert!(Map::load(&map).unwrap().book.is_none());
+    let book = dir.path().join("t.book.yaml");
+    assert_eq!(book_path(&map), book);
+    let fails = |what: &str| {
+        let e = Map::load(&map).unwrap_err().to_string();
+        assert!(e.contains(&book.display().to_string()) && !e.contains("SECRET"), "{what}: {e}");
+        e
+    };
+    std::fs::write(&book, vec![b'#'; MAX_BOOK_BYTES as usize + 1]).unwrap();
+    assert!(fails("too large").contains("opening book"));
+    std::fs::write(&book, [0xff, 0xfe, b'S']).unwrap();
+    assert!(fails("not UTF-8").contains("not UTF-8"));
+    std::fs::remove_file(&book).unwrap();
+    std::fs::create_dir(&book).unwrap();
+    assert!(fails("a folder").contains("not a regular file"));
+    std::fs::remove_dir(&book).unwrap();
+    let outside = tempfile::tempdir().unwrap();
+    let secret = outside.path().join("secret.yaml");
+    std::fs::write(&secret, "SECRET: 1\n").unwrap();
+    std::os::unix::fs::symlink(&secret, &book).unwrap();
+    assert!(fails("a link out of the folder").contains("not followed"));
+    std::fs::remove_file(&book).unwrap();
+    let fingerprint = "0000000000000000";
+    let stale = format!(
+        "format: touch_locator book 1\nmap: SECRET\nmap_fingerprint: '{fingerprint}'\nbuilt: {{candidates: 1, min_cells: 1, informed_touches: 1.0, book_touches: 1.0}}\nmoves: []\n"
+    );
+    std::fs::write(&book, stale).unwrap();
+    assert!(fails("stale").contains("rebuild it with `touch_locator book"));
 }

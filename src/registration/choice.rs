@@ -33,6 +33,7 @@ pub(super) fn choose(
     params: &SearchParams,
     at: Cell,
     prior: Option<&[informed::PriorRing]>,
+    book_cursor: Option<&Hypotheses>,
 ) -> Next {
     let goal = map.goal_cell;
     let aim = |p: Cell| (goal.0 - p.0, goal.1 - p.1);
@@ -41,6 +42,12 @@ pub(super) fn choose(
         Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
+            let book_on = params.strategy == StrategyKind::Informed && params.informed.use_book;
+            if book_on && prior.is_none_or(|r| prior_bits(hyps, r) < PRIOR_BITS_FOR_BOOK) {
+                if let Some(d) = book_cursor.and_then(|c| book_move(map, hyps, c)) {
+                    return Next::Touch(d, phase);
+                }
+            }
             if matches!(params.strategy, StrategyKind::Informed | StrategyKind::Robust) {
                 match informed::choose_weighted(map, hyps, rng, &params.informed, prior) {
                     Some(s) => Next::Touch(s.delta, phase),
@@ -84,6 +91,48 @@ pub(super) fn choose(
             }
         }
     }
+}
+
+/// The map's opening book's move ([`crate::map::Book`]) for the exact candidate set
+/// `cursor` (the first face's cells, each touch read on the faces themselves), taken when the
+/// hypotheses are one of scale 1 and yaw 0 with no miss to spare (the base height known) and
+/// the move aims the goal at one of their cells: the cursor's set itself, or within the
+/// hypothesis when a touch may fit a face a cell away. None otherwise.
+fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> {
+    let book = map.book.as_ref()?;
+    let ([h], [c]) = (hyps.list.as_slice(), cursor.list.as_slice()) else { return None };
+    if !(h.scale == 1.0 && h.yaw == 0.0 && h.mismatches_left == 0 && h.region0 == c.region0) {
+        return None;
+    }
+    let d = book.get(c.region0, &c.cells, map.goal_cell)?;
+    h.cells.contains((map.goal_cell.0 - d.0, map.goal_cell.1 - d.1)).then_some(d)
+}
+
+/// A vision prior that tells less than this about a candidate set the book holds (its
+/// trust region leaves the whole set) gives way to the book.
+const PRIOR_BITS_FOR_BOOK: f64 = 0.75;
+
+/// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
+/// less the entropy of the cells weighted by their rings (bits; 0 for a flat prior).
+fn prior_bits(hyps: &Hypotheses, rings: &[informed::PriorRing]) -> f64 {
+    let mut pieces: Vec<(f64, f64)> = Vec::new();
+    for h in &hyps.list {
+        for ring in rings {
+            let mut c = h.cells.clone();
+            c.intersect(&ring.cells);
+            let n = c.count() as f64;
+            if n > 0.0 {
+                pieces.push((n, ring.weight * h.weight));
+            }
+        }
+    }
+    let n: f64 = pieces.iter().map(|p| p.0).sum();
+    let w: f64 = pieces.iter().map(|p| p.0 * p.1).sum();
+    if n <= 0.0 || w <= 0.0 {
+        return 0.0;
+    }
+    let h: f64 = pieces.iter().filter(|p| p.1 > 0.0).map(|&(k, x)| -k * (x / w) * (x / w).log2()).sum();
+    (n.log2() - h).max(0.0)
 }
 
 /// After Alg. 2 (or at once with a known base height) the belief takes over.

@@ -44,6 +44,8 @@ pub struct InformedParams {
     pub lookahead_top: usize,
     /// Candidate replies per outcome in the second step.
     pub lookahead_candidates: usize,
+    /// Play the map's opening book where it holds the candidate set ([`crate::map::Book`]).
+    pub use_book: bool,
 }
 
 impl Default for InformedParams {
@@ -55,6 +57,7 @@ impl Default for InformedParams {
             lookahead_below_cells: 0,
             lookahead_top: 8,
             lookahead_candidates: 32,
+            use_book: true,
         }
     }
 }
@@ -65,7 +68,7 @@ const PARALLEL_CELLS: usize = 4_000_000;
 
 /// `f` of every item, in order; over the machine's cores (contiguous chunks, scoped threads)
 /// when `heavy`.
-fn par_map<T: Sync, R: Send>(items: &[T], heavy: bool, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+pub(super) fn par_map<T: Sync, R: Send>(items: &[T], heavy: bool, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let threads = if heavy { std::thread::available_parallelism().map_or(1, |n| n.get().min(8)) } else { 1 };
     if threads <= 1 || items.len() < 2 {
         return items.iter().map(f).collect();

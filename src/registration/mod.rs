@@ -11,6 +11,7 @@
 
 mod belief;
 mod belief_grid;
+pub mod book;
 pub mod centring;
 mod prior;
 use prior::within_prior;
@@ -79,6 +80,11 @@ pub struct Search {
     kept_base_height_m: Option<f64>,
     /// A sweep that dropped into the goal, feeling its walls ([`walls`]).
     walls: Option<walls::Walls>,
+    /// `informed` with the map's opening book: the exact candidate set (the first face's own
+    /// cells, each touch read on the faces themselves) that the book is keyed by, kept beside
+    /// the hypotheses (the same set, or within them when a touch may fit a face a cell away:
+    /// a round map's turn), while it has a cell ([`crate::map::Book`]).
+    book_cursor: Option<Hypotheses>,
     /// Every contact read so far: its lateral offset from the initial guess (cells, map
     /// axes, as measured) and its normal height, for [`yaw_fine`].
     contacts: Vec<((f64, f64), f64)>,
@@ -125,6 +131,7 @@ impl Search {
             yaw_progress: (f64::INFINITY, 0),
             kept_base_height_m: None,
             walls: None,
+            book_cursor: None,
             contacts: Vec::new(),
             fine_yaw: None,
             fine_yaw_failed: false,
@@ -263,7 +270,8 @@ impl Search {
 
     fn next_move(&mut self) -> Request {
         let map = self.map.clone();
-        match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at, self.prior_rings.as_deref()) {
+        let book = self.book_cursor.as_ref();
+        match choose(&mut self.mode, &mut self.rng, &map, &self.params, self.at, self.prior_rings.as_deref(), book) {
             // A sweep's touches (its jumps, its touch-downs after a lift) count too.
             Next::Touch(..) if self.touches >= self.params.max_touches => {
                 self.finish(Outcome::NotFound, None, format!("touch budget of {} spent", self.params.max_touches))
@@ -397,6 +405,9 @@ impl Search {
             return;
         }
         let prior = self.prior_cells();
+        if self.params.strategy == StrategyKind::Informed && self.params.informed.use_book && self.map.book.is_some() {
+            self.book_cursor = hyps.clone().filter(|h| h.list.len() == 1);
+        }
         // `paper` stays the published algorithm: the prior is ours.
         let informed = matches!(self.params.strategy, StrategyKind::Informed | StrategyKind::Robust);
         // The yaws to search (only 0 when the yaw is known or the map round, [`yaw`]).
@@ -468,6 +479,11 @@ impl Search {
         match &mut self.mode {
             Mode::Discrete { hyps: Some(h) } => {
                 h.observe(&map, delta, z);
+                if let Some(c) = &mut self.book_cursor {
+                    if c.observe(&map, delta, z) == 0 {
+                        self.book_cursor = None;
+                    }
+                }
                 if let Some(all) = &mut self.outside_prior {
                     all.observe(&map, delta, z);
                     // The touches rule out the prior's trust region: the rest takes over.

@@ -558,3 +558,36 @@ fn a_placement_outside_the_prior_is_still_found() {
 mod robust_search;
 mod walls;
 mod yaw_search;
+
+/// `informed` plays the map's book where it holds the candidate set: after the first touch
+/// the second lands at the book's move from the first (exact touches), and without the book
+/// the same search plays its own choice; a search that starts in the goal needs neither.
+#[test]
+fn informed_plays_the_maps_book() {
+    let map = bundled("audio_socket");
+    let book = map.book.clone().expect("the bundled book");
+    let bare = Arc::new(Map { book: None, ..(*map).clone() });
+    let (mut played, mut differ) = (0, 0);
+    for seed in 0..20 {
+        let second = |m: &Arc<Map>| {
+            let mut w = world(m, StrategyKind::Informed, true, Noise::NONE, seed);
+            let Request::Touch { target, .. } = w.search.poll() else { panic!("no first touch") };
+            w.search.observe(w.model.touch(&target)).unwrap();
+            let cands = w.search.candidates().map(|h| h.list[0].clone());
+            match w.search.poll() {
+                Request::Touch { target, .. } => {
+                    let at = m.cell_of(w.model.map_point(&target).xy());
+                    Some(((at.0 - w.true_p0.0, at.1 - w.true_p0.1), cands?))
+                }
+                _ => None,
+            }
+        };
+        let Some((delta, h)) = second(&map) else { continue };
+        let want = book.get(h.region0, &h.cells, map.goal_cell).expect("the book holds every first face's set");
+        assert_eq!(delta, want, "seed {seed}");
+        played += 1;
+        differ += usize::from(second(&bare).map(|(d, _)| d) != Some(delta));
+    }
+    assert!(played >= 15, "{played} searches made a second touch");
+    assert!(differ > 0, "the book never changed a move");
+}

@@ -27,7 +27,7 @@ fn yawed_world(map: &Arc<Map>, strategy: StrategyKind, yaw_deg: f64, told_deg: f
 
 /// A task board turned 8° off its given orientation: told ±10°, `informed` and `robust`
 /// end in the hole, and the true yaw lies within the yaws still left (give or take a step);
-/// told nothing, `informed` rules the true placement out in some of the same searches.
+/// told nothing, `informed` rules the true placement out in some of 40 searches.
 #[test]
 fn a_turned_object_is_found_when_the_yaw_is_searched() {
     let map = bundled("taskboard_connector");
@@ -44,6 +44,8 @@ fn a_turned_object_is_found_when_the_yaw_is_searched() {
             assert!(lo - step <= truth && truth <= hi + step, "{strategy} seed {seed}: yaws {lo}..{hi} left, true 8°");
             assert!((lo..=hi).contains(&yaw), "{strategy} seed {seed}: estimate {yaw} outside {lo}..{hi}");
         }
+    }
+    for seed in 0..40 {
         let mut w = yawed_world(&map, StrategyKind::Informed, 8.0, 0.0, seed);
         let f = run(&mut w, |_, _| {});
         if f.outcome != Outcome::Succeeded || w.model.last_region() != Some(map.goal) {
