@@ -64,14 +64,16 @@ struct BookArgs {
     /// Folder of the bundled maps.
     #[arg(long, default_value = "maps")]
     maps_dir: PathBuf,
-    /// One-step moves played out exactly at each candidate set (1 to 1024).
-    #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    /// One-step moves played out exactly at each candidate set (1 to 1024; 64 builds a
+    /// 400² map's book in about 25 s, 256 in about 100 s and saves a little more).
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u64).range(1..=1024))]
     candidates: u64,
     /// Candidate sets of fewer cells are left to the one-step choice.
     #[arg(long, default_value_t = 1)]
     min_cells: usize,
-    /// Build nothing: print the exact expected touches of `informed` alone and with the map's
-    /// book (which must be current); exit 1 when there is no book.
+    /// Build nothing: work out the exact expected touches of `informed` alone and with the
+    /// map's book (which must be current) and compare them with the figures it was built
+    /// with; exit 1 when there is no book or they differ.
     #[arg(long)]
     check: bool,
 }
@@ -356,60 +358,14 @@ fn main() -> Result<()> {
 }
 
 fn run_book(args: BookArgs) -> Result<()> {
-    use touch_locator::registration::{book, InformedParams};
-    let path = Map::resolve(&args.map, &args.maps_dir);
-    let out = touch_locator::map::book_path(&path);
-    let params = InformedParams::default();
-    if args.check {
-        let map = Map::load(&path).with_context(|| format!("loading map {}", path.display()))?;
-        let alone = book::exact_touches(&map, &params, None);
-        println!(
-            "{}: informed alone {alone:.4} touches (exact expectation, first touch uniform, known base height)",
-            map.name
-        );
-        let Some(b) = map.book.as_deref() else {
-            bail!("{}: no opening book ({} does not exist)", map.name, out.display());
-        };
-        let with = book::exact_touches(&map, &params, Some(b));
-        println!("{}: with its book ({}, {} moves) {with:.4} touches", map.name, out.display(), b.len());
-        return Ok(());
-    }
-    // The map without its book: a stale one must not stop its own rebuild.
-    let sources = touch_locator::map::MapSources::read(&path)
-        .map(|s| touch_locator::map::MapSources { book: None, ..s })
-        .with_context(|| format!("loading map {}", path.display()))?;
-    let map = Map::from_sources(&sources).with_context(|| format!("loading map {}", path.display()))?;
-    let bar = indicatif::ProgressBar::new_spinner();
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{elapsed_precise} {spinner} {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
-    );
-    let started = std::time::Instant::now();
-    let b = book::build(&map, &params, args.candidates as usize, args.min_cells, &mut |p| {
-        bar.set_message(format!(
-            "face {} ({} of {}): {} candidate sets decided",
-            p.face,
-            p.faces_done + 1,
-            p.faces,
-            p.sets
-        ));
-        bar.tick();
-    });
-    bar.finish_and_clear();
-    let text = b.to_yaml(&map).context("writing the book")?;
-    let tmp = out.with_extension("yaml.tmp");
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, &out).with_context(|| format!("writing {}", out.display()))?;
-    println!(
-        "{}: {} moves in {:.1} s; exact expected touches {:.4} -> {:.4} (informed alone -> with the book); wrote {}",
-        map.name,
-        b.len(),
-        started.elapsed().as_secs_f64(),
-        b.built.informed_touches,
-        b.built.book_touches,
-        out.display()
-    );
-    Ok(())
+    let opts = touch_locator::tools::book::BookOptions {
+        map: args.map,
+        maps_dir: args.maps_dir,
+        candidates: args.candidates as usize,
+        min_cells: args.min_cells,
+        check: args.check,
+    };
+    touch_locator::tools::book::run(&opts)
 }
 
 fn run_plot(args: PlotArgs) -> Result<()> {

@@ -92,3 +92,37 @@ fn a_reader_that_leaves_early_is_not_an_error() {
     assert!(status.success(), "status {status}: {err}");
     assert!(!err.contains("Error") && !err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
 }
+
+/// `touch_locator book`: builds a map's book beside it, `--check` confirms its figures, an
+/// edit of the map makes the map's load fail naming the rebuild, and the rebuild itself runs
+/// over the stale book.
+#[test]
+fn a_book_is_built_checked_and_rebuilt_after_the_map_changes() {
+    let book = |args: &[&str]| Command::new(EXE).arg("book").args(args).output().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("part.yaml");
+    let yaml = "name: part\nresolution: 0.001\nsize: [0.03, 0.03]\ngoal: hole\nbase_name: table\nregions:\n  \
+                - {name: boss, height: 0.004, shape: {circle: {center: [0.015, 0.015], radius: 0.008}}}\n  \
+                - {name: hole, height: 0.002, shape: {circle: {center: [0.015, 0.015], radius: 0.0015}}}\n";
+    std::fs::write(&map, yaml).unwrap();
+    let m = map.display().to_string();
+    let out = book(&["--check", &m]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("no opening book"));
+    let out = book(&[&m, "--candidates", "8"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let said = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(said.contains("part.book.yaml") && said.contains("->"), "{said}");
+    assert!(dir.path().join("part.book.yaml").is_file());
+    let out = book(&["--check", &m]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("with"), "{}", String::from_utf8_lossy(&out.stdout));
+    // The map edited: loading it fails naming the rebuild; the rebuild runs.
+    std::fs::write(&map, yaml.replace("0.0015", "0.002")).unwrap();
+    let out = bench(&["--map", &m, "--trials", "1", "--strategy", "informed", "--scenario", "known"]);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(!out.status.success() && err.contains(&format!("rebuild it with `touch_locator book {m}`")), "{err}");
+    let out = book(&[&m, "--candidates", "8"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bench(&["--map", &m, "--trials", "3", "--strategy", "informed", "--scenario", "known"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}

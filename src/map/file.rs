@@ -204,14 +204,19 @@ struct ImageRef {
 impl MapSources {
     /// Reads the YAML at `path` and the height image it names (relative to the YAML).
     pub fn read(path: &Path) -> Result<MapSources, MapError> {
+        let mut sources = MapSources::read_without_book(path)?;
+        sources.book = read_book(path)?;
+        Ok(sources)
+    }
+
+    /// [`MapSources::read`] without the opening book beside the map (to rebuild it).
+    pub fn read_without_book(path: &Path) -> Result<MapSources, MapError> {
         let read_err = |reason: String| MapError::Read { file: path.into(), reason };
         let bytes = read_capped(path, MAX_YAML_BYTES).map_err(read_err)?;
         let yaml = String::from_utf8(bytes).map_err(|_| read_err("not UTF-8 text".into()))?;
         // A byte-order mark is not YAML content; without this serde reports a missing field.
         let yaml = yaml.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(yaml);
-        let mut sources = MapSources::with_image_from_disk(yaml, path)?;
-        sources.book = read_book(path)?;
-        Ok(sources)
+        MapSources::with_image_from_disk(yaml, path)
     }
 
     /// `yaml` (as if read from `path`) with the height image it names read from disk.
@@ -221,7 +226,7 @@ impl MapSources {
         let image = match named.and_then(|r| r.height_image) {
             None => None,
             Some(name) => {
-                let dir = path.parent().unwrap_or(Path::new("."));
+                let dir = folder_of(path);
                 let image_path = dir.join(&name);
                 let field_err =
                     |reason: String| MapError::Field { file: path.into(), field: "height_image".into(), reason };
@@ -244,23 +249,30 @@ impl MapSources {
     }
 }
 
+/// The folder a file lies in (`.` for a bare file name).
+pub(super) fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    }
+}
+
 /// The book beside the map at `path`, if there is one.
 fn read_book(path: &Path) -> Result<Option<String>, MapError> {
     let file = super::book_path(path);
-    if std::fs::symlink_metadata(&file).is_err() {
-        return Ok(None);
-    }
     let read_err = |reason: String| MapError::Read { file: file.clone(), reason: format!("opening book: {reason}") };
-    // Beside the map or below its folder, as the height image: a link cannot reach elsewhere.
-    let dir = path.parent().unwrap_or(Path::new("."));
-    let inside = match (file.canonicalize(), dir.canonicalize()) {
-        (Ok(f), Ok(d)) => f.starts_with(d),
-        _ => false,
-    };
-    if !inside {
-        return Err(read_err("not a readable file in the map's folder (a link out of it is not followed)".into()));
+    match std::fs::symlink_metadata(&file) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(read_err(e.to_string())),
+        Ok(_) => {}
     }
-    let bytes = read_capped(&file, super::MAX_BOOK_BYTES).map_err(read_err)?;
+    // Beside the map or below its folder, as the height image: a link cannot reach elsewhere.
+    // Read where it was checked to lie, not at a name a link could be swapped behind.
+    let real = match (file.canonicalize(), folder_of(path).canonicalize()) {
+        (Ok(f), Ok(d)) if f.starts_with(&d) => f,
+        _ => return Err(read_err("not a readable file in the map's folder (a link out of it is not followed)".into())),
+    };
+    let bytes = read_capped(&real, super::MAX_BOOK_BYTES).map_err(read_err)?;
     String::from_utf8(bytes).map(Some).map_err(|_| read_err("not UTF-8 text".into()))
 }
 

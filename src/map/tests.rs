@@ -328,6 +328,8 @@ fn the_book_beside_a_map_is_read_and_checked() {
     };
     std::fs::write(&book, vec![b'#'; MAX_BOOK_BYTES as usize + 1]).unwrap();
     assert!(fails("too large").contains("opening book"));
+    // The map itself still loads without it (what `touch_locator book` rebuilds from).
+    assert!(Map::from_sources(&MapSources::read_without_book(&map).unwrap()).unwrap().book.is_none());
     std::fs::write(&book, [0xff, 0xfe, b'S']).unwrap();
     assert!(fails("not UTF-8").contains("not UTF-8"));
     std::fs::remove_file(&book).unwrap();
@@ -346,4 +348,13 @@ fn the_book_beside_a_map_is_read_and_checked() {
     );
     std::fs::write(&book, stale).unwrap();
     assert!(fails("stale").contains("rebuild it with `touch_locator book"));
+}
+
+/// A map named by a bare file name lies in the working folder: its book and image are looked
+/// for there (an empty parent would canonicalise to nothing and refuse every book).
+#[test]
+fn a_bare_file_name_lies_in_the_working_folder() {
+    assert_eq!(super::file::folder_of(Path::new("x.yaml")), Path::new("."));
+    assert_eq!(super::file::folder_of(Path::new("maps/x.yaml")), Path::new("maps"));
+    assert_eq!(book_path(Path::new("x.yaml")), Path::new("x.book.yaml"));
 }

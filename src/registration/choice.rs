@@ -43,8 +43,12 @@ pub(super) fn choose(
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
             let book_on = params.strategy == StrategyKind::Informed && params.informed.use_book;
-            if book_on && prior.is_none_or(|r| prior_bits(hyps, r) < PRIOR_BITS_FOR_BOOK) {
-                if let Some(d) = book_cursor.and_then(|c| book_move(map, hyps, c)) {
+            if let (true, Some(cursor)) = (book_on, book_cursor) {
+                // A vision prior gives way only where its trust region leaves the whole set
+                // and it tells little about it.
+                let prior_weak =
+                    prior.is_none_or(|r| hyps.count() == cursor.count() && prior_bits(hyps, r) < PRIOR_BITS_FOR_BOOK);
+                if let Some(d) = book_move(map, hyps, cursor).filter(|_| prior_weak) {
                     return Next::Touch(d, phase);
                 }
             }
@@ -109,7 +113,11 @@ fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> 
 }
 
 /// A vision prior that tells less than this about a candidate set the book holds (its
-/// trust region leaves the whole set) gives way to the book.
+/// trust region leaves the whole set) gives way to the book. Measured on the prior rows
+/// (100 trials, seed 1): the book against the weighted one-step choice where the prior tells
+/// little, and the one-step choice kept where it tells much (the audio socket's table).
+/// Choosing instead by the weighted one-step score (the book's move unless the best is
+/// 0–0.2 expected touches cheaper) moved every prior row by noise only (±0.2).
 const PRIOR_BITS_FOR_BOOK: f64 = 0.75;
 
 /// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
