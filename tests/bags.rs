@@ -539,3 +539,29 @@ fn bags_with_garbled_metadata_never_panic_replay_info_or_plot() {
     let _ = std::fs::remove_dir_all(&plots);
     eprintln!("{n} bags with garbled metadata: replay refused {refused}");
 }
+
+/// A bag's recorded opening book is untrusted like the map: one too large is refused before
+/// it is parsed, a garbled one fails the replay naming the book's file and field, and
+/// neither error quotes it.
+#[test]
+fn a_bags_bad_opening_book_is_refused_without_quoting_it() {
+    let path = bags().into_iter().find(|p| p.to_string_lossy().contains("audio_socket_known")).expect("bag");
+    let (_, bag) = load(&path);
+    let huge = "# SECRET\n".repeat((touch_locator::map::MAX_BOOK_BYTES / 9 + 1) as usize);
+    let garbled =
+        "format: touch_locator book 1\nmap: SECRET\nmap_fingerprint: SECRET\nbuilt: 1\nmoves: []\n".to_string();
+    for (book, says) in [(huge, "over the"), (garbled, "book.yaml")] {
+        let bytes = rewrite(
+            &bag,
+            |name, meta| {
+                if name == "touch_locator" {
+                    meta.insert("map_book".into(), book.clone());
+                }
+            },
+            |_, data| data.to_vec(),
+        );
+        let bag = read_bag(&bytes).expect("a whole MCAP");
+        let e = replay(&bag).expect_err("a bad book is refused").to_string();
+        assert!(e.contains(says) && !e.contains("SECRET"), "{e}");
+    }
+}

@@ -824,7 +824,7 @@ fn t22_crisp_profile_sets_stiffness_through_its_parameters() {
     profile_search(32, "crisp");
 }
 
-/// The sim turns the connector board 4° about its normal, unknown to the node (seed 105:
+/// The sim turns the connector board 4° about its normal, unknown to the node (seed 102:
 /// one where the turn moves an edge under a touch). The node's default goal, the yaw taken
 /// as known, ends INCONSISTENT: the search needed the yaw. The same goal with
 /// `yaw_uncertainty` 10° ends SUCCEEDED in the true hole, the true yaw within
@@ -833,7 +833,7 @@ fn t22_crisp_profile_sets_stiffness_through_its_parameters() {
 fn t23_a_turned_object_needs_and_gets_a_yaw_range() {
     let yaw = 4f64.to_radians();
     let arg = yaw.to_string();
-    let spec = RigSpec { seed: 105, sim_args: &["--yaw-error", &arg], ..RigSpec::new(33, "taskboard_connector") };
+    let spec = RigSpec { seed: 102, sim_args: &["--yaw-error", &arg], ..RigSpec::new(33, "taskboard_connector") };
     let mut rig = Rig::start(spec);
     let known = rig.run(&rig.goal.clone());
     assert_eq!(known.result.outcome, LocateHoleResult::INCONSISTENT, "told 0: {}", known.result.message);

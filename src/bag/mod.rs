@@ -55,12 +55,14 @@ pub fn recorded_map(bag: &read::Bag) -> Result<crate::map::MapSources, BagError>
                 .ok_or_else(|| BagError::Format(format!("the map's height image `{name}` is not attached")))?,
         ),
     };
-    Ok(crate::map::MapSources {
-        path: get("map_path")?.into(),
-        yaml: get("map_yaml")?.clone(),
-        image,
-        book: m.get(MAP_BOOK_KEY).cloned(),
-    })
+    let book = m.get(MAP_BOOK_KEY).cloned();
+    if book.as_ref().is_some_and(|b| b.len() as u64 > crate::map::MAX_BOOK_BYTES) {
+        let cap = crate::map::MAX_BOOK_BYTES;
+        return Err(BagError::Format(format!(
+            "the map's opening book (`{MAP_BOOK_KEY}`) is over the {cap} bytes a book may have"
+        )));
+    }
+    Ok(crate::map::MapSources { path: get("map_path")?.into(), yaml: get("map_yaml")?.clone(), image, book })
 }
 
 /// The `touch_locator` metadata key holding the map's opening book, when it had one.
