@@ -114,11 +114,14 @@ fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> 
 
 /// A vision prior that tells less than this about a candidate set the book holds (its
 /// trust region leaves the whole set) gives way to the book. Measured on the prior rows
-/// (100 trials, seed 1): the book against the weighted one-step choice where the prior tells
-/// little, and the one-step choice kept where it tells much (the audio socket's table).
+/// (informed, σ 2 mm and 5 mm, 1000 trials of seed 1 and 400 of seed 7): 0.3–0.5 bits alike
+/// and best on every row (2 mm 4.13 / 2.33 / 2.51 and 4.00 / 2.34 / 2.53; 5 mm 6.48 / 3.44 /
+/// 3.56 and 6.24 / 3.42 / 3.52); 0.75 and up cost the boards 0.04–0.08 (the book played
+/// where the prior's weighted choice is better: 2.37 / 2.57 at 2 mm), 0.1 and under cost the
+/// audio socket's 5 mm row 0.1–0.26 (the weighted one-step choice where the book is better).
 /// Choosing instead by the weighted one-step score (the book's move unless the best is
 /// 0–0.2 expected touches cheaper) moved every prior row by noise only (±0.2).
-const PRIOR_BITS_FOR_BOOK: f64 = 0.75;
+const PRIOR_BITS_FOR_BOOK: f64 = 0.4;
 
 /// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
 /// less the entropy of the cells weighted by their rings (bits; 0 for a flat prior).
@@ -212,4 +215,54 @@ fn random_order(map: &Map, grid_m: f64, rng: &mut Rng) -> Vec<Cell> {
         order.swap(i, rng.below(i + 1));
     }
     order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::hypotheses::Hypothesis;
+    use super::super::prior::PRIOR_TRUST_SIGMAS;
+    use super::super::tests::bundled;
+    use super::*;
+
+    /// The bits a prior tells about a candidate set decide whether it gives way to the book:
+    /// none for a flat prior, under [`PRIOR_BITS_FOR_BOOK`] for one far wider than the set,
+    /// over it for a 2 mm prior on the audio socket's face around the goal, and more the
+    /// sharper the prior.
+    #[test]
+    fn a_prior_gives_way_to_the_book_only_where_it_tells_little() {
+        let map = bundled("audio_socket");
+        let cells_per_mm = 0.001 / map.resolution_m;
+        // The face (not the goal) with the most cells within the 2 mm prior's trust region.
+        let near = informed::prior_rings(&map, map.goal_cell, 2.0 * cells_per_mm, PRIOR_TRUST_SIGMAS);
+        let inside = |g: &crate::map::Region| {
+            near.iter()
+                .map(|ring| {
+                    let mut c = g.cells.clone();
+                    c.intersect(&ring.cells);
+                    c.count()
+                })
+                .sum::<usize>()
+        };
+        let (r, face) = map
+            .regions
+            .iter()
+            .enumerate()
+            .filter(|&(r, _)| r != map.goal)
+            .max_by_key(|(_, g)| inside(g))
+            .expect("faces");
+        assert!(inside(face) > 1000, "{} cells of `{}` near the goal", inside(face), face.name);
+        let hyps = Hypotheses { list: vec![Hypothesis::exact(r, 0.0, face.cells.clone())] };
+        let bits = |sigma_mm: f64| {
+            let rings = informed::prior_rings(&map, map.goal_cell, sigma_mm * cells_per_mm, PRIOR_TRUST_SIGMAS);
+            prior_bits(&hyps, &rings)
+        };
+        let mut flat = informed::prior_rings(&map, map.goal_cell, 5.0 * cells_per_mm, PRIOR_TRUST_SIGMAS);
+        flat.iter_mut().for_each(|r| r.weight = 1.0);
+        assert!(prior_bits(&hyps, &flat).abs() < 1e-9, "a flat prior tells {} bits", prior_bits(&hyps, &flat));
+        let (wide, two, one) = (bits(1000.0), bits(2.0), bits(1.0));
+        eprintln!("`{}`: 1 m {wide:.3} bits, 2 mm {two:.3}, 1 mm {one:.3}", face.name);
+        assert!(wide < PRIOR_BITS_FOR_BOOK, "a 1 m prior tells {wide} bits");
+        assert!(two > PRIOR_BITS_FOR_BOOK, "a 2 mm prior tells only {two} bits");
+        assert!(one > two && two > wide, "bits {one} / {two} / {wide} do not fall as σ grows");
+    }
 }
