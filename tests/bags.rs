@@ -540,28 +540,34 @@ fn bags_with_garbled_metadata_never_panic_replay_info_or_plot() {
     eprintln!("{n} bags with garbled metadata: replay refused {refused}");
 }
 
-/// A bag's recorded opening book is untrusted like the map: one too large is refused before
-/// it is parsed, a garbled one fails the replay naming the book's file and field, and
-/// neither error quotes it.
+/// A bag's recorded map is untrusted like a map file: a book, YAML or height image over the
+/// caps a map's files are read with is refused before it is parsed, a garbled book fails the
+/// replay naming the book's file and field, and no error quotes them.
 #[test]
 fn a_bags_bad_opening_book_is_refused_without_quoting_it() {
     let path = bags().into_iter().find(|p| p.to_string_lossy().contains("audio_socket_known")).expect("bag");
     let (_, bag) = load(&path);
-    let huge = "# SECRET\n".repeat((touch_locator::map::MAX_BOOK_BYTES / 9 + 1) as usize);
-    let garbled =
-        "format: touch_locator book 1\nmap: SECRET\nmap_fingerprint: SECRET\nbuilt: 1\nmoves: []\n".to_string();
-    for (book, says) in [(huge, "over the"), (garbled, "book.yaml")] {
+    let huge = |cap: u64| "# SECRET\n".repeat((cap / 9 + 1) as usize);
+    let garbled = "format: touch_locator book 1\nmap: x\nmap_fingerprint: x\nbuilt: SECRET\nmoves: []\n";
+    let stranger = "format: touch_locator book 1\nmap: x\nmap_fingerprint: SECRET\nbuilt: {informed_touches: 1, book_touches: 1, candidates: 1, min_cells: 1}\nmoves: []\n";
+    let cases = [
+        ("map_book", huge(touch_locator::map::MAX_BOOK_BYTES), &["opening book", "over the"][..]),
+        ("map_book", garbled.to_string(), &["book.yaml", "built"][..]),
+        ("map_book", stranger.to_string(), &["book.yaml", "map_fingerprint"][..]),
+        ("map_yaml", huge(touch_locator::map::MAX_YAML_BYTES), &["YAML", "over the"][..]),
+    ];
+    for (key, value, says) in cases {
         let bytes = rewrite(
             &bag,
             |name, meta| {
                 if name == "touch_locator" {
-                    meta.insert("map_book".into(), book.clone());
+                    meta.insert(key.into(), value.clone());
                 }
             },
             |_, data| data.to_vec(),
         );
         let bag = read_bag(&bytes).expect("a whole MCAP");
-        let e = replay(&bag).expect_err("a bad book is refused").to_string();
-        assert!(e.contains(says) && !e.contains("SECRET"), "{e}");
+        let e = replay(&bag).expect_err("a bad recorded map is refused").to_string();
+        assert!(says.iter().all(|w| e.contains(w)) && !e.contains("SECRET"), "{key}: {e}");
     }
 }

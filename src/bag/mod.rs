@@ -41,28 +41,40 @@ pub enum BagError {
     WriterGone,
 }
 
-/// The map a bag recorded, from its bytes alone.
+/// The map a bag recorded, from its bytes alone. A bag is untrusted like a map file: its
+/// map's YAML, height image and book are held to the caps a map's files are read with
+/// ([`crate::map::MAX_YAML_BYTES`], [`crate::map::MAX_IMAGE_BYTES`],
+/// [`crate::map::MAX_BOOK_BYTES`]) before they are parsed, and no error quotes them.
 pub fn recorded_map(bag: &read::Bag) -> Result<crate::map::MapSources, BagError> {
     let m = bag.metadata("touch_locator").ok_or_else(|| BagError::Format("no `touch_locator` metadata".into()))?;
     let get = |k: &str| m.get(k).ok_or_else(|| BagError::Format(format!("metadata `touch_locator` lacks `{k}`")));
+    let capped = |what: &str, len: usize, cap: u64| {
+        if len as u64 > cap {
+            Err(BagError::Format(format!("the map's {what} is over the {cap} bytes a map's may have")))
+        } else {
+            Ok(())
+        }
+    };
     let image = match m.get(MAP_IMAGE_KEY) {
         None => None,
-        Some(name) => Some(
-            bag.attachments
+        Some(name) => {
+            let data = bag
+                .attachments
                 .iter()
                 .find(|(n, _)| n == name)
-                .map(|(_, data)| data.clone())
-                .ok_or_else(|| BagError::Format(format!("the map's height image `{name}` is not attached")))?,
-        ),
+                .map(|(_, data)| data)
+                .ok_or_else(|| BagError::Format(format!("the map's height image `{name}` is not attached")))?;
+            capped("height image", data.len(), crate::map::MAX_IMAGE_BYTES)?;
+            Some(data.clone())
+        }
     };
-    let book = m.get(MAP_BOOK_KEY).cloned();
-    if book.as_ref().is_some_and(|b| b.len() as u64 > crate::map::MAX_BOOK_BYTES) {
-        let cap = crate::map::MAX_BOOK_BYTES;
-        return Err(BagError::Format(format!(
-            "the map's opening book (`{MAP_BOOK_KEY}`) is over the {cap} bytes a book may have"
-        )));
+    let yaml = get("map_yaml")?;
+    capped("YAML (`map_yaml`)", yaml.len(), crate::map::MAX_YAML_BYTES)?;
+    let book = m.get(MAP_BOOK_KEY);
+    if let Some(b) = book {
+        capped(&format!("opening book (`{MAP_BOOK_KEY}`)"), b.len(), crate::map::MAX_BOOK_BYTES)?;
     }
-    Ok(crate::map::MapSources { path: get("map_path")?.into(), yaml: get("map_yaml")?.clone(), image, book })
+    Ok(crate::map::MapSources { path: get("map_path")?.into(), yaml: yaml.clone(), image, book: book.cloned() })
 }
 
 /// The `touch_locator` metadata key holding the map's opening book, when it had one.
