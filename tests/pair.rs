@@ -611,14 +611,15 @@ fn a_goal_with_a_vision_prior_still_finds_a_hole_placed_far_from_it() {
 /// the yaw in `map_yaw ± map_yaw_spread`, the hole pose turned by it, and the feedback
 /// counting the yaws left (the whole grid at first, never more later); told 0 (the same
 /// placement), the touches
-/// stop fitting the map and it ends INCONSISTENT. (Seeds 105 and 118 are the two of 80 on
-/// the task boards where 4° moves an edge under a touch: mostly a 4° turn goes unnoticed,
-/// the touches lying close to where the search starts.)
+/// stop fitting the map and it ends INCONSISTENT. (Seeds 102 and 114 are two where 4° moves
+/// an edge under a touch: mostly a 4° turn goes unnoticed, the touches lying close to where
+/// the search starts; which seeds those are moved with the maps' opening books, 105 and 118
+/// before them.)
 #[test]
 fn a_turned_object_is_found_through_the_driver_when_the_goal_gives_a_yaw_range() {
     use touch_locator::driver::Output;
     let yaw = 4f64.to_radians();
-    for seed in [105, 118] {
+    for seed in [102, 114] {
         let mk = || {
             let sim = SimOptions {
                 seed,

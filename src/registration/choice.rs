@@ -46,8 +46,7 @@ pub(super) fn choose(
             if let (true, Some(cursor)) = (book_on, book_cursor) {
                 // A vision prior gives way only where its trust region leaves the whole set
                 // and it tells little about it.
-                let prior_weak =
-                    prior.is_none_or(|r| hyps.count() == cursor.count() && prior_bits(hyps, r) < PRIOR_BITS_FOR_BOOK);
+                let prior_weak = prior.is_none_or(|r| prior_gives_way(hyps, cursor, r));
                 if let Some(d) = book_move(map, hyps, cursor).filter(|_| prior_weak) {
                     return Next::Touch(d, phase);
                 }
@@ -114,14 +113,21 @@ fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> 
 
 /// A vision prior that tells less than this about a candidate set the book holds (its
 /// trust region leaves the whole set) gives way to the book. Measured on the prior rows
-/// (informed, σ 2 mm and 5 mm, 1000 trials of seed 1 and 400 of seed 7): 0.3–0.5 bits alike
-/// and best on every row (2 mm 4.13 / 2.33 / 2.51 and 4.00 / 2.34 / 2.53; 5 mm 6.48 / 3.44 /
-/// 3.56 and 6.24 / 3.42 / 3.52); 0.75 and up cost the boards 0.04–0.08 (the book played
-/// where the prior's weighted choice is better: 2.37 / 2.57 at 2 mm), 0.1 and under cost the
-/// audio socket's 5 mm row 0.1–0.26 (the weighted one-step choice where the book is better).
-/// Choosing instead by the weighted one-step score (the book's move unless the best is
-/// 0–0.2 expected touches cheaper) moved every prior row by noise only (±0.2).
+/// (`informed`, σ 2 mm and 5 mm, 1000 trials each of seeds 1 and 7): 0.3 and 0.5 bits give
+/// the same searches, the best on every row (2 mm 4.13 / 2.33 / 2.51 and 4.00 / 2.34 / 2.53;
+/// 5 mm 6.48 / 3.44 / 3.56 and 6.24 / 3.42 / 3.52); 0.75 (the figure before) and up cost
+/// the boards 0.04–0.08 (the book played where the prior's weighted choice is better: 2.37 /
+/// 2.57 and 2.38 / 2.61 at 2 mm), 0.1 and under cost the audio socket's 5 mm row 0.1–0.26
+/// (the weighted one-step choice where the book is better). At 0.75, choosing instead by the
+/// weighted one-step score (the book's move unless the best is 0–0.2 expected touches
+/// cheaper) moved every prior row by noise only (±0.2; 100 trials, seed 1).
 const PRIOR_BITS_FOR_BOOK: f64 = 0.4;
+
+/// Whether a vision prior gives way to the book: its trust region leaves the book's whole
+/// candidate set (`cursor`) and it tells under [`PRIOR_BITS_FOR_BOOK`] about it.
+fn prior_gives_way(hyps: &Hypotheses, cursor: &Hypotheses, rings: &[informed::PriorRing]) -> bool {
+    hyps.count() == cursor.count() && prior_bits(hyps, rings) < PRIOR_BITS_FOR_BOOK
+}
 
 /// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
 /// less the entropy of the cells weighted by their rings (bits; 0 for a flat prior).
@@ -224,45 +230,63 @@ mod tests {
     use super::super::tests::bundled;
     use super::*;
 
-    /// The bits a prior tells about a candidate set decide whether it gives way to the book:
-    /// none for a flat prior, under [`PRIOR_BITS_FOR_BOOK`] for one far wider than the set,
-    /// over it for a 2 mm prior on the audio socket's face around the goal, and more the
-    /// sharper the prior.
+    /// The bits a prior tells about a candidate set decide whether it gives way to the book.
+    /// On the audio socket's face around the goal, within 8 mm of it (a 2 mm prior's trust
+    /// region): a flat prior tells nothing, a 1 m one under a thousandth of a bit and gives
+    /// way, a 2 mm one over a bit and does not; the bits fall as σ grows (by the rings'
+    /// steps), and a prior that tells 0.45–0.7 bits keeps its own choice (it gave way under
+    /// the 0.75 bits before) where one that tells 0.05–0.35 gives way. A set the trust region
+    /// has cut (the book's is larger) never gives way.
     #[test]
     fn a_prior_gives_way_to_the_book_only_where_it_tells_little() {
         let map = bundled("audio_socket");
-        let cells_per_mm = 0.001 / map.resolution_m;
-        // The face (not the goal) with the most cells within the 2 mm prior's trust region.
-        let near = informed::prior_rings(&map, map.goal_cell, 2.0 * cells_per_mm, PRIOR_TRUST_SIGMAS);
-        let inside = |g: &crate::map::Region| {
-            near.iter()
-                .map(|ring| {
-                    let mut c = g.cells.clone();
-                    c.intersect(&ring.cells);
-                    c.count()
-                })
-                .sum::<usize>()
+        let mm = 0.001 / map.resolution_m;
+        let rings = |sigma_mm: f64| informed::prior_rings(&map, map.goal_cell, sigma_mm * mm, PRIOR_TRUST_SIGMAS);
+        let near = rings(2.0);
+        let within = |cells: &CellSet| {
+            let mut all = CellSet::empty(map.width, map.height, false);
+            for ring in &near {
+                let mut c = cells.clone();
+                c.intersect(&ring.cells);
+                all.union_with(&c);
+            }
+            all
         };
         let (r, face) = map
             .regions
             .iter()
             .enumerate()
             .filter(|&(r, _)| r != map.goal)
-            .max_by_key(|(_, g)| inside(g))
+            .max_by_key(|(_, g)| within(&g.cells).count())
             .expect("faces");
-        assert!(inside(face) > 1000, "{} cells of `{}` near the goal", inside(face), face.name);
-        let hyps = Hypotheses { list: vec![Hypothesis::exact(r, 0.0, face.cells.clone())] };
-        let bits = |sigma_mm: f64| {
-            let rings = informed::prior_rings(&map, map.goal_cell, sigma_mm * cells_per_mm, PRIOR_TRUST_SIGMAS);
-            prior_bits(&hyps, &rings)
-        };
-        let mut flat = informed::prior_rings(&map, map.goal_cell, 5.0 * cells_per_mm, PRIOR_TRUST_SIGMAS);
+        let set = within(&face.cells);
+        assert!(set.count() > 1000, "{} cells of `{}` near the goal", set.count(), face.name);
+        let hyps = Hypotheses { list: vec![Hypothesis::exact(r, 0.0, set)] };
+        let whole = Hypotheses { list: vec![Hypothesis::exact(r, 0.0, face.cells.clone())] };
+        let mut flat = rings(5.0);
         flat.iter_mut().for_each(|r| r.weight = 1.0);
         assert!(prior_bits(&hyps, &flat).abs() < 1e-9, "a flat prior tells {} bits", prior_bits(&hyps, &flat));
-        let (wide, two, one) = (bits(1000.0), bits(2.0), bits(1.0));
-        eprintln!("`{}`: 1 m {wide:.3} bits, 2 mm {two:.3}, 1 mm {one:.3}", face.name);
-        assert!(wide < PRIOR_BITS_FOR_BOOK, "a 1 m prior tells {wide} bits");
-        assert!(two > PRIOR_BITS_FOR_BOOK, "a 2 mm prior tells only {two} bits");
-        assert!(one > two && two > wide, "bits {one} / {two} / {wide} do not fall as σ grows");
+        let sigmas: Vec<f64> = (0..60).map(|i| 2.0 * 1.08f64.powi(i)).chain([1000.0]).collect();
+        let bits: Vec<f64> = sigmas.iter().map(|&s| prior_bits(&hyps, &rings(s))).collect();
+        eprintln!(
+            "`{}`: bits from σ 2 mm up {:?}",
+            face.name,
+            bits.iter().map(|b| format!("{b:.2}")).collect::<Vec<_>>()
+        );
+        assert!(bits[0] > 1.0, "a 2 mm prior tells only {} bits", bits[0]);
+        assert!(bits[bits.len() - 1] < 1e-3, "a 1 m prior tells {} bits", bits[bits.len() - 1]);
+        // Falling as σ grows, give or take the rings' steps (a ring is one σ wide).
+        assert!(bits.windows(2).all(|w| w[1] <= w[0] + 0.05), "the bits do not fall as σ grows");
+        let gives = |s: f64| prior_gives_way(&hyps, &hyps, &rings(s));
+        let at = |lo: f64, hi: f64| sigmas.iter().zip(&bits).find(|(_, &b)| b > lo && b < hi).map(|(&s, _)| s);
+        let mid = at(0.45, 0.7).expect("a σ telling 0.45–0.7 bits");
+        let low = at(0.05, 0.35).expect("a σ telling 0.05–0.35 bits");
+        assert!(!gives(2.0) && !gives(mid), "a prior telling {:.2} bits gave way", prior_bits(&hyps, &rings(mid)));
+        assert!(
+            gives(low) && gives(1000.0),
+            "a prior telling {:.2} bits kept its choice",
+            prior_bits(&hyps, &rings(low))
+        );
+        assert!(!prior_gives_way(&hyps, &whole, &rings(1000.0)), "a cut set gave way");
     }
 }

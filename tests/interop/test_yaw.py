@@ -1,6 +1,6 @@
 """A Python task planner (rclpy) gives the node a yaw range for an object turned on its fixture.
 
-The sim turns taskboard_connector 4° about its normal (seed 105: one where that turn moves an
+The sim turns taskboard_connector 4° about its normal (seed 102: one where that turn moves an
 edge under a touch, so the search with the yaw taken as known fails; tests/e2e.rs t23 shows
 that). The planner's goal says `yaw_uncertainty` 10°: the search ends SUCCEEDED in the true
 hole, the result's `map_yaw ± map_yaw_spread` holds the true yaw, `hole_pose` is turned by
@@ -15,7 +15,7 @@ import pytest
 
 import peers
 
-SEED = 105
+SEED = 102
 MAP = "taskboard_connector"
 TRUE_YAW = math.radians(4.0)
 RANGE = math.radians(10.0)
