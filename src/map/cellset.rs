@@ -173,9 +173,9 @@ impl CellSet {
     }
 
     /// A stable 64-bit fingerprint of the set's cells, grid and fill (FNV-1a over the words;
-    /// the same on every machine and build, so it can key a file: [`super::Book`]).
+    /// the same on every machine and build, so it can key a file: [`super::Book`], [`super::Fnv`]).
     pub fn fingerprint(&self) -> u64 {
-        let mut f = Fnv::new();
+        let mut f = super::Fnv::new();
         f.u64(self.width as u64);
         f.u64(self.height as u64);
         f.u64(self.fill as u64);
@@ -710,30 +710,3 @@ impl<'a> ShiftLane<'a> {
 
 #[cfg(test)]
 mod tests;
-
-/// FNV-1a, 64 bits: a fingerprint that does not change between Rust releases (the standard
-/// library's hasher may), for keys written to files.
-pub struct Fnv(u64);
-
-impl Fnv {
-    pub fn new() -> Self {
-        Fnv(0xcbf2_9ce4_8422_2325)
-    }
-    pub fn bytes(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-    pub fn u64(&mut self, v: u64) {
-        self.bytes(&v.to_le_bytes());
-    }
-    pub fn finish(&self) -> u64 {
-        self.0
-    }
-}
-
-impl Default for Fnv {
-    fn default() -> Self {
-        Fnv::new()
-    }
-}

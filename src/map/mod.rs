@@ -9,13 +9,15 @@
 mod book;
 mod cellset;
 mod file;
+mod fnv;
 mod shape;
 
 pub use book::{book_path, Book, Built, BOOK_FORMAT, MAX_BOOK_BYTES};
-pub use cellset::{set_sparse_shifts, Cell, CellSet, Fnv};
+pub use cellset::{set_sparse_shifts, Cell, CellSet};
 pub use file::{
     check_nesting as check_yaml_nesting, read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES,
 };
+pub use fnv::Fnv;
 pub use shape::Shape;
 
 use nalgebra::{Rotation3, Vector2};

@@ -42,8 +42,8 @@ pub(super) fn choose(
         Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
-            let book_on = params.strategy == StrategyKind::Informed && params.informed.use_book;
-            if let (true, Some(cursor)) = (book_on, book_cursor) {
+            // The cursor is kept only for `informed` with a book to play ([`Search::start`]).
+            if let Some(cursor) = book_cursor {
                 // A vision prior gives way only where its trust region leaves the whole set
                 // and it tells little about it.
                 let prior_weak = prior.is_none_or(|r| prior_gives_way(hyps, cursor, r));
