@@ -36,8 +36,17 @@
 //! 4.10 to 4.00 / 4.15). A map over [`COARSE_SIDE`] cells a side has the overlaps found on
 //! blocks of cells, each face's blocks a superset of it, which only raises the caps.
 //!
+//! Node types: a node reached by a touch that read face `t` holds points of `S ∩ (t − x)`,
+//! part of a translate of `t`, and so does every node under it; its child into `g` is part
+//! of `(t − x) ∩ (g − x')`, at most `c_tg` (the largest overlap of `t` with a translate of `g`),
+//! the goal's the same. So `F` is worked out per type, `F_t(m) = m + min Σ_g F_g(m_g)` with
+//! the caps `min(c_rg, c_tg)` (a base node's translate is unbounded: the table goes on, so
+//! only `c_rg`), the root of type `r` ([`typed_touches`]). On the boards, whose small faces
+//! hold little of one another or of the hole, that moved 4.00 / 4.15 to 4.06 / 4.17; the audio
+//! socket's 7.15 is its wide sets', where the base's unbounded child is the type.
+//!
 //! The earlier bound ([`branching_bound`]: 6.76 / 3.89 / 4.07 on the bundled maps against
-//! this one's 7.15 / 4.00 / 4.15) gave every node at depth k its full `h` of success,
+//! this one's 7.15 / 4.06 / 4.17) gave every node at depth k its full `h` of success,
 //! `b^(k−1)` nodes at most for `b` non-goal regions; it ignored that one outcome (the base)
 //! holds almost all the mass of a wide candidate set, which must then be searched a face's
 //! area at a time. It is still the figure where it is higher: a goal of a few cells, whose
@@ -105,18 +114,28 @@ fn recursion_bound(map: &Map) -> f64 {
     }
     let top = cells.iter().copied().max().unwrap_or(0);
     let step = top.div_ceil(MAX_POINTS).max(1);
+    // The node types: the faces other than the goal (a node's type is the face its last
+    // touch read, the first touch's face at the root).
+    let faces: Vec<usize> = (0..cells.len()).filter(|&g| g != map.goal && cells[g] > 0).collect();
     over_first_touch(map, |r, n| {
-        let cap = |g: usize| overlaps[r][g].min(cells[g]);
-        let goal = cap(map.goal);
-        if goal == 0 {
+        // A child into `g` of a node of type `t` under first face `r`: within a translate of
+        // `g` and of `t` (a base node's translate is unbounded: the table goes on), and of `r`.
+        let cap = |t: usize, g: usize| -> f64 {
+            if g == map.base {
+                return f64::INFINITY;
+            }
+            let of_t = if t == map.base { cells[g] } else { overlaps[t][g].min(cells[g]) };
+            overlaps[r][g].min(cells[g]).min(of_t) as f64
+        };
+        if cap(r, map.goal) == 0.0 {
             return f64::INFINITY;
         }
-        let mut caps: Vec<f64> = (0..cells.len())
-            .filter(|&g| g != map.goal)
-            .map(|g| if g == map.base { f64::INFINITY } else { cap(g) as f64 })
+        let types: Vec<NodeType> = faces
+            .iter()
+            .map(|&t| NodeType { goal: cap(t, map.goal), children: faces.iter().map(|&g| cap(t, g)).collect() })
             .collect();
-        caps.sort_by(f64::total_cmp);
-        let f = mass_touches(goal, &caps, n, step);
+        let root = faces.iter().position(|&t| t == r).unwrap_or(0);
+        let f = typed_touches(&types, root, n, step);
         // F rises with the mass: F(n) ≥ F(⌊n / step⌋ · step).
         f[n / step] / n as f64
     })
@@ -214,8 +233,90 @@ const MAX_POINTS: usize = 200_000;
 /// (a map of more is taken in blocks).
 const COARSE_SIDE: usize = 512;
 
-/// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion; `step` ≥ 1):
-/// goal `h` cells, the other regions' caps `caps` (ascending, the base's infinite).
+/// A node type of [`typed_touches`]: the most mass its goal child holds, and its child into
+/// the face of each type (a child into type `k`'s face is a node of type `k`).
+struct NodeType {
+    goal: f64,
+    children: Vec<f64>,
+}
+
+/// `F_t(i · step)` from below for i = 0..=`top / step`, of type `root` (the module's typed
+/// recursion): `F_t(m) = m + min Σ_k F_k(m_k)` over `Σ_k m_k = max(0, m − goal_t)`,
+/// `0 ≤ m_k ≤ children_t[k]`, value iteration from 0 as in [`mass_touches`] (which is this
+/// with one type). Each `F_k` is taken by its convex minorant, and the least sum of convex
+/// pieces under caps is their cheapest slopes merged ([`Slopes`]).
+fn typed_touches(types: &[NodeType], root: usize, top: usize, step: usize) -> Vec<f64> {
+    let len = top / step + 1;
+    let mut f: Vec<Vec<f64>> = vec![vec![0.0; len]; types.len()];
+    for _ in 0..MAX_ITERATIONS {
+        let hulls: Vec<Minorant> = f.iter().map(|v| Minorant::of(v, step as f64)).collect();
+        let next: Vec<Vec<f64>> = types
+            .iter()
+            .map(|t| {
+                let slopes = Slopes::of(hulls.iter().zip(&t.children).map(|(h, &c)| (h, c)));
+                let mut least = slopes.sweep();
+                (0..len).map(|i| (i * step) as f64 + least((((i * step) as f64) - t.goal).max(0.0))).collect()
+            })
+            .collect();
+        let settled = next.iter().zip(&f).all(|(a, b)| a.iter().zip(b).all(|(x, y)| x - y <= 1e-9 * x.max(1.0)));
+        f = next;
+        if settled {
+            break;
+        }
+    }
+    f.swap_remove(root.min(types.len().saturating_sub(1)))
+}
+
+/// The pieces of several convex functions (each rising from 0 at 0, cut at its cap), cheapest
+/// slope first: `min Σ_k φ_k(m_k)` over `Σ m_k = rest`, `0 ≤ m_k ≤ cap_k`, takes the cheapest
+/// `rest` of them (a convex function's pieces come in rising slope, so the cheapest first is
+/// a feasible split, and no split is cheaper).
+struct Slopes {
+    pieces: Vec<(f64, f64)>,
+}
+
+impl Slopes {
+    fn of<'a>(functions: impl Iterator<Item = (&'a Minorant, f64)>) -> Slopes {
+        let mut pieces = Vec::new();
+        for (phi, cap) in functions {
+            let mut used = 0.0;
+            for w in phi.points.windows(2) {
+                let dx = w[1].0 - w[0].0;
+                if dx <= 0.0 || used >= cap {
+                    continue;
+                }
+                let len = dx.min(cap - used);
+                pieces.push(((w[1].1 - w[0].1) / dx, len));
+                used += len;
+            }
+        }
+        pieces.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Slopes { pieces }
+    }
+
+    /// The least sum at `rest`, asked for `rest` never falling (one pass over the pieces);
+    /// infinite when the caps cannot hold it.
+    fn sweep(&self) -> impl FnMut(f64) -> f64 + '_ {
+        let (mut j, mut filled, mut sum) = (0usize, 0.0f64, 0.0f64);
+        move |rest| {
+            while j < self.pieces.len() && filled + self.pieces[j].1 <= rest {
+                filled += self.pieces[j].1;
+                sum += self.pieces[j].0 * self.pieces[j].1;
+                j += 1;
+            }
+            match self.pieces.get(j) {
+                _ if filled >= rest => sum,
+                Some(&(slope, _)) => sum + slope * (rest - filled),
+                None => f64::INFINITY,
+            }
+        }
+    }
+}
+
+/// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion with one node
+/// type; `step` ≥ 1): goal `h` cells, the other regions' caps `caps` (ascending, the base's
+/// infinite). The tests' reference for [`typed_touches`].
+#[cfg(test)]
 fn mass_touches(h: usize, caps: &[f64], top: usize, step: usize) -> Vec<f64> {
     let mut f = vec![0.0; top / step + 1];
     for _ in 0..MAX_ITERATIONS {
@@ -233,6 +334,7 @@ fn mass_touches(h: usize, caps: &[f64], top: usize, step: usize) -> Vec<f64> {
 
 /// `min Σ_g φ(m_g)` with `Σ_g m_g = rest`, `0 ≤ m_g ≤ caps[g]`, for the convex `φ`: the
 /// children fill to a common level `t`, the regions smaller than it full.
+#[cfg(test)]
 fn water(phi: &Minorant, caps: &[f64], rest: f64) -> f64 {
     if rest <= 0.0 {
         return 0.0;
@@ -276,6 +378,7 @@ impl Minorant {
         Minorant { points }
     }
 
+    #[cfg(test)]
     fn at(&self, x: f64) -> f64 {
         let pts = &self.points;
         let i = pts.partition_point(|p| p.0 <= x);
@@ -445,6 +548,48 @@ mod tests {
         }
     }
 
+    /// The typed recursion with every type alike is the one-type recursion (three types of
+    /// the same caps are one function), and with types of their own caps it is never above
+    /// the recursion over whole splits worked out by brute force, and close to it.
+    #[test]
+    fn the_typed_recursion_is_the_one_type_one_and_bounded_by_brute_force() {
+        let top = 300;
+        let alike = NodeType { goal: 30.0, children: vec![20.0, 40.0, f64::INFINITY] };
+        let types = [0, 1, 2].map(|_| NodeType { children: alike.children.clone(), ..alike });
+        let typed = typed_touches(&types, 1, top, 1);
+        let one = mass_touches(30, &[20.0, 40.0, f64::INFINITY], top, 1);
+        for m in 0..=top {
+            assert!((typed[m] - one[m]).abs() <= 1e-9 * one[m].max(1.0), "m {m}: {} against {}", typed[m], one[m]);
+        }
+        // A small face (type 0: its goal child at most 10, its own at most 15) and the base
+        // (type 1: goal 30, a small-face child at most 20, its own unbounded); a child's mass
+        // is below its parent's (the goal takes some), so the masses fill in rising order.
+        let (goal, small) = ([10usize, 30], [15usize, 20]);
+        let mut brute = [vec![0.0f64; top + 1], vec![0.0f64; top + 1]];
+        for m in 0..=top {
+            for t in 0..2 {
+                let rest = m.saturating_sub(goal[t]);
+                let best =
+                    (0..=small[t].min(rest)).map(|a| brute[0][a] + brute[1][rest - a]).fold(f64::INFINITY, f64::min);
+                brute[t][m] = m as f64 + best;
+            }
+        }
+        let types = [
+            NodeType { goal: 10.0, children: vec![15.0, f64::INFINITY] },
+            NodeType { goal: 30.0, children: vec![20.0, f64::INFINITY] },
+        ];
+        for (t, want) in brute.iter().enumerate() {
+            let got = typed_touches(&types, t, top, 1);
+            for m in 0..=top {
+                assert!(got[m] <= want[m] + 1e-9, "type {t} m {m}: {} above whole splits' {}", got[m], want[m]);
+                // The staircase loses a cell or so per child at the smallest masses.
+                assert!(got[m] >= 0.9 * want[m] - 3.0, "type {t} m {m}: {} far below {}", got[m], want[m]);
+            }
+        }
+        // The small face's tighter caps cost more than the base's.
+        assert!(typed_touches(&types, 0, top, 1)[top] > typed_touches(&types, 1, top, 1)[top] + 1.0);
+    }
+
     /// [`largest_overlap`]'s pruning loses no shift: on random sets (blobs, speckle whose edges
     /// are most of its cells, and speckle against its own translate) it is the largest count
     /// over every whole shift (checked by hand to fail with a sub-block skipped, or a twentieth
@@ -527,6 +672,13 @@ mod tests {
         assert_eq!(housing.count(), 30_476);
         assert_eq!(largest_overlap(&table, &housing), 25_484);
         for (name, before) in [("audio_socket", 6.98), ("taskboard_probe", 3.98), ("taskboard_connector", 4.10)] {
+            let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
+            let b = touch_lower_bound(&m);
+            assert!(b > before + 0.015, "{name}: {b} not above {before}");
+        }
+        // The node types: under a face's node the caps are its own overlaps, which the boards'
+        // small faces make tighter (4.00 / 4.15 per first region alone).
+        for (name, before) in [("taskboard_probe", 4.00), ("taskboard_connector", 4.15)] {
             let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
             let b = touch_lower_bound(&m);
             assert!(b > before + 0.015, "{name}: {b} not above {before}");
