@@ -298,6 +298,9 @@ struct BenchArgs {
     /// α of the informed strategy's cost-to-go.
     #[arg(long)]
     alpha: Option<f64>,
+    /// α of the robust strategy's cost-to-go.
+    #[arg(long)]
+    robust_alpha: Option<f64>,
     /// Candidates of the informed strategy.
     #[arg(long)]
     candidates: Option<usize>,
@@ -587,6 +590,9 @@ fn run_bench(args: BenchArgs) -> Result<()> {
     let mut params = SearchParams { sigma_d: args.sigma_d, n_d: args.n_d, ..SearchParams::default() };
     if let Some(a) = args.alpha {
         params.informed.alpha = a;
+    }
+    if let Some(a) = args.robust_alpha {
+        params.informed.robust_alpha = a;
     }
     if let Some(l) = args.lookahead_below {
         params.informed.lookahead_below_cells = l;

@@ -36,6 +36,9 @@ pub struct InformedParams {
     pub candidates: usize,
     /// Touches per bit of remaining uncertainty in the cost-to-go estimate.
     pub alpha: f64,
+    /// `alpha` for `robust` while its hypotheses hold displacement scales other than 1
+    /// ([`super::robust::ALPHA`]).
+    pub robust_alpha: f64,
     /// Extra candidates that send a hypothesis to a random goal cell rather than p_g.
     pub explore: usize,
     /// Look two touches ahead once fewer cells than this are left (0: never).
@@ -53,6 +56,7 @@ impl Default for InformedParams {
         InformedParams {
             candidates: 96,
             alpha: 0.45,
+            robust_alpha: super::robust::ALPHA,
             explore: 0,
             lookahead_below_cells: 0,
             lookahead_top: 8,

@@ -213,8 +213,9 @@ impl SearchParams {
         MAX_TOUCHES.count(self.max_touches)?;
         SIGMA_D.real(self.sigma_d)?;
         N_D.count(self.n_d)?;
-        if self.informed.candidates == 0 || !(self.informed.alpha.is_finite() && self.informed.alpha >= 0.0) {
-            let reason = format!("need candidates ≥ 1 and alpha ≥ 0, got {:?}", self.informed);
+        let alpha_ok = |a: f64| a.is_finite() && a >= 0.0;
+        if self.informed.candidates == 0 || !(alpha_ok(self.informed.alpha) && alpha_ok(self.informed.robust_alpha)) {
+            let reason = format!("need candidates ≥ 1 and alpha, robust_alpha ≥ 0, got {:?}", self.informed);
             return Err(ParamError { name: "informed", reason });
         }
         DELTA_R.real(self.spiral.delta_r_m)?;

@@ -48,6 +48,16 @@ pub const MISMATCH_WEIGHT: f64 = 0.1;
 /// and costs exact data 0.33 on the audio socket (9.12 / 4.81 / 5.06).
 pub const OTHER_ODDS: f64 = 1.83;
 
+/// Touches per bit in `robust`'s cost-to-go ([`super::informed`]'s α, 0.45 for `informed`).
+/// Over every scale a touch's worth in bits is less than over one, since much of what a touch
+/// tells is which scale it is. Measured on audio_socket (400 trials each of seeds 3 and 7;
+/// exact, ×1.2, ×0.85, 0.3 mm, map ×1.05): 0.45 gives 9.04 / 10.03 / 10.13 / 9.32 / 9.26 and
+/// 8.85 / 10.18 / 10.48 / 9.14 / 9.30, 0.7 gives 8.84 / 9.86 / 9.91 / 9.47 / 9.46 and 8.81 /
+/// 10.06 / 10.19 / 9.10 / 9.02 (the displacement rows and exact data 0.1–0.3 fewer, the
+/// others by the noise), 1.0 much as 0.7; on the boards (seed 7) 0.45, 0.7 and 1.0 are
+/// within 0.05 of each other on every row.
+pub const ALPHA: f64 = 0.7;
+
 /// The scales (`s`, Gaussian weight relative to s = 1): `N_d` rounded up to odd, evenly
 /// over `1 ± 2.45 σ_d` (Eq. 10's sampling), kept above 0.1; only 1 when σ_d is 0.
 pub fn scales(sigma_d: f64, n_d: u32) -> Vec<(f64, f64)> {

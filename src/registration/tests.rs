@@ -378,7 +378,14 @@ fn misuse_and_bad_observations_are_typed() {
     // Out-of-range parameters are refused at construction.
     let bad = SearchParams { n_d: 0, ..SearchParams::default() };
     let setup = w.search.setup().clone();
-    assert_eq!(Search::new(map.clone(), bad, setup, 0).err().map(|e| e.name), Some("n_d"));
+    assert_eq!(Search::new(map.clone(), bad, setup.clone(), 0).err().map(|e| e.name), Some("n_d"));
+    for robust_alpha in [-0.1, f64::NAN, f64::INFINITY] {
+        let d = SearchParams::default();
+        let bad = SearchParams { informed: InformedParams { robust_alpha, ..d.informed }, ..d };
+        let e = Search::new(map.clone(), bad, setup.clone(), 0).err().expect("refused");
+        assert_eq!(e.name, "informed");
+        assert!(e.reason.contains("robust_alpha"), "{}", e.reason);
+    }
 }
 
 #[test]

@@ -85,13 +85,17 @@ fn robust_estimates_with_its_most_believed_scale() {
 
 /// Touches that no scale explains (each 0.3 mm off near an edge): the set with a miss to
 /// spare takes over, with the cells the first set had ruled out, and the search goes on to
-/// the hole. The seeds are searched until such a take-over happens.
+/// the hole. The seeds are searched until three such take-overs happen (one in about 100
+/// searches).
 #[test]
 fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
     let map = bundled("taskboard_connector");
     let noise = Noise { position_sigma_m: 0.0003, ..Noise::NONE };
     let (mut took, mut ok) = (0, 0);
-    for seed in 0..60 {
+    for seed in 0..400 {
+        if took >= 3 {
+            break;
+        }
         let mut w = world(&map, StrategyKind::Robust, true, noise, seed);
         let mut before: Option<usize> = None;
         let mut over = false;
@@ -112,6 +116,47 @@ fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
             ok += (f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal)) as u32;
         }
     }
-    assert!(took >= 1, "no search of 60 needed the missed-touch set: the test shows nothing");
+    assert!(took >= 1, "no search of 400 needed the missed-touch set: the test shows nothing");
     assert!(ok * 2 >= took, "{ok} of {took} searches that fell back found the hole");
+}
+
+/// `robust`'s own α ([`robust::ALPHA`]) prices its choice only while it holds scales other
+/// than 1: set far from `informed`'s it changes `robust`'s searches and none of `informed`'s,
+/// and with σ_d = 0 (scale 1 alone) `robust` moves touch for touch as `informed` (without the
+/// book, which `robust` does not play) whatever its α.
+#[test]
+fn robusts_own_alpha_prices_only_a_choice_over_scales() {
+    let map = bundled("taskboard_connector");
+    let targets = |params: SearchParams, seed: u64| {
+        let mut w = world_with(&map, params, true, Noise::NONE, seed);
+        let mut out = Vec::new();
+        loop {
+            let obs = match w.search.poll() {
+                Request::Touch { target, .. } => {
+                    out.push(target);
+                    w.model.touch(&target)
+                }
+                Request::Slide { to } => w.model.slide(&to),
+                Request::Finished(_) => return out,
+            };
+            w.search.observe(obs).unwrap();
+        }
+    };
+    let with = |strategy, robust_alpha: f64, sigma_d: f64, use_book: bool| {
+        let d = SearchParams::default();
+        let informed = InformedParams { robust_alpha, use_book, ..d.informed };
+        SearchParams { strategy, sigma_d, informed, ..d }
+    };
+    let alpha = robust::ALPHA;
+    let mut changed = 0;
+    for seed in 0..8 {
+        let (i, i3) = (with(StrategyKind::Informed, alpha, 0.2, true), with(StrategyKind::Informed, 3.0, 0.2, true));
+        assert_eq!(targets(i, seed), targets(i3, seed), "seed {seed}: robust's α moved informed");
+        let (r, r3) = (with(StrategyKind::Robust, alpha, 0.2, true), with(StrategyKind::Robust, 3.0, 0.2, true));
+        changed += usize::from(targets(r, seed) != targets(r3, seed));
+        let one = with(StrategyKind::Robust, 3.0, 0.0, true);
+        let plain = with(StrategyKind::Informed, alpha, 0.0, false);
+        assert_eq!(targets(one, seed), targets(plain, seed), "seed {seed}: robust with scale 1 alone");
+    }
+    assert!(changed > 0, "robust's α changed none of 8 searches over every scale");
 }
