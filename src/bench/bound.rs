@@ -21,7 +21,7 @@
 //!
 //! over the regions other than the goal, and `E[touches | first in r] ≥ 1 + F(n_r) / n_r`
 //! (a first touch in the goal costs exactly 1). Every real tree's split obeys the caps, so by
-//! induction on the depth no tree does better. [`mass_touches`] computes `F` from below:
+//! induction on the depth no tree does better. `F` is computed from below:
 //! value iteration from `F_0 = 0` (the horizon-`k` values increase to `F`, each a bound),
 //! over whole cells (`F` rises with `m`, so `F(x) ≥ F(⌊x⌋)`), with the inner minimum taken
 //! over the convex minorant of that staircase, where it is a water level
@@ -116,7 +116,8 @@ fn recursion_bound(map: &Map) -> f64 {
     let step = top.div_ceil(MAX_POINTS).max(1);
     // The node types: the faces other than the goal (a node's type is the face its last
     // touch read, the first touch's face at the root).
-    let faces: Vec<usize> = (0..cells.len()).filter(|&g| g != map.goal && cells[g] > 0).collect();
+    // The base always (a touch off the grid reads it, whatever cells it has on the grid).
+    let faces: Vec<usize> = (0..cells.len()).filter(|&g| g != map.goal && (cells[g] > 0 || g == map.base)).collect();
     over_first_touch(map, |r, n| {
         // A child into `g` of a node of type `t` under first face `r`: within a translate of
         // `g` and of `t` (a base node's translate is unbounded: the table goes on), and of `r`.
@@ -219,12 +220,12 @@ fn largest_overlap(a: &CellSet, b: &CellSet) -> usize {
     best
 }
 
-/// Iterations of [`mass_touches`] at most: the horizon-k value bounds the touches a search
+/// Iterations of [`typed_touches`] at most: the horizon-k value bounds the touches a search
 /// makes within k, so each is a bound. The bundled maps settle in 5 to 10; a one-cell goal
 /// would take as many as its candidate cells, and stops here after about a second.
 const MAX_ITERATIONS: usize = 100;
 
-/// Masses at which [`mass_touches`] works out `F` at most: a map of more cells (1600², 4096²)
+/// Masses at which [`typed_touches`] works out `F` at most: a map of more cells (1600², 4096²)
 /// takes them a few cells apart, which loses a few cells a level against goals of thousands,
 /// and keeps the bound to a fraction of a second and a few MB.
 const MAX_POINTS: usize = 200_000;
@@ -242,8 +243,8 @@ struct NodeType {
 
 /// `F_t(i · step)` from below for i = 0..=`top / step`, of type `root` (the module's typed
 /// recursion): `F_t(m) = m + min Σ_k F_k(m_k)` over `Σ_k m_k = max(0, m − goal_t)`,
-/// `0 ≤ m_k ≤ children_t[k]`, value iteration from 0 as in [`mass_touches`] (which is this
-/// with one type). Each `F_k` is taken by its convex minorant, and the least sum of convex
+/// `0 ≤ m_k ≤ children_t[k]`, value iteration from 0 as in the module's one-type recursion
+/// (the tests' `mass_touches`, which is this with one type). Each `F_k` is taken by its convex minorant, and the least sum of convex
 /// pieces under caps is their cheapest slopes merged ([`Slopes`]).
 fn typed_touches(types: &[NodeType], root: usize, top: usize, step: usize) -> Vec<f64> {
     let len = top / step + 1;
@@ -456,6 +457,22 @@ mod tests {
         assert!(got <= 13.0 + 1e-9 && got > 12.97, "bound {got}, by hand 13");
         // With one non-goal region the earlier bound is the same sum.
         assert!((branching_bound(&m) - 13.0).abs() < 1e-9, "{}", branching_bound(&m));
+    }
+
+    /// A map whose faces cover the whole grid, the base with no cell of it: a touch off the
+    /// grid still reads the base, whose child has no cap, so the bound stays finite and under
+    /// what `informed` is worked out exactly to take.
+    #[test]
+    fn a_base_with_no_cell_is_still_every_touch_off_the_grid() {
+        let m = map(
+            "name: t\nresolution: 0.001\nsize: [0.02, 0.02]\ngoal: hole\nbase_name: table\nheight_tolerance: 0.0005\n\
+             regions:\n  - name: plate\n    height: 0.002\n    shape: {rect: {min: [0.0, 0.0], max: [0.02, 0.02]}}\n\
+             \x20 - name: hole\n    height: -0.002\n    shape: {circle: {center: [0.01, 0.01], radius: 0.003}}\n",
+        );
+        assert_eq!(m.regions[m.base].area_cells(), 0);
+        let bound = recursion_bound(&m);
+        let informed = crate::registration::book::exact_touches(&m, &Default::default(), None);
+        assert!(bound.is_finite() && bound > 1.0 && bound <= informed + 1e-9, "bound {bound}, informed {informed}");
     }
 
     /// A goal of one cell: the recursion would need a touch per candidate cell to settle, and
@@ -678,10 +695,12 @@ mod tests {
         }
         // The node types: under a face's node the caps are its own overlaps, which the boards'
         // small faces make tighter (4.00 / 4.15 per first region alone).
-        for (name, before) in [("taskboard_probe", 4.00), ("taskboard_connector", 4.15)] {
+        for (name, before, now) in [("taskboard_probe", 4.00, 4.0578), ("taskboard_connector", 4.15, 4.1686)] {
             let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
             let b = touch_lower_bound(&m);
             assert!(b > before + 0.015, "{name}: {b} not above {before}");
+            // Pinned both ways: a bound risen past it is as much a defect as one fallen back.
+            assert!((b - now).abs() < 1e-3, "{name}: {b}, was {now}");
         }
     }
 

@@ -40,7 +40,7 @@ pub const MISMATCH_WEIGHT: f64 = 0.1;
 /// together (each its share of their Gaussian weights), against 1 for scale 1, so the arm
 /// is believed exact with probability 1 / (1 + 1.83) = 0.35 whatever N_d (a finer grid of
 /// scales splits the same belief finer). Measured as each other scale's Gaussian weight × κ
-/// at N_d = 20 (odds 9.13 κ; 400 trials, seed 7, σ_d = 0.2; exact, ×1.2, ×0.85 on
+/// at N_d = 20 (odds 9.13 κ; 400 trials, seed 7, σ_d = 0.2, α then 0.45; exact, ×1.2, ×0.85 on
 /// audio_socket / taskboard_probe / taskboard_connector): κ = 0.2 (these odds) gives 8.79 /
 /// 4.84 / 4.96, 10.13 / 5.39 / 5.74, 10.48 / 5.32 / 5.61; κ = 0.1 costs the noisy rows 0.1–0.5
 /// touches (10.44 / 5.48 / 5.76, 10.96 / 5.34 / 5.80) for nothing on exact data (8.77 / 4.76 /
@@ -53,8 +53,8 @@ pub const OTHER_ODDS: f64 = 1.83;
 /// tells is which scale it is. Measured on audio_socket (400 trials each of seeds 3 and 7;
 /// exact, ×1.2, ×0.85, 0.3 mm, map ×1.05): 0.45 gives 9.04 / 10.03 / 10.13 / 9.32 / 9.26 and
 /// 8.85 / 10.18 / 10.48 / 9.14 / 9.30, 0.7 gives 8.84 / 9.86 / 9.91 / 9.47 / 9.46 and 8.81 /
-/// 10.06 / 10.19 / 9.10 / 9.02 (the displacement rows and exact data 0.1–0.3 fewer, the
-/// others by the noise), 1.0 much as 0.7; on the boards (seed 7) 0.45, 0.7 and 1.0 are
+/// 10.06 / 10.19 / 9.10 / 9.02 (the displacement rows 0.1–0.3 fewer, exact data 0.04–0.2,
+/// the others within ±0.3 either way), 1.0 much as 0.7; on the boards (seed 7) 0.45, 0.7 and 1.0 are
 /// within 0.05 of each other on every row.
 pub const ALPHA: f64 = 0.7;
 

@@ -384,7 +384,7 @@ fn misuse_and_bad_observations_are_typed() {
         let bad = SearchParams { informed: InformedParams { robust_alpha, ..d.informed }, ..d };
         let e = Search::new(map.clone(), bad, setup.clone(), 0).err().expect("refused");
         assert_eq!(e.name, "informed");
-        assert!(e.reason.contains("robust_alpha"), "{}", e.reason);
+        assert!(e.reason.contains(&format!("robust_alpha: {robust_alpha:?}")), "{}", e.reason);
     }
 }
 
