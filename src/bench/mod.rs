@@ -6,6 +6,7 @@
 
 pub mod bound;
 pub mod model;
+mod overlap;
 mod report;
 
 pub use model::{Noise, TouchModel};

@@ -55,9 +55,10 @@ pub(super) fn choose(
                 // `robust`'s own α while its hypotheses hold more than the one scale (not under a
                 // yaw grid, where it has none, nor once the touches leave scale 1 alone).
                 let scaled = params.strategy == StrategyKind::Robust && hyps.list.iter().any(|h| h.scale != 1.0);
-                let tuned = match scaled {
-                    true => informed::InformedParams { alpha: params.informed.robust_alpha, ..params.informed },
-                    false => params.informed,
+                let tuned = if scaled {
+                    informed::InformedParams { alpha: params.informed.robust_alpha, ..params.informed }
+                } else {
+                    params.informed
                 };
                 match informed::choose_weighted(map, hyps, rng, &tuned, prior) {
                     Some(s) => Next::Touch(s.delta, phase),
