@@ -45,14 +45,28 @@
 //! hold little of one another or of the hole, that moved 4.00 / 4.15 to 4.06 / 4.17; the audio
 //! socket's 7.15 is its wide sets', where the base's unbounded child is the type.
 //!
+//! Groups of faces: the children of one touch that read faces other than the base all lie in
+//! one translate of those faces' union, `S ∩ (U − x)`, so together they hold at most the
+//! largest overlap of `r` (and of `t`) with a translate of `U`; the same for each face with
+//! the faces it encloses (a boss with its chamfer and hole). The groups are laminar (two are
+//! disjoint or one holds the other), so the caps make a polymatroid, and the least split under
+//! them is still the cheapest pieces first, each as far as its groups have room (convex
+//! separable costs over a polymatroid: Fujishige's greedy; [`super::convex::Slopes`]). A
+//! first touch on a board's base leaves a frame of placements that no translate of the board
+//! holds much of, while its faces one by one each fit: 4.06 / 4.17 to 4.17 / 4.23 (on the
+//! audio socket the housing with its hole is the footprint, and the two caps add up to it).
+//!
 //! The earlier bound ([`branching_bound`]: 6.76 / 3.89 / 4.07 on the bundled maps against
-//! this one's 7.15 / 4.06 / 4.17) gave every node at depth k its full `h` of success,
+//! this one's 7.15 / 4.17 / 4.23) gave every node at depth k its full `h` of success,
 //! `b^(k−1)` nodes at most for `b` non-goal regions; it ignored that one outcome (the base)
 //! holds almost all the mass of a wide candidate set, which must then be searched a face's
 //! area at a time. It is still the figure where it is higher: a goal of a few cells, whose
 //! recursion is cut at [`MAX_ITERATIONS`] touches.
 
-use super::overlap::largest_overlap;
+#[cfg(test)]
+use super::convex::water;
+use super::convex::{Minorant, Slopes};
+use super::overlap::{laminar_groups, largest_overlap};
 use crate::map::{CellSet, Map};
 
 /// Lower bound on the mean touches (the first included) of any strategy on `map`, known base
@@ -113,6 +127,23 @@ fn recursion_bound(map: &Map) -> f64 {
             overlaps[g][r] = o;
         }
     }
+    // Groups of faces one translate holds together (every face but the base, and each face
+    // with what it encloses), and the most of each face that a translate of a group's union
+    // holds: the children that read a group's faces are all in one translate of it.
+    let groups = laminar_groups(&blocks, map.base, cw, ch);
+    let group_overlaps: Vec<Vec<usize>> = groups
+        .iter()
+        .map(|group| {
+            let union = CellSet::from_fn(cw, ch, false, |x, y| group.iter().any(|&g| blocks[g][y * cw + x])).indexed();
+            // A face within the union is held whole by the union itself (no search).
+            sets.iter()
+                .map(|set| {
+                    let within = set.iter().all(|c| union.contains(c));
+                    if within { set.count() } else { largest_overlap(set, &union) }.saturating_mul(k * k)
+                })
+                .collect()
+        })
+        .collect();
     let top = cells.iter().copied().max().unwrap_or(0);
     let step = top.div_ceil(MAX_POINTS).max(1);
     // The node types: the faces other than the goal (a node's type is the face its last
@@ -132,9 +163,26 @@ fn recursion_bound(map: &Map) -> f64 {
         if cap(r, map.goal) == 0.0 {
             return f64::INFINITY;
         }
+        // A group's children together: within a translate of its union, and of `t`'s.
+        let group_cap = |t: usize, i: usize| -> f64 {
+            let of_t = if t == map.base { usize::MAX } else { group_overlaps[i][t] };
+            group_overlaps[i][r].min(of_t) as f64
+        };
         let types: Vec<NodeType> = faces
             .iter()
-            .map(|&t| NodeType { goal: cap(t, map.goal), children: faces.iter().map(|&g| cap(t, g)).collect() })
+            .map(|&t| NodeType {
+                goal: cap(t, map.goal),
+                children: faces.iter().map(|&g| cap(t, g)).collect(),
+                groups: groups
+                    .iter()
+                    .enumerate()
+                    .map(|(i, group)| Group {
+                        cap: group_cap(t, i),
+                        goal: group.contains(&map.goal),
+                        members: faces.iter().map(|g| group.contains(g)).collect(),
+                    })
+                    .collect(),
+            })
             .collect();
         let root = faces.iter().position(|&t| t == r).unwrap_or(0);
         let f = typed_touches(&types, root, n, step);
@@ -177,10 +225,21 @@ const MAX_POINTS: usize = 200_000;
 const COARSE_SIDE: usize = 512;
 
 /// A node type of [`typed_touches`]: the most mass its goal child holds, and its child into
-/// the face of each type (a child into type `k`'s face is a node of type `k`).
+/// the face of each type (a child into type `k`'s face is a node of type `k`); and the most
+/// that some of them hold together ([`Group`]s, laminar: two are disjoint or one holds the
+/// other).
 struct NodeType {
     goal: f64,
     children: Vec<f64>,
+    groups: Vec<Group>,
+}
+
+/// Children that one translate of their faces' union holds: together at most `cap`, the goal
+/// child among them if `goal`, and the child into type `k` if `members[k]`.
+struct Group {
+    cap: f64,
+    goal: bool,
+    members: Vec<bool>,
 }
 
 /// `F_t(i · step)` from below for i = 0..=`top / step`, of type `root` (the module's typed
@@ -196,9 +255,19 @@ fn typed_touches(types: &[NodeType], root: usize, top: usize, step: usize) -> Ve
         let next: Vec<Vec<f64>> = types
             .iter()
             .map(|t| {
-                let slopes = Slopes::of(hulls.iter().zip(&t.children).map(|(h, &c)| (h, c)));
+                // The goal child takes all it can (it costs nothing), and what is left of each
+                // group's cap bounds its other children together.
+                let mut left: Vec<f64> = t.groups.iter().map(|g| g.cap).collect();
+                let goal = t.groups.iter().filter(|g| g.goal).fold(t.goal, |a, g| a.min(g.cap)).max(0.0);
+                for (l, g) in left.iter_mut().zip(&t.groups) {
+                    if g.goal {
+                        *l -= goal;
+                    }
+                }
+                let rooms = left.into_iter().zip(&t.groups).map(|(l, g)| (l, g.members.as_slice())).collect();
+                let slopes = Slopes::of(hulls.iter().zip(&t.children), rooms);
                 let mut least = slopes.sweep();
-                (0..len).map(|i| (i * step) as f64 + least((((i * step) as f64) - t.goal).max(0.0))).collect()
+                (0..len).map(|i| (i * step) as f64 + least((((i * step) as f64) - goal).max(0.0))).collect()
             })
             .collect();
         let settled = next.iter().zip(&f).all(|(a, b)| a.iter().zip(b).all(|(x, y)| x - y <= 1e-9 * x.max(1.0)));
@@ -208,52 +277,6 @@ fn typed_touches(types: &[NodeType], root: usize, top: usize, step: usize) -> Ve
         }
     }
     f.swap_remove(root.min(types.len().saturating_sub(1)))
-}
-
-/// The pieces of several convex functions (each rising from 0 at 0, cut at its cap), cheapest
-/// slope first: `min Σ_k φ_k(m_k)` over `Σ m_k = rest`, `0 ≤ m_k ≤ cap_k`, takes the cheapest
-/// `rest` of them (a convex function's pieces come in rising slope, so the cheapest first is
-/// a feasible split, and no split is cheaper).
-struct Slopes {
-    pieces: Vec<(f64, f64)>,
-}
-
-impl Slopes {
-    fn of<'a>(functions: impl Iterator<Item = (&'a Minorant, f64)>) -> Slopes {
-        let mut pieces = Vec::new();
-        for (phi, cap) in functions {
-            let mut used = 0.0;
-            for w in phi.points.windows(2) {
-                let dx = w[1].0 - w[0].0;
-                if dx <= 0.0 || used >= cap {
-                    continue;
-                }
-                let len = dx.min(cap - used);
-                pieces.push(((w[1].1 - w[0].1) / dx, len));
-                used += len;
-            }
-        }
-        pieces.sort_by(|a, b| a.0.total_cmp(&b.0));
-        Slopes { pieces }
-    }
-
-    /// The least sum at `rest`, asked for `rest` never falling (one pass over the pieces);
-    /// infinite when the caps cannot hold it.
-    fn sweep(&self) -> impl FnMut(f64) -> f64 + '_ {
-        let (mut j, mut filled, mut sum) = (0usize, 0.0f64, 0.0f64);
-        move |rest| {
-            while j < self.pieces.len() && filled + self.pieces[j].1 <= rest {
-                filled += self.pieces[j].1;
-                sum += self.pieces[j].0 * self.pieces[j].1;
-                j += 1;
-            }
-            match self.pieces.get(j) {
-                _ if filled >= rest => sum,
-                Some(&(slope, _)) => sum + slope * (rest - filled),
-                None => f64::INFINITY,
-            }
-        }
-    }
 }
 
 /// `F(i · step)` from below for i = 0..=`top / step` (the module's recursion with one node
@@ -273,65 +296,6 @@ fn mass_touches(h: usize, caps: &[f64], top: usize, step: usize) -> Vec<f64> {
         }
     }
     f
-}
-
-/// `min Σ_g φ(m_g)` with `Σ_g m_g = rest`, `0 ≤ m_g ≤ caps[g]`, for the convex `φ`: the
-/// children fill to a common level `t`, the regions smaller than it full.
-#[cfg(test)]
-fn water(phi: &Minorant, caps: &[f64], rest: f64) -> f64 {
-    if rest <= 0.0 {
-        return 0.0;
-    }
-    let mut left = rest;
-    let mut sum = 0.0;
-    for (j, &c) in caps.iter().enumerate() {
-        let open = (caps.len() - j) as f64;
-        if c * open >= left {
-            return sum + open * phi.at(left / open);
-        }
-        left -= c;
-        sum += phi.at(c);
-    }
-    f64::INFINITY // the caps cannot hold the rest (no base region)
-}
-
-/// The convex minorant of the staircase `x ↦ f[⌊x / step⌋]` on `[0, f.len() · step)`: the
-/// lower hull of `(0, f[0])` and `((i + 1) · step, f[i])`.
-struct Minorant {
-    points: Vec<(f64, f64)>,
-}
-
-impl Minorant {
-    fn of(f: &[f64], step: f64) -> Minorant {
-        let mut points: Vec<(f64, f64)> = Vec::with_capacity(f.len() + 1);
-        let all = std::iter::once((0.0, f.first().copied().unwrap_or(0.0)))
-            .chain(f.iter().enumerate().map(|(i, &v)| ((i + 1) as f64 * step, v)));
-        for p in all {
-            while points.len() >= 2 {
-                let (a, b) = (points[points.len() - 2], points[points.len() - 1]);
-                // b lies on or above the segment a–p: not on the lower hull.
-                if (b.1 - a.1) * (p.0 - a.0) >= (p.1 - a.1) * (b.0 - a.0) {
-                    points.pop();
-                } else {
-                    break;
-                }
-            }
-            points.push(p);
-        }
-        Minorant { points }
-    }
-
-    #[cfg(test)]
-    fn at(&self, x: f64) -> f64 {
-        let pts = &self.points;
-        let i = pts.partition_point(|p| p.0 <= x);
-        match (i.checked_sub(1).map(|k| pts[k]), pts.get(i)) {
-            (Some(a), Some(b)) => a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0),
-            (Some(a), None) => a.1,
-            (None, Some(b)) => b.1,
-            (None, None) => 0.0,
-        }
-    }
 }
 
 /// The earlier, looser bound: every node at depth k after the first touch may find the hole
@@ -433,42 +397,6 @@ mod tests {
         assert!((old - 20_001.0).abs() < 1.0, "about half the 40 000 cells: {old}");
     }
 
-    /// The water level is the least Σ φ(m_g) over every whole split of the rest, for a convex
-    /// φ and caps small and large.
-    #[test]
-    fn the_water_level_is_the_least_split() {
-        let f: Vec<f64> = (0..40).map(|i| (i as f64).powf(1.7) + 0.5 * i as f64).collect();
-        let phi = Minorant::of(&f, 1.0);
-        for caps in [vec![3.0, 7.0, f64::INFINITY], vec![1.0, 1.0, 2.0, f64::INFINITY], vec![5.0, f64::INFINITY]] {
-            for rest in 0..30usize {
-                let mut best = f64::INFINITY;
-                let finite: Vec<usize> = caps.iter().filter(|c| c.is_finite()).map(|&c| c as usize).collect();
-                // Every whole split of the finite regions; the base takes what is left.
-                let mut split = vec![0usize; finite.len()];
-                loop {
-                    let used: usize = split.iter().sum();
-                    if used <= rest {
-                        let v: f64 =
-                            split.iter().map(|&x| phi.at(x as f64)).sum::<f64>() + phi.at((rest - used) as f64);
-                        best = best.min(v);
-                    }
-                    let mut k = 0;
-                    while k < split.len() && split[k] == finite[k] {
-                        split[k] = 0;
-                        k += 1;
-                    }
-                    if k == split.len() {
-                        break;
-                    }
-                    split[k] += 1;
-                }
-                let w = water(&phi, &caps, rest as f64);
-                assert!(w <= best + 1e-9, "caps {caps:?} rest {rest}: water {w} above a split's {best}");
-                assert!(w >= best - 2.0 * f[29], "caps {caps:?} rest {rest}: water {w} far below {best}");
-            }
-        }
-    }
-
     /// Never above the recursion over whole splits, worked out by brute force on small masses
     /// (whole splits are a subset of the real ones, so they cost at least as much), and close
     /// to it; and at or above the earlier bound on every bundled map.
@@ -507,14 +435,18 @@ mod tests {
         }
     }
 
+    /// A node type whose children have no group's cap.
+    fn free(goal: f64, children: Vec<f64>) -> NodeType {
+        NodeType { goal, children, groups: Vec::new() }
+    }
+
     /// The typed recursion with every type alike is the one-type recursion (three types of
     /// the same caps are one function), and with types of their own caps it is never above
     /// the recursion over whole splits worked out by brute force, and close to it.
     #[test]
     fn the_typed_recursion_is_the_one_type_one_and_bounded_by_brute_force() {
         let top = 300;
-        let alike = NodeType { goal: 30.0, children: vec![20.0, 40.0, f64::INFINITY] };
-        let types = [0, 1, 2].map(|_| NodeType { children: alike.children.clone(), ..alike });
+        let types = [0, 1, 2].map(|_| free(30.0, vec![20.0, 40.0, f64::INFINITY]));
         let typed = typed_touches(&types, 1, top, 1);
         let one = mass_touches(30, &[20.0, 40.0, f64::INFINITY], top, 1);
         for m in 0..=top {
@@ -533,10 +465,7 @@ mod tests {
                 brute[t][m] = m as f64 + best;
             }
         }
-        let types = [
-            NodeType { goal: 10.0, children: vec![15.0, f64::INFINITY] },
-            NodeType { goal: 30.0, children: vec![20.0, f64::INFINITY] },
-        ];
+        let types = [free(10.0, vec![15.0, f64::INFINITY]), free(30.0, vec![20.0, f64::INFINITY])];
         for (t, want) in brute.iter().enumerate() {
             let got = typed_touches(&types, t, top, 1);
             for m in 0..=top {
@@ -547,6 +476,58 @@ mod tests {
         }
         // The small face's tighter caps cost more than the base's.
         assert!(typed_touches(&types, 0, top, 1)[top] > typed_touches(&types, 1, top, 1)[top] + 1.0);
+    }
+
+    /// A group's cap (the goal child and a small face's together, as one translate of their
+    /// union holds them) against the recursion over the whole splits, the goal's share any
+    /// from one cell up (so taking the goal's fill first is checked, not assumed): never above it,
+    /// close to it, and above the recursion without the group.
+    #[test]
+    fn a_groups_cap_is_bounded_by_brute_force_and_raises_the_recursion() {
+        let top = 300;
+        // Type 0 a small face, type 1 the base; per type: goal, small child, the group's cap.
+        let (goal, small, joint) = ([10usize, 30], [15usize, 20], [18usize, 36]);
+        let mut brute = [vec![0.0f64; top + 1], vec![0.0f64; top + 1]];
+        for m in 0..=top {
+            for t in 0..2 {
+                let mut best = f64::INFINITY;
+                // The goal takes one cell at least (a split that leaves a child all of its
+                // parent's mass only looks cheaper here, against a child not yet worked out).
+                for g in 1.min(m)..=goal[t].min(joint[t]).min(m) {
+                    for a in 0..=small[t].min(joint[t] - g).min(m - g) {
+                        best = best.min(brute[0][a] + brute[1][m - g - a]);
+                    }
+                }
+                brute[t][m] = m as f64 + best;
+            }
+        }
+        let typed = |grouped: bool| -> Vec<NodeType> {
+            (0..2)
+                .map(|t| NodeType {
+                    goal: goal[t] as f64,
+                    children: vec![small[t] as f64, f64::INFINITY],
+                    groups: if grouped {
+                        vec![Group { cap: joint[t] as f64, goal: true, members: vec![true, false] }]
+                    } else {
+                        Vec::new()
+                    },
+                })
+                .collect()
+        };
+        for (t, want) in brute.iter().enumerate() {
+            let got = typed_touches(&typed(true), t, top, 1);
+            let free = typed_touches(&typed(false), t, top, 1);
+            for m in 0..=top {
+                assert!(got[m] <= want[m] + 1e-9, "type {t} m {m}: {} above whole splits' {}", got[m], want[m]);
+                assert!(got[m] >= 0.9 * want[m] - 3.0, "type {t} m {m}: {} far below {}", got[m], want[m]);
+            }
+            assert!(
+                got[top] > free[top] + 1.0,
+                "type {t}: the group's cap moved nothing ({} against {})",
+                got[top],
+                free[top]
+            );
+        }
     }
 
     /// The caps per first region are what the figures rest on: the audio socket's table holds
@@ -566,12 +547,17 @@ mod tests {
             let b = touch_lower_bound(&m);
             assert!(b > before + 0.015, "{name}: {b} not above {before}");
         }
-        // The node types: under a face's node the caps are its own overlaps, which the boards'
-        // small faces make tighter (4.00 / 4.15 per first region alone).
-        for (name, before, now) in [("taskboard_probe", 4.00, 4.0578), ("taskboard_connector", 4.15, 4.1686)] {
+        // The node types (under a face's node the caps are its own overlaps, which the boards'
+        // small faces make tighter: 4.00 / 4.15 per first region alone, 4.06 / 4.17 typed) and
+        // the groups (a touch's children off the base in one translate of the footprint, a
+        // boss's with its chamfer and hole in one of the boss's disc).
+        for (name, before, now) in [("taskboard_probe", 4.0578, 4.1657), ("taskboard_connector", 4.1686, 4.2295)] {
             let m = Map::load(dir.join(format!("{name}.yaml"))).unwrap();
             let b = touch_lower_bound(&m);
-            assert!(b > before + 0.015, "{name}: {b} not above {before}");
+            assert!(b > before + 0.05, "{name}: {b} not above {before}");
+            // Under what `informed` with the map's book is worked out exactly to take.
+            let informed = crate::registration::book::exact_touches(&m, &Default::default(), m.book.as_deref());
+            assert!(b < informed, "{name}: the bound {b} above informed's exact {informed}");
             // Pinned both ways: a bound risen past it is as much a defect as one fallen back.
             assert!((b - now).abs() < 1e-3, "{name}: {b}, was {now}");
         }

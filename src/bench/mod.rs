@@ -5,6 +5,7 @@
 //! deterministic for a seed; only the decision times vary from run to run.
 
 pub mod bound;
+mod convex;
 pub mod model;
 mod overlap;
 mod report;

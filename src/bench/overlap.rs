@@ -1,5 +1,5 @@
 //! The largest overlap of one cell set with the translates of another, the caps of
-//! [`super::bound`]'s recursion.
+//! [`super::bound`]'s recursion, and the groups of faces whose union a cap is taken of.
 
 use crate::map::CellSet;
 
@@ -60,6 +60,71 @@ pub(super) fn largest_overlap(a: &CellSet, b: &CellSet) -> usize {
         }
     }
     best
+}
+
+/// Groups of faces whose children one translate holds together, for [`super::bound`]'s
+/// caps: every face but the base (the map's footprint), and each face with the faces it
+/// encloses (the cells no path off the grid reaches without crossing it: a boss with its
+/// chamfer and hole), each of two faces or more, laminar (two groups are disjoint or one holds
+/// the other; a group that would break that is left out). `blocks[g]` are face `g`'s cells on
+/// a `w` × `h` grid, the faces' sets possibly overlapping.
+pub(super) fn laminar_groups(blocks: &[Vec<bool>], base: usize, w: usize, h: usize) -> Vec<Vec<usize>> {
+    let faces: Vec<usize> = (0..blocks.len()).filter(|&g| g != base && blocks[g].iter().any(|&b| b)).collect();
+    let mut candidates: Vec<Vec<usize>> = faces
+        .iter()
+        .map(|&g| {
+            let fill = enclosed(&blocks[g], w, h);
+            faces.iter().copied().filter(|&f| blocks[f].iter().zip(&fill).all(|(&b, &inside)| !b || inside)).collect()
+        })
+        .collect();
+    candidates.push(faces.clone());
+    candidates.sort_by_key(|c| c.len());
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for c in candidates {
+        let nested = |a: &[usize], b: &[usize]| a.iter().all(|x| b.contains(x));
+        let laminar = groups.iter().all(|g| nested(g, &c) || nested(&c, g) || g.iter().all(|x| !c.contains(x)));
+        if c.len() >= 2 && laminar && !groups.contains(&c) {
+            groups.push(c);
+        }
+    }
+    groups
+}
+
+/// `set` and the cells it encloses: those no 4-connected path from the grid's border reaches
+/// without crossing `set` (the outside of the grid open).
+fn enclosed(set: &[bool], w: usize, h: usize) -> Vec<bool> {
+    let mut reached = vec![false; w * h];
+    let mut stack: Vec<usize> = (0..w * h)
+        .filter(|&i| {
+            let (x, y) = (i % w, i / w);
+            (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && !set[i]
+        })
+        .collect();
+    for &i in &stack {
+        reached[i] = true;
+    }
+    while let Some(i) = stack.pop() {
+        let (x, y) = (i % w, i / w);
+        let mut visit = |j: usize| {
+            if !set[j] && !reached[j] {
+                reached[j] = true;
+                stack.push(j);
+            }
+        };
+        if x > 0 {
+            visit(i - 1);
+        }
+        if x + 1 < w {
+            visit(i + 1);
+        }
+        if y > 0 {
+            visit(i - w);
+        }
+        if y + 1 < h {
+            visit(i + w);
+        }
+    }
+    reached.iter().map(|&r| !r).collect()
 }
 
 #[cfg(test)]
@@ -131,6 +196,78 @@ mod tests {
                     .map(|(p, q)| along(q.0 as f64 - p.0 as f64 - s.0) * along(q.1 as f64 - p.1 as f64 - s.1))
                     .sum();
                 assert!(real <= got as f64 + 1e-9, "case {case}: shift {s:?} holds {real} > {got}");
+            }
+        }
+    }
+
+    /// The groups: on the probe's board, the footprint (every face but the base), the body
+    /// with the label and the boss it encloses, the boss with its chamfer and hole, the
+    /// chamfer with the hole; the audio socket's footprint is its housing with the hole, its
+    /// one group. On random maps of overlapping blobs and rings, any two groups are disjoint
+    /// or one holds the other, each has two faces or more, and each face a group holds lies
+    /// within the cells its largest face encloses, or the group is the footprint.
+    #[test]
+    fn the_groups_are_the_faces_with_what_they_enclose_and_laminar() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
+        let blocks_of = |m: &crate::map::Map| -> Vec<Vec<bool>> {
+            (0..m.regions.len()).map(|g| m.labels.iter().map(|&l| l == g).collect()).collect()
+        };
+        let names = |m: &crate::map::Map, gs: Vec<Vec<usize>>| -> Vec<Vec<String>> {
+            gs.into_iter()
+                .map(|g| {
+                    let mut v: Vec<String> = g.iter().map(|&i| m.regions[i].name.clone()).collect();
+                    v.sort();
+                    v
+                })
+                .collect()
+        };
+        let probe = crate::map::Map::load(dir.join("taskboard_probe.yaml")).unwrap();
+        let got = names(&probe, laminar_groups(&blocks_of(&probe), probe.base, probe.width, probe.height));
+        let want: Vec<Vec<&str>> = vec![
+            vec!["chamfer", "hole"],
+            vec!["boss", "chamfer", "hole"],
+            vec!["body", "boss", "chamfer", "hole", "label"],
+            vec!["body", "boss", "chamfer", "hole", "label", "rib"],
+        ];
+        assert_eq!(got, want);
+        let audio = crate::map::Map::load(dir.join("audio_socket.yaml")).unwrap();
+        let got = names(&audio, laminar_groups(&blocks_of(&audio), audio.base, audio.width, audio.height));
+        assert_eq!(got, vec![vec!["hole", "housing"]]);
+        let mut rng = crate::rng::Rng::new(5);
+        for case in 0..40 {
+            let (w, h) = (12 + rng.below(20), 12 + rng.below(20));
+            let faces = 2 + rng.below(5);
+            let shapes: Vec<(f64, f64, f64, f64)> = (0..faces)
+                .map(|_| {
+                    let (cx, cy) = (rng.below(w) as f64, rng.below(h) as f64);
+                    let r = 2.0 + rng.below(8) as f64;
+                    (cx, cy, r, if rng.uniform() < 0.5 { 0.0 } else { r * 0.5 })
+                })
+                .collect();
+            // Face 0 the base; the others blobs or rings, overlapping as a coarse map's do.
+            let mut blocks = vec![vec![false; w * h]; faces + 1];
+            for y in 0..h {
+                for x in 0..w {
+                    let mut any = false;
+                    for (g, &(cx, cy, r, inner)) in shapes.iter().enumerate() {
+                        let d = (x as f64 - cx).hypot(y as f64 - cy);
+                        if d <= r && d >= inner {
+                            blocks[g + 1][y * w + x] = true;
+                            any = true;
+                        }
+                    }
+                    blocks[0][y * w + x] = !any;
+                }
+            }
+            let groups = laminar_groups(&blocks, 0, w, h);
+            for (i, a) in groups.iter().enumerate() {
+                assert!(a.len() >= 2 && !a.contains(&0), "case {case}: {a:?}");
+                for b in &groups[i + 1..] {
+                    let within = |x: &Vec<usize>, y: &Vec<usize>| x.iter().all(|f| y.contains(f));
+                    let apart = a.iter().all(|f| !b.contains(f));
+                    assert!(within(a, b) || within(b, a) || apart, "case {case}: {a:?} and {b:?} cross");
+                    assert_ne!(a, b, "case {case}: a group twice");
+                }
             }
         }
     }
