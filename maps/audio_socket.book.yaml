@@ -7,2470 +7,2559 @@ built:
   candidates: 256
   min_cells: 1
   informed_touches: 8.48809375
-  book_touches: 8.0473875
+  book_touches: 7.98245625
+  deep:
+    cells: 20000
+    candidates: 24
+    inner: 24
 moves:
 - face: housing
-  set: 00bc0a93f9c1e76a
+  set: 009900e39c8ab049
   delta:
-  - -26
-  - 68
+  - 49
+  - -80
 - face: housing
-  set: 06c417d98515e973
+  set: 00f6218d7753f444
   delta:
-  - -49
-  - -44
+  - -88
+  - -46
 - face: housing
-  set: 07a0ecde10faf8f9
+  set: 01ec7ff0e8e5fa4c
   delta:
-  - 16
-  - 74
+  - -76
+  - 44
 - face: housing
-  set: 11f8a5578ab23cbd
+  set: 03fb3d317a7a48c3
   delta:
-  - 68
-  - -23
-- face: housing
-  set: 15270c3c3784a18d
-  delta:
-  - -27
-  - 35
-- face: housing
-  set: 195e1c3811a9ee06
-  delta:
-  - 59
-  - 61
-- face: housing
-  set: 1bf30d57499c177a
-  delta:
-  - -10
-  - -62
-- face: housing
-  set: 2071d0b8e10068ca
-  delta:
-  - 4
+  - -56
   - 83
 - face: housing
-  set: 20bb08acdb2fe599
+  set: 069e6e21378ec6a5
   delta:
-  - 60
-  - -7
+  - 9
+  - 96
 - face: housing
-  set: 2b4912bf6c666809
-  delta:
-  - 31
-  - -23
-- face: housing
-  set: 3180cca43594ec41
+  set: 0844c6f49255bb4e
   delta:
   - 11
+  - 43
+- face: housing
+  set: 0a8090fdd7ea77f2
+  delta:
+  - 33
+  - -71
+- face: housing
+  set: 0cf93c9e480c014e
+  delta:
+  - -47
+  - -75
+- face: housing
+  set: 0e0d3087af869d58
+  delta:
+  - -32
+  - 49
+- face: housing
+  set: 13455575c4a91375
+  delta:
+  - -54
+  - 30
+- face: housing
+  set: 1482fdc41e16728d
+  delta:
+  - 15
+  - 60
+- face: housing
+  set: 14a985a3789cff75
+  delta:
+  - -6
+  - 85
+- face: housing
+  set: 17676a14e91a93ab
+  delta:
+  - 82
+  - -57
+- face: housing
+  set: 1a598aeaf9abac09
+  delta:
+  - -29
+  - 2
+- face: housing
+  set: 1acd612714c18bbb
+  delta:
+  - -96
+  - -25
+- face: housing
+  set: 1adca3ad559c2911
+  delta:
+  - 9
+  - 98
+- face: housing
+  set: 1cda3697e5a75560
+  delta:
+  - -8
+  - -34
+- face: housing
+  set: 24465846a76ddcf9
+  delta:
+  - 68
   - 29
 - face: housing
-  set: 32e47dc6137474c4
+  set: 277194198194cebd
   delta:
-  - 83
-  - 25
+  - -76
+  - -62
 - face: housing
-  set: 38979b6d7e99981c
+  set: 29d59a9ea69fd20d
   delta:
-  - 63
-  - -55
+  - 66
+  - -73
 - face: housing
-  set: 38f554c523c86141
+  set: 2a059ecb3be5dbb6
   delta:
-  - -31
+  - -42
+  - 5
+- face: housing
+  set: 30177b5d063fdfdf
+  delta:
+  - 35
+  - 22
+- face: housing
+  set: 3abb2aaf7518c762
+  delta:
+  - 54
+  - -8
+- face: housing
+  set: 3c4f839fad4efede
+  delta:
   - 53
+  - 76
 - face: housing
-  set: 3b15ea4ac86e81ed
+  set: 3cb7bec451edc891
   delta:
-  - -34
+  - -20
+  - 36
+- face: housing
+  set: 3d3da4df444f95d6
+  delta:
+  - -58
+  - -4
+- face: housing
+  set: 41317a5a16ed728b
+  delta:
+  - -9
+  - 100
+- face: housing
+  set: 4169f8613a58ab8c
+  delta:
+  - -37
   - -56
+- face: housing
+  set: 4197b498a14f2b64
+  delta:
+  - 59
+  - 9
 - face: housing
   set: 41d5bb1873cc8831
   delta:
-  - 65
-  - 27
-- face: housing
-  set: 460b4216d4d424f3
-  delta:
-  - 80
-  - 45
-- face: housing
-  set: 494c7c152aa6bb2e
-  delta:
-  - 69
-  - 9
-- face: housing
-  set: 49d5baa85e514d5c
-  delta:
-  - -75
-  - 59
-- face: housing
-  set: 4a590fb6f1e15045
-  delta:
-  - 42
-  - 45
-- face: housing
-  set: 4de58b59df97df5c
-  delta:
-  - -57
-  - 42
-- face: housing
-  set: 51a41afe64a6ab2e
-  delta:
-  - -68
-  - -68
-- face: housing
-  set: 5441a6803d489ac9
-  delta:
-  - 56
-  - -72
-- face: housing
-  set: 54cd4bb95f538f43
-  delta:
-  - -49
-  - 12
-- face: housing
-  set: 575df29b32b23e45
-  delta:
-  - 96
-  - -10
-- face: housing
-  set: 58df7eb51cb28205
-  delta:
-  - -42
-  - -5
-- face: housing
-  set: 5cc46662b34878d7
-  delta:
-  - 60
-  - -79
-- face: housing
-  set: 61c3e42a08ba66a5
-  delta:
-  - -62
-  - -28
-- face: housing
-  set: 6796efbc64d8544e
-  delta:
-  - -77
-  - -10
-- face: housing
-  set: 6e8e444262503f23
-  delta:
-  - 16
-  - -83
-- face: housing
-  set: 6fef4216b0d64e56
-  delta:
-  - -73
-  - -56
-- face: housing
-  set: 7332d34645e9a391
-  delta:
-  - -16
-  - -30
-- face: housing
-  set: 786a029f1d56ee94
-  delta:
-  - 29
-  - -95
-- face: housing
-  set: 79cafea2af9883a8
-  delta:
-  - -24
-  - -14
-- face: housing
-  set: 79e28ed934d4cd4b
-  delta:
   - -13
+  - 66
+- face: housing
+  set: 454f52fd41ad0fee
+  delta:
+  - -39
   - -91
 - face: housing
-  set: 7a26eef2e232418d
-  delta:
-  - -35
-  - -55
-- face: housing
-  set: 81cea7bdb0dc3c2a
-  delta:
-  - 12
-  - -50
-- face: housing
-  set: 821264660ec6af45
-  delta:
-  - -14
-  - 88
-- face: housing
-  set: 834b244c62c5a774
-  delta:
-  - 16
-  - 97
-- face: housing
-  set: 83a05a6fa36cc3bd
-  delta:
-  - -60
-  - -18
-- face: housing
-  set: 84ee124f931d4171
-  delta:
-  - -9
-  - 70
-- face: housing
-  set: 86b75d7b893653c5
-  delta:
-  - -56
-  - -82
-- face: housing
-  set: 884dbd78cdb03a0f
-  delta:
-  - -6
-  - -44
-- face: housing
-  set: 885f7a6485217731
-  delta:
-  - -98
-  - -16
-- face: housing
-  set: 8a9b192aa75c6a85
-  delta:
-  - -28
-  - -28
-- face: housing
-  set: 8c281d62b129763a
-  delta:
-  - -32
-  - 6
-- face: housing
-  set: 9427acabb3236c2c
-  delta:
-  - 54
-  - 79
-- face: housing
-  set: 983475c26f595a4e
-  delta:
-  - 40
-  - -7
-- face: housing
-  set: 9ab2d9875a5a3a25
+  set: 47245f7c90121cb5
   delta:
   - 98
-  - 18
-- face: housing
-  set: 9b81002daeaf5c6e
-  delta:
-  - -90
-  - 42
-- face: housing
-  set: 9ba1a563b5610097
-  delta:
-  - -83
-  - -54
-- face: housing
-  set: 9e83afe00b2442b8
-  delta:
-  - 16
-  - -63
-- face: housing
-  set: 9ef3e29fd80344ca
-  delta:
-  - -96
-  - 3
-- face: housing
-  set: a12bc7b0578ff96d
-  delta:
-  - 54
-  - -35
-- face: housing
-  set: a447600da5331e59
-  delta:
-  - 77
-  - 63
-- face: housing
-  set: a45b9ad67b6a6510
-  delta:
-  - 30
-  - -57
-- face: housing
-  set: a4ecc50e408910f8
-  delta:
-  - -41
-  - -73
-- face: housing
-  set: a96c232cd511f351
-  delta:
-  - 74
-  - 9
-- face: housing
-  set: b0c7aad57293c481
-  delta:
-  - 2
-  - 42
-- face: housing
-  set: b3f6c73256773547
-  delta:
-  - -53
-  - -60
-- face: housing
-  set: b67dd2465feb8eeb
-  delta:
-  - 18
-  - -1
-- face: housing
-  set: baeaab683c67b015
-  delta:
-  - -80
-  - 27
-- face: housing
-  set: bc04eb6e085534f7
-  delta:
-  - -77
-  - -39
-- face: housing
-  set: bc38425f3f12c084
-  delta:
-  - -9
-  - 33
-- face: housing
-  set: bda5a20f8cb35b7f
-  delta:
-  - -30
-  - 3
-- face: housing
-  set: bda6e22cead5eb57
-  delta:
-  - -27
-  - 93
-- face: housing
-  set: be7feb586ca61d04
-  delta:
-  - 44
-  - -82
-- face: housing
-  set: c01f0a764785dbfa
-  delta:
-  - -59
-  - 80
-- face: housing
-  set: c22c6b9ac2097021
-  delta:
-  - 83
-  - -23
-- face: housing
-  set: ce18c42786981b8b
-  delta:
-  - 4
-  - 52
-- face: housing
-  set: ce9a5a24fa9bf20e
-  delta:
-  - -24
-  - -41
-- face: housing
-  set: d314504dc96a13fe
-  delta:
-  - 36
-  - 79
-- face: housing
-  set: d6c7d0e75f3c89a2
-  delta:
-  - -14
-  - 52
-- face: housing
-  set: db6e6b2584fcf967
-  delta:
-  - -36
-  - 41
-- face: housing
-  set: df33bd6b64d72dfb
-  delta:
-  - -31
-  - -89
-- face: housing
-  set: e01bb5f23c047fb5
-  delta:
-  - -43
-  - -18
-- face: housing
-  set: e0bd177568a56b76
-  delta:
-  - 76
-  - -42
-- face: housing
-  set: e1083e3e94d1b01c
-  delta:
-  - -9
-  - 99
-- face: housing
-  set: e1deebd75596f77c
-  delta:
-  - 4
-  - -33
-- face: housing
-  set: e2284f6f54075f25
-  delta:
-  - -96
-  - -14
-- face: housing
-  set: e2fca1bf057ceff2
-  delta:
-  - 24
-  - 58
-- face: housing
-  set: e38caad9310e5d40
-  delta:
-  - 3
-  - -99
-- face: housing
-  set: e45540ffdd8ced9f
-  delta:
-  - 89
-  - 7
-- face: housing
-  set: eb3d2c02fd021a59
-  delta:
-  - -71
-  - 11
-- face: housing
-  set: eca87bfaa7499b10
-  delta:
-  - 37
-  - 35
-- face: housing
-  set: ed3e15982864e055
-  delta:
-  - 35
   - 10
 - face: housing
-  set: f32f28e9bb735eeb
+  set: 48f73ad1a48098e5
   delta:
-  - -22
-  - 20
+  - -76
+  - 27
 - face: housing
-  set: f91c9c783e659a45
+  set: 4cac304c97758a48
   delta:
-  - -9
-  - 95
+  - -93
+  - -6
 - face: housing
-  set: fbeff6d4d912587a
+  set: 4ccda60f91e2ffc1
   delta:
-  - -97
-  - 21
+  - 33
+  - -94
 - face: housing
-  set: fe29abe334be9d35
-  delta:
-  - 75
-  - -7
-- face: housing
-  set: ffd5af899a71385a
-  delta:
-  - -44
-  - 70
-- face: table
-  set: 00dd413ba1b5b412
-  delta:
-  - -124
-  - -95
-- face: table
-  set: 014b036b314094f2
-  delta:
-  - -69
-  - -144
-- face: table
-  set: 0243df477e306c5d
-  delta:
-  - -146
-  - 78
-- face: table
-  set: 0270bb1054ae241a
-  delta:
-  - -172
-  - 84
-- face: table
-  set: 032b5636614fe547
-  delta:
-  - 197
-  - 139
-- face: table
-  set: 03397b97df1c0ad2
-  delta:
-  - -122
-  - -24
-- face: table
-  set: 0384da6052e2c87f
-  delta:
-  - -112
-  - 122
-- face: table
-  set: 03d45ac0e6776fe5
-  delta:
-  - -199
-  - 146
-- face: table
-  set: 04c0ab3587a28b67
-  delta:
-  - 28
-  - 108
-- face: table
-  set: 0559963bfe86bcf7
-  delta:
-  - 42
-  - -120
-- face: table
-  set: 056005f6da1ed2f5
-  delta:
-  - -173
-  - 97
-- face: table
-  set: 05c8e8bf3ed27bd3
-  delta:
-  - 59
-  - 96
-- face: table
-  set: 0651ab77dad9464e
-  delta:
-  - -72
-  - 185
-- face: table
-  set: 06a4b45bb49b47a7
-  delta:
-  - 138
-  - -57
-- face: table
-  set: 072606cc76ea1493
-  delta:
-  - -195
-  - 2
-- face: table
-  set: 084be4be80186818
-  delta:
-  - 193
-  - -4
-- face: table
-  set: 09b9eba4bf21c6e5
-  delta:
-  - -97
-  - 184
-- face: table
-  set: 0af031d2a4109e9b
-  delta:
-  - 194
-  - -45
-- face: table
-  set: 0bc635ff857e3e24
-  delta:
-  - -115
-  - 16
-- face: table
-  set: 0c0fb6e9eacea255
-  delta:
-  - -197
-  - -92
-- face: table
-  set: 0c6600f2540ff6cf
-  delta:
-  - 99
-  - -168
-- face: table
-  set: 0ced23b455f4a089
-  delta:
-  - 148
-  - 171
-- face: table
-  set: 0e2e1b81ea626fc7
-  delta:
-  - -133
-  - -185
-- face: table
-  set: 0ea6af58f6677a1d
-  delta:
-  - -5
-  - -199
-- face: table
-  set: 0f01d5430fab3e45
-  delta:
-  - -190
-  - -96
-- face: table
-  set: 0f200f92a269cc6e
-  delta:
-  - 188
-  - -187
-- face: table
-  set: 0fe5919812e312c7
-  delta:
-  - 96
-  - 32
-- face: table
-  set: 10718d676006a1ad
-  delta:
-  - -159
-  - 144
-- face: table
-  set: 12a41d9c49c08c6e
-  delta:
-  - 6
-  - -117
-- face: table
-  set: 14186f27a221c9b9
-  delta:
-  - 192
-  - 34
-- face: table
-  set: 1459d382c7a23d4b
-  delta:
-  - -171
-  - 169
-- face: table
-  set: 147dd226175e1e80
-  delta:
-  - -59
-  - 105
-- face: table
-  set: 151cfb24dfee6bd4
-  delta:
-  - -148
-  - 19
-- face: table
-  set: 158b516428789e36
-  delta:
-  - 166
-  - 13
-- face: table
-  set: 15b333972b0aea41
-  delta:
-  - 156
-  - -113
-- face: table
-  set: 1628a29da2751789
-  delta:
-  - 186
-  - 12
-- face: table
-  set: 16cfdef821c7414a
-  delta:
-  - 141
-  - 21
-- face: table
-  set: 16d1adf4c9cabf45
-  delta:
-  - 122
-  - 164
-- face: table
-  set: 182722ed07bcc42c
-  delta:
-  - -143
-  - 2
-- face: table
-  set: 18d536518505ee6e
-  delta:
-  - -42
-  - -146
-- face: table
-  set: 18fb0765b900928b
-  delta:
-  - 92
-  - 180
-- face: table
-  set: 194404e68c6db15a
-  delta:
-  - -42
-  - -184
-- face: table
-  set: 198ed241c834d9a7
-  delta:
-  - 117
-  - -98
-- face: table
-  set: 1b4f02cfbee09586
-  delta:
-  - -114
-  - 49
-- face: table
-  set: 1d673c01db0c546d
-  delta:
-  - 108
-  - 44
-- face: table
-  set: 1da2e8dc8500138d
-  delta:
-  - -167
-  - 60
-- face: table
-  set: 1dc4004b974a677b
-  delta:
-  - 11
-  - 104
-- face: table
-  set: 1dfc0c76faaf2335
-  delta:
-  - 171
-  - -156
-- face: table
-  set: 1e1040f1c40b444d
-  delta:
-  - -27
-  - -171
-- face: table
-  set: 1e3e654f7eb03591
-  delta:
-  - 83
-  - 141
-- face: table
-  set: 1e9a64c5190856f3
-  delta:
-  - 135
-  - 110
-- face: table
-  set: 1eaba7b92eeb3d95
-  delta:
-  - -134
-  - 173
-- face: table
-  set: 1f50e07c44fc5382
-  delta:
-  - 161
-  - 175
-- face: table
-  set: 205123bf57583a4d
-  delta:
-  - 62
-  - 176
-- face: table
-  set: 20cc95807ef093e9
-  delta:
-  - -75
-  - 152
-- face: table
-  set: 21b6a656434a9894
-  delta:
-  - -106
-  - -15
-- face: table
-  set: 221eb71f0fbce549
-  delta:
-  - 178
-  - -94
-- face: table
-  set: 22e5e5796353a44f
-  delta:
-  - 43
-  - 169
-- face: table
-  set: 232fe44e74b03edf
-  delta:
-  - -139
-  - 158
-- face: table
-  set: 248b750306d8753a
-  delta:
-  - -115
-  - -136
-- face: table
-  set: 254e953474f16678
-  delta:
-  - -94
-  - 122
-- face: table
-  set: 257f0c73478bd9b5
-  delta:
-  - 79
-  - 199
-- face: table
-  set: 25b423c76818eeed
-  delta:
-  - -175
-  - 163
-- face: table
-  set: 25dc1f180521748c
-  delta:
-  - 188
-  - -161
-- face: table
-  set: 26e2ac2e422e2cc7
-  delta:
-  - 29
-  - 125
-- face: table
-  set: 2704cfc05d023778
-  delta:
-  - -169
-  - -2
-- face: table
-  set: 27d270162470c284
-  delta:
-  - 94
-  - -53
-- face: table
-  set: 27d730fc65f4d4bc
-  delta:
-  - -74
-  - -109
-- face: table
-  set: 28328498c532861e
-  delta:
-  - 23
-  - 109
-- face: table
-  set: 2990d03fb1a29e5f
-  delta:
-  - -172
-  - -79
-- face: table
-  set: 29dd648f30eb0e3d
-  delta:
-  - 45
-  - 200
-- face: table
-  set: 2a1a6cf587fe166b
-  delta:
-  - 47
-  - -101
-- face: table
-  set: 2a768e084faf7155
-  delta:
-  - -141
-  - -166
-- face: table
-  set: 2b467668e3922d74
-  delta:
-  - -147
-  - 200
-- face: table
-  set: 2bb61e93afcaf7c8
-  delta:
-  - 194
-  - -131
-- face: table
-  set: 2d696bc7699b706c
-  delta:
-  - 130
-  - 39
-- face: table
-  set: 2e382a4852b2ad08
-  delta:
-  - 166
-  - 60
-- face: table
-  set: 2fa697807727eaa7
-  delta:
-  - 164
-  - -80
-- face: table
-  set: 2fd7233012b1ecdd
-  delta:
-  - -184
-  - 28
-- face: table
-  set: 2ff47a9222611568
-  delta:
-  - -128
-  - 103
-- face: table
-  set: 3028c5dbf0b7d4c5
-  delta:
-  - -104
-  - 106
-- face: table
-  set: 311d3b92dbb79b9d
-  delta:
-  - -89
-  - 134
-- face: table
-  set: 323d4ae1f55b10a5
-  delta:
-  - 116
-  - -199
-- face: table
-  set: 32d63b7654930cdd
-  delta:
-  - -15
-  - -115
-- face: table
-  set: 332d79dee3595040
-  delta:
-  - 197
-  - 161
-- face: table
-  set: 3398c9c6bbab5f1d
-  delta:
-  - -121
-  - 133
-- face: table
-  set: 344c96278b9c1856
-  delta:
-  - -19
-  - 200
-- face: table
-  set: 34f2256d15fd7c85
-  delta:
-  - -40
-  - -166
-- face: table
-  set: 35218176c4b8ab05
-  delta:
-  - 130
-  - 5
-- face: table
-  set: 3523f6b8c3345073
-  delta:
-  - 23
-  - -104
-- face: table
-  set: 3584ebff771d0c27
-  delta:
-  - -176
-  - -190
-- face: table
-  set: 35f31b3dccf1a80d
-  delta:
-  - -25
-  - -129
-- face: table
-  set: 361f0e0314970412
-  delta:
-  - 121
-  - 200
-- face: table
-  set: 37eef805e154e4fe
-  delta:
-  - 107
-  - -143
-- face: table
-  set: 3a10416380516d48
-  delta:
-  - 112
-  - -32
-- face: table
-  set: 3cc18795e1fd23e5
-  delta:
-  - 69
-  - 74
-- face: table
-  set: 3d36691677ff75f5
-  delta:
-  - -199
-  - 70
-- face: table
-  set: 3e1d650ba897e890
-  delta:
-  - 36
-  - 169
-- face: table
-  set: 3ec14e8cf4b8c64a
-  delta:
-  - 168
-  - 183
-- face: table
-  set: 3f60990ab66e8687
-  delta:
-  - -187
-  - 46
-- face: table
-  set: 3fff6e51eb437f20
-  delta:
-  - -140
-  - 88
-- face: table
-  set: 403784967dbfa90d
-  delta:
-  - -63
-  - -94
-- face: table
-  set: 4054513b98656008
-  delta:
-  - 150
-  - -70
-- face: table
-  set: 410c925862c0c476
-  delta:
-  - -49
-  - -162
-- face: table
-  set: 4149dfa019610c75
-  delta:
-  - 17
-  - 159
-- face: table
-  set: 4201984affd1179a
-  delta:
-  - 181
-  - 86
-- face: table
-  set: 4233fa92ba3d798e
-  delta:
-  - 95
-  - -94
-- face: table
-  set: 428a3dcae1519b7c
-  delta:
-  - 139
-  - 93
-- face: table
-  set: 4396946c878b15b2
-  delta:
-  - 25
-  - 145
-- face: table
-  set: 43b27ebc99066992
-  delta:
-  - -195
-  - -92
-- face: table
-  set: 44138ad98b2309a2
-  delta:
-  - -37
-  - -121
-- face: table
-  set: 44c694f0f2f5a3d9
-  delta:
-  - 130
-  - -45
-- face: table
-  set: 4938562b1801013d
-  delta:
-  - -123
-  - -59
-- face: table
-  set: 4991c6d603ae4220
-  delta:
-  - -112
-  - 67
-- face: table
-  set: 4a41211ec21b0932
-  delta:
-  - -149
-  - -183
-- face: table
-  set: 4b71574b94f82c48
-  delta:
-  - 148
-  - -183
-- face: table
-  set: 4c774826ee2c97b2
-  delta:
-  - 56
-  - -185
-- face: table
-  set: 4e03fd366f1c8c83
-  delta:
-  - -34
-  - 108
-- face: table
-  set: 4e6857e29991754c
-  delta:
-  - -127
-  - -157
-- face: table
-  set: 4f42841441c212e5
-  delta:
-  - -199
-  - 49
-- face: table
-  set: 4f447f5a1a1a7abb
-  delta:
-  - -85
-  - -145
-- face: table
-  set: 50b544c88b81f34e
-  delta:
-  - -25
-  - -147
-- face: table
-  set: 52dd9805797dd56d
-  delta:
-  - -171
-  - -39
-- face: table
-  set: 542e56f8ea7547ef
-  delta:
-  - 109
-  - 130
-- face: table
-  set: 54968a1d345c085a
-  delta:
-  - 60
-  - 115
-- face: table
-  set: 54da34572c562a97
-  delta:
-  - 142
-  - -25
-- face: table
-  set: 5606ed3277f271f0
-  delta:
-  - 42
-  - 103
-- face: table
-  set: 561dcd98699605ee
-  delta:
-  - 2
-  - -139
-- face: table
-  set: 57b4798ad904bd71
-  delta:
-  - -136
-  - -44
-- face: table
-  set: 58a6ff8d9a5de6a5
-  delta:
-  - 25
-  - 98
-- face: table
-  set: '5980476863516483'
-  delta:
-  - 166
-  - -22
-- face: table
-  set: 59b18baeb9f20b58
-  delta:
-  - 83
-  - 93
-- face: table
-  set: 5a195b6cf35cb57b
-  delta:
-  - 113
-  - 11
-- face: table
-  set: 5acbf990e53523a6
-  delta:
-  - 53
-  - -168
-- face: table
-  set: 5b5ba01ae5d408ca
-  delta:
-  - 194
-  - -102
-- face: table
-  set: 5b7916e8ddc08c43
-  delta:
-  - -141
-  - 42
-- face: table
-  set: 5ba72c292128f751
-  delta:
-  - 90
-  - -167
-- face: table
-  set: 5c28e6935da5b9f7
-  delta:
-  - 67
-  - -75
-- face: table
-  set: 5c8ae5cb0799d049
-  delta:
-  - -172
-  - 127
-- face: table
-  set: 5d60cd14d39695e2
-  delta:
-  - 75
-  - 104
-- face: table
-  set: 5d8ff05f242fc305
-  delta:
-  - -105
-  - 124
-- face: table
-  set: 5e30cde970b0b86f
+  set: 4fa466563cce5b71
   delta:
   - -16
-  - -185
-- face: table
-  set: 5eb0353cc6b8687f
+  - -82
+- face: housing
+  set: 5064e61f98da0eae
   delta:
-  - -107
-  - 0
-- face: table
-  set: 5f8f22d2821fa41b
+  - -83
+  - 19
+- face: housing
+  set: 56528555ab43c26d
   delta:
-  - 194
-  - 97
-- face: table
-  set: 5fbab6a4643559cd
+  - -26
+  - -33
+- face: housing
+  set: 579c34387337d548
   delta:
-  - 116
-  - -191
-- face: table
-  set: 60bb9a793ae0f7f9
+  - -22
+  - -14
+- face: housing
+  set: 601ec48c0dc93347
   delta:
-  - -187
+  - -5
+  - -66
+- face: housing
+  set: 641bd4f929b88051
+  delta:
+  - 45
+  - -53
+- face: housing
+  set: 6740918beac95988
+  delta:
+  - 29
+  - -8
+- face: housing
+  set: 69f067cd147fea43
+  delta:
+  - 38
+  - -20
+- face: housing
+  set: 6c8d9cb570188502
+  delta:
+  - -18
+  - 84
+- face: housing
+  set: 6dc241c203c398ea
+  delta:
+  - -26
+  - 20
+- face: housing
+  set: 71dee525828885ac
+  delta:
+  - -70
+  - 71
+- face: housing
+  set: 74d78ae4f9e97ac5
+  delta:
+  - -8
+  - -36
+- face: housing
+  set: 7a167402236e3a42
+  delta:
+  - 26
+  - 92
+- face: housing
+  set: 7b11643ddbe06d29
+  delta:
+  - -29
+  - -31
+- face: housing
+  set: 7c4bb52f52940ae9
+  delta:
+  - 34
+  - -38
+- face: housing
+  set: 7d29bccc614dccd8
+  delta:
+  - -44
+  - -19
+- face: housing
+  set: 7f4343217423c72b
+  delta:
+  - -79
+  - -31
+- face: housing
+  set: 821f87c97d8c0213
+  delta:
+  - 17
+  - -63
+- face: housing
+  set: 896b2e2347d96160
+  delta:
+  - 59
+  - -22
+- face: housing
+  set: 8b67671c00c57585
+  delta:
+  - 15
+  - -89
+- face: housing
+  set: 8c246518c5aaf3f5
+  delta:
+  - 31
+  - 77
+- face: housing
+  set: 8d285b5108ea07a1
+  delta:
+  - 13
+  - 77
+- face: housing
+  set: 8d6e70067238d1b5
+  delta:
+  - 69
+  - 49
+- face: housing
+  set: 92caebe9144128ca
+  delta:
+  - -54
+  - 64
+- face: housing
+  set: 9328ddbdc38b9ed7
+  delta:
+  - 69
+  - 67
+- face: housing
+  set: 94651fafa2138413
+  delta:
+  - -94
+  - 33
+- face: housing
+  set: 95d1c7ef69d3bf8c
+  delta:
+  - -20
+  - -50
+- face: housing
+  set: 9636984a531f8d18
+  delta:
+  - 8
+  - -48
+- face: housing
+  set: 96833704e70aede7
+  delta:
+  - -49
+  - -28
+- face: housing
+  set: 972f6a61bc0d8a65
+  delta:
+  - 33
+  - -88
+- face: housing
+  set: 9859bdce5d8e2be5
+  delta:
+  - 67
+  - 5
+- face: housing
+  set: a35297e3216ff4c9
+  delta:
+  - 87
+  - -5
+- face: housing
+  set: af5965292d51154d
+  delta:
+  - 1
+  - -22
+- face: housing
+  set: afef93618dd9edbd
+  delta:
+  - 85
+  - 44
+- face: housing
+  set: b370833a2563d869
+  delta:
+  - 18
+  - -28
+- face: housing
+  set: bd8ca2a0aa4cbfb9
+  delta:
+  - -98
+  - 12
+- face: housing
+  set: bdf7a93417b419ac
+  delta:
+  - 64
+  - -55
+- face: housing
+  set: bf35a9f96c21a195
+  delta:
+  - -64
+  - -75
+- face: housing
+  set: c2b8a9ec95e12af7
+  delta:
+  - 42
+  - 5
+- face: housing
+  set: c30babe3385cf57c
+  delta:
+  - -56
+  - 13
+- face: housing
+  set: c5dfa261a19163cd
+  delta:
+  - -41
+  - 50
+- face: housing
+  set: c9db9c9917bd60dd
+  delta:
+  - 7
+  - 17
+- face: housing
+  set: ce01e944529f7d73
+  delta:
+  - -52
+  - -46
+- face: housing
+  set: d2bc0219cdb2139e
+  delta:
+  - 84
+  - -35
+- face: housing
+  set: d966311d3a1769e4
+  delta:
+  - 56
+  - 37
+- face: housing
+  set: d9f8b9464d97bc99
+  delta:
+  - -36
+  - 81
+- face: housing
+  set: e03c7273dc4e6a5d
+  delta:
+  - 91
+  - 27
+- face: housing
+  set: e044f029972cf7bc
+  delta:
+  - -9
+  - -99
+- face: housing
+  set: e04a7014fd81ba03
+  delta:
+  - 38
+  - 60
+- face: housing
+  set: e0986ecac96f0671
+  delta:
+  - 29
+  - 39
+- face: housing
+  set: e3e42ae04a2c28d5
+  delta:
+  - 96
+  - -21
+- face: housing
+  set: e61b1a1b7989ed74
+  delta:
+  - -76
+  - -13
+- face: housing
+  set: e8b8c9238fb8c523
+  delta:
+  - 4
+  - 60
+- face: housing
+  set: ec249bbf319252f7
+  delta:
+  - 53
+  - 26
+- face: housing
+  set: ed754164162c42be
+  delta:
+  - 11
+  - -31
+- face: housing
+  set: f48a561c1d511f82
+  delta:
+  - -74
+  - 3
+- face: housing
+  set: ff440be8bc085644
+  delta:
+  - -35
+  - -63
+- face: table
+  set: 005175ded54534d3
+  delta:
+  - -175
+  - -168
+- face: table
+  set: 005699c67914cd42
+  delta:
+  - 74
+  - 100
+- face: table
+  set: 00807f8133dd0c0c
+  delta:
+  - 8
+  - -100
+- face: table
+  set: 00f20a60c6887f61
+  delta:
+  - 58
+  - -199
+- face: table
+  set: 01005e8b961a4480
+  delta:
+  - -27
+  - -97
+- face: table
+  set: 0106adee8941deaa
+  delta:
+  - -78
+  - 68
+- face: table
+  set: 012e8463bee441f5
+  delta:
+  - -173
+  - 200
+- face: table
+  set: 018d95b53346084c
+  delta:
+  - 197
+  - -83
+- face: table
+  set: 02757ba50067d1b2
+  delta:
+  - 132
+  - 155
+- face: table
+  set: 02fcb567e68e9986
+  delta:
+  - 193
+  - 57
+- face: table
+  set: 038eb592a415a4cd
+  delta:
+  - 69
+  - -108
+- face: table
+  set: 043e7131c44a5bd2
+  delta:
+  - -138
+  - -40
+- face: table
+  set: 056ad532c60cdcca
+  delta:
+  - -102
+  - -106
+- face: table
+  set: 0698a304423984c5
+  delta:
+  - -115
+  - 134
+- face: table
+  set: 06c7ff12fef8485d
+  delta:
+  - -167
+  - 172
+- face: table
+  set: 075084a91b922f57
+  delta:
+  - -177
+  - -123
+- face: table
+  set: 07f5417b64587c52
+  delta:
+  - -59
+  - 100
+- face: table
+  set: 08f8a34a146683cc
+  delta:
+  - -165
+  - 102
+- face: table
+  set: 090aa9440438f915
+  delta:
+  - -129
+  - 5
+- face: table
+  set: 09a0713ccbf05285
+  delta:
+  - -199
+  - 132
+- face: table
+  set: 0a66078061091dc9
+  delta:
+  - 9
+  - -105
+- face: table
+  set: 0aa7e6e40e0ec7f5
+  delta:
+  - -58
+  - -108
+- face: table
+  set: 0ad9d715717a06b9
+  delta:
+  - 185
+  - 188
+- face: table
+  set: 0add4b2a3ce2869b
+  delta:
+  - -18
+  - -183
+- face: table
+  set: 0b1a2c8657c0a3cf
+  delta:
+  - -111
+  - 148
+- face: table
+  set: 0bc9a96bdeab48d5
+  delta:
+  - 114
+  - -199
+- face: table
+  set: 0c35409a0b3e4b6c
+  delta:
+  - 6
+  - 157
+- face: table
+  set: 0d3bcad341129cdd
+  delta:
+  - 147
+  - 110
+- face: table
+  set: 0d98f00a038e6de1
+  delta:
+  - -155
+  - -83
+- face: table
+  set: 0dbf8ab1956167b3
+  delta:
+  - 141
+  - -80
+- face: table
+  set: 0ddb9a06483aa0f5
+  delta:
+  - 113
+  - 91
+- face: table
+  set: 0f65c02dc4f3e638
+  delta:
+  - 91
+  - -146
+- face: table
+  set: 100976484a716f9f
+  delta:
+  - -154
   - 160
 - face: table
-  set: 6279d4eba05af605
+  set: 10f320e32714ac78
   delta:
-  - 76
-  - -179
+  - -159
+  - 29
 - face: table
-  set: 63826191a8763af8
+  set: 11373fedbb9cd213
   delta:
-  - 116
-  - -51
+  - -146
+  - 127
 - face: table
-  set: 642bcaa29ec7b405
+  set: 1187f47a7e748daf
   delta:
-  - 139
-  - -103
+  - -113
+  - -92
 - face: table
-  set: 64c3a5af7a513784
+  set: 12e755ae802cfab4
   delta:
-  - -84
-  - -76
+  - -167
+  - 45
 - face: table
-  set: 6512dd4104e005ec
+  set: 143fd355cbcd85de
   delta:
-  - 174
-  - 103
+  - -190
+  - -72
 - face: table
-  set: 6662d9e3559e529f
+  set: 14f8f81dbedcc4b7
   delta:
-  - -37
+  - -30
+  - 180
+- face: table
+  set: 16692f2900ceaa67
+  delta:
+  - -194
+  - -160
+- face: table
+  set: 170c89eb9e738800
+  delta:
+  - -142
+  - -196
+- face: table
+  set: 1765189d338df987
+  delta:
+  - -112
   - -122
 - face: table
-  set: 6677cf52c48afb12
+  set: 181dfc41d06d4b2a
   delta:
+  - 200
+  - -19
+- face: table
+  set: 182c1a27e704af9c
+  delta:
+  - -199
+  - -17
+- face: table
+  set: 19942058434e0893
+  delta:
+  - -99
+  - -174
+- face: table
+  set: 1b1a69807ee8fe7d
+  delta:
+  - 92
+  - 41
+- face: table
+  set: 1b1e87bd5b3985f5
+  delta:
+  - -199
+  - 90
+- face: table
+  set: 1bd2358ebcecdc2b
+  delta:
+  - 7
+  - -141
+- face: table
+  set: 1cda66e88079ab3c
+  delta:
+  - -93
+  - 154
+- face: table
+  set: 1d6f11a11b209157
+  delta:
+  - -18
+  - 115
+- face: table
+  set: 1f18f8d3b941ebdd
+  delta:
+  - 110
+  - 36
+- face: table
+  set: 1fe694bb6322d860
+  delta:
+  - -139
+  - 88
+- face: table
+  set: 20681c97a355c58a
+  delta:
+  - -197
+  - -40
+- face: table
+  set: 208df8b83ce5c353
+  delta:
+  - 43
+  - -113
+- face: table
+  set: 20e60964b0f02d7e
+  delta:
+  - 116
+  - 16
+- face: table
+  set: 221402c57846e6eb
+  delta:
+  - -44
+  - -183
+- face: table
+  set: 221f0b9151ceaafc
+  delta:
+  - 173
+  - 32
+- face: table
+  set: 22597bb9f1d4a13f
+  delta:
+  - -81
   - -153
-  - -153
+- face: table
+  set: 2279be6c2d8e1a7e
+  delta:
+  - 56
+  - 85
+- face: table
+  set: 229fbd122caea665
+  delta:
+  - -11
+  - -198
+- face: table
+  set: 22c71324d821c905
+  delta:
+  - 18
+  - 130
+- face: table
+  set: 22e0ca6dbefcffb4
+  delta:
+  - 71
+  - 173
+- face: table
+  set: 239f9eb30aaf11c8
+  delta:
+  - -79
+  - 143
+- face: table
+  set: 243a17cdab522926
+  delta:
+  - 199
+  - -29
+- face: table
+  set: 26d1f04c951b19e5
+  delta:
+  - 106
+  - -54
+- face: table
+  set: 26dcafdf1447bfb4
+  delta:
+  - 168
+  - -3
+- face: table
+  set: 2716bf112af69f62
+  delta:
+  - -56
+  - 136
+- face: table
+  set: 2767f90e01b6c556
+  delta:
+  - -197
+  - 68
+- face: table
+  set: 2796b6437108b4b3
+  delta:
+  - 110
+  - 136
+- face: table
+  set: 282a6f0e8682ef88
+  delta:
+  - -166
+  - 62
+- face: table
+  set: 28c9bdc211d2c601
+  delta:
+  - -72
+  - -119
+- face: table
+  set: 294d2ffa9c768347
+  delta:
+  - 112
+  - -138
+- face: table
+  set: 297b124b63c8abb2
+  delta:
+  - -162
+  - -120
+- face: table
+  set: 2b99d298a9a2ff93
+  delta:
+  - 125
+  - -184
+- face: table
+  set: 2d6ff0048546ed44
+  delta:
+  - 145
+  - 172
+- face: table
+  set: 2df9d5473f0dfaed
+  delta:
+  - 99
+  - 177
+- face: table
+  set: 2dfb5faf7d9e6b70
+  delta:
+  - -43
+  - -165
+- face: table
+  set: 2f16cfd67343c7ac
+  delta:
+  - -126
+  - 119
+- face: table
+  set: 2f78ddfb4fd04f4d
+  delta:
+  - -124
+  - -35
+- face: table
+  set: 2fc88aa8b2d52b9a
+  delta:
+  - 120
+  - -23
+- face: table
+  set: 3080f33e5cc849cf
+  delta:
+  - -5
+  - -170
+- face: table
+  set: 31712388921f5f3b
+  delta:
+  - -142
+  - -113
+- face: table
+  set: 31f1f0768f14c635
+  delta:
+  - -199
+  - 130
+- face: table
+  set: 326f50619ee98189
+  delta:
+  - 59
+  - -167
+- face: table
+  set: 33b5c9ac9b59c87d
+  delta:
+  - -161
+  - -13
+- face: table
+  set: 34eafbe73e529370
+  delta:
+  - -183
+  - 123
+- face: table
+  set: 35c152ba70945935
+  delta:
+  - -158
+  - -173
+- face: table
+  set: 377f42588774df5f
+  delta:
+  - -172
+  - -45
+- face: table
+  set: 378b4d2e40ac67bb
+  delta:
+  - 186
+  - -42
+- face: table
+  set: 37d32e636f792d88
+  delta:
+  - -78
+  - 161
+- face: table
+  set: 37e5cefa8b5f8438
+  delta:
+  - 140
+  - 199
+- face: table
+  set: 38d51a80567c1ac7
+  delta:
+  - 115
+  - 154
+- face: table
+  set: 391e4b9acd623f7b
+  delta:
+  - -150
+  - 109
+- face: table
+  set: 3afe7b81c4ba61bf
+  delta:
+  - 9
+  - -183
+- face: table
+  set: 3b3b60568c594dcc
+  delta:
+  - -45
+  - 112
+- face: table
+  set: 3cbc4fecc67960ec
+  delta:
+  - -24
+  - 153
+- face: table
+  set: 3cd6e0d050cfc3c2
+  delta:
+  - 36
+  - -130
+- face: table
+  set: 3cdd2dd0c1128896
+  delta:
+  - 94
+  - -68
+- face: table
+  set: 3dbb3f293625d099
+  delta:
+  - -199
+  - 0
+- face: table
+  set: 3e0614f3ceb8b2a8
+  delta:
+  - -108
+  - -194
+- face: table
+  set: 3e1a1f5c54b1c537
+  delta:
+  - -131
+  - -98
+- face: table
+  set: 3e78c3458d6fb326
+  delta:
+  - -90
+  - -47
+- face: table
+  set: 3ef5ef4f71a8847e
+  delta:
+  - -148
+  - -66
+- face: table
+  set: 4021802bf4ed49b3
+  delta:
+  - 150
+  - -29
+- face: table
+  set: 406487a9d09961be
+  delta:
+  - -66
+  - 117
+- face: table
+  set: 40a96675a2db80e3
+  delta:
+  - 192
+  - -123
+- face: table
+  set: 4163c8cf6a89ca05
+  delta:
+  - -139
+  - 50
+- face: table
+  set: 418ae00ee42d7da0
+  delta:
+  - 176
+  - 61
+- face: table
+  set: 426e0a07d1b1ddd3
+  delta:
+  - 11
+  - 175
+- face: table
+  set: 4322b75af1144065
+  delta:
+  - -15
+  - 169
+- face: table
+  set: 438a81d6a9f1ff12
+  delta:
+  - -35
+  - 197
+- face: table
+  set: 43c2ac3679a5afb2
+  delta:
+  - -190
+  - 152
+- face: table
+  set: 44fc4e34bbc179f4
+  delta:
+  - -127
+  - -177
+- face: table
+  set: 45212ae32d908296
+  delta:
+  - 103
+  - 3
+- face: table
+  set: 4545bf06a5e52bae
+  delta:
+  - 12
+  - -165
+- face: table
+  set: 4594366d955bf447
+  delta:
+  - 138
+  - -109
+- face: table
+  set: 45eb6c8a58c62fc4
+  delta:
+  - 173
+  - -126
+- face: table
+  set: 4692304e53e33d2f
+  delta:
+  - 49
+  - 198
+- face: table
+  set: 47298e50afefa381
+  delta:
+  - -69
+  - -159
+- face: table
+  set: 489a799300b41eed
+  delta:
+  - -199
+  - 23
+- face: table
+  set: 492094b3f51f9164
+  delta:
+  - 196
+  - 0
+- face: table
+  set: 4a403e9d519d5491
+  delta:
+  - 166
+  - -158
+- face: table
+  set: 4a7aa8c3d38e87cf
+  delta:
+  - -141
+  - -83
+- face: table
+  set: 4abef4497d71efd4
+  delta:
+  - 98
+  - 45
+- face: table
+  set: 4ce9c72e2d9c6cb4
+  delta:
+  - -143
+  - -158
+- face: table
+  set: 4ded5f8527cd10aa
+  delta:
+  - -131
+  - -31
+- face: table
+  set: 4ea766e80912c0ba
+  delta:
+  - 159
+  - -50
+- face: table
+  set: 4ec16601c45557b7
+  delta:
+  - 56
+  - -115
+- face: table
+  set: 4fbe0bdf6d493854
+  delta:
+  - 169
+  - -78
+- face: table
+  set: 4fded145ce966bd0
+  delta:
+  - 134
+  - 97
+- face: table
+  set: 4fdf98b865a2e349
+  delta:
+  - 29
+  - 144
+- face: table
+  set: 51ad489a60836d52
+  delta:
+  - -133
+  - -135
+- face: table
+  set: 522bdf28642aac79
+  delta:
+  - -45
+  - -128
+- face: table
+  set: 5314be365f8404c5
+  delta:
+  - -25
+  - -128
+- face: table
+  set: 545e83a70db0408c
+  delta:
+  - -107
+  - 163
+- face: table
+  set: 54be30d5ca4ae4b7
+  delta:
+  - 179
+  - 108
+- face: table
+  set: 55ae26b7c5730802
+  delta:
+  - -188
+  - -109
+- face: table
+  set: 5676711e2708953a
+  delta:
+  - -106
+  - -160
+- face: table
+  set: 57010a014c1281d7
+  delta:
+  - 73
+  - 148
+- face: table
+  set: 578f483dfbd1ef91
+  delta:
+  - 137
+  - 80
+- face: table
+  set: 583ca33a3149ba97
+  delta:
+  - -139
+  - 106
+- face: table
+  set: 58406318ccbc0878
+  delta:
+  - 49
+  - 101
+- face: table
+  set: 58a1a9eeb1839b4a
+  delta:
+  - 192
+  - 36
+- face: table
+  set: 58eb2196ed3be9a4
+  delta:
+  - -150
+  - -142
+- face: table
+  set: 595a8c0467766365
+  delta:
+  - -154
+  - 194
+- face: table
+  set: 59f137df4512cc83
+  delta:
+  - 94
+  - 148
+- face: table
+  set: 5ab19172dca2fae4
+  delta:
+  - -131
+  - 197
+- face: table
+  set: 5c634fce5f5f07ac
+  delta:
+  - 104
+  - 61
+- face: table
+  set: 5cc9b2bd071703d8
+  delta:
+  - -183
+  - -152
+- face: table
+  set: 5d497903c2ba4bc5
+  delta:
+  - 200
+  - 84
+- face: table
+  set: 5dc57c86ba015a0d
+  delta:
+  - -14
+  - -155
+- face: table
+  set: 5e7fd1455b8dbb52
+  delta:
+  - -172
+  - -76
+- face: table
+  set: 60381fa47a7401f6
+  delta:
+  - 38
+  - 167
+- face: table
+  set: 613dec8432693c75
+  delta:
+  - -82
+  - 185
+- face: table
+  set: 61751f56737e1ab1
+  delta:
+  - 169
+  - -140
+- face: table
+  set: 6189726815cc1637
+  delta:
+  - -199
+  - 158
+- face: table
+  set: 61c8158e36eb844f
+  delta:
+  - -171
+  - 144
+- face: table
+  set: 626371dd67470125
+  delta:
+  - 8
+  - 123
+- face: table
+  set: 6282858e640d839b
+  delta:
+  - -109
+  - -24
+- face: table
+  set: 631e02b751ed16c0
+  delta:
+  - 93
+  - -109
+- face: table
+  set: 6358edd097f5598b
+  delta:
+  - 63
+  - -150
+- face: table
+  set: 63db5bb2f269cbde
+  delta:
+  - -50
+  - -199
+- face: table
+  set: 63dd623f804527eb
+  delta:
+  - -137
+  - 179
+- face: table
+  set: 66b4b6352be8b0b1
+  delta:
+  - 166
+  - 102
 - face: table
   set: 66d5bc0edf843d09
   delta:
-  - -126
-  - -113
+  - 106
+  - 107
 - face: table
-  set: 6758be1732950170
+  set: 670691e79e741dda
   delta:
-  - -46
-  - -127
+  - 137
+  - -16
 - face: table
-  set: 68c293d9ec513f3b
+  set: 67079f191f92baf2
   delta:
-  - 91
-  - -152
+  - 119
+  - 70
 - face: table
-  set: 694edf8062f4df9a
+  set: 6754cd763ffe8bb4
   delta:
-  - 34
-  - -135
-- face: table
-  set: 695975d928045bb7
-  delta:
-  - 96
-  - 66
-- face: table
-  set: 6a4115cda46d86f7
-  delta:
-  - -30
-  - -199
-- face: table
-  set: 6ac27c1ab2811b87
-  delta:
-  - -92
-  - -105
-- face: table
-  set: 6b444cb23295e503
-  delta:
-  - 33
-  - 186
-- face: table
-  set: 6b63d0e2b5656c11
-  delta:
-  - -116
-  - -33
-- face: table
-  set: 6ba90104282dad98
-  delta:
-  - 134
-  - -1
-- face: table
-  set: 6c799faf43a820bc
-  delta:
-  - 150
-  - -43
-- face: table
-  set: 6d3442f8a968ed8e
-  delta:
-  - 87
-  - 51
-- face: table
-  set: 6fd202e767eceaf8
-  delta:
-  - -133
-  - -61
-- face: table
-  set: 706a840b810cc96d
-  delta:
-  - 155
-  - 195
-- face: table
-  set: 70ba1692ddc901b4
-  delta:
-  - -193
-  - -197
-- face: table
-  set: 70d23d36aa81f9ae
-  delta:
-  - -131
-  - 148
-- face: table
-  set: 70e637fe25ff3415
-  delta:
-  - -199
-  - 100
-- face: table
-  set: 715faec1c9d7b943
-  delta:
-  - 87
-  - -193
-- face: table
-  set: 723b9a97288b42ee
-  delta:
-  - 92
-  - 109
-- face: table
-  set: 725954785d21f8f9
-  delta:
-  - -157
-  - -135
-- face: table
-  set: 732a6994dce20af4
-  delta:
-  - -53
-  - -109
-- face: table
-  set: 74274b678a45a5ec
-  delta:
-  - -173
-  - -97
-- face: table
-  set: 752d629bc9808df9
-  delta:
-  - -6
-  - -156
-- face: table
-  set: 75a4aa99a1ba4269
-  delta:
-  - -67
-  - -193
-- face: table
-  set: 764965fdcddaf9ec
-  delta:
-  - 152
-  - 158
-- face: table
-  set: 771a503b993f5bc3
-  delta:
-  - 158
-  - 28
-- face: table
-  set: 780d0b4992f4817c
-  delta:
-  - 12
-  - 185
-- face: table
-  set: 7867d5728f277112
-  delta:
-  - 126
-  - -65
-- face: table
-  set: 79090c1f6874093e
-  delta:
-  - -94
-  - 69
-- face: table
-  set: 794ca8ce0a855672
-  delta:
-  - -155
-  - -33
-- face: table
-  set: 7975f237e7dbe0af
-  delta:
-  - -199
-  - -44
-- face: table
-  set: 7a663b2834c827e8
-  delta:
-  - 20
-  - -127
-- face: table
-  set: 7abbbb0515bdf4d4
-  delta:
-  - 88
-  - 195
-- face: table
-  set: 7adc82b99b7d3f41
-  delta:
-  - -142
-  - -140
-- face: table
-  set: 7bd9c1a4d138694d
-  delta:
-  - -187
+  - 111
   - 200
 - face: table
-  set: 7c17a7c3e5e9426b
+  set: 68684dcf8ac12d5f
   delta:
-  - -85
-  - -190
+  - 159
+  - 60
 - face: table
-  set: 7e76a1d2d55ff8c3
+  set: 6880d7782eaa75d5
   delta:
-  - -95
-  - -130
+  - -100
+  - 19
 - face: table
-  set: 7f351c10cfaf59a6
+  set: 68956b9eb38b196c
   delta:
-  - -193
-  - -79
+  - -123
+  - 94
 - face: table
-  set: 7f4a1cd292b3411e
+  set: 690e9052d91727e5
   delta:
-  - -163
-  - 29
-- face: table
-  set: 81368ed9428b8a48
-  delta:
-  - -1
-  - 197
-- face: table
-  set: 815f5738ff31963b
-  delta:
-  - -3
-  - 115
-- face: table
-  set: 81d84b39b33e5da4
-  delta:
-  - 58
-  - 137
-- face: table
-  set: 837173d25a9ad5e5
-  delta:
-  - 102
-  - -41
-- face: table
-  set: 83761a9c19a04cac
-  delta:
-  - -99
-  - -31
-- face: table
-  set: 83d475d3f98c5533
-  delta:
-  - 150
-  - 65
-- face: table
-  set: 841c04723eb420f9
-  delta:
-  - -161
-  - -196
-- face: table
-  set: 8488aeb4014d24c5
-  delta:
-  - -168
-  - -21
-- face: table
-  set: 84ddb9ff8be490b6
-  delta:
-  - -158
-  - 14
-- face: table
-  set: 85bce2f7f95ac8fa
-  delta:
-  - -157
+  - 141
   - 63
 - face: table
-  set: 85ffd76f492cc4b7
+  set: 69ad7fa8a0be6645
+  delta:
+  - -73
+  - -69
+- face: table
+  set: 6a339d8dc1cf682c
+  delta:
+  - 26
+  - -177
+- face: table
+  set: 6af0aa03042091d5
+  delta:
+  - 130
+  - -93
+- face: table
+  set: 6bc1c3453f5090b5
+  delta:
+  - -7
+  - -117
+- face: table
+  set: 6c59d603a08a0282
+  delta:
+  - -169
+  - -199
+- face: table
+  set: 6c5cc89b5d7b9a69
+  delta:
+  - 74
+  - 118
+- face: table
+  set: 6c69a362d9bdf3ee
+  delta:
+  - 153
+  - -101
+- face: table
+  set: 6c9ae19c7757a330
+  delta:
+  - 11
+  - 192
+- face: table
+  set: 6d77c9cc42a62881
+  delta:
+  - 172
+  - -97
+- face: table
+  set: 6e4741a8d0eb240b
+  delta:
+  - 70
+  - -91
+- face: table
+  set: 6e6eb90f747560f7
+  delta:
+  - 151
+  - 149
+- face: table
+  set: 6f0dae5e963c999a
+  delta:
+  - 22
+  - 112
+- face: table
+  set: 6fcd196cc474f41c
+  delta:
+  - 18
+  - -149
+- face: table
+  set: 6fe14847309924f2
+  delta:
+  - 130
+  - -140
+- face: table
+  set: 72a1abbb28e7d197
+  delta:
+  - 76
+  - 148
+- face: table
+  set: 72c6781d0dc94de4
+  delta:
+  - -184
+  - 14
+- face: table
+  set: 72e2b55993c87f37
+  delta:
+  - -54
+  - 131
+- face: table
+  set: 735e13268ba448af
+  delta:
+  - 190
+  - -130
+- face: table
+  set: 743a2ca60eb2cebe
+  delta:
+  - 115
+  - 149
+- face: table
+  set: 747f7b673fd93615
+  delta:
+  - 107
+  - -97
+- face: table
+  set: 7524440bbd76346e
+  delta:
+  - -179
+  - 90
+- face: table
+  set: 77249c89e8862eb7
+  delta:
+  - -41
+  - 147
+- face: table
+  set: 781936357d70ba95
+  delta:
+  - 67
+  - 200
+- face: table
+  set: 7a46beb9969e07dc
+  delta:
+  - 157
+  - -118
+- face: table
+  set: 7a9b787c0fbdbaeb
+  delta:
+  - -123
+  - -29
+- face: table
+  set: 7b5372241ea3f68d
+  delta:
+  - 155
+  - -145
+- face: table
+  set: 7b92f810caf01f66
+  delta:
+  - -132
+  - 132
+- face: table
+  set: 7ba1ad365aa35735
   delta:
   - 106
   - -121
 - face: table
-  set: 8660a34d1cb03379
+  set: 7c294790edebe737
   delta:
-  - 181
-  - -44
-- face: table
-  set: 86eff2e4cc235921
-  delta:
-  - 101
-  - 5
-- face: table
-  set: 871feac4fa2a512d
-  delta:
-  - 99
-  - -20
-- face: table
-  set: 88962a3f697304f8
-  delta:
-  - -49
-  - 167
-- face: table
-  set: 88d9353aee6a5d7a
-  delta:
-  - -185
-  - 182
-- face: table
-  set: 89016a55843f1d96
-  delta:
-  - -171
-  - -123
-- face: table
-  set: 89c29c2089549169
-  delta:
-  - -147
-  - 183
-- face: table
-  set: 8bf40ec412f6a82b
-  delta:
-  - 194
-  - 80
-- face: table
-  set: 8c3e2f9060418294
-  delta:
-  - 141
-  - 139
-- face: table
-  set: 8c8fc9d31a72e334
-  delta:
-  - -116
-  - -184
-- face: table
-  set: 8ca9bf83d0e4c7c1
-  delta:
-  - 71
-  - -161
-- face: table
-  set: 8db3e4258010e58e
-  delta:
-  - -23
-  - 111
-- face: table
-  set: 8deedb736f40e6e7
-  delta:
-  - 184
-  - -125
-- face: table
-  set: 8f107fbcf1ddc652
-  delta:
-  - 53
-  - 90
-- face: table
-  set: 90e9aca72e08ba24
-  delta:
-  - -64
-  - -124
-- face: table
-  set: 913a0009f7692cb9
-  delta:
-  - -106
-  - -48
-- face: table
-  set: 91b2d3c6400ca61b
-  delta:
-  - -96
-  - -63
-- face: table
-  set: 92c63d3501cbe8f6
-  delta:
-  - 38
-  - -189
-- face: table
-  set: 93bafb72387211ef
-  delta:
-  - 126
-  - 143
-- face: table
-  set: 93cf9ac123a46819
-  delta:
-  - -177
-  - 145
-- face: table
-  set: 959ce9235ab67f64
-  delta:
-  - 115
-  - -6
-- face: table
-  set: 95fe1825eedee7b7
-  delta:
-  - 130
-  - -88
-- face: table
-  set: 96a8c3493b511595
-  delta:
-  - -199
-  - -144
-- face: table
-  set: 9822ed68d3616908
-  delta:
-  - -148
-  - -15
-- face: table
-  set: 98db9e502e140e92
-  delta:
-  - 121
-  - -181
-- face: table
-  set: 9a81fb49ab64398e
-  delta:
-  - 64
-  - 134
-- face: table
-  set: 9ac748738bf41e29
-  delta:
-  - 186
-  - 37
-- face: table
-  set: 9b3829a248a2ec3b
-  delta:
-  - -128
-  - 187
-- face: table
-  set: 9b92e35fbf469b1c
-  delta:
-  - 69
-  - -195
-- face: table
-  set: 9c69e0b563160c7a
-  delta:
-  - 144
-  - 138
-- face: table
-  set: 9cc21f5b5eacad94
-  delta:
-  - 188
-  - 123
-- face: table
-  set: 9cd42f78e55fbc19
-  delta:
-  - 108
-  - 192
-- face: table
-  set: 9e3206b0b523f73d
-  delta:
-  - -194
-  - -110
-- face: table
-  set: 9ee88e321940f664
-  delta:
-  - -105
-  - 200
-- face: table
-  set: 9f3d3e950f087927
-  delta:
-  - -152
-  - 168
-- face: table
-  set: 9f9ea35aa6ade888
-  delta:
-  - -183
-  - 112
-- face: table
-  set: 9f9fdeca881eb565
-  delta:
-  - 135
-  - -137
-- face: table
-  set: 9fb3c20dd480e5b4
-  delta:
-  - 104
-  - 113
-- face: table
-  set: 9fda0306074addce
-  delta:
-  - -33
-  - 105
-- face: table
-  set: a0296b7e06e04d82
-  delta:
-  - 153
-  - 118
-- face: table
-  set: a0a1c77dc9c7f7a3
-  delta:
-  - -98
-  - -177
-- face: table
-  set: a0a9242ecf46760e
-  delta:
-  - 165
-  - -186
-- face: table
-  set: a295a84f5438dcc9
-  delta:
-  - -87
-  - 200
-- face: table
-  set: a2c7f63b76655742
-  delta:
-  - 185
-  - 54
-- face: table
-  set: a2f61423cdef968c
-  delta:
-  - 5
-  - -136
-- face: table
-  set: a34e3a6ef67616e8
-  delta:
-  - 141
-  - -102
-- face: table
-  set: a4dadd210dd36a64
-  delta:
-  - 13
-  - 100
-- face: table
-  set: a4de1f4a604269c2
-  delta:
-  - -183
-  - -166
-- face: table
-  set: a58f20c171ef0a02
-  delta:
-  - -116
-  - 174
-- face: table
-  set: a60852542d023b15
-  delta:
-  - 178
-  - 169
-- face: table
-  set: a628c3820b30b111
-  delta:
-  - -190
-  - 133
-- face: table
-  set: a6735afc08e15842
-  delta:
-  - -188
-  - 86
-- face: table
-  set: a6817d8542f5e10e
-  delta:
-  - 131
-  - 179
-- face: table
-  set: a6c921873d133c48
-  delta:
-  - 124
-  - -152
-- face: table
-  set: a71a8b9f8e9ab148
-  delta:
-  - -114
-  - -81
-- face: table
-  set: a822d8d486639b8f
-  delta:
-  - 86
-  - -134
-- face: table
-  set: a949ff07ef8ade30
-  delta:
-  - 97
-  - -36
-- face: table
-  set: aa2175472035e9f7
-  delta:
-  - -61
-  - 126
-- face: table
-  set: aa4b267dd8f2d499
-  delta:
-  - 185
-  - -21
-- face: table
-  set: aad0f697f4a24c7d
-  delta:
-  - -163
-  - -145
-- face: table
-  set: ab35d9e2b483479e
-  delta:
-  - 143
-  - -171
-- face: table
-  set: abcb1eeb2d7cebf9
-  delta:
-  - -61
-  - 200
-- face: table
-  set: ac73547134fa55d5
-  delta:
-  - -167
-  - -174
-- face: table
-  set: ac746ef56acdf3fe
-  delta:
-  - -131
-  - 28
-- face: table
-  set: adb488e47e25aae5
-  delta:
-  - 112
-  - 76
-- face: table
-  set: add28ab02b5f2e1b
-  delta:
-  - -129
-  - 174
-- face: table
-  set: aee059f9897fba07
-  delta:
-  - -162
-  - -109
-- face: table
-  set: af416221734b8bfc
-  delta:
-  - 157
-  - -142
-- face: table
-  set: afd3c6747781e098
-  delta:
-  - -140
-  - 142
-- face: table
-  set: afd4bfde2e3e7e42
-  delta:
-  - 189
-  - -68
-- face: table
-  set: aff454d9d41118b8
-  delta:
-  - 114
-  - 157
-- face: table
-  set: b0c3fdb713613471
-  delta:
-  - -49
-  - 147
-- face: table
-  set: b10d38d3071dcf0d
-  delta:
-  - 13
-  - -166
-- face: table
-  set: b3ba6f92d2154a21
-  delta:
-  - 83
-  - 152
-- face: table
-  set: b474a0373d4ddec4
-  delta:
-  - 171
-  - 121
-- face: table
-  set: b5eb6767320d7fff
-  delta:
-  - -158
-  - 111
-- face: table
-  set: b65303a9b4911bdc
-  delta:
-  - 125
-  - -177
-- face: table
-  set: b8b57f75aee90b36
-  delta:
-  - 5
-  - 136
-- face: table
-  set: b95074f84a1ea0dd
-  delta:
-  - -65
-  - -171
-- face: table
-  set: bab40bfa524172ff
-  delta:
-  - -19
-  - 148
-- face: table
-  set: bb3890de7c01006b
-  delta:
-  - 117
-  - -170
-- face: table
-  set: bc2480e9c9a2e225
-  delta:
-  - 192
-  - 98
-- face: table
-  set: bc5405d6a646608b
-  delta:
-  - 100
-  - 145
-- face: table
-  set: bcf85d82bf442d80
-  delta:
-  - 194
-  - -76
-- face: table
-  set: bd29b8d8c78ca927
-  delta:
-  - 75
-  - -120
-- face: table
-  set: bd64b08551da43b3
-  delta:
-  - 51
-  - 153
-- face: table
-  set: bda8b6ced601343b
-  delta:
-  - 169
-  - -59
-- face: table
-  set: be31364146971d57
-  delta:
-  - 75
-  - 189
-- face: table
-  set: be32a51f13622861
-  delta:
-  - -157
-  - 93
-- face: table
-  set: bfb1df0ccb01f630
-  delta:
-  - -199
-  - -180
-- face: table
-  set: bfd9322be975a1c4
-  delta:
-  - -45
-  - -91
-- face: table
-  set: bfe427f1e28fae42
-  delta:
-  - -67
-  - -199
-- face: table
-  set: c136df1ff7ea3ebc
-  delta:
-  - -109
-  - -106
-- face: table
-  set: c226ba846f574b98
-  delta:
-  - -140
-  - 117
-- face: table
-  set: c22c7dfdedc8e9bd
-  delta:
-  - 146
-  - -83
-- face: table
-  set: c2421813c4cc71ba
-  delta:
-  - -183
-  - -53
-- face: table
-  set: c2ba5df75c2902a5
-  delta:
-  - -126
-  - 9
-- face: table
-  set: c2e13f96fb44fc0a
-  delta:
-  - -105
-  - 142
-- face: table
-  set: c331bba42ef8a9ac
-  delta:
-  - 103
-  - -182
-- face: table
-  set: c399fdb515e31758
-  delta:
-  - 197
-  - 200
-- face: table
-  set: c5149684663937e6
-  delta:
-  - -114
-  - -7
-- face: table
-  set: c5e4ae8c66ffcf97
-  delta:
-  - 64
-  - -144
-- face: table
-  set: c69bb186eaa9a499
-  delta:
-  - -199
-  - -6
-- face: table
-  set: c6d0ec5da63d40db
-  delta:
-  - 144
-  - 7
-- face: table
-  set: c7cb2461afafd28a
-  delta:
-  - -66
-  - -76
-- face: table
-  set: c8e390c5d929d30c
-  delta:
-  - -107
-  - -199
-- face: table
-  set: ca2b152367970e35
-  delta:
-  - -199
-  - -92
-- face: table
-  set: ca94f0ec55d2384d
-  delta:
-  - 162
-  - 129
-- face: table
-  set: cad32136eb9b7a00
-  delta:
-  - 166
-  - -34
-- face: table
-  set: cb595e0c5bf99ba5
-  delta:
-  - -124
-  - -45
-- face: table
-  set: cbfea1701e9533f0
-  delta:
-  - -31
-  - 125
-- face: table
-  set: cc0243963b9553c7
-  delta:
-  - 80
   - -135
+  - 17
 - face: table
-  set: cc3fe69713661efd
-  delta:
-  - -142
-  - -199
-- face: table
-  set: cc4deb0ced574044
-  delta:
-  - -33
-  - -199
-- face: table
-  set: ccff094badc2813d
-  delta:
-  - 181
-  - -45
-- face: table
-  set: cd57a65ae8d79f2f
-  delta:
-  - 131
-  - -72
-- face: table
-  set: cd8c647627d27b75
-  delta:
-  - -199
-  - -46
-- face: table
-  set: cda2cdf06c2ea318
-  delta:
-  - 99
-  - -196
-- face: table
-  set: cf05507df863b801
-  delta:
-  - 26
-  - -144
-- face: table
-  set: cf61bce46b7fe0a8
-  delta:
-  - -97
-  - 23
-- face: table
-  set: d0c7d305eef90f4d
-  delta:
-  - -174
-  - 13
-- face: table
-  set: d14e4b0f7f5d420d
-  delta:
-  - -166
-  - -59
-- face: table
-  set: d29f3d9d2fadf408
-  delta:
-  - -164
-  - -174
-- face: table
-  set: d2bc82bb21a670d3
-  delta:
-  - -192
-  - 13
-- face: table
-  set: d2d20e27a8a870fc
-  delta:
-  - 125
-  - 110
-- face: table
-  set: d2feb8e718f5901d
-  delta:
-  - -41
-  - 190
-- face: table
-  set: d4e8295f90ecdfb9
-  delta:
-  - -141
-  - -146
-- face: table
-  set: d5c3d40f3a54be5a
+  set: 7c7f56cd9ee7465d
   delta:
   - 144
-  - 192
-- face: table
-  set: d5e6ecd1715e6db5
-  delta:
-  - 165
-  - 146
-- face: table
-  set: d61f621d5d288675
-  delta:
-  - 62
-  - 192
-- face: table
-  set: d7187fa31fe34bce
-  delta:
-  - -73
-  - 93
-- face: table
-  set: d7b08d78b7860d7d
-  delta:
-  - -129
-  - 74
-- face: table
-  set: d83b9ef8fbda6c85
-  delta:
-  - -149
-  - -121
-- face: table
-  set: d96fcfdd82aef275
-  delta:
-  - 51
-  - 178
-- face: table
-  set: da061084ad5f6ebf
-  delta:
-  - -42
-  - 103
-- face: table
-  set: dace2e2c26c73cbc
-  delta:
-  - -31
-  - 162
-- face: table
-  set: db66f6b13219661a
-  delta:
-  - -1
-  - 153
-- face: table
-  set: dc3e1378bb0d2dd4
-  delta:
-  - -4
-  - -102
-- face: table
-  set: dd787406e1b490c9
-  delta:
-  - 101
-  - -168
-- face: table
-  set: dfa2677d7117a630
-  delta:
-  - 195
-  - -107
-- face: table
-  set: dfc59f71bd71ee50
-  delta:
-  - 171
-  - 26
-- face: table
-  set: dff2abe91c9ee6b9
-  delta:
-  - 166
-  - 77
-- face: table
-  set: e0af01b0ac3b1b7c
-  delta:
-  - -139
-  - -24
-- face: table
-  set: e0e6675c5415f89c
-  delta:
-  - -151
-  - 127
-- face: table
-  set: e0fcecc7e5992390
-  delta:
-  - -75
-  - -199
-- face: table
-  set: e133d8fa44ce1ae2
-  delta:
-  - 128
-  - 126
-- face: table
-  set: e1e1aa2d21a2d408
-  delta:
-  - -80
-  - 162
-- face: table
-  set: e237fa1a167082b6
-  delta:
-  - -104
-  - 84
-- face: table
-  set: e24b7d60f8763d02
-  delta:
-  - -186
-  - -18
-- face: table
-  set: e2c696faa5401c81
-  delta:
-  - 91
-  - 125
-- face: table
-  set: e3290c4a5ec987f3
-  delta:
-  - 189
-  - 155
-- face: table
-  set: e526a17465832fe5
-  delta:
-  - 149
-  - -41
-- face: table
-  set: e5ab5f23c91fbe4a
-  delta:
-  - -159
-  - 186
-- face: table
-  set: e78b0775161b57c9
-  delta:
-  - -106
-  - 157
-- face: table
-  set: e8573ba8b9ead57f
-  delta:
-  - -102
-  - -195
-- face: table
-  set: e8d5337586144317
-  delta:
-  - 83
-  - -68
-- face: table
-  set: eaf3186bdde4325b
-  delta:
-  - -13
-  - 183
-- face: table
-  set: ebac0c4080c26a6a
-  delta:
-  - 163
-  - -168
-- face: table
-  set: ebec647d5c58536d
-  delta:
-  - 153
-  - 103
-- face: table
-  set: ec25a801fefa5a7e
-  delta:
-  - 145
-  - -7
-- face: table
-  set: ec59dfd827a636a9
-  delta:
-  - 185
-  - 186
-- face: table
-  set: ed2d7ec3499f7674
-  delta:
-  - -127
   - 31
 - face: table
-  set: ee9ef5211840e346
+  set: 7cb5a3b5e7cf344f
   delta:
-  - -159
-  - -68
+  - 166
+  - -42
 - face: table
-  set: ef6b1f26b4091aaf
+  set: 7dd8dd1c408ac2aa
+  delta:
+  - 123
+  - -51
+- face: table
+  set: 7e15abbb62eda1f4
+  delta:
+  - 165
+  - -160
+- face: table
+  set: 7e87fb990a513c7a
+  delta:
+  - -179
+  - -14
+- face: table
+  set: 7e98beb07671c084
+  delta:
+  - 9
+  - -108
+- face: table
+  set: 7f77b60f4c3b3ce6
+  delta:
+  - -108
+  - 183
+- face: table
+  set: 8016a2c7a7c9bfff
+  delta:
+  - -70
+  - 84
+- face: table
+  set: 80896c22f43e91cc
+  delta:
+  - 166
+  - -60
+- face: table
+  set: 80d6fa1f7383bc3c
+  delta:
+  - -91
+  - -149
+- face: table
+  set: 812a4dc2711890d4
+  delta:
+  - -123
+  - -12
+- face: table
+  set: 8173d5e473a9ebfd
+  delta:
+  - 141
+  - 1
+- face: table
+  set: 82510c01cf688e25
+  delta:
+  - -2
+  - 101
+- face: table
+  set: 82d734357d74d468
+  delta:
+  - 123
+  - -81
+- face: table
+  set: 8382d7adb8941a28
+  delta:
+  - 188
+  - 75
+- face: table
+  set: 83abc6771f985329
+  delta:
+  - -31
+  - -146
+- face: table
+  set: 8443a4de3ef4b776
+  delta:
+  - -186
+  - 170
+- face: table
+  set: 8644c795621084cd
+  delta:
+  - -125
+  - -34
+- face: table
+  set: 88165eff45050684
+  delta:
+  - 155
+  - 197
+- face: table
+  set: 8839b2fd717c2a0b
+  delta:
+  - 189
+  - 159
+- face: table
+  set: 89105f25351afc32
+  delta:
+  - 70
+  - 74
+- face: table
+  set: 89e648cf684a0ca3
+  delta:
+  - 152
+  - -67
+- face: table
+  set: 8a1f6e929cffbf1e
+  delta:
+  - 183
+  - -13
+- face: table
+  set: 8a86cca7bb991eac
+  delta:
+  - 184
+  - -71
+- face: table
+  set: 8a98cbbf9cd9bb25
+  delta:
+  - -199
+  - 104
+- face: table
+  set: 8b44b2d9cbc914bc
+  delta:
+  - 2
+  - 125
+- face: table
+  set: 8b580b1c284819f4
+  delta:
+  - 119
+  - 57
+- face: table
+  set: 8b68e9792574cf8d
+  delta:
+  - 98
+  - -38
+- face: table
+  set: 8bc5f07588c189b1
+  delta:
+  - -45
+  - -95
+- face: table
+  set: 8c09141e9b26df97
+  delta:
+  - 95
+  - -139
+- face: table
+  set: 8c175c05b10eb606
+  delta:
+  - 169
+  - -192
+- face: table
+  set: 8c3353eeb0e49e66
+  delta:
+  - 147
+  - 100
+- face: table
+  set: 8c4c9ccc43647a22
+  delta:
+  - -89
+  - 91
+- face: table
+  set: 8cc880d2c40d16dd
+  delta:
+  - -73
+  - -183
+- face: table
+  set: 8d0143ad15560179
   delta:
   - -111
-  - -165
+  - 4
 - face: table
-  set: eface0595fdcd2ef
+  set: 8d06016a6c49490b
   delta:
-  - -64
-  - 77
+  - 10
+  - -133
 - face: table
-  set: f0d0a4c59eaef31b
+  set: 8d6f8952193574e7
   delta:
-  - -185
-  - 59
+  - 44
+  - 185
 - face: table
-  set: f14f98b1d2abaa53
+  set: 8db73629759053a8
   delta:
-  - -13
-  - 130
+  - -7
+  - 169
 - face: table
-  set: f2128d8bb76ec804
+  set: 8e4c1da84533df45
   delta:
-  - 16
-  - -184
+  - 26
+  - 183
 - face: table
-  set: f2451a53327899cd
+  set: 8eea50ed4282f0b0
   delta:
-  - 182
-  - 72
-- face: table
-  set: f3553973def048c5
-  delta:
-  - 62
-  - -93
-- face: table
-  set: f45ea75c1f8a8f77
-  delta:
-  - 140
-  - -142
-- face: table
-  set: f51480259b161c1e
-  delta:
-  - -183
-  - -135
-- face: table
-  set: f5153ffd313635d9
-  delta:
-  - -54
-  - 130
-- face: table
-  set: f5eaa23b669a7474
-  delta:
-  - -26
-  - -101
-- face: table
-  set: f616404667dd8b83
-  delta:
-  - 30
-  - -172
-- face: table
-  set: f631da3de68a1d9c
-  delta:
-  - -35
-  - -106
-- face: table
-  set: f73bc1050e561435
-  delta:
-  - -14
-  - 166
-- face: table
-  set: f7d8dd36083dbcda
-  delta:
-  - 160
-  - -5
-- face: table
-  set: f88728c8147d506c
-  delta:
-  - 139
-  - 155
-- face: table
-  set: f8ae7aaab94e1c43
-  delta:
-  - 132
-  - 67
-- face: table
-  set: f913413ce0e39643
-  delta:
-  - -37
+  - 198
   - 144
 - face: table
-  set: fa15a8ab2d7367c6
+  set: 8f588b9b5473ad0e
   delta:
-  - -87
-  - 51
+  - -147
+  - -158
 - face: table
-  set: fa20471d41b6b82f
+  set: 8f6bd6b0c37de954
   delta:
-  - -94
-  - -160
+  - -157
+  - -104
 - face: table
-  set: fa3654c9e255b4c0
+  set: 8fc02faf03ffe169
   delta:
-  - 36
-  - -161
+  - -27
+  - -166
 - face: table
-  set: fa4166d7b635c912
+  set: 91f9272ae5300245
   delta:
-  - 131
-  - -120
+  - -199
+  - 29
 - face: table
-  set: fac3841c9db4feff
+  set: 92b1329f546fea28
   delta:
+  - 65
+  - 183
+- face: table
+  set: 93594880f8a26ef6
+  delta:
+  - -164
   - 133
-  - -194
 - face: table
-  set: fb899ce10e2b3868
+  set: 93800d729ff914cd
   delta:
-  - 112
-  - 97
-- face: table
-  set: fbdad6ffe7e2f490
-  delta:
-  - -74
-  - 115
-- face: table
-  set: fc60e17ecf65e5c6
-  delta:
-  - 108
-  - -69
-- face: table
-  set: fcb1a2dec2947387
-  delta:
-  - 59
   - -127
+  - -107
 - face: table
-  set: fd462febc70e7cae
+  set: 945dd1da7e101d91
   delta:
-  - 155
-  - 45
+  - 156
+  - -186
 - face: table
-  set: fdb64cc9b7fbcf34
+  set: 94ad4117844471d9
   delta:
-  - -159
-  - 143
+  - -103
+  - 20
 - face: table
-  set: fddff078f0ef92f2
+  set: 959dbbc1b5b831f2
   delta:
-  - -160
-  - 46
+  - 100
+  - 78
 - face: table
-  set: fe6ce8ece302a3c5
+  set: 968f222595a55a65
+  delta:
+  - 121
+  - -5
+- face: table
+  set: 97199533ba975a61
+  delta:
+  - -128
+  - 164
+- face: table
+  set: 97468972f6e3cd00
+  delta:
+  - -183
+  - -187
+- face: table
+  set: 97491fef1e1a054f
+  delta:
+  - -45
+  - -146
+- face: table
+  set: 9832fcd90effbe59
+  delta:
+  - 147
+  - -158
+- face: table
+  set: 9859785d158b501e
+  delta:
+  - 196
+  - -57
+- face: table
+  set: 987ba9baf627d25b
+  delta:
+  - -128
+  - 154
+- face: table
+  set: 989dee88bb9d547c
+  delta:
+  - 170
+  - 39
+- face: table
+  set: 9a9c1629912a1fc5
   delta:
   - 200
-  - 62
+  - 143
 - face: table
-  set: fecd0c87c15c8b89
+  set: 9bf670a7aecda4f3
   delta:
-  - -155
-  - -50
+  - 146
+  - -37
 - face: table
-  set: ff8bba0474734174
+  set: 9c802ad4af1b1380
   delta:
-  - -146
-  - -88
+  - -53
+  - 180
 - face: table
-  set: ffb1124ffcabee23
+  set: 9d01b2f83bd7980d
   delta:
-  - -90
+  - -163
+  - 96
+- face: table
+  set: 9d29b974da2e2e15
+  delta:
+  - -103
+  - -137
+- face: table
+  set: 9d43f8ec17181e8b
+  delta:
+  - -9
+  - 135
+- face: table
+  set: 9da4fa19d40b4ff7
+  delta:
+  - -79
+  - -199
+- face: table
+  set: 9e0a76da346378b5
+  delta:
+  - -177
+  - 28
+- face: table
+  set: 9eb6c801ae0ea2fb
+  delta:
+  - 197
+  - -199
+- face: table
+  set: 9f3e9e77f33b2c72
+  delta:
+  - 80
+  - -196
+- face: table
+  set: 9feb69cc3f636ece
+  delta:
+  - -160
+  - -64
+- face: table
+  set: a02d9abbbf27527c
+  delta:
+  - -144
+  - 145
+- face: table
+  set: a036cb1826f4bd64
+  delta:
+  - -164
+  - -189
+- face: table
+  set: a08d94183d1533f6
+  delta:
+  - 134
+  - -199
+- face: table
+  set: a1dacf8f745d691c
+  delta:
+  - -121
+  - -62
+- face: table
+  set: a1edac31f6d653ed
+  delta:
+  - -199
+  - -194
+- face: table
+  set: a2b4bbb004b09934
+  delta:
+  - 98
+  - -121
+- face: table
+  set: a2e13b40c8e1d532
+  delta:
+  - -191
+  - 77
+- face: table
+  set: a34de06688fbf492
+  delta:
+  - -120
+  - -149
+- face: table
+  set: a46a8263e5e83338
+  delta:
+  - 120
+  - 135
+- face: table
+  set: a509d5fc553ea3a7
+  delta:
+  - -147
+  - 2
+- face: table
+  set: a51e935eeebaebd2
+  delta:
+  - 81
+  - -128
+- face: table
+  set: a5a7de042dac4331
+  delta:
+  - 23
+  - -97
+- face: table
+  set: a69c66ef66501f0a
+  delta:
+  - 119
+  - 120
+- face: table
+  set: a6b1143da2ca6c15
+  delta:
+  - -61
+  - -198
+- face: table
+  set: a8ad13cc94f1f931
+  delta:
+  - 165
+  - 145
+- face: table
+  set: a8ea9d74772f7029
+  delta:
+  - -170
+  - -94
+- face: table
+  set: aae0423220b6804c
+  delta:
+  - 162
+  - 114
+- face: table
+  set: ac289061da7920b8
+  delta:
+  - -33
+  - 131
+- face: table
+  set: ad78b585730ee577
+  delta:
+  - 183
+  - -153
+- face: table
+  set: ada003a6e27041e5
+  delta:
+  - -40
+  - -113
+- face: table
+  set: ae6ce5f285f8a8e5
+  delta:
+  - -194
+  - 59
+- face: table
+  set: aed6f025d5e6a398
+  delta:
+  - -105
+  - -18
+- face: table
+  set: afbf3d02602d846b
+  delta:
+  - 77
+  - -66
+- face: table
+  set: afc854164dffbf1d
+  delta:
+  - 98
+  - 24
+- face: table
+  set: b1bc8d7dd08a17b4
+  delta:
+  - 138
+  - -16
+- face: table
+  set: b260c2675c0fd28b
+  delta:
+  - 188
+  - 111
+- face: table
+  set: b3a9d4fb477fb91f
+  delta:
+  - -174
+  - -63
+- face: table
+  set: b5aa12b2079bffd5
+  delta:
+  - 135
+  - 79
+- face: table
+  set: b652f8e55961e33a
+  delta:
+  - 184
+  - 93
+- face: table
+  set: b6cb555aefb43d4b
+  delta:
+  - -83
+  - 115
+- face: table
+  set: b7b670a538ca5eac
+  delta:
+  - 190
+  - -100
+- face: table
+  set: b7e2993ffc4bea5b
+  delta:
+  - 90
+  - 162
+- face: table
+  set: b8137aa6427fc972
+  delta:
+  - 96
+  - -94
+- face: table
+  set: b8164e1afe4c1252
+  delta:
+  - 196
+  - 19
+- face: table
+  set: b81fc2391ac3fc3e
+  delta:
+  - -28
+  - -98
+- face: table
+  set: b98050867ab29af4
+  delta:
+  - 175
+  - -26
+- face: table
+  set: ba574bbf1d18e94f
+  delta:
+  - -186
+  - 43
+- face: table
+  set: bad1e22ba0b540d0
+  delta:
+  - 153
+  - 130
+- face: table
+  set: badfa6439e6b573e
+  delta:
+  - -65
+  - -139
+- face: table
+  set: bafea53d2b3b24b5
+  delta:
+  - -106
+  - -38
+- face: table
+  set: bbd7e6cf246da380
+  delta:
+  - -95
+  - 61
+- face: table
+  set: bc9d68c4c3d55da4
+  delta:
+  - -148
+  - 59
+- face: table
+  set: bcdc609e1dafce14
+  delta:
+  - 173
+  - 78
+- face: table
+  set: bd394a0fe2eb7766
+  delta:
+  - 145
+  - -132
+- face: table
+  set: befa1db35e9c80c5
+  delta:
+  - -158
+  - 157
+- face: table
+  set: bfba61213640e660
+  delta:
+  - 52
+  - -136
+- face: table
+  set: c02257c59a2df292
+  delta:
+  - -116
+  - -162
+- face: table
+  set: c08c95398de885e7
+  delta:
+  - -154
+  - -46
+- face: table
+  set: c0f12037bdf4b592
+  delta:
+  - -54
+  - 198
+- face: table
+  set: c17257780404b27f
+  delta:
+  - 91
+  - 185
+- face: table
+  set: c18222a8164058b5
+  delta:
+  - 84
+  - 132
+- face: table
+  set: c207ff7c258ec58e
+  delta:
+  - -83
+  - -89
+- face: table
+  set: c2a32d2a192ddef5
+  delta:
+  - 16
+  - 143
+- face: table
+  set: c31d7216002486b5
+  delta:
+  - -147
+  - 41
+- face: table
+  set: c374caf936e59602
+  delta:
+  - -198
+  - -128
+- face: table
+  set: c39c92943a4fc943
+  delta:
+  - 74
+  - -153
+- face: table
+  set: c39d22730a02d835
+  delta:
+  - -142
+  - -15
+- face: table
+  set: c4097e65112a0404
+  delta:
+  - 134
+  - 173
+- face: table
+  set: c556aeb17a2de2af
+  delta:
+  - 112
+  - 2
+- face: table
+  set: c5cd2e2b7d930e65
+  delta:
+  - -66
   - 166
 - face: table
-  set: ffd15c406d2757dd
+  set: c668b4d717d095b3
   delta:
-  - 78
-  - -102
+  - 199
+  - -161
 - face: table
-  set: ffd955cef1bc3e1f
+  set: c6fc71fc21eb6941
   delta:
-  - 110
-  - 175
+  - -37
+  - 172
+- face: table
+  set: c7df03c80a1b04e7
+  delta:
+  - 199
+  - 200
+- face: table
+  set: c82e75c1b482231c
+  delta:
+  - -164
+  - 10
+- face: table
+  set: c886c35d9bd35869
+  delta:
+  - 59
+  - 159
+- face: table
+  set: c8b49fed3381cef5
+  delta:
+  - -29
+  - -199
+- face: table
+  set: c93b3f90f22250a5
+  delta:
+  - 156
+  - -117
+- face: table
+  set: c9ddccfd6ce0d066
+  delta:
+  - 162
+  - 176
+- face: table
+  set: ca0a269aaa8e9fde
+  delta:
+  - 120
+  - -110
+- face: table
+  set: caaf27a281ae4fc0
+  delta:
+  - 194
+  - 161
+- face: table
+  set: cb474aeaa44a44cb
+  delta:
+  - 54
+  - -199
+- face: table
+  set: cce1865fa7328e43
+  delta:
+  - -7
+  - 101
+- face: table
+  set: ce93cfa66fe53bf5
+  delta:
+  - 25
+  - -115
+- face: table
+  set: ceadf59cdfda761d
+  delta:
+  - -156
+  - -123
+- face: table
+  set: ced78006cb0a938e
+  delta:
+  - -108
+  - -13
+- face: table
+  set: cef1c4018fda441d
+  delta:
+  - 46
+  - -89
+- face: table
+  set: cf0ca58e321b6d33
+  delta:
+  - 91
+  - 194
+- face: table
+  set: cf1237d8157fe2a8
+  delta:
+  - -35
+  - 109
+- face: table
+  set: cf68689dce2c8f8d
+  delta:
+  - 45
+  - -157
+- face: table
+  set: d077421cad32b1cb
+  delta:
+  - 35
+  - -142
+- face: table
+  set: d085a97aac45f37a
+  delta:
+  - 160
+  - -137
+- face: table
+  set: d0f42f75726b0159
+  delta:
+  - -119
+  - 29
+- face: table
+  set: d143d508d00424c0
+  delta:
+  - -149
+  - -26
+- face: table
+  set: d16288f38b52ba6b
+  delta:
+  - 136
+  - 124
+- face: table
+  set: d213ad7fff4477e5
+  delta:
+  - -7
+  - 186
+- face: table
+  set: d264ee4a5f7c4ab7
+  delta:
+  - 97
+  - -165
+- face: table
+  set: d29f7b83844b69e6
+  delta:
+  - -152
+  - 81
+- face: table
+  set: d2bc691dd6239b92
+  delta:
+  - -42
+  - -116
+- face: table
+  set: d3945bbf21ffa29d
+  delta:
+  - 190
+  - 15
+- face: table
+  set: d65fcc756717a756
+  delta:
+  - -109
+  - 34
+- face: table
+  set: d73d34cf283ebd69
+  delta:
+  - -135
+  - -50
+- face: table
+  set: d9816d7c1255a16f
+  delta:
+  - 52
+  - -174
+- face: table
+  set: da366dde8001ff02
+  delta:
+  - -90
+  - -123
+- face: table
+  set: da89cb94bfcd69c6
+  delta:
+  - 14
+  - 128
+- face: table
+  set: db4cffe8c2736c08
+  delta:
+  - -126
+  - 63
+- face: table
+  set: dba677fd86b30e27
+  delta:
+  - -164
+  - 80
+- face: table
+  set: ddd0054efac263fa
+  delta:
+  - 118
+  - 183
+- face: table
+  set: deecac3c992473e4
+  delta:
+  - -97
+  - 137
+- face: table
+  set: def29d20a75de0e6
+  delta:
+  - 71
+  - 200
+- face: table
+  set: df75dab56229c365
+  delta:
+  - 122
+  - 51
+- face: table
+  set: e0a7e4b05b97990c
+  delta:
+  - -54
+  - 153
+- face: table
+  set: e0b472bcec392146
+  delta:
+  - -91
+  - -65
+- face: table
+  set: e1094ee4d5d50034
+  delta:
+  - 159
+  - 3
+- face: table
+  set: e15ccda621914ff4
+  delta:
+  - 68
+  - -183
+- face: table
+  set: e1706e0b506b08b1
+  delta:
+  - -108
+  - -74
+- face: table
+  set: e19e848e2fb62d01
+  delta:
+  - -165
+  - -152
+- face: table
+  set: e1e902077dcdcf89
+  delta:
+  - 17
+  - -199
+- face: table
+  set: e2237b3937f1687d
+  delta:
+  - 141
+  - -175
+- face: table
+  set: e28f7583f702398c
+  delta:
+  - -101
+  - 200
+- face: table
+  set: e2e1aa0f8a95e043
+  delta:
+  - -101
+  - 119
+- face: table
+  set: e4aa96ef6c349c43
+  delta:
+  - -40
+  - 97
+- face: table
+  set: e6c24f0ed5296fed
+  delta:
+  - 97
+  - -193
+- face: table
+  set: e6fa6fe851a5e581
+  delta:
+  - -28
+  - -191
+- face: table
+  set: e74104aaffe73666
+  delta:
+  - -90
+  - -158
+- face: table
+  set: e8d7811205c1efa5
+  delta:
+  - -172
+  - 153
+- face: table
+  set: e91e025d48bb9d3c
+  delta:
+  - -157
+  - 157
+- face: table
+  set: e93809ea55e252c5
+  delta:
+  - 41
+  - 158
+- face: table
+  set: e9b76b56030da55d
+  delta:
+  - 52
+  - -97
+- face: table
+  set: ea1cbbb276e94725
+  delta:
+  - 117
+  - -161
+- face: table
+  set: ea490b83af10ea55
+  delta:
+  - 123
+  - -123
+- face: table
+  set: eae3380dddc45141
+  delta:
+  - -93
+  - 43
+- face: table
+  set: ed8b262f98d3638d
+  delta:
+  - 37
+  - -100
+- face: table
+  set: eda1b4fec6816bac
+  delta:
+  - 187
+  - 129
+- face: table
+  set: ee77669263b68f85
+  delta:
+  - 75
+  - -110
+- face: table
+  set: ee7ffd09b2473dc5
+  delta:
+  - 7
+  - 101
+- face: table
+  set: eeac174057359ab1
+  delta:
+  - -167
+  - -138
+- face: table
+  set: efcabdd26fc9d702
+  delta:
+  - -187
+  - 188
+- face: table
+  set: f17d08a533d1e012
+  delta:
+  - -125
+  - 46
+- face: table
+  set: f1cd35c6aba855e2
+  delta:
+  - 30
+  - 129
+- face: table
+  set: f24508f602df46a5
+  delta:
+  - -199
+  - 137
+- face: table
+  set: f355261685398604
+  delta:
+  - -199
+  - 85
+- face: table
+  set: f3a64994a5914f81
+  delta:
+  - -106
+  - 87
+- face: table
+  set: f4a801d86d2af10c
+  delta:
+  - 157
+  - 86
+- face: table
+  set: f7eef8c664cda653
+  delta:
+  - 90
+  - 49
+- face: table
+  set: f8bdddaf116cd172
+  delta:
+  - 52
+  - 133
+- face: table
+  set: f902d18c872a1123
+  delta:
+  - 105
+  - -14
+- face: table
+  set: f9419e0f32b40ae0
+  delta:
+  - -195
+  - -101
+- face: table
+  set: f959adae4f5af39e
+  delta:
+  - 31
+  - 96
+- face: table
+  set: fb705faa46216189
+  delta:
+  - 172
+  - 14
+- face: table
+  set: fc0d507c12096db6
+  delta:
+  - 155
+  - -16
+- face: table
+  set: fcad696eb3ab783f
+  delta:
+  - -60
+  - -81
+- face: table
+  set: fcfedfa6067fcbf2
+  delta:
+  - 40
+  - -188
+- face: table
+  set: fd1cd993f30bdd35
+  delta:
+  - -127
+  - -135
+- face: table
+  set: fda3f35b0e075ed2
+  delta:
+  - 185
+  - -186
+- face: table
+  set: fdb6d9208f190b29
+  delta:
+  - -90
+  - 157
+- face: table
+  set: fe63ad70393a91a7
+  delta:
+  - -180
+  - -105
+- face: table
+  set: fedf4d5bc21e3ec6
+  delta:
+  - 134
+  - 12
+- face: table
+  set: ff7618ceeffa2ad2
+  delta:
+  - 91
+  - 94

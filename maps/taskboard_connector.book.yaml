@@ -7,8 +7,17 @@ built:
   candidates: 256
   min_cells: 1
   informed_touches: 4.77493125
-  book_touches: 4.686937499999999
+  book_touches: 4.682899999999999
+  deep:
+    cells: 20000
+    candidates: 24
+    inner: 24
 moves:
+- face: board
+  set: 0175f585aaa19829
+  delta:
+  - -160
+  - -134
 - face: board
   set: 0180747035bf2f05
   delta:
@@ -25,40 +34,55 @@ moves:
   - 190
   - 80
 - face: board
+  set: 04f7813019be0df3
+  delta:
+  - -146
+  - -199
+- face: board
+  set: 05bc7ab94a396eed
+  delta:
+  - -163
+  - -17
+- face: board
   set: 05fc479c91ce7555
   delta:
   - 180
   - -30
 - face: board
-  set: 08ec1804b7b4ab0c
+  set: 08316d264c479c77
   delta:
-  - 177
-  - 108
+  - 161
+  - 96
 - face: board
   set: 09218773ea4ab135
   delta:
   - 98
   - 163
 - face: board
-  set: 0aec5a44d8cafa2c
+  set: 09440c9be4187a73
   delta:
-  - -180
-  - 0
+  - 119
+  - 200
 - face: board
-  set: 0e9ee2da8312e7bf
+  set: 1172ef8f4c7528b9
   delta:
-  - 161
-  - 152
+  - -39
+  - -199
 - face: board
-  set: 116462af3940f246
+  set: 12e6a2c39b7208e4
   delta:
-  - -185
-  - -167
+  - 200
+  - 185
 - face: board
-  set: 182159db144e9e43
+  set: 1322f881547d4565
   delta:
-  - -160
-  - -95
+  - -199
+  - -69
+- face: board
+  set: 17e8241d8fb092a0
+  delta:
+  - 169
+  - 192
 - face: board
   set: 199600784e017115
   delta:
@@ -70,6 +94,11 @@ moves:
   - 118
   - 199
 - face: board
+  set: 1ceb19912085b4cc
+  delta:
+  - -177
+  - 1
+- face: board
   set: 1cf0a7cf14224ba5
   delta:
   - -191
@@ -80,15 +109,15 @@ moves:
   - -139
   - 200
 - face: board
-  set: 1e00fe8f65502c49
+  set: 1ec76e07bdc8e37b
   delta:
-  - 9
-  - -160
-- face: board
-  set: 1f173bc263f72be3
-  delta:
+  - -55
   - -180
-  - -100
+- face: board
+  set: 1efef897a63e5aec
+  delta:
+  - -39
+  - -160
 - face: board
   set: 1f5d8b8bcca0c82e
   delta:
@@ -100,40 +129,35 @@ moves:
   - -199
   - 199
 - face: board
-  set: 21bf0c48a07ac828
-  delta:
-  - -113
-  - -199
-- face: board
   set: 22cf49295e6b59f5
   delta:
-  - -133
-  - -183
+  - -179
+  - -126
 - face: board
   set: 23cc1b7bee269fb3
   delta:
   - -181
   - 101
 - face: board
-  set: 246f33b605737f71
+  set: 24e0002a2e79945b
   delta:
-  - -171
-  - -182
-- face: board
-  set: 25317ad5c8071745
-  delta:
+  - 8
   - -199
-  - -43
 - face: board
-  set: 2687cfe897fc8daf
+  set: 2585391076fe0acd
   delta:
-  - -154
-  - -193
+  - -108
+  - -192
 - face: board
   set: 27a6e0a27e443425
   delta:
   - 103
   - 182
+- face: board
+  set: 27bd4803b4eb33c0
+  delta:
+  - -160
+  - -39
 - face: board
   set: 2ae0bce108eac768
   delta:
@@ -150,50 +174,45 @@ moves:
   - 179
   - -95
 - face: board
-  set: 2f7b956ab17fb3a8
-  delta:
-  - -176
-  - -63
-- face: board
   set: 2fa5697dc666ccee
   delta:
   - 198
   - -11
 - face: board
-  set: 2fdc362eb98f24b1
+  set: 2fbad3c52daffd11
   delta:
-  - -67
-  - -181
+  - 146
+  - 171
+- face: board
+  set: 313f3a657a39e7df
+  delta:
+  - 161
+  - 116
 - face: board
   set: 31429178197c8be5
   delta:
   - 51
   - -179
 - face: board
-  set: 31a1681f8d03e523
-  delta:
-  - -166
-  - -110
-- face: board
   set: 33016eff1b63a37e
   delta:
   - 199
   - -137
+- face: board
+  set: 332e7e5c4429c492
+  delta:
+  - -141
+  - -191
 - face: board
   set: 340696686cf98cce
   delta:
   - -178
   - 54
 - face: board
-  set: 356fd0296ce3c5c3
+  set: 34e59a1625d65ee9
   delta:
-  - -75
-  - -162
-- face: board
-  set: 363b6ce2405e3466
-  delta:
-  - -199
-  - -191
+  - 165
+  - 163
 - face: board
   set: 388be78fca84fd05
   delta:
@@ -204,11 +223,6 @@ moves:
   delta:
   - -199
   - 182
-- face: board
-  set: 3ccac18d253cf1c2
-  delta:
-  - -186
-  - -195
 - face: board
   set: 3ea3dd51778d4321
   delta:
@@ -225,11 +239,6 @@ moves:
   - 151
   - -181
 - face: board
-  set: 4144ad7bad546b8e
-  delta:
-  - -113
-  - -162
-- face: board
   set: 41b9078a534de8be
   delta:
   - 101
@@ -239,11 +248,6 @@ moves:
   delta:
   - 72
   - -182
-- face: board
-  set: 4377d959975415a3
-  delta:
-  - 146
-  - 170
 - face: board
   set: 43e66dbd54929dc5
   delta:
@@ -275,20 +279,35 @@ moves:
   - 86
   - -197
 - face: board
+  set: 472db4fc97fc995e
+  delta:
+  - -179
+  - -31
+- face: board
+  set: 47a6ef3f6072528a
+  delta:
+  - -106
+  - -161
+- face: board
+  set: 4a30a762bd5cf089
+  delta:
+  - 119
+  - 171
+- face: board
   set: 4a7f33b2cc6314c5
   delta:
   - 15
   - -161
 - face: board
-  set: 4ab9dc4898ff1c98
-  delta:
-  - -136
-  - -162
-- face: board
   set: 4b16ff3a56f4ff6c
   delta:
   - 109
   - -161
+- face: board
+  set: 4b40bd8faac7a0e8
+  delta:
+  - 198
+  - 140
 - face: board
   set: 4c3e08f41be2edb1
   delta:
@@ -310,15 +329,20 @@ moves:
   - 73
   - -199
 - face: board
-  set: 50203a61bff32bef
+  set: 50dd88972d6b40ac
   delta:
-  - -181
-  - -35
+  - -180
+  - -82
 - face: board
-  set: 535bc79b336f456a
+  set: 50e76dbfb119ad88
   delta:
-  - 160
-  - 186
+  - -138
+  - -162
+- face: board
+  set: 54b4d05ba5804270
+  delta:
+  - -166
+  - -16
 - face: board
   set: 563f804c8894db48
   delta:
@@ -330,60 +354,65 @@ moves:
   - 194
   - 11
 - face: board
-  set: 59f9001d2517f5ab
+  set: 5979544d35bd5565
   delta:
-  - 188
-  - 200
+  - 192
+  - 93
 - face: board
   set: 5b8bebb31e58099e
   delta:
   - 160
   - -199
 - face: board
+  set: 5c45ed87a37982d6
+  delta:
+  - -93
+  - -177
+- face: board
   set: 5ddd3c0e38d9ad25
   delta:
   - -119
   - 161
 - face: board
-  set: 5e06d8611f572ea1
+  set: 5fddb62cd7a52d25
   delta:
-  - 150
-  - 200
-- face: board
-  set: 5ea0304cd6297905
-  delta:
-  - -191
-  - -181
-- face: board
-  set: 5f21bde19b9328c9
-  delta:
-  - -192
-  - -161
+  - -3
+  - -182
 - face: board
   set: 610c4d84a1013958
   delta:
   - -75
   - 161
 - face: board
-  set: 626f8368bfc9fe2f
+  set: 61896fee7636a506
   delta:
-  - -161
-  - -136
+  - -128
+  - -175
+- face: board
+  set: 62fdb39ce9d8865e
+  delta:
+  - -44
+  - -160
 - face: board
   set: 63e05b36210f2f37
   delta:
   - -196
   - 154
 - face: board
-  set: 6405f4b1f43018f7
-  delta:
-  - -25
-  - -199
-- face: board
   set: 6605b68d3d0f5ff6
   delta:
   - 35
   - -197
+- face: board
+  set: 672d81cd3bcbe639
+  delta:
+  - -107
+  - -162
+- face: board
+  set: 696c75fcd9d9be3a
+  delta:
+  - 189
+  - 194
 - face: board
   set: 6a617e363b28d5e3
   delta:
@@ -400,24 +429,19 @@ moves:
   - 23
   - 181
 - face: board
+  set: 6aa0d90c279954f9
+  delta:
+  - 161
+  - 186
+- face: board
   set: 6ae8cdf7f5585a80
   delta:
   - -37
   - 198
 - face: board
-  set: 6d0f09e6f162bbc5
+  set: 6eadc1ca6966602b
   delta:
-  - 200
-  - 184
-- face: board
-  set: 6d54630b7667ce3f
-  delta:
-  - -19
-  - -167
-- face: board
-  set: 6ec0f67efc12a0a6
-  delta:
-  - 119
+  - 120
   - 161
 - face: board
   set: 6f748c1ab9af7f06
@@ -430,25 +454,25 @@ moves:
   - 79
   - -199
 - face: board
-  set: 7124e1e5250d9f8a
+  set: 73f5e5c47744c1ef
   delta:
-  - -199
-  - -141
+  - -30
+  - -179
 - face: board
   set: 7415438ff713eec4
   delta:
   - 200
   - 78
 - face: board
-  set: 74bf7908e88be045
-  delta:
-  - -36
-  - -182
-- face: board
   set: 75bd100e2a1dc905
   delta:
   - 161
   - 12
+- face: board
+  set: 75db8943cc8e9941
+  delta:
+  - -184
+  - -164
 - face: board
   set: 75f3e986ee2e7a97
   delta:
@@ -465,15 +489,10 @@ moves:
   - -57
   - 192
 - face: board
-  set: 79b2ab50fffb2d65
-  delta:
-  - -105
-  - -181
-- face: board
-  set: 79ccd9af0fdd27d0
+  set: 79ec51e5d73ccc8f
   delta:
   - -199
-  - -130
+  - -132
 - face: board
   set: 7a48c77fd96e6b84
   delta:
@@ -500,6 +519,11 @@ moves:
   - 15
   - -199
 - face: board
+  set: 7eda13673221a8e1
+  delta:
+  - -87
+  - -196
+- face: board
   set: 826b0b1dda5071f9
   delta:
   - 152
@@ -509,11 +533,6 @@ moves:
   delta:
   - 104
   - -197
-- face: board
-  set: 842d962e352653ac
-  delta:
-  - 119
-  - 164
 - face: board
   set: 8579824a745834f8
   delta:
@@ -530,6 +549,11 @@ moves:
   - -167
   - 105
 - face: board
+  set: 882b919046c6de4f
+  delta:
+  - -199
+  - -36
+- face: board
   set: 887d6d9e6ad96b36
   delta:
   - 39
@@ -545,20 +569,15 @@ moves:
   - 52
   - -199
 - face: board
-  set: 8ed4418a85e1e5c1
-  delta:
-  - 198
-  - 111
-- face: board
   set: 90b78e088a7361b8
   delta:
   - -179
   - 32
 - face: board
-  set: 932565e5de4b7fed
+  set: 91bb086d1a6b81d9
   delta:
-  - -93
-  - -160
+  - -196
+  - -197
 - face: board
   set: 9571283b274d2465
   delta:
@@ -570,15 +589,20 @@ moves:
   - 35
   - -167
 - face: board
-  set: 9805c8ab4ef3bc89
+  set: 97647337c4a91925
   delta:
   - -199
-  - 5
+  - -77
 - face: board
-  set: 9a5ad6fa88880899
+  set: 97a1b05a154d2cc5
   delta:
-  - -54
-  - -199
+  - -198
+  - -48
+- face: board
+  set: 9906ad244f5f6845
+  delta:
+  - -182
+  - -181
 - face: board
   set: 9a744b1f7247e442
   delta:
@@ -590,35 +614,30 @@ moves:
   - 182
   - -163
 - face: board
-  set: 9b435b9b6bf49df1
-  delta:
-  - -88
-  - -180
-- face: board
   set: 9c508a16448540b9
   delta:
   - -138
   - 178
+- face: board
+  set: 9cb1ad2c17819ea5
+  delta:
+  - -199
+  - -105
 - face: board
   set: 9cfe464545c192ef
   delta:
   - 194
   - -63
 - face: board
-  set: 9f9bccd77c3e35e5
-  delta:
-  - 180
-  - 144
-- face: board
   set: a00a172ea21fb23d
   delta:
   - -169
   - 153
 - face: board
-  set: a0650e73a6703725
+  set: a0f4d70f073a95a1
   delta:
-  - -2
-  - -178
+  - -181
+  - -97
 - face: board
   set: a2d83cbc9aa6687f
   delta:
@@ -630,20 +649,25 @@ moves:
   - -172
   - 79
 - face: board
+  set: a3e2ad358f756349
+  delta:
+  - -162
+  - -188
+- face: board
   set: a468259bc7a6e439
   delta:
   - -155
   - 189
 - face: board
+  set: a4aa7450d0f75c9d
+  delta:
+  - 199
+  - 100
+- face: board
   set: a4e1ebe34a556ede
   delta:
   - -113
   - 199
-- face: board
-  set: a57720bc12147655
-  delta:
-  - -176
-  - -129
 - face: board
   set: a62bb561266be2de
   delta:
@@ -655,25 +679,25 @@ moves:
   - 4
   - 161
 - face: board
-  set: a88eff2ef4017f4b
-  delta:
-  - 200
-  - 149
-- face: board
-  set: ab183c9f5d7c896b
-  delta:
-  - -180
-  - -20
-- face: board
   set: ac00fe7dda3b7e75
   delta:
   - 161
   - -141
 - face: board
-  set: ac5dc0e8006f79c3
+  set: acea4312b0b42045
+  delta:
+  - 180
+  - 109
+- face: board
+  set: ae51ba813fbd634f
+  delta:
+  - -163
+  - -107
+- face: board
+  set: b06fe0bf1d359d05
   delta:
   - 161
-  - 131
+  - 158
 - face: board
   set: b1889b4359c0658a
   delta:
@@ -685,25 +709,20 @@ moves:
   - 200
   - 19
 - face: board
-  set: b3f3d720428794c4
+  set: b234fc5a70ca24cd
   delta:
-  - 161
-  - 93
-- face: board
-  set: b45fa72407b338ae
-  delta:
-  - 169
-  - 191
+  - -161
+  - -66
 - face: board
   set: b47f041a1291d8dd
   delta:
   - -89
   - 180
 - face: board
-  set: b49064f52b61a4dc
+  set: b5de6e4030491584
   delta:
-  - 134
-  - 186
+  - 192
+  - 163
 - face: board
   set: b63b9b111c939719
   delta:
@@ -715,20 +734,20 @@ moves:
   - -179
   - 121
 - face: board
-  set: bb64d18989ab3204
+  set: bcc4bfba7c64af05
   delta:
-  - -164
-  - -157
-- face: board
-  set: bc7768ec84ff615a
-  delta:
-  - -5
-  - -199
+  - -62
+  - -160
 - face: board
   set: bceb5af7996e3c14
   delta:
   - 199
   - -101
+- face: board
+  set: bd4de3bd877278d0
+  delta:
+  - 178
+  - 147
 - face: board
   set: bdd5a56ff5aa6081
   delta:
@@ -745,11 +764,6 @@ moves:
   - 44
   - 179
 - face: board
-  set: c34a9c2de164ac64
-  delta:
-  - 200
-  - 165
-- face: board
   set: c3e6a61dfa542a75
   delta:
   - -127
@@ -765,14 +779,24 @@ moves:
   - 40
   - -196
 - face: board
-  set: c4e497dba51618be
+  set: c53c3fbfa3045a0c
   delta:
-  - -192
-  - -46
+  - 119
+  - 161
 - face: board
-  set: c84f2a67103a9226
+  set: c551d976193999a3
   delta:
-  - -121
+  - -61
+  - -199
+- face: board
+  set: c6393953e399e954
+  delta:
+  - -159
+  - -160
+- face: board
+  set: c75b0f35413d3316
+  delta:
+  - -18
   - -199
 - face: board
   set: c866e629e7631744
@@ -790,10 +814,10 @@ moves:
   - 58
   - 161
 - face: board
-  set: cf143f863c479f8b
+  set: cbafbdf6024a2aec
   delta:
-  - -162
-  - -43
+  - -181
+  - -61
 - face: board
   set: cfa13b68818b6b77
   delta:
@@ -820,15 +844,15 @@ moves:
   - 161
   - -120
 - face: board
+  set: d1bc49e8e43e8761
+  delta:
+  - -143
+  - -198
+- face: board
   set: d25a8ac8055fbcc8
   delta:
   - 197
   - 59
-- face: board
-  set: d27657732f283742
-  delta:
-  - -38
-  - -161
 - face: board
   set: d2e8c1c8973aa4dd
   delta:
@@ -850,25 +874,35 @@ moves:
   - -180
   - 98
 - face: board
-  set: d6e7b1479937bc1a
-  delta:
-  - -199
-  - -15
-- face: board
   set: d6f1463969c779f8
   delta:
   - 66
   - 179
 - face: board
-  set: da84080c4d8df495
+  set: d7752b6ce4e25d69
   delta:
-  - 161
-  - 94
+  - -165
+  - 18
+- face: board
+  set: d7baf55129c8d19f
+  delta:
+  - 134
+  - 186
+- face: board
+  set: d848d59156d8fa7d
+  delta:
+  - -198
+  - 0
 - face: board
   set: dd1d732a58b753f5
   delta:
   - 24
   - -180
+- face: board
+  set: de52c9386d06b045
+  delta:
+  - -160
+  - -87
 - face: board
   set: deabe4eaf110bca5
   delta:
@@ -880,65 +914,55 @@ moves:
   - 177
   - 63
 - face: board
+  set: e3a9361f03605306
+  delta:
+  - -199
+  - -122
+- face: board
   set: e44185e2caf02121
   delta:
   - 179
   - -2
+- face: board
+  set: e56ae5f1ded32cf9
+  delta:
+  - 200
+  - 167
 - face: board
   set: e66e1d6c82b26f54
   delta:
   - 183
   - -190
 - face: board
+  set: e73e288c55456666
+  delta:
+  - -2
+  - -161
+- face: board
+  set: e7f3be0c6824c61c
+  delta:
+  - -172
+  - -180
+- face: board
   set: eb131ec7e61166d5
   delta:
   - -71
   - 181
-- face: board
-  set: eb7875c97f1ac8d5
-  delta:
-  - 181
-  - 174
-- face: board
-  set: eb90a7b2a333d6f3
-  delta:
-  - -92
-  - -199
-- face: board
-  set: ed7ac7467187ee04
-  delta:
-  - -161
-  - -48
 - face: board
   set: ed89c7d815eaa587
   delta:
   - 179
   - -133
 - face: board
-  set: ee1bd57903cdcadc
-  delta:
-  - -195
-  - -67
-- face: board
   set: f01c36ed5f321ce0
   delta:
   - -163
   - 19
 - face: board
-  set: f2dcbc2e12a25688
+  set: f1259af905443519
   delta:
-  - -75
-  - -199
-- face: board
-  set: f3877cf5d0cec608
-  delta:
-  - 119
-  - 170
-- face: board
-  set: f590bbafb151354b
-  delta:
-  - -160
-  - 5
+  - 181
+  - 176
 - face: board
   set: f61224db21601e82
   delta:
@@ -950,10 +974,10 @@ moves:
   - 132
   - -180
 - face: board
-  set: f8c733b6bce0c9d0
+  set: f7c507dd8d8dafff
   delta:
-  - -199
-  - -106
+  - -113
+  - -160
 - face: board
   set: fa8fad96bdaa5b65
   delta:
@@ -979,6 +1003,16 @@ moves:
   delta:
   - -123
   - 198
+- face: board
+  set: fdb0bc537332f732
+  delta:
+  - 161
+  - 93
+- face: board
+  set: fee344c2749267b2
+  delta:
+  - -120
+  - -187
 - face: collar
   set: 011b3c9b8833dd2d
   delta:
@@ -1155,16 +1189,6 @@ moves:
   - 107
   - -81
 - face: housing
-  set: 02ae607a1d20cb4e
-  delta:
-  - -39
-  - -76
-- face: housing
-  set: 032ae55c90906cd6
-  delta:
-  - 156
-  - 74
-- face: housing
   set: 03520024e54ce7bd
   delta:
   - -145
@@ -1180,6 +1204,16 @@ moves:
   - -144
   - -96
 - face: housing
+  set: 04f56f675c3cd715
+  delta:
+  - 54
+  - -159
+- face: housing
+  set: 04fa4795ed4a9825
+  delta:
+  - -70
+  - 87
+- face: housing
   set: 05a285e34e0b6b8c
   delta:
   - 27
@@ -1190,10 +1224,10 @@ moves:
   - -79
   - -10
 - face: housing
-  set: 0951aa40d16959bd
+  set: 083122211e769b49
   delta:
-  - -15
-  - 123
+  - -10
+  - 99
 - face: housing
   set: 09a1c53667f9fbee
   delta:
@@ -1212,8 +1246,18 @@ moves:
 - face: housing
   set: 0b30aa76cacb6ab0
   delta:
-  - 72
-  - 53
+  - 38
+  - 91
+- face: housing
+  set: 0b741929a75d4dde
+  delta:
+  - 85
+  - 47
+- face: housing
+  set: 0b96339e37a5b745
+  delta:
+  - 88
+  - 117
 - face: housing
   set: 0be4213443b11f04
   delta:
@@ -1225,6 +1269,11 @@ moves:
   - 149
   - 124
 - face: housing
+  set: 0c8488de908c13a1
+  delta:
+  - 74
+  - 104
+- face: housing
   set: 0cb1e3dc5b5085b7
   delta:
   - -145
@@ -1235,10 +1284,10 @@ moves:
   - -136
   - 157
 - face: housing
-  set: 0f7cb5fb4e0216a5
+  set: 0f937ebd0c971ecc
   delta:
-  - -39
-  - -106
+  - 80
+  - -141
 - face: housing
   set: 119ef5f3191d7c5a
   delta:
@@ -1255,30 +1304,20 @@ moves:
   - 49
   - -97
 - face: housing
-  set: 15b7cfb9eb3f79bb
-  delta:
-  - 16
-  - -116
-- face: housing
   set: 160e8238a2e02429
   delta:
   - -158
   - 62
 - face: housing
-  set: 16f1b86459104fff
-  delta:
-  - 149
-  - 18
-- face: housing
-  set: 17cf43547dd43f0d
-  delta:
-  - 82
-  - -158
-- face: housing
   set: 18551133fca30a96
   delta:
   - 82
   - -102
+- face: housing
+  set: 18717d57f0c2d44b
+  delta:
+  - -44
+  - 86
 - face: housing
   set: 1954eba67b2a1978
   delta:
@@ -1290,10 +1329,10 @@ moves:
   - -125
   - -1
 - face: housing
-  set: 1b75ff7f4450e50c
+  set: 1af1b2b04e6dca84
   delta:
-  - 63
-  - -118
+  - -51
+  - 123
 - face: housing
   set: 1b7e507aca262082
   delta:
@@ -1305,10 +1344,20 @@ moves:
   - 120
   - -83
 - face: housing
-  set: 1cb9e5c43349addc
+  set: 1d486a39e71e8b65
   delta:
-  - -53
-  - 60
+  - 33
+  - 111
+- face: housing
+  set: 1d5e02b04d45f5ed
+  delta:
+  - 154
+  - -159
+- face: housing
+  set: 205e9f8994f0f5c4
+  delta:
+  - 93
+  - -156
 - face: housing
   set: 206dda2d794ebcf2
   delta:
@@ -1325,25 +1374,40 @@ moves:
   - -126
   - 6
 - face: housing
-  set: 22418f9fad67998f
+  set: 21fa95a3433a76ea
   delta:
-  - 92
-  - 48
+  - 64
+  - 50
+- face: housing
+  set: 2224a71aea8a6b05
+  delta:
+  - 160
+  - 57
+- face: housing
+  set: 2231d056ddf05dbe
+  delta:
+  - 145
+  - -141
+- face: housing
+  set: 22975ac68d5fdbb0
+  delta:
+  - 34
+  - 113
 - face: housing
   set: 2327bf57b346b86d
   delta:
   - 15
   - 124
 - face: housing
+  set: 2388a87835b00720
+  delta:
+  - 68
+  - 69
+- face: housing
   set: 24711555f8718ca9
   delta:
   - 101
   - -111
-- face: housing
-  set: 2514547f05ebf267
-  delta:
-  - 91
-  - 44
 - face: housing
   set: 258ba2e882937b7d
   delta:
@@ -1360,30 +1424,30 @@ moves:
   - 45
   - -84
 - face: housing
-  set: 29a80428fac47668
+  set: 27df54450af49ca9
   delta:
-  - 107
-  - 79
+  - -30
+  - -77
+- face: housing
+  set: 29b005f8d91b65b7
+  delta:
+  - 82
+  - 85
 - face: housing
   set: 2a5cc58bc76f84e3
   delta:
   - 94
   - 19
 - face: housing
-  set: 2b33443c62c519a9
-  delta:
-  - 144
-  - -151
-- face: housing
   set: 2c1580e11d718bf9
   delta:
   - -128
   - 135
 - face: housing
-  set: 2d7686d353df07a0
+  set: 2c9b921fcf556892
   delta:
-  - -24
-  - -107
+  - -51
+  - -75
 - face: housing
   set: 2d8f04a11fb7e285
   delta:
@@ -1400,6 +1464,11 @@ moves:
   - -114
   - 99
 - face: housing
+  set: 305815d4aa6988e6
+  delta:
+  - 107
+  - -141
+- face: housing
   set: 3195d30ad1054939
   delta:
   - 97
@@ -1415,25 +1484,25 @@ moves:
   - -159
   - -21
 - face: housing
-  set: 355aed5634f64cfd
+  set: 3496a861da7e6215
   delta:
-  - -36
-  - 73
+  - 113
+  - 121
+- face: housing
+  set: 353967ff3d78e867
+  delta:
+  - -25
+  - -97
+- face: housing
+  set: 354a036ab6e980ab
+  delta:
+  - 108
+  - 84
 - face: housing
   set: 376882d8847a9272
   delta:
   - 96
   - -10
-- face: housing
-  set: 377fbda09da23d9c
-  delta:
-  - 144
-  - 108
-- face: housing
-  set: 397b9cf3e8808601
-  delta:
-  - 89
-  - 84
 - face: housing
   set: 39b5cb1dcf023b12
   delta:
@@ -1445,30 +1514,35 @@ moves:
   - -50
   - -131
 - face: housing
-  set: 3f5d7e2f69c49a76
-  delta:
-  - 118
-  - -159
-- face: housing
   set: 3f67e4db967f7461
   delta:
   - 6
   - -139
 - face: housing
-  set: 40389441ffd119cc
+  set: 4250401ab428e156
   delta:
-  - -38
-  - -114
+  - 72
+  - -159
 - face: housing
   set: 42a58ab9a01e2e67
   delta:
   - 64
   - 160
 - face: housing
+  set: 433899ce4b983e9c
+  delta:
+  - 123
+  - 55
+- face: housing
   set: 436d90ec9bf7ddcc
   delta:
   - -104
   - 141
+- face: housing
+  set: 440f4049ad9fa063
+  delta:
+  - -70
+  - 39
 - face: housing
   set: 44d7cd858c858759
   delta:
@@ -1480,30 +1554,40 @@ moves:
   - -46
   - 124
 - face: housing
+  set: 45c2142219855125
+  delta:
+  - -70
+  - 118
+- face: housing
+  set: 469bf971518c3864
+  delta:
+  - 7
+  - 104
+- face: housing
   set: 47af270888e05662
   delta:
   - -158
   - -111
+- face: housing
+  set: 4804795f5e5c913c
+  delta:
+  - -61
+  - -67
 - face: housing
   set: 494d8ea81bed7047
   delta:
   - 119
   - 124
 - face: housing
+  set: 49548fc6e076be51
+  delta:
+  - 153
+  - -106
+- face: housing
   set: 4a5e7ff0c2e60075
   delta:
   - 75
   - 140
-- face: housing
-  set: 4a956f104d2d3712
-  delta:
-  - 15
-  - -96
-- face: housing
-  set: 4ada882d238c4c05
-  delta:
-  - 63
-  - -144
 - face: housing
   set: 4b1d9430a9fd896d
   delta:
@@ -1515,20 +1599,15 @@ moves:
   - 17
   - 151
 - face: housing
-  set: 4b598f34ad9f3a9f
+  set: 4b53361ce34b156f
   delta:
-  - 131
-  - 90
+  - 116
+  - 112
 - face: housing
   set: 4bc10256ccc82360
   delta:
   - -64
   - 143
-- face: housing
-  set: 4bed1bcc39bc92e1
-  delta:
-  - 115
-  - 103
 - face: housing
   set: 4c1e9cca369b505c
   delta:
@@ -1539,6 +1618,16 @@ moves:
   delta:
   - -159
   - 14
+- face: housing
+  set: 4d12a49e542b171a
+  delta:
+  - 160
+  - -159
+- face: housing
+  set: 4eb5ee1b88858614
+  delta:
+  - -58
+  - 70
 - face: housing
   set: 50143e250a496226
   delta:
@@ -1555,21 +1644,6 @@ moves:
   - -111
   - 14
 - face: housing
-  set: 52a977e152a83a5f
-  delta:
-  - 109
-  - 58
-- face: housing
-  set: 52c3b7984be3f182
-  delta:
-  - 86
-  - 115
-- face: housing
-  set: 535154c5bf13c4f1
-  delta:
-  - 119
-  - 39
-- face: housing
   set: 53922a47b6b806d9
   delta:
   - -86
@@ -1585,40 +1659,45 @@ moves:
   - 30
   - -89
 - face: housing
-  set: 57638b856db6d5b1
-  delta:
-  - 2
-  - -110
-- face: housing
-  set: 57edf17f395d3e1f
-  delta:
-  - 76
-  - -134
-- face: housing
-  set: 596e3450795c3104
-  delta:
-  - 122
-  - 117
-- face: housing
   set: 599a3501cd56bc39
   delta:
   - 135
   - -52
 - face: housing
-  set: 59fcf5f56597ec45
+  set: 5b7775f500b5668c
   delta:
-  - -70
-  - -48
+  - -8
+  - 120
 - face: housing
-  set: 5ba7fe45c2d57f65
+  set: 5c28c7de3e026442
   delta:
-  - 95
+  - -25
   - 104
 - face: housing
-  set: 5dcd5eaa349c4e85
+  set: 5c2b832c8655b54d
   delta:
-  - 142
-  - -123
+  - 93
+  - -159
+- face: housing
+  set: 5c4146a0d4d5b290
+  delta:
+  - 152
+  - 123
+- face: housing
+  set: 5cc459b3efbae358
+  delta:
+  - 37
+  - -110
+- face: housing
+  set: 5ce80e1a26a737e5
+  delta:
+  - -70
+  - -79
+- face: housing
+  set: 609dff36a7c99f20
+  delta:
+  - 153
+  - -86
 - face: housing
   set: 6137c02efce8e3d5
   delta:
@@ -1635,15 +1714,15 @@ moves:
   - -20
   - -121
 - face: housing
-  set: 64917d4093b640b0
+  set: 63e7221b08cabf35
   delta:
-  - -70
-  - -79
+  - 101
+  - -117
 - face: housing
-  set: 6510c0f181ba6ec4
+  set: 683d5ac19cd0a25f
   delta:
-  - 16
-  - 96
+  - 103
+  - 103
 - face: housing
   set: 689f3634e9cc43f3
   delta:
@@ -1665,10 +1744,25 @@ moves:
   - -6
   - 124
 - face: housing
+  set: 6e6bf989df3773ee
+  delta:
+  - -41
+  - 123
+- face: housing
+  set: 6fed7b480aafbcbe
+  delta:
+  - 116
+  - -159
+- face: housing
   set: 7116ee53c7bfdda5
   delta:
   - -159
   - -59
+- face: housing
+  set: 7147c35093933624
+  delta:
+  - 5
+  - 82
 - face: housing
   set: 73b8d8834337b474
   delta:
@@ -1680,15 +1774,20 @@ moves:
   - -159
   - 6
 - face: housing
+  set: 756c53501e276ae3
+  delta:
+  - 158
+  - 56
+- face: housing
   set: 76930994f25a092f
   delta:
   - -87
   - -17
 - face: housing
-  set: 78670144c9ed4604
+  set: 7854fb37a53542f8
   delta:
-  - 159
-  - 123
+  - 75
+  - -120
 - face: housing
   set: 786e45f24032433c
   delta:
@@ -1709,11 +1808,6 @@ moves:
   delta:
   - 136
   - 13
-- face: housing
-  set: 7afca821b202e99b
-  delta:
-  - 48
-  - 110
 - face: housing
   set: 7b8482949cdce50f
   delta:
@@ -1745,21 +1839,6 @@ moves:
   - -111
   - -26
 - face: housing
-  set: 80c52173cf93cde4
-  delta:
-  - 159
-  - -136
-- face: housing
-  set: 80e75ee73b6922b5
-  delta:
-  - -37
-  - 73
-- face: housing
-  set: 830a806cee765bf3
-  delta:
-  - 156
-  - -107
-- face: housing
   set: 830b2b20e49ce477
   delta:
   - 92
@@ -1769,11 +1848,6 @@ moves:
   delta:
   - 133
   - -50
-- face: housing
-  set: 849a45fa8fd307bf
-  delta:
-  - -31
-  - 92
 - face: housing
   set: 854d17988d85f45e
   delta:
@@ -1785,25 +1859,10 @@ moves:
   - 59
   - -68
 - face: housing
-  set: 892f15c97371fb95
-  delta:
-  - -70
-  - -69
-- face: housing
   set: 8994c64e297ada78
   delta:
   - 118
   - -59
-- face: housing
-  set: 89e23f586477ea65
-  delta:
-  - 33
-  - -106
-- face: housing
-  set: 89ef2c825aa1e23b
-  delta:
-  - 106
-  - 122
 - face: housing
   set: 8ae3a904cfd67176
   delta:
@@ -1815,11 +1874,6 @@ moves:
   - 120
   - -100
 - face: housing
-  set: 8b9d54c53571df11
-  delta:
-  - 43
-  - -116
-- face: housing
   set: 8bfe76acec04e946
   delta:
   - -120
@@ -1830,50 +1884,55 @@ moves:
   - -79
   - 91
 - face: housing
+  set: 8ca8005531cde157
+  delta:
+  - 122
+  - 75
+- face: housing
   set: 8e1d5853cb444df3
   delta:
   - -114
   - -79
+- face: housing
+  set: 8fae00008dfad59f
+  delta:
+  - -2
+  - -116
 - face: housing
   set: 8fc0118c12cdb1ac
   delta:
   - 78
   - -59
 - face: housing
-  set: 8fdf1674e78ff054
+  set: 916f5be4ae516d35
   delta:
-  - 18
-  - 123
+  - 47
+  - 72
 - face: housing
-  set: 90aed5488f5a2744
+  set: 9243a1d8cef134b8
   delta:
-  - -57
-  - -79
+  - 149
+  - 17
 - face: housing
-  set: 90e8178852481ef0
+  set: 9287772f197677af
   delta:
-  - 34
-  - -106
+  - 143
+  - 69
+- face: housing
+  set: 936d6623ddfe6ac1
+  delta:
+  - -70
+  - 51
 - face: housing
   set: 93da90b6e522bb9c
   delta:
   - -81
   - 92
 - face: housing
-  set: 94abf3f9d6196896
+  set: 997a06d3ad81a094
   delta:
-  - 152
-  - -93
-- face: housing
-  set: 96cd1a4e9027e213
-  delta:
-  - -67
-  - 57
-- face: housing
-  set: 991895ea868fca6c
-  delta:
-  - 109
-  - -141
+  - -29
+  - -116
 - face: housing
   set: 99ed0610b0ba31b8
   delta:
@@ -1900,25 +1959,25 @@ moves:
   - -20
   - 141
 - face: housing
-  set: 9d209d946adc4d29
+  set: 9e4325d5b55f2e16
   delta:
-  - 110
-  - -114
-- face: housing
-  set: 9d4c492bb8602496
-  delta:
-  - 24
-  - 77
-- face: housing
-  set: a1b05f3d27dc19bb
-  delta:
-  - -37
-  - 112
-- face: housing
-  set: a1ee7257ddeee470
-  delta:
-  - -56
+  - -36
   - 80
+- face: housing
+  set: 9eb8e1063a03d553
+  delta:
+  - 59
+  - -132
+- face: housing
+  set: 9fa14086a46f3065
+  delta:
+  - 73
+  - 50
+- face: housing
+  set: 9fd1a7f91e680f4e
+  delta:
+  - 50
+  - -159
 - face: housing
   set: a1fefcaa793b3025
   delta:
@@ -1930,10 +1989,20 @@ moves:
   - -159
   - -123
 - face: housing
+  set: a608d6094fb1a48d
+  delta:
+  - -70
+  - -55
+- face: housing
   set: a71c5f9ce51a3971
   delta:
   - 130
   - 160
+- face: housing
+  set: a77e7ee952972318
+  delta:
+  - -65
+  - -133
 - face: housing
   set: a87d902f290ca036
   delta:
@@ -1945,40 +2014,40 @@ moves:
   - 159
   - 141
 - face: housing
+  set: a9ae5eca85a5c0ab
+  delta:
+  - 157
+  - 123
+- face: housing
+  set: aa5321f80825f334
+  delta:
+  - 16
+  - 123
+- face: housing
   set: ab89aeb2eff7b9a1
   delta:
   - 27
   - -77
 - face: housing
-  set: ae017d001312c32a
+  set: ad22cf56614a02b7
   delta:
-  - -69
-  - 110
+  - 106
+  - 47
 - face: housing
-  set: ae28c4b5c84abcee
+  set: afbd9c0214fca4cb
   delta:
-  - 91
-  - 62
+  - 53
+  - 123
 - face: housing
-  set: ae4b6c407cce2de2
+  set: b3901132d9dd15e8
   delta:
-  - 74
-  - 102
+  - 142
+  - 42
 - face: housing
-  set: aebe2d718e86b58d
+  set: b41bb1af861140c0
   delta:
-  - -65
-  - -145
-- face: housing
-  set: affdf305b5afd846
-  delta:
-  - -15
-  - 79
-- face: housing
-  set: b3374091a800e634
-  delta:
-  - 88
-  - -128
+  - 53
+  - 107
 - face: housing
   set: b47a382d159f5b65
   delta:
@@ -1990,15 +2059,20 @@ moves:
   - 126
   - -30
 - face: housing
+  set: b7baf9005bde34e1
+  delta:
+  - -14
+  - -87
+- face: housing
   set: b7ffcf6aea5bf039
   delta:
   - -84
   - 149
 - face: housing
-  set: baffe45dfc3aa76d
+  set: bd94bb96dc3ef315
   delta:
-  - 116
-  - 39
+  - 80
+  - 54
 - face: housing
   set: be3415105c6cc157
   delta:
@@ -2010,25 +2084,20 @@ moves:
   - 2
   - 142
 - face: housing
-  set: beb89b9e629bb879
-  delta:
-  - -20
-  - -92
-- face: housing
   set: bfcbaaefe3e0a75b
   delta:
   - -92
   - -37
 - face: housing
+  set: bff2eccc7a99d215
+  delta:
+  - 138
+  - 107
+- face: housing
   set: c0095814c9e0249f
   delta:
   - 47
   - -159
-- face: housing
-  set: c02410e3b9269717
-  delta:
-  - 1
-  - 111
 - face: housing
   set: c0cf3439be430872
   delta:
@@ -2055,15 +2124,15 @@ moves:
   - 20
   - -159
 - face: housing
+  set: c30e2b5211150c5a
+  delta:
+  - 16
+  - -79
+- face: housing
   set: c33809df3edc02ca
   delta:
   - 70
   - 41
-- face: housing
-  set: c50095cfe045e21f
-  delta:
-  - -54
-  - -62
 - face: housing
   set: c5d72ac7bf3920c7
   delta:
@@ -2090,10 +2159,10 @@ moves:
   - -136
   - -159
 - face: housing
-  set: cac296e48c44e42c
+  set: cb0970465383e6d9
   delta:
-  - 130
-  - -106
+  - 158
+  - -124
 - face: housing
   set: cc43d6a67d1cd88f
   delta:
@@ -2105,11 +2174,6 @@ moves:
   - 55
   - 141
 - face: housing
-  set: ce26e1c38a36340b
-  delta:
-  - 24
-  - 116
-- face: housing
   set: ce33d4da407bf312
   delta:
   - -72
@@ -2120,20 +2184,30 @@ moves:
   - -88
   - 43
 - face: housing
-  set: cf74ac23a764c625
+  set: ce46cc3509e7bb39
   delta:
-  - -67
-  - -46
+  - 138
+  - -118
 - face: housing
-  set: d0b8da76dc759be8
+  set: cf6017f0de705ed5
   delta:
-  - 137
-  - 70
+  - 58
+  - -111
+- face: housing
+  set: d06a2777c991a46d
+  delta:
+  - 92
+  - 120
 - face: housing
   set: d28ce94c3a0179d5
   delta:
   - -135
   - 104
+- face: housing
+  set: d2fca2d03a9f0236
+  delta:
+  - 160
+  - 100
 - face: housing
   set: d3ad9942e3e72950
   delta:
@@ -2145,60 +2219,60 @@ moves:
   - 143
   - -56
 - face: housing
-  set: d559999e63bf9f4b
+  set: d88264c739dc5865
   delta:
-  - 51
-  - 84
-- face: housing
-  set: d6b5784c8e0e7301
-  delta:
-  - -5
-  - -106
-- face: housing
-  set: d8b47340ab45b685
-  delta:
-  - 61
-  - 110
+  - -15
+  - 79
 - face: housing
   set: da076306ed49de67
   delta:
   - -76
   - 60
 - face: housing
-  set: da56361727d04b1e
-  delta:
-  - -3
-  - -80
-- face: housing
   set: dd9a620305c2dc44
   delta:
   - -11
   - 160
+- face: housing
+  set: dddc03f310103f38
+  delta:
+  - -68
+  - -150
+- face: housing
+  set: de6b405892f4d169
+  delta:
+  - -56
+  - 103
 - face: housing
   set: de961c2960a42986
   delta:
   - 142
   - -7
 - face: housing
-  set: de994020ec2e9d01
-  delta:
-  - 139
-  - 27
-- face: housing
-  set: df27fae00898f4b1
-  delta:
-  - 138
-  - 47
-- face: housing
   set: df4df8790e307b55
   delta:
   - 97
   - 158
 - face: housing
+  set: e07ffc59a7c0fb81
+  delta:
+  - 65
+  - 48
+- face: housing
+  set: e1f4db5cebb06cb9
+  delta:
+  - -16
+  - 123
+- face: housing
   set: e5d48cc24d4c5598
   delta:
   - -151
   - 14
+- face: housing
+  set: e6744988aeead7be
+  delta:
+  - 100
+  - 64
 - face: housing
   set: e7cdadc6a21a36dc
   delta:
@@ -2214,11 +2288,6 @@ moves:
   delta:
   - -159
   - -159
-- face: housing
-  set: ea8b27e5597b01bd
-  delta:
-  - 113
-  - 123
 - face: housing
   set: ea9ce19f0b242593
   delta:
@@ -2240,11 +2309,6 @@ moves:
   - -90
   - -146
 - face: housing
-  set: ecfbd7b8034ea39e
-  delta:
-  - -39
-  - -96
-- face: housing
   set: ee900841dffcd77d
   delta:
   - -103
@@ -2260,15 +2324,10 @@ moves:
   - -69
   - 124
 - face: housing
-  set: f2458d36067dc775
+  set: f75936fd48c6868f
   delta:
-  - 55
-  - 64
-- face: housing
-  set: f6f59ff47833e74a
-  delta:
-  - 128
-  - 50
+  - 4
+  - -96
 - face: housing
   set: f7f6ef51d9042861
   delta:
@@ -2285,11 +2344,6 @@ moves:
   - 83
   - 160
 - face: housing
-  set: f93b12eb24e0fcde
-  delta:
-  - 151
-  - 37
-- face: housing
   set: f95dc8486e10409a
   delta:
   - -74
@@ -2299,16 +2353,6 @@ moves:
   delta:
   - -159
   - 99
-- face: housing
-  set: f9df0188a71e5a29
-  delta:
-  - -52
-  - 99
-- face: housing
-  set: f9fa10d702b18bc6
-  delta:
-  - -17
-  - -116
 - face: housing
   set: fa27015ca896a856
   delta:
@@ -2320,6 +2364,11 @@ moves:
   - -86
   - 111
 - face: housing
+  set: fc6ee9e8b26b09af
+  delta:
+  - 159
+  - 31
+- face: housing
   set: fd27193a13bef740
   delta:
   - 49
@@ -2329,11 +2378,6 @@ moves:
   delta:
   - -91
   - 82
-- face: housing
-  set: fff28646ad534154
-  delta:
-  - -2
-  - 81
 - face: label
   set: 2421a968c8f41145
   delta:

@@ -7,1618 +7,1542 @@ built:
   candidates: 256
   min_cells: 1
   informed_touches: 4.780325000000001
-  book_touches: 4.671306250000001
+  book_touches: 4.6689875
+  deep:
+    cells: 20000
+    candidates: 24
+    inner: 24
 moves:
 - face: board
-  set: 0080ca0474ae4b74
+  set: 001e06db671336d6
   delta:
-  - 209
-  - -87
-- face: board
-  set: 015edf6146cf92e1
-  delta:
-  - -166
-  - 171
-- face: board
-  set: 0207f5b6d62bbc2a
-  delta:
-  - -33
-  - 141
-- face: board
-  set: 02b71a61a7e98ea3
-  delta:
-  - -179
-  - 104
-- face: board
-  set: 0397a6c70d263ad3
-  delta:
-  - -30
-  - -131
-- face: board
-  set: 048a0e00b36cee95
-  delta:
-  - -92
-  - -153
-- face: board
-  set: 04f96bd76eb70cdd
-  delta:
-  - 9
-  - 131
-- face: board
-  set: 052572e05dd2d3c3
-  delta:
-  - -164
-  - 127
-- face: board
-  set: 058cb7c8cb8a6b55
-  delta:
-  - -50
-  - -136
-- face: board
-  set: 074d901308e194ec
-  delta:
-  - 174
-  - 122
-- face: board
-  set: 09801efd77d8f4b1
-  delta:
-  - 68
-  - -140
-- face: board
-  set: 0a8b33da9566c13f
-  delta:
-  - 0
-  - 210
-- face: board
-  set: 0d317b42eb2ce434
-  delta:
-  - 77
-  - 189
-- face: board
-  set: 0d634a40ba4bffba
-  delta:
-  - -66
-  - -185
-- face: board
-  set: 0e54db2c3429c3c7
-  delta:
-  - 149
-  - -173
-- face: board
-  set: 0e98726085c54607
-  delta:
-  - -136
-  - -105
-- face: board
-  set: 0f367cdf09c4f294
-  delta:
-  - 107
-  - 186
-- face: board
-  set: 0f8326519fc38377
-  delta:
-  - 171
-  - 117
-- face: board
-  set: 104a4586a41c3bb1
-  delta:
-  - -160
-  - -172
-- face: board
-  set: 1187bda926f652c6
-  delta:
-  - 219
-  - 168
-- face: board
-  set: 1202cadfe317e3c8
-  delta:
-  - -15
-  - -110
-- face: board
-  set: 132a0e1a931539d4
-  delta:
-  - 164
-  - 144
-- face: board
-  set: 146169a20e3fa78d
-  delta:
-  - 8
-  - 172
-- face: board
-  set: 14abd75adf27cb58
-  delta:
-  - 210
-  - -80
-- face: board
-  set: 167a8feb8b6559ba
-  delta:
-  - -93
-  - -114
-- face: board
-  set: 170353334b580025
-  delta:
-  - -111
-  - 205
-- face: board
-  set: 1756466ccf71cbea
-  delta:
-  - -15
+  - -150
   - -186
 - face: board
-  set: 175cebcf4dac01d7
+  set: 02ab313422ac1789
   delta:
-  - 67
-  - 150
+  - 14
+  - 131
 - face: board
-  set: 179637320e80ac79
+  set: 02cf7c272c346e67
   delta:
+  - -133
+  - 73
+- face: board
+  set: 02d445c84abe00a2
+  delta:
+  - -137
+  - -11
+- face: board
+  set: 02fbca821fe6f277
+  delta:
+  - -179
+  - -105
+- face: board
+  set: 0388c240b32d32fc
+  delta:
+  - 171
+  - -99
+- face: board
+  set: 071a116832d62882
+  delta:
+  - 206
+  - -100
+- face: board
+  set: 09696d98c386f26d
+  delta:
+  - -142
+  - 55
+- face: board
+  set: 09cb7735715ae107
+  delta:
+  - 27
+  - -186
+- face: board
+  set: 0c0e1b50c5ed1edf
+  delta:
+  - -179
+  - -57
+- face: board
+  set: 0ca730683df53a91
+  delta:
+  - 212
+  - -130
+- face: board
+  set: 0d0fef172463e921
+  delta:
+  - 25
+  - -187
+- face: board
+  set: 0d1bf9479c05e005
+  delta:
+  - 23
+  - -189
+- face: board
+  set: 0d1d6c2422b4a5ae
+  delta:
+  - -73
+  - -130
+- face: board
+  set: 0e6a399cd09054d1
+  delta:
+  - 90
+  - 152
+- face: board
+  set: 0fbbd02c84eaa795
+  delta:
+  - 36
+  - -111
+- face: board
+  set: 1209de9af1785195
+  delta:
+  - 213
+  - -170
+- face: board
+  set: 12791325b0520e8e
+  delta:
+  - -21
+  - 178
+- face: board
+  set: 16fd4a1b90c0f1dd
+  delta:
+  - -105
+  - -165
+- face: board
+  set: 195bd02f370a870f
+  delta:
+  - 97
+  - -143
+- face: board
+  set: 1a10431e0b28ff33
+  delta:
+  - -179
+  - -42
+- face: board
+  set: 1a31246ba96ccf8d
+  delta:
+  - 78
+  - 131
+- face: board
+  set: 1ae1eee543da27b9
+  delta:
+  - -60
+  - 198
+- face: board
+  set: 1baadadd918b1b97
+  delta:
+  - -82
+  - -110
+- face: board
+  set: 1c97a2cd1d75fdff
+  delta:
+  - 87
+  - -125
+- face: board
+  set: 1d4f5c45a4099ba0
+  delta:
+  - -158
+  - -5
+- face: board
+  set: 1da1615cf344fa9c
+  delta:
+  - 171
+  - 49
+- face: board
+  set: 1e6f4b06cbdf4ef0
+  delta:
+  - 72
+  - -186
+- face: board
+  set: 1ecb4280b15130bd
+  delta:
+  - -78
+  - -189
+- face: board
+  set: 21281406620d6485
+  delta:
+  - -146
+  - -44
+- face: board
+  set: 214bfc9315bead4c
+  delta:
+  - 66
+  - 186
+- face: board
+  set: 2250b6b5a5581ed9
+  delta:
+  - 188
   - -43
-  - 162
 - face: board
-  set: 17dffa42e0951798
+  set: 2259de330bdd957e
+  delta:
+  - 206
+  - -110
+- face: board
+  set: 225ccafd4f5f5fbc
+  delta:
+  - -143
+  - 112
+- face: board
+  set: 23e541cea2765615
+  delta:
+  - 182
+  - 210
+- face: board
+  set: 245f02020091669f
+  delta:
+  - 125
+  - -141
+- face: board
+  set: 247bf7dd61b6084d
+  delta:
+  - 185
+  - 206
+- face: board
+  set: 2500da1479f35687
+  delta:
+  - 36
+  - 189
+- face: board
+  set: 25af2be089af09e8
+  delta:
+  - -167
+  - 92
+- face: board
+  set: 25e91bf82da15a31
+  delta:
+  - -128
+  - -112
+- face: board
+  set: 26acfa2cd28d2a0c
+  delta:
+  - -78
+  - 207
+- face: board
+  set: 26afcb957b9bebac
+  delta:
+  - 203
+  - 15
+- face: board
+  set: 279667badea68f15
+  delta:
+  - 102
+  - -112
+- face: board
+  set: 281cf65e26fc3cda
+  delta:
+  - -147
+  - 13
+- face: board
+  set: 28403d6a3c6d2c65
+  delta:
+  - 27
+  - -141
+- face: board
+  set: 286a35314a306b39
+  delta:
+  - 188
+  - 62
+- face: board
+  set: 2883c3d144480525
+  delta:
+  - -93
+  - 147
+- face: board
+  set: 28c9b878fa831184
+  delta:
+  - -16
+  - -167
+- face: board
+  set: 2a9d7198a3dbf088
+  delta:
+  - 80
+  - 135
+- face: board
+  set: 2b19b29f63bc52df
+  delta:
+  - 99
+  - -175
+- face: board
+  set: 2ba51d5aada61fd5
+  delta:
+  - 133
+  - 131
+- face: board
+  set: 2cd08426257c908c
   delta:
   - -123
-  - 183
+  - -143
 - face: board
-  set: 1a6ccc00c5598765
+  set: 2d3ddb3fe3cd148d
+  delta:
+  - -179
+  - -149
+- face: board
+  set: 2f5917817909741c
+  delta:
+  - -148
+  - 124
+- face: board
+  set: 3178f80de171c404
+  delta:
+  - -143
+  - 116
+- face: board
+  set: 31d21a18b0e470e3
+  delta:
+  - -112
+  - 152
+- face: board
+  set: 32d305023de1cfa5
+  delta:
+  - 128
+  - 194
+- face: board
+  set: 351c86792a1542be
+  delta:
+  - 185
+  - -150
+- face: board
+  set: 35721d0fb4ca809b
+  delta:
+  - 186
+  - -143
+- face: board
+  set: 361a82fb7f63cd99
   delta:
   - 29
+  - 210
+- face: board
+  set: 36262a3cabd759c5
+  delta:
+  - -179
+  - -102
+- face: board
+  set: 3631aa0e1a574d61
+  delta:
+  - -179
+  - 73
+- face: board
+  set: 37cee36cf97a5839
+  delta:
+  - 175
+  - -189
+- face: board
+  set: 385b363ff8e53988
+  delta:
+  - -138
+  - 130
+- face: board
+  set: 38a03d5039072038
+  delta:
+  - -56
+  - 168
+- face: board
+  set: 3c212ab381d73d76
+  delta:
+  - 53
+  - -189
+- face: board
+  set: 3d7a5d462fc64da2
+  delta:
+  - -140
+  - 150
+- face: board
+  set: 3e8d6e83b7cff608
+  delta:
+  - 208
+  - 117
+- face: board
+  set: 3f42cc21c3d61689
+  delta:
+  - -59
+  - 177
+- face: board
+  set: 405af7cea3619212
+  delta:
+  - 170
+  - 163
+- face: board
+  set: 40f94f9d5f5d1de2
+  delta:
+  - 122
+  - 176
+- face: board
+  set: 4159d8010a9a0037
+  delta:
+  - 75
+  - 131
+- face: board
+  set: 4162efd403440fed
+  delta:
+  - -107
+  - 201
+- face: board
+  set: 41a20e210735f114
+  delta:
+  - -173
+  - 73
+- face: board
+  set: 42470060bc164e7a
+  delta:
+  - -12
   - 134
 - face: board
-  set: 1b353e77c097535a
+  set: 4288b3b637d32ba4
   delta:
-  - -136
-  - -133
+  - 169
+  - -149
 - face: board
-  set: 1d238670d15fe709
+  set: 439dfad1382d04da
   delta:
-  - 38
+  - -19
+  - -186
+- face: board
+  set: 43eaaa222096d32d
+  delta:
+  - -3
   - 209
 - face: board
-  set: 1e1e183249f45f53
+  set: 44afa5a1bc25764f
+  delta:
+  - 63
+  - 208
+- face: board
+  set: 44c11e84b3a35bc1
+  delta:
+  - 136
+  - -158
+- face: board
+  set: 460d5465cc94a74d
+  delta:
+  - -15
+  - 207
+- face: board
+  set: 463f60ea1e05ce4f
+  delta:
+  - -119
+  - -142
+- face: board
+  set: 46b66cc070a04e64
+  delta:
+  - -42
+  - -177
+- face: board
+  set: 47462933d12fc1f9
+  delta:
+  - 114
+  - -189
+- face: board
+  set: 47b877a6bdadf0dd
+  delta:
+  - -179
+  - 208
+- face: board
+  set: 498913dbf925123b
+  delta:
+  - 192
+  - -3
+- face: board
+  set: 4a84a098564794a9
+  delta:
+  - 25
+  - -149
+- face: board
+  set: 4a89b19ffe3a088b
+  delta:
+  - -163
+  - 54
+- face: board
+  set: 4bc9c01be782a1f6
+  delta:
+  - 214
+  - 210
+- face: board
+  set: 4c1fb56472b218ac
+  delta:
+  - 204
+  - -101
+- face: board
+  set: 4ceee447377ca2b0
   delta:
   - -81
   - 131
 - face: board
-  set: 22d070676057a1e5
+  set: 4e16e30130e058f2
   delta:
-  - 157
-  - -171
-- face: board
-  set: 2380559d8ae07984
-  delta:
-  - 11
-  - -113
-- face: board
-  set: 23a0eb04770cd7c3
-  delta:
-  - -161
-  - 100
-- face: board
-  set: 24a6fd70fa83edad
-  delta:
-  - 55
-  - 131
-- face: board
-  set: 250cb8f9bb8b393b
-  delta:
-  - 25
-  - -158
-- face: board
-  set: 2617a6ad415139e2
-  delta:
-  - -146
-  - 116
-- face: board
-  set: 277f40e961962958
-  delta:
-  - -143
-  - -173
-- face: board
-  set: 28574e89001400dd
-  delta:
-  - -161
-  - 9
-- face: board
-  set: 28857b5884727ad9
-  delta:
-  - -84
-  - 198
-- face: board
-  set: 2893224e2c1caf60
-  delta:
-  - -179
-  - -62
-- face: board
-  set: 28b6337d32da4d04
-  delta:
-  - 198
-  - 210
-- face: board
-  set: 2979ece1f7af6fb7
-  delta:
-  - 70
-  - 210
-- face: board
-  set: 298db0bb6ef25a6a
-  delta:
-  - 137
-  - -121
-- face: board
-  set: 29fb780a0ed83e99
-  delta:
-  - 190
-  - 190
-- face: board
-  set: 2a4a84acb739332a
-  delta:
-  - 145
-  - 136
-- face: board
-  set: 2aa3d6014a5eaa3f
-  delta:
-  - 190
-  - -73
-- face: board
-  set: 2ac5a950d0533a9d
-  delta:
-  - 219
-  - 88
-- face: board
-  set: 2aeb617802ce1f35
-  delta:
-  - 214
-  - 190
-- face: board
-  set: 2b02ab34c64126de
-  delta:
-  - 137
-  - 196
-- face: board
-  set: 2bf9fd292e649e4e
-  delta:
-  - 65
-  - 199
-- face: board
-  set: 2c8419f1eabff345
-  delta:
-  - 31
-  - -186
-- face: board
-  set: 2d0c22e3e8cae88c
-  delta:
-  - -35
-  - -121
-- face: board
-  set: 2d683be7bde69f61
-  delta:
-  - 187
-  - 170
-- face: board
-  set: 2d6bd60a274deb6a
-  delta:
-  - -136
-  - 61
-- face: board
-  set: 2e361633182d74f5
-  delta:
-  - -135
-  - -11
-- face: board
-  set: 2fa62ab584c8c925
-  delta:
-  - -179
-  - 90
-- face: board
-  set: 3005901100a0e3ec
-  delta:
-  - -52
+  - -103
   - -172
 - face: board
-  set: 3144615ffdb44e37
+  set: 5003c019e0b6f954
   delta:
-  - -142
-  - 84
-- face: board
-  set: 31ff0fcf01ef0334
-  delta:
-  - 129
-  - -163
-- face: board
-  set: 3281e543d0ba10e8
-  delta:
-  - -78
+  - -36
   - -110
 - face: board
-  set: 329f5d0fba9e3d62
+  set: 5045533e82533001
   delta:
-  - 31
-  - -189
+  - -47
+  - 149
 - face: board
-  set: 32da66857795e315
-  delta:
-  - 209
-  - 171
-- face: board
-  set: 32f1664d25b3f5c1
-  delta:
-  - 180
-  - 152
-- face: board
-  set: 331a1bbbcc482053
-  delta:
-  - -164
-  - -141
-- face: board
-  set: 3331a3215c541b4b
-  delta:
-  - 139
-  - -182
-- face: board
-  set: 338bf55e68c4e34c
-  delta:
-  - -172
-  - 108
-- face: board
-  set: 3391854ac6f50c22
-  delta:
-  - 69
-  - -170
-- face: board
-  set: 348d60fc8bbfc9bf
-  delta:
-  - 140
-  - -145
-- face: board
-  set: 353479c63d1d3b31
-  delta:
-  - 161
-  - 196
-- face: board
-  set: 354364fc65ee253e
-  delta:
-  - -179
-  - -143
-- face: board
-  set: 3554fa2fbfedb601
-  delta:
-  - 49
-  - -175
-- face: board
-  set: 35604da6b26edb8d
-  delta:
-  - -179
-  - 1
-- face: board
-  set: 393b83284f5bc97c
-  delta:
-  - -84
-  - 131
-- face: board
-  set: 3962dae61a08c3dd
-  delta:
-  - -35
-  - 172
-- face: board
-  set: 3aa781e5e4030232
-  delta:
-  - -164
-  - 141
-- face: board
-  set: 3b75d0a53af99fed
-  delta:
-  - 177
-  - 206
-- face: board
-  set: 3c3b3c279fc79ca9
-  delta:
-  - -60
-  - 174
-- face: board
-  set: 3f73243e85a58fcb
-  delta:
-  - 203
-  - 154
-- face: board
-  set: 406c8e24666b0b85
-  delta:
-  - 219
-  - -18
-- face: board
-  set: 406e3eac69543ca5
-  delta:
-  - 209
-  - -64
-- face: board
-  set: 4088da9a76fee529
-  delta:
-  - -122
-  - 161
-- face: board
-  set: 40a15e614c8a5565
-  delta:
-  - -179
-  - -7
-- face: board
-  set: 41589da8bf344f75
-  delta:
-  - 49
-  - -150
-- face: board
-  set: 428e85299b2f1123
-  delta:
-  - -79
-  - -189
-- face: board
-  set: 42d4bd20013b93fb
-  delta:
-  - -162
-  - 79
-- face: board
-  set: 4451d892e7d4a525
-  delta:
-  - -131
-  - -65
-- face: board
-  set: 44a58d21b98887ae
-  delta:
-  - 171
-  - 57
-- face: board
-  set: 44e5822ab0a71bd7
-  delta:
-  - -145
-  - -11
-- face: board
-  set: 4554c3cfd56fe1e9
-  delta:
-  - 126
-  - 146
-- face: board
-  set: 479fc9d5ffd36089
-  delta:
-  - 160
-  - 173
-- face: board
-  set: 47e04fa50b1932cc
-  delta:
-  - 187
-  - 18
-- face: board
-  set: 481bc84e26a25425
-  delta:
-  - -142
-  - 206
-- face: board
-  set: 4913d42e4ac32149
-  delta:
-  - -91
-  - 210
-- face: board
-  set: 494a3ed6030bb076
-  delta:
-  - -53
-  - 199
-- face: board
-  set: 499e610fa10ab3d6
-  delta:
-  - -134
-  - 121
-- face: board
-  set: 4a6477b5c3666e8b
-  delta:
-  - -172
-  - 42
-- face: board
-  set: 4b1ee0e28def19fb
-  delta:
-  - -80
-  - 161
-- face: board
-  set: 4b92f2656c495f27
-  delta:
-  - -66
-  - 147
-- face: board
-  set: 4bc1e74177157fca
-  delta:
-  - -106
-  - 163
-- face: board
-  set: 4c7c3e9e9da7f0ec
-  delta:
-  - 74
-  - 134
-- face: board
-  set: 4c94046568867762
-  delta:
-  - 31
-  - -166
-- face: board
-  set: 4ce2fdcc4f6ac717
-  delta:
-  - -101
-  - -165
-- face: board
-  set: 4d5dbe5905bb9e19
-  delta:
-  - 171
-  - 112
-- face: board
-  set: 4d5ea8fab736ded3
-  delta:
-  - -150
-  - 198
-- face: board
-  set: 518021187ee94225
-  delta:
-  - -121
-  - 203
-- face: board
-  set: 52e041f9358cf7b9
-  delta:
-  - 137
-  - 164
-- face: board
-  set: 54a3a16fffd875e5
-  delta:
-  - 31
-  - -141
-- face: board
-  set: 54d47c6a489947dc
-  delta:
-  - 172
-  - 120
-- face: board
-  set: 55e6a8bb94073da5
-  delta:
-  - 121
-  - -133
-- face: board
-  set: 58655c19fa91f209
-  delta:
-  - -105
-  - 131
-- face: board
-  set: 58a478b757e584d8
-  delta:
-  - -19
-  - -134
-- face: board
-  set: 58df362206fa771a
-  delta:
-  - 116
-  - 131
-- face: board
-  set: 58ebb279aa2c5a0c
-  delta:
-  - -179
-  - -104
-- face: board
-  set: 5908750738aa5219
-  delta:
-  - -179
-  - -38
-- face: board
-  set: 5908b987d1007114
-  delta:
-  - 157
-  - 192
-- face: board
-  set: 5972fa1574547f93
-  delta:
-  - 150
-  - -186
-- face: board
-  set: 5b624fa0f37d0031
-  delta:
-  - -178
-  - -49
-- face: board
-  set: 5b9d21e8b25d57b0
-  delta:
-  - -32
-  - -110
-- face: board
-  set: 5cab1c27aaddfbc0
+  set: 508e09847bc097d6
   delta:
   - 190
-  - -162
+  - 127
 - face: board
-  set: 5d432ca7ea88c95c
-  delta:
-  - 172
-  - 164
-- face: board
-  set: 5de27a44aed27f8b
-  delta:
-  - -137
-  - -187
-- face: board
-  set: 5ea2f38769394b7b
-  delta:
-  - -179
-  - -189
-- face: board
-  set: 5f44ba4ac30fe3b5
-  delta:
-  - 218
-  - 18
-- face: board
-  set: 60aae6879778d412
-  delta:
-  - -151
-  - -101
-- face: board
-  set: 60d86390bbe8dfe5
-  delta:
-  - -179
-  - 114
-- face: board
-  set: 61a702f31c55cfc4
-  delta:
-  - -160
-  - 137
-- face: board
-  set: 61f3b9d0ea15533c
-  delta:
-  - 171
-  - 60
-- face: board
-  set: 63756b591250d4c0
-  delta:
-  - 47
-  - 145
-- face: board
-  set: 63990a4a29c0fda5
-  delta:
-  - 185
-  - -142
-- face: board
-  set: 6399ab73d01e2f9b
-  delta:
-  - -179
-  - 23
-- face: board
-  set: 64f1b2c886fa8bca
-  delta:
-  - -171
-  - -58
-- face: board
-  set: 65c8af4c094b3899
-  delta:
-  - -140
-  - 7
-- face: board
-  set: 66e29263cc9a856d
-  delta:
-  - 188
-  - -17
-- face: board
-  set: 674bb93a07b181d5
-  delta:
-  - 200
-  - 111
-- face: board
-  set: 676b2f8dc0267e2d
-  delta:
-  - 189
-  - 95
-- face: board
-  set: 67a45e5281d99927
-  delta:
-  - 79
-  - -181
-- face: board
-  set: 68e5571e6edd0f9d
-  delta:
-  - -153
-  - -67
-- face: board
-  set: 6959f4c566b130c2
-  delta:
-  - -108
-  - -188
-- face: board
-  set: 6a020a81c0924856
-  delta:
-  - 188
-  - 46
-- face: board
-  set: 6a4116bb700763ca
-  delta:
-  - 0
-  - 164
-- face: board
-  set: 6a6861790938a93c
-  delta:
-  - -149
-  - -26
-- face: board
-  set: 6b5ccadc8f182ccf
-  delta:
-  - -6
-  - 172
-- face: board
-  set: 6b84e84e82cfb266
-  delta:
-  - -54
-  - 192
-- face: board
-  set: 6ba50105c5182ef7
-  delta:
-  - 171
-  - -48
-- face: board
-  set: 6c825ec6f5e3b7ce
-  delta:
-  - 130
-  - -132
-- face: board
-  set: 6d0f3d2c41532b14
-  delta:
-  - 140
-  - 131
-- face: board
-  set: 6d947a056bb15dd1
-  delta:
-  - 175
-  - -171
-- face: board
-  set: 6e6c9e53c5c08801
-  delta:
-  - -131
-  - 2
-- face: board
-  set: 6ff7ad19c50b4e65
-  delta:
-  - 29
-  - -187
-- face: board
-  set: 7122c4bc730f164b
-  delta:
-  - 220
-  - 73
-- face: board
-  set: 7202991eaf502704
-  delta:
-  - -91
-  - -189
-- face: board
-  set: 7235c62ea069a742
-  delta:
-  - 57
-  - -189
-- face: board
-  set: 723c727fc8cf2d70
-  delta:
-  - -179
-  - -163
-- face: board
-  set: 750e843e64691ade
-  delta:
-  - -8
-  - -150
-- face: board
-  set: 7771f13aac2a183d
-  delta:
-  - 175
-  - 70
-- face: board
-  set: 79c8fb2ddef98adc
-  delta:
-  - -161
-  - 42
-- face: board
-  set: 7a40c1dc763a8a5b
+  set: 50c1899f33315d31
   delta:
   - -114
-  - -169
+  - -114
 - face: board
-  set: 7a4403da362f212c
+  set: 50c33b1cd9394963
   delta:
-  - 76
-  - 196
+  - -56
+  - -172
 - face: board
-  set: 7b746633bd65bc72
-  delta:
-  - 210
-  - -33
-- face: board
-  set: 7bb39e8d90383bc4
-  delta:
-  - 180
-  - 168
-- face: board
-  set: 7cd6ad48c0ca4b20
-  delta:
-  - 29
-  - 154
-- face: board
-  set: 7d3a1396d99039cd
-  delta:
-  - 207
-  - 39
-- face: board
-  set: 7fc88a3a21066a72
-  delta:
-  - -179
-  - 62
-- face: board
-  set: 801703ca2b8dae2b
-  delta:
-  - -167
-  - -142
-- face: board
-  set: 80cf0495bd1e35b8
-  delta:
-  - 8
-  - 210
-- face: board
-  set: 80f87b76bc6157b7
-  delta:
-  - 195
-  - -175
-- face: board
-  set: 810819eeac170080
-  delta:
-  - 190
-  - -53
-- face: board
-  set: 8556430e12aff6bf
-  delta:
-  - -160
-  - 191
-- face: board
-  set: 8612487c78cd2d07
-  delta:
-  - -152
-  - -65
-- face: board
-  set: 86ea831d0eb0f109
-  delta:
-  - -128
-  - -154
-- face: board
-  set: 876c468f266faee7
-  delta:
-  - 207
-  - 85
-- face: board
-  set: 87926f89b38e934b
-  delta:
-  - -26
-  - 206
-- face: board
-  set: 888a6cfe2b39e342
-  delta:
-  - 171
-  - -149
-- face: board
-  set: 889e82b3960d9432
-  delta:
-  - -76
-  - -149
-- face: board
-  set: 892afe28c596072e
-  delta:
-  - -12
-  - -167
-- face: board
-  set: 897e0bd073a9adfb
-  delta:
-  - -134
-  - 200
-- face: board
-  set: 8a946a7bbe7c80fb
-  delta:
-  - 8
-  - 171
-- face: board
-  set: 8b5e8b648705fe85
-  delta:
-  - -144
-  - -47
-- face: board
-  set: 8c95bf55067e4b45
-  delta:
-  - -179
-  - 141
-- face: board
-  set: 8d23b8a21b88a674
-  delta:
-  - -168
-  - -79
-- face: board
-  set: 8fac4e00c80117e7
-  delta:
-  - 190
-  - -96
-- face: board
-  set: 9094b7ac18088165
-  delta:
-  - -179
-  - 204
-- face: board
-  set: 91ed585b892b320c
-  delta:
-  - 144
-  - -189
-- face: board
-  set: 92084295dae098bd
-  delta:
-  - 103
-  - -175
-- face: board
-  set: 92820fc8256d19e3
-  delta:
-  - -69
-  - -130
-- face: board
-  set: 9291fad4cb7f30a0
-  delta:
-  - 109
-  - -134
-- face: board
-  set: 937a96dde73f7d14
-  delta:
-  - 85
-  - -154
-- face: board
-  set: 9603a22acee49208
-  delta:
-  - -167
-  - 204
-- face: board
-  set: 964ce0c9915d4b21
-  delta:
-  - 156
-  - -132
-- face: board
-  set: 97f283677633f709
-  delta:
-  - -116
-  - -138
-- face: board
-  set: 987019ac1e61a5ea
-  delta:
-  - -49
-  - 159
-- face: board
-  set: 9c47ba9b0c58c6a5
-  delta:
-  - 29
-  - 179
-- face: board
-  set: 9ced69905aa8cf91
-  delta:
-  - -41
-  - -154
-- face: board
-  set: 9e902724026e2f70
-  delta:
-  - 119
-  - 176
-- face: board
-  set: 9ef7e3ac41e6b28f
-  delta:
-  - 208
-  - 19
-- face: board
-  set: 9f164714706b3f5c
-  delta:
-  - 76
-  - -186
-- face: board
-  set: a0739fca892b009b
-  delta:
-  - 119
-  - 188
-- face: board
-  set: a075ac93191e36a5
-  delta:
-  - -179
-  - 187
-- face: board
-  set: a0ec04c9b7e4d5a5
-  delta:
-  - 46
-  - 190
-- face: board
-  set: a0eccc99fa5b0492
-  delta:
-  - -6
-  - -129
-- face: board
-  set: a187d0f34c21df57
-  delta:
-  - 206
-  - -39
-- face: board
-  set: a2c9164acf94b005
-  delta:
-  - -156
-  - 23
-- face: board
-  set: a3a055b2fb85b96a
-  delta:
-  - 29
-  - 201
-- face: board
-  set: a42be65ef5c3993f
-  delta:
-  - 168
-  - -111
-- face: board
-  set: a5286c3d4bf21f03
-  delta:
-  - -74
-  - -189
-- face: board
-  set: a59626957eac8d35
-  delta:
-  - 119
-  - 173
-- face: board
-  set: a70f9b0c7e84806e
-  delta:
-  - 210
-  - -162
-- face: board
-  set: a84169f355b05f40
-  delta:
-  - 29
-  - 131
-- face: board
-  set: aac0311d146c5aaf
-  delta:
-  - -23
-  - 142
-- face: board
-  set: ac1b161000c183a6
-  delta:
-  - 219
-  - 120
-- face: board
-  set: ad22e81d7b8d91b8
-  delta:
-  - -60
-  - -111
-- face: board
-  set: ad2af8afbd9ec8d8
-  delta:
-  - -131
-  - 141
-- face: board
-  set: ad53db7fb35e41e5
-  delta:
-  - 171
-  - -91
-- face: board
-  set: ae4b6fb5b6514533
-  delta:
-  - -141
-  - 41
-- face: board
-  set: ae569e7383799546
-  delta:
-  - -136
-  - 63
-- face: board
-  set: ae9d6807a28a5fb4
-  delta:
-  - -11
-  - 192
-- face: board
-  set: aed3e135e94b8e07
-  delta:
-  - 31
-  - -119
-- face: board
-  set: aedf4d2b7cc216a5
-  delta:
-  - -179
-  - 145
-- face: board
-  set: b0119597b9b7bc83
-  delta:
-  - -38
-  - -177
-- face: board
-  set: b25055ebe1771b9f
-  delta:
-  - 101
-  - 145
-- face: board
-  set: b350c727a31f10ca
-  delta:
-  - 175
-  - -140
-- face: board
-  set: b453bbdb74d8580b
-  delta:
-  - 214
-  - -53
-- face: board
-  set: b45ad14da16d5f86
+  set: 52d684a87ea7e9da
   delta:
   - 186
-  - -33
+  - -12
 - face: board
-  set: b4a4cf8cd3a0651f
+  set: 537e7ca767b2d62f
   delta:
-  - 89
-  - 195
+  - -19
+  - -110
 - face: board
-  set: b4aea23488e329b2
+  set: 53aed82f7f238104
   delta:
-  - 66
-  - 180
+  - 206
+  - -20
 - face: board
-  set: b62b8e7278330a07
+  set: 550a9f1ecee32e34
   delta:
-  - -157
-  - -149
+  - -163
+  - 182
 - face: board
-  set: b686d3995355b589
+  set: 555c88a743bb95f8
   delta:
-  - -160
-  - 152
+  - 8
+  - -175
 - face: board
-  set: b920215dbfbc87fb
+  set: 5779ac60750e6c27
   delta:
-  - -18
-  - -170
+  - 36
+  - 139
 - face: board
-  set: b9ea10ea53c79b47
+  set: 57a77a620b276a8f
   delta:
-  - -22
-  - -189
+  - -63
+  - 177
 - face: board
-  set: b9f3e153d684eea1
+  set: 598e02bf8d9b169c
   delta:
-  - 119
-  - 209
-- face: board
-  set: ba3c52a3092c04cb
-  delta:
-  - -164
-  - -21
-- face: board
-  set: bb6d3dd258e2bcbc
-  delta:
-  - -114
-  - 153
-- face: board
-  set: bc0db7e02e2aed38
-  delta:
-  - -143
-  - 70
-- face: board
-  set: bddd93988f80cd0b
-  delta:
-  - 121
-  - -140
-- face: board
-  set: bdead45fe3831ab7
-  delta:
-  - 203
-  - -112
-- face: board
-  set: c06263643ed6d17e
-  delta:
-  - -149
-  - -189
-- face: board
-  set: c0997e9ad5b013b3
-  delta:
-  - 161
-  - 194
-- face: board
-  set: c0b52711883cf157
-  delta:
-  - -85
-  - 133
-- face: board
-  set: c1704054869eaa65
-  delta:
-  - -140
-  - -182
-- face: board
-  set: c1e41f12af1361ef
-  delta:
-  - 101
-  - -143
-- face: board
-  set: c28061e62b3d96a5
-  delta:
-  - 118
-  - -189
-- face: board
-  set: c2bd2b6024946a04
-  delta:
-  - -121
-  - 131
-- face: board
-  set: c399dca84fecd50e
-  delta:
-  - 201
+  - -32
   - 132
 - face: board
-  set: c48cfdfe6b588dbc
+  set: 5a722045d8e09b61
   delta:
-  - 16
-  - 191
+  - -142
+  - 181
 - face: board
-  set: c58f31c6fbc124c7
+  set: 5b1a8275a89a02a0
+  delta:
+  - 201
+  - -153
+- face: board
+  set: 5b2c2b75cec0a2e0
+  delta:
+  - -10
+  - -129
+- face: board
+  set: 5d7265aeb27855ac
+  delta:
+  - -72
+  - 150
+- face: board
+  set: 60c1965cd12817ba
+  delta:
+  - -179
+  - -63
+- face: board
+  set: 614402721ed21b5f
+  delta:
+  - 188
+  - -63
+- face: board
+  set: 6199ad4b26c1c21b
+  delta:
+  - -179
+  - 66
+- face: board
+  set: 64287351f1aece92
+  delta:
+  - -103
+  - 207
+- face: board
+  set: 64e25dd222331439
+  delta:
+  - -168
+  - 37
+- face: board
+  set: 65174cfe727371f9
+  delta:
+  - -148
+  - 87
+- face: board
+  set: 6816292a0b9225bc
+  delta:
+  - 181
+  - -155
+- face: board
+  set: 682d938e6f777bb5
+  delta:
+  - 206
+  - -189
+- face: board
+  set: 686f7ff2ef8c04b0
+  delta:
+  - -166
+  - -131
+- face: board
+  set: 6893f99a67b40049
+  delta:
+  - 207
+  - 115
+- face: board
+  set: 68af805f65bd8575
+  delta:
+  - 142
+  - 210
+- face: board
+  set: 68c621955066b26d
+  delta:
+  - 127
+  - -171
+- face: board
+  set: 68f511851c7181dd
+  delta:
+  - -104
+  - 172
+- face: board
+  set: 6965bec76c7191ae
+  delta:
+  - 26
+  - 150
+- face: board
+  set: 6b62be9974db21f8
+  delta:
+  - 75
+  - 160
+- face: board
+  set: 6b728763d2022fb1
+  delta:
+  - 42
+  - 166
+- face: board
+  set: 6ca3f1f3b8211aee
+  delta:
+  - 161
+  - -189
+- face: board
+  set: 6cb43736d4964c1b
+  delta:
+  - -146
+  - 36
+- face: board
+  set: 6cf03d84527bdee4
+  delta:
+  - -177
+  - 18
+- face: board
+  set: 6dc9e4c410ecfde5
+  delta:
+  - -131
+  - -72
+- face: board
+  set: 6ef0329d278cefeb
+  delta:
+  - -55
+  - 131
+- face: board
+  set: 7004474a0dceaa5e
+  delta:
+  - 192
+  - -172
+- face: board
+  set: 70d1dd5652d4e41b
+  delta:
+  - -96
+  - 178
+- face: board
+  set: 72013d461943b394
+  delta:
+  - -74
+  - -157
+- face: board
+  set: 737c1fa245e671ae
+  delta:
+  - 134
+  - 133
+- face: board
+  set: 74ab5a218800b8f3
+  delta:
+  - 105
+  - -134
+- face: board
+  set: 75d5e05b5aa10af5
+  delta:
+  - 75
+  - -131
+- face: board
+  set: 75da30b3949ce0a5
+  delta:
+  - 44
+  - -130
+- face: board
+  set: 763c8196baf7e417
+  delta:
+  - 183
+  - 15
+- face: board
+  set: 79aff8f101ae46ca
+  delta:
+  - 148
+  - 186
+- face: board
+  set: 7a6d63e1be7c76a5
+  delta:
+  - -179
+  - -9
+- face: board
+  set: 7abfa2aad96ee097
+  delta:
+  - -80
+  - 192
+- face: board
+  set: 7c7a5b220a47bc79
+  delta:
+  - 201
+  - 148
+- face: board
+  set: 7d175648c88b70dd
+  delta:
+  - 205
+  - 43
+- face: board
+  set: 7fa000500fac311b
+  delta:
+  - 211
+  - -10
+- face: board
+  set: 7fa706e884c83098
+  delta:
+  - -138
+  - -5
+- face: board
+  set: 7ff663fe6b53c50d
+  delta:
+  - 196
+  - 88
+- face: board
+  set: 801a64bbea0ef5b5
+  delta:
+  - 193
+  - -119
+- face: board
+  set: 80202e3510808a1c
+  delta:
+  - -179
+  - 87
+- face: board
+  set: 818b7c95e02d73bd
+  delta:
+  - -179
+  - 152
+- face: board
+  set: 818e8410efe17d89
+  delta:
+  - -128
+  - 207
+- face: board
+  set: 81abdc7a38a10a7c
+  delta:
+  - -167
+  - -122
+- face: board
+  set: 82dce745f3ec9ff3
+  delta:
+  - -150
+  - 210
+- face: board
+  set: 83fd0ee9f9934d1f
+  delta:
+  - -147
+  - -117
+- face: board
+  set: 842b32c64f1aa3af
+  delta:
+  - 7
+  - -113
+- face: board
+  set: 84ff45540fb91c93
+  delta:
+  - -94
+  - 177
+- face: board
+  set: 8507095e9efd7bfc
+  delta:
+  - 58
+  - 177
+- face: board
+  set: 85f3b4cd6af71dad
+  delta:
+  - -135
+  - -26
+- face: board
+  set: 86c062d6fe5cb4ea
+  delta:
+  - -118
+  - 132
+- face: board
+  set: 880f494222cf2cac
+  delta:
+  - -149
+  - -65
+- face: board
+  set: 89823999318c04f3
+  delta:
+  - -169
+  - 161
+- face: board
+  set: 89aa25f4b8bedd6a
+  delta:
+  - -151
+  - 200
+- face: board
+  set: 89f7013d75b26f25
+  delta:
+  - -154
+  - -180
+- face: board
+  set: 8a18b84a90e60425
+  delta:
+  - 63
+  - -121
+- face: board
+  set: 8a44c35c09ae2e53
+  delta:
+  - 159
+  - 145
+- face: board
+  set: 8a6ccd5f93a86114
+  delta:
+  - -174
+  - -62
+- face: board
+  set: 8a8e71924b098f6b
+  delta:
+  - 201
+  - -70
+- face: board
+  set: 8ba6614125c7076e
+  delta:
+  - 156
+  - -111
+- face: board
+  set: 8be9a99da6f3c673
+  delta:
+  - 147
+  - 186
+- face: board
+  set: 8bec5ea350cafae5
+  delta:
+  - 179
+  - 177
+- face: board
+  set: 8c2ed62d2905b82a
+  delta:
+  - -132
+  - 54
+- face: board
+  set: 8d55b1acadfe174a
+  delta:
+  - 167
+  - -128
+- face: board
+  set: 8df29f2844aed81f
+  delta:
+  - -97
+  - -114
+- face: board
+  set: 8e3f092aa14addce
+  delta:
+  - -22
+  - -170
+- face: board
+  set: 8f851c95c02ac727
+  delta:
+  - -147
+  - -86
+- face: board
+  set: 90a087acb85f6845
+  delta:
+  - -98
+  - -189
+- face: board
+  set: 91414a7e458e75b3
+  delta:
+  - -165
+  - -24
+- face: board
+  set: 91edc21feaea1a27
+  delta:
+  - -112
+  - 204
+- face: board
+  set: 96b577a95d08fa2e
+  delta:
+  - 214
+  - 33
+- face: board
+  set: 97aecfa8312235b4
+  delta:
+  - -133
+  - -27
+- face: board
+  set: 97d040865bfaa6ae
+  delta:
+  - -147
+  - -139
+- face: board
+  set: 98a405f381a4e8c6
+  delta:
+  - 171
+  - 39
+- face: board
+  set: 9a671dd01e734f56
+  delta:
+  - 210
+  - -84
+- face: board
+  set: 9a9d5196c0367cfa
+  delta:
+  - 96
+  - 173
+- face: board
+  set: 9b60c2618531b437
+  delta:
+  - -164
+  - 138
+- face: board
+  set: 9f21015a956992dd
+  delta:
+  - -80
+  - -149
+- face: board
+  set: a28dff8ec0522bbd
+  delta:
+  - 189
+  - 207
+- face: board
+  set: a3f44a0bc4adac00
+  delta:
+  - -12
+  - 154
+- face: board
+  set: a4ee1dfaf5ba8ea5
+  delta:
+  - 101
+  - 210
+- face: board
+  set: a620542884d697eb
+  delta:
+  - 144
+  - 165
+- face: board
+  set: a77d7c3087dc4fc3
+  delta:
+  - 81
+  - 156
+- face: board
+  set: aa5cf1bf5ace9580
+  delta:
+  - 45
+  - -175
+- face: board
+  set: aa81eb4564c582c3
+  delta:
+  - -149
+  - -10
+- face: board
+  set: abd0814a3ca14a3b
+  delta:
+  - 114
+  - -160
+- face: board
+  set: ad625894683bb1e9
+  delta:
+  - -62
+  - 149
+- face: board
+  set: ae2d57be695862ca
+  delta:
+  - 153
+  - -189
+- face: board
+  set: af8c2dce93d7336f
+  delta:
+  - -163
+  - -33
+- face: board
+  set: b0355789f1924fa7
+  delta:
+  - 24
+  - 199
+- face: board
+  set: b080218e9e5d285c
+  delta:
+  - -165
+  - 34
+- face: board
+  set: b1d66a720571af1f
+  delta:
+  - 35
+  - 196
+- face: board
+  set: b1ee58a84afd81ab
+  delta:
+  - -17
+  - 210
+- face: board
+  set: b2573dfd12dd1f55
+  delta:
+  - 117
+  - -169
+- face: board
+  set: b54ebc841f298301
+  delta:
+  - -116
+  - 184
+- face: board
+  set: b71ac1bf76258f90
+  delta:
+  - 171
+  - -78
+- face: board
+  set: b729982631957a35
+  delta:
+  - 212
+  - -3
+- face: board
+  set: b7cbb5bae67f9159
+  delta:
+  - 155
+  - -172
+- face: board
+  set: b86ba36df06f19d1
+  delta:
+  - 90
+  - 192
+- face: board
+  set: ba919f30b7069a69
+  delta:
+  - -164
+  - -152
+- face: board
+  set: bad07c6b0c26064a
+  delta:
+  - -34
+  - -131
+- face: board
+  set: bbb9db5b69c12139
+  delta:
+  - -24
+  - 153
+- face: board
+  set: bbe90d3355f96f32
+  delta:
+  - 171
+  - -101
+- face: board
+  set: bcf3f4833a696ad2
+  delta:
+  - -149
+  - -106
+- face: board
+  set: bd2985c07d4e23c3
+  delta:
+  - -151
+  - -66
+- face: board
+  set: bd9e18ecc53f35d9
+  delta:
+  - -12
+  - -150
+- face: board
+  set: bde670b386a0d4b7
+  delta:
+  - 203
+  - -189
+- face: board
+  set: beae8d6021ffecbb
+  delta:
+  - -169
+  - -171
+- face: board
+  set: bfa6cf3f62aa6fbe
+  delta:
+  - 6
+  - 170
+- face: board
+  set: c04b61b748a59201
+  delta:
+  - -179
+  - 38
+- face: board
+  set: c0fb738bac3e7967
+  delta:
+  - 113
+  - 173
+- face: board
+  set: c2f5fa11af63372a
   delta:
   - 27
   - -189
 - face: board
-  set: c69fd75782c1361b
+  set: c37d8903d35ebaa1
   delta:
-  - -89
-  - 179
-- face: board
-  set: c6e0c9e255605254
-  delta:
-  - -132
-  - -66
-- face: board
-  set: c719c099cfde7d15
-  delta:
-  - -121
+  - -39
   - -121
 - face: board
-  set: c7504460e2835eb3
+  set: c387a557e0b87652
   delta:
-  - -70
-  - -157
+  - -165
+  - -177
 - face: board
-  set: c7d330eda608b0a5
+  set: c4d00e248e7b7c4e
   delta:
-  - 78
-  - -124
+  - 25
+  - 180
 - face: board
-  set: c7fb5e25a18a6f5b
+  set: c61d22bf287f5a5a
   delta:
-  - 215
-  - 138
+  - 169
+  - 164
 - face: board
-  set: c860da7f619262d6
+  set: c6c19a740158b045
   delta:
-  - -73
-  - -170
+  - -12
+  - 131
 - face: board
-  set: c8f20fd2eaf5589a
+  set: c792516559106542
   delta:
-  - 118
-  - -160
+  - 218
+  - 104
 - face: board
-  set: c9a986e9fd1aab63
-  delta:
-  - -98
-  - -134
-- face: board
-  set: c9af902598885bb8
-  delta:
-  - 210
-  - -100
-- face: board
-  set: ca0edbba24f1489e
-  delta:
-  - -113
-  - -139
-- face: board
-  set: ca624a23ea780c6e
-  delta:
-  - 155
-  - -110
-- face: board
-  set: ca6e10d2ff5df265
+  set: c79db1559db99f72
   delta:
   - 171
-  - 105
+  - 82
 - face: board
-  set: cb0d9fb9078327cf
+  set: c807da57e83f183e
   delta:
-  - 210
-  - -181
+  - -45
+  - -154
+- face: board
+  set: c8d75666ce8a5d8a
+  delta:
+  - -124
+  - -173
+- face: board
+  set: ca53d8cadf81ff35
+  delta:
+  - 6
+  - 145
 - face: board
   set: cb1a89c647558da5
   delta:
-  - -52
-  - 132
+  - -54
+  - -136
 - face: board
-  set: cb2a1c4c672b8075
+  set: cb3571b67c201b4c
   delta:
-  - 200
-  - 68
-- face: board
-  set: cd1d665cc5e5e3c5
-  delta:
-  - -97
-  - 190
-- face: board
-  set: cd30822272dd5bb2
-  delta:
-  - -97
-  - 149
-- face: board
-  set: cd5ec5a3d6a8cb3a
-  delta:
-  - 197
-  - -142
-- face: board
-  set: cd7b612f3619a392
-  delta:
-  - 47
-  - 170
-- face: board
-  set: cd7d1bc20a1cc765
-  delta:
-  - 171
-  - -68
-- face: board
-  set: cdae6ca79ff30624
-  delta:
-  - -143
-  - 106
-- face: board
-  set: cdc60648fb6b553a
-  delta:
-  - 144
-  - 131
-- face: board
-  set: cea35e4c06928985
-  delta:
-  - 148
-  - 132
-- face: board
-  set: cf4cbefdbfeb75bc
-  delta:
-  - 171
-  - -32
-- face: board
-  set: cf627bb3ef633272
-  delta:
-  - 83
-  - 166
-- face: board
-  set: d10cbc1531815371
-  delta:
-  - -164
-  - -118
-- face: board
-  set: d20a3c7efa62aff4
-  delta:
-  - -132
-  - 85
-- face: board
-  set: d235fdb215bf9819
-  delta:
-  - -112
-  - 143
-- face: board
-  set: d567c220cd6881e9
-  delta:
-  - 171
-  - -6
-- face: board
-  set: d5707856060e38a5
-  delta:
-  - -88
-  - -183
-- face: board
-  set: d72dc090f2001db1
-  delta:
-  - 213
-  - -133
-- face: board
-  set: d7bd2afa77eb8735
-  delta:
-  - 171
-  - 2
-- face: board
-  set: d860879038df8ce5
-  delta:
-  - 29
-  - -149
-- face: board
-  set: d8c2ff874a777911
-  delta:
-  - 171
-  - 85
-- face: board
-  set: d9094f9f1da8bf02
-  delta:
-  - 40
+  - -64
   - -111
 - face: board
-  set: dab0a5d6832e606b
+  set: cbc668e17d6a26e6
   delta:
-  - 116
-  - 160
+  - 81
+  - -154
 - face: board
-  set: db46a28eb144791c
+  set: cd57052ddccff6b0
   delta:
-  - 17
-  - 152
-- face: board
-  set: dc8ac1beba86b199
-  delta:
-  - 209
-  - -15
-- face: board
-  set: dc8b6a4a8cfbc8d1
-  delta:
-  - 106
-  - -112
-- face: board
-  set: ddb229e2f19e6f26
-  delta:
-  - 219
-  - -162
-- face: board
-  set: de132f2d8d7358a7
-  delta:
-  - 79
-  - -131
-- face: board
-  set: de39f06733f30845
-  delta:
-  - 5
+  - -67
   - 131
 - face: board
-  set: df1e058ad36f8bae
+  set: cd842fa695c088be
   delta:
-  - 16
-  - -133
+  - -179
+  - -5
 - face: board
-  set: df537e1db1b88b5a
+  set: ce2ed2c0e090df43
   delta:
-  - 104
-  - 208
+  - -90
+  - 174
 - face: board
-  set: dfd65b56694c35e6
+  set: ce4c997b56fc6cdc
+  delta:
+  - 206
+  - -68
+- face: board
+  set: cec30a3a8b240dce
+  delta:
+  - -160
+  - 112
+- face: board
+  set: ceeba9b0ed87edba
+  delta:
+  - 206
+  - -149
+- face: board
+  set: d00ca3522a077247
+  delta:
+  - -12
+  - 201
+- face: board
+  set: d02ba03e72c28aa1
+  delta:
+  - -165
+  - 112
+- face: board
+  set: d0fe631b1e7950c7
+  delta:
+  - 33
+  - 134
+- face: board
+  set: d106b72e506c3b63
+  delta:
+  - 65
+  - -170
+- face: board
+  set: d17d5137ad0c5dcf
+  delta:
+  - 187
+  - 106
+- face: board
+  set: d19bf87340e31a85
+  delta:
+  - -102
+  - -134
+- face: board
+  set: d1bd3ef8d29ed1e5
   delta:
   - 171
-  - 30
+  - 118
 - face: board
-  set: e0b6519081fc1f92
+  set: d3c0284ad275a845
   delta:
-  - 77
-  - 139
+  - -178
+  - -8
 - face: board
-  set: e4c3970b5111ece6
+  set: d43d3014ba871546
   delta:
-  - 190
-  - -122
+  - 209
+  - 163
 - face: board
-  set: e617f85ea679a84e
+  set: d63ccb2816b4d31d
   delta:
-  - 67
-  - -121
+  - 144
+  - 132
 - face: board
-  set: e6cb62ea165f9a45
+  set: d6c0749a002a7ac1
   delta:
-  - -179
-  - 22
+  - -114
+  - -137
 - face: board
-  set: e76808b3976b52f4
+  set: d6fbf454496abcd6
   delta:
-  - -132
-  - 23
-- face: board
-  set: e81d7947e7ca42a5
-  delta:
-  - 48
-  - -130
-- face: board
-  set: e8a692f66afbba1d
-  delta:
-  - 205
-  - -110
-- face: board
-  set: e917edd90cb89e7a
-  delta:
-  - -145
-  - 167
-- face: board
-  set: e91e2abd1cb93a15
-  delta:
-  - 99
-  - 177
-- face: board
-  set: ea6f6f4309cf2312
-  delta:
-  - 136
-  - 180
-- face: board
-  set: eb13f8e3f58e43cf
-  delta:
-  - -16
-  - 177
-- face: board
-  set: ed487539bc360024
-  delta:
-  - 156
-  - 152
-- face: board
-  set: edbdf8ef2dad39d3
-  delta:
-  - -179
-  - 105
-- face: board
-  set: edcc9e07c24ca977
-  delta:
-  - 91
-  - -125
-- face: board
-  set: f0642394030e941c
-  delta:
-  - -29
-  - 153
-- face: board
-  set: f18c206ac59e6e82
-  delta:
-  - 218
-  - -113
-- face: board
-  set: f2ccbd364e56168d
-  delta:
+  - 217
   - 72
-  - -110
 - face: board
-  set: f5d140ca1475d85f
+  set: d7a61c25763bae45
   delta:
-  - -174
-  - -98
+  - -170
+  - -104
 - face: board
-  set: f62210b338705a2b
+  set: d7c4725f973ae34b
+  delta:
+  - -179
+  - 198
+- face: board
+  set: d960f07603254ffe
+  delta:
+  - 139
+  - 142
+- face: board
+  set: da3526fc153c10be
+  delta:
+  - 168
+  - 194
+- face: board
+  set: ddfe8b4755f3858a
   delta:
   - -143
-  - 178
+  - -167
 - face: board
-  set: f80a571a0b60be95
+  set: de3514d331609dcc
   delta:
-  - 215
-  - 54
+  - 27
+  - -119
 - face: board
-  set: fa335796201e8e3a
+  set: de6cafd8015ba51e
   delta:
-  - -6
+  - 48
+  - 195
+- face: board
+  set: de7350f0a90fcac6
+  delta:
+  - 189
+  - -87
+- face: board
+  set: dedaff5b1a637886
+  delta:
+  - 75
+  - -181
+- face: board
+  set: dfa5a1d0ac60f907
+  delta:
+  - -119
+  - -147
+- face: board
+  set: dfd0906c907ac66d
+  delta:
+  - 172
+  - -160
+- face: board
+  set: e05f2e1919c4624c
+  delta:
+  - 190
+  - -8
+- face: board
+  set: e0ae40d3a04c2521
+  delta:
+  - -26
+  - -189
+- face: board
+  set: e0bfbaa01181c57b
+  delta:
+  - 145
+  - -134
+- face: board
+  set: e1038047c28c1157
+  delta:
+  - 203
+  - 172
+- face: board
+  set: e348d14df2efeb66
+  delta:
+  - 60
+  - 145
+- face: board
+  set: e550cd5f55d3e42c
+  delta:
+  - 128
+  - 150
+- face: board
+  set: e57909191758b604
+  delta:
+  - 171
+  - 14
+- face: board
+  set: e5dca405b77e8372
+  delta:
+  - 27
+  - -166
+- face: board
+  set: e6212d9cff7d4705
+  delta:
+  - -12
+  - 179
+- face: board
+  set: e6d6383d0e0c8439
+  delta:
+  - 187
+  - -22
+- face: board
+  set: e971c83a8fdb51bf
+  delta:
   - 148
+  - 191
 - face: board
-  set: fa973a7c264b9690
+  set: ea6c5c913dfb2891
   delta:
-  - 12
-  - -175
+  - 176
+  - 154
 - face: board
-  set: fbae0e1b25c53308
+  set: ee19159ef800b9ca
   delta:
-  - -16
-  - 166
+  - 206
+  - -150
 - face: board
-  set: fd2f76e96e108fbd
+  set: ee5a4b3b484a53e6
   delta:
-  - -141
-  - -84
+  - 45
+  - -150
 - face: board
-  set: fd9ecac227fde3ed
+  set: ef37f5b1e176a0e5
   delta:
-  - -88
+  - -167
+  - 13
+- face: board
+  set: ef81f22c35f90739
+  delta:
+  - 108
+  - 143
+- face: board
+  set: efff6232a4396ea5
+  delta:
+  - 5
+  - 190
+- face: board
+  set: f00fab957d8d8ec0
+  delta:
+  - -23
+  - -134
+- face: board
+  set: f09f5d4c6168472d
+  delta:
+  - 153
+  - -132
+- face: board
+  set: f1548d844e33405d
+  delta:
+  - -135
+  - -147
+- face: board
+  set: f2331be9146ee105
+  delta:
+  - 203
+  - 192
+- face: board
+  set: f2cb52c0bd63acfc
+  delta:
+  - 64
+  - -140
+- face: board
+  set: f3d4793fcd1e8ba5
+  delta:
+  - -179
+  - -162
+- face: board
+  set: f471531b9fdfd405
+  delta:
+  - 134
+  - -180
+- face: board
+  set: f4a6136185e52645
+  delta:
+  - 78
   - 209
 - face: board
-  set: fdcad4f59fd34824
+  set: f4f39217c7a5c4ec
   delta:
-  - -152
-  - 61
+  - 102
+  - 169
 - face: board
-  set: fe553bbc8b0be61a
+  set: f65f5eea627945de
   delta:
-  - 207
+  - 12
+  - -133
+- face: board
+  set: f676a851b275c8e5
+  delta:
+  - -84
+  - -189
+- face: board
+  set: f692e314b9a1f032
+  delta:
+  - -70
+  - -185
+- face: board
+  set: f6e1d6a4767cbd1a
+  delta:
+  - 68
+  - -110
+- face: board
+  set: f723c9d68e8da1d7
+  delta:
+  - 171
+  - 73
+- face: board
+  set: f72d2ec84bb5ee5e
+  delta:
+  - -132
+  - 172
+- face: board
+  set: f7bdc4ef615efb5e
+  delta:
+  - 123
+  - -110
+- face: board
+  set: f7ea3e4b0d2c54bb
+  delta:
+  - 21
+  - -158
+- face: board
+  set: f7fc5e69f9e50c95
+  delta:
+  - -172
+  - -83
+- face: board
+  set: f95eca1cb847301e
+  delta:
+  - 134
+  - -122
+- face: board
+  set: f9c4c85f06a59ad1
+  delta:
+  - -131
+  - -126
+- face: board
+  set: fa4bed967a95d97b
+  delta:
+  - -32
+  - 195
+- face: board
+  set: fa94419f1de0819d
+  delta:
+  - -96
+  - -153
+- face: board
+  set: fae20b74bfcbcc57
+  delta:
+  - 212
+  - -40
+- face: board
+  set: fbc625caa38313fd
+  delta:
+  - -77
+  - -170
+- face: board
+  set: fc573a4cb7f5756f
+  delta:
+  - 105
+  - 192
+- face: board
+  set: fcac717a082b44c0
+  delta:
+  - 209
+  - 66
+- face: board
+  set: ff9aed113571bca1
+  delta:
+  - 74
+  - -124
+- face: board
+  set: ffb90e50b7e8ff43
+  delta:
   - 210
+  - 127
 - face: body
   set: 028d1782a3420fdd
   delta:
@@ -2500,377 +2424,382 @@ moves:
   - -57
   - 90
 - face: rib
-  set: 00d3713c49de59e0
+  set: 00259a4c0419bc48
   delta:
-  - 151
-  - -84
+  - 139
+  - 76
 - face: rib
-  set: 00e74ef9173a5f6d
+  set: 01060b928ad7d343
   delta:
-  - 148
-  - 33
+  - 154
+  - 130
 - face: rib
-  set: 05409d12088a05fd
+  set: 01a0c45448939540
   delta:
-  - 134
-  - 110
+  - 99
+  - -52
 - face: rib
-  set: 0862a55e0c7a1bf5
+  set: 09a1eacc354e292d
   delta:
-  - 109
-  - -107
+  - 129
+  - 76
 - face: rib
-  set: 0c74a4e000bcd867
+  set: 0a84f74b28ee7ddb
   delta:
-  - 170
-  - -75
+  - 84
+  - -80
 - face: rib
-  set: 0e62e83c07792979
+  set: 0c4739c67dff084c
   delta:
-  - 146
-  - 7
+  - 140
+  - -100
 - face: rib
-  set: 0e81a5dfb1f6204e
+  set: 110b2a0d12c541b4
   delta:
-  - 90
-  - -25
+  - 123
+  - -13
 - face: rib
-  set: 16164c510a00eb68
+  set: 16677df4b9c28d31
   delta:
-  - 135
-  - -102
+  - 152
+  - -10
 - face: rib
-  set: 16da7dfb74c6ef33
+  set: 18a16e885bfb64a4
   delta:
-  - 159
-  - 1
-- face: rib
-  set: 19168ec55b84021e
-  delta:
-  - 81
-  - -36
+  - 129
+  - 19
 - face: rib
   set: 195fef40ac809965
   delta:
-  - 146
-  - -40
+  - 158
+  - -55
 - face: rib
-  set: 1b079c212b8e673b
-  delta:
-  - 117
-  - 77
-- face: rib
-  set: 1b1391f73d2ea2a7
-  delta:
-  - 112
-  - -59
-- face: rib
-  set: 2406d7f5ce5ae4dd
-  delta:
-  - 168
-  - 27
-- face: rib
-  set: 2517818f5946a9d6
-  delta:
-  - 151
-  - 85
-- face: rib
-  set: 25ccf0e5b41a78a9
-  delta:
-  - 88
-  - 109
-- face: rib
-  set: 270621d7cb2c6c76
-  delta:
-  - 166
-  - -44
-- face: rib
-  set: 2782684b26aa7b44
-  delta:
-  - 97
-  - 126
-- face: rib
-  set: 29a8363b52b6b201
-  delta:
-  - 106
-  - 31
-- face: rib
-  set: 2d58d285794c6612
+  set: 1abf7f349ff96276
   delta:
   - 99
-  - -56
+  - -62
 - face: rib
-  set: 2eb427c4a384a57a
+  set: 1b199fe121ba6ef9
   delta:
-  - 139
-  - 130
+  - 165
+  - 75
 - face: rib
-  set: 2f18a72ec3ae7629
-  delta:
-  - 151
-  - -59
-- face: rib
-  set: 34cf64db58c47429
-  delta:
-  - 109
-  - 13
-- face: rib
-  set: 377d5497af207bef
-  delta:
-  - 155
-  - -108
-- face: rib
-  set: 3bf53e709221b677
-  delta:
-  - 134
-  - 89
-- face: rib
-  set: 425b1ba5d097e285
-  delta:
-  - 149
-  - 20
-- face: rib
-  set: 46fc41ed668c8b26
-  delta:
-  - 81
-  - 129
-- face: rib
-  set: 47a2ffdd2dd7c025
-  delta:
-  - 170
-  - 64
-- face: rib
-  set: 4824b1d11a839ddf
+  set: 213a1a667a9ba7a9
   delta:
   - 120
-  - -50
+  - 7
 - face: rib
-  set: 4cb02690e99641c5
+  set: 2a8194a0e4b9286d
   delta:
-  - 93
-  - 49
+  - 119
+  - 21
 - face: rib
-  set: 4cb66e761bc9132b
+  set: 2cb89402e5cd0777
   delta:
-  - 107
-  - 52
+  - 88
+  - -33
 - face: rib
-  set: 54da107c1178ffe3
+  set: 31a63487d5cf6465
   delta:
-  - 81
-  - -57
+  - 155
+  - 124
 - face: rib
-  set: 5803682609c3c639
+  set: 3633c3b48079515f
   delta:
-  - 94
-  - -12
+  - 113
+  - -109
 - face: rib
-  set: 605623d4ae9f10ea
+  set: 3752cf1a2abb3f96
+  delta:
+  - 109
+  - -23
+- face: rib
+  set: 3c472cdc75e97c8e
+  delta:
+  - 99
+  - 19
+- face: rib
+  set: 410e848a503a1685
+  delta:
+  - 86
+  - 84
+- face: rib
+  set: 4dedbb99566fbca5
   delta:
   - 81
   - 28
 - face: rib
-  set: 66dc1f7882286586
+  set: 56b01b4e64b09249
+  delta:
+  - 136
+  - -109
+- face: rib
+  set: 5739c19cba5b7ec2
+  delta:
+  - 135
+  - 90
+- face: rib
+  set: 58adc885704add77
+  delta:
+  - 81
+  - 126
+- face: rib
+  set: 58d35728a24736d2
+  delta:
+  - 151
+  - -35
+- face: rib
+  set: 5999cb49adf923d1
+  delta:
+  - 148
+  - -72
+- face: rib
+  set: 5d89290c92da02c4
   delta:
   - 150
-  - 73
+  - 60
 - face: rib
-  set: 6a5ca46c79895b82
-  delta:
-  - 118
-  - -92
-- face: rib
-  set: 6f5a67d8578bc2cd
-  delta:
-  - 168
-  - -95
-- face: rib
-  set: 7049bfbbbc45e76e
-  delta:
-  - 86
-  - 88
-- face: rib
-  set: 7703b1b85304092f
-  delta:
-  - 120
-  - 130
-- face: rib
-  set: 78048f89560a9c2b
-  delta:
-  - 97
-  - 71
-- face: rib
-  set: 7e2626be8a850f15
-  delta:
-  - 158
-  - 91
-- face: rib
-  set: 85e3548ae1436c90
-  delta:
-  - 110
-  - -73
-- face: rib
-  set: 8b99c2e184a79150
-  delta:
-  - 134
-  - 20
-- face: rib
-  set: 8f48f1f36136a296
-  delta:
-  - 86
-  - 69
-- face: rib
-  set: 8f989e163f25c84a
-  delta:
-  - 103
-  - -41
-- face: rib
-  set: 8fd3b6346e57e0ef
-  delta:
-  - 91
-  - 10
-- face: rib
-  set: 904e211929fb388a
-  delta:
-  - 125
-  - 58
-- face: rib
-  set: 90675281e7a75d76
+  set: 5e1c63794ff16bcd
   delta:
   - 81
-  - -74
+  - 76
 - face: rib
-  set: 90e87344e9d07d2f
+  set: 5ebb7fe4ea73d18c
+  delta:
+  - 137
+  - -24
+- face: rib
+  set: 5fb59db5948121fa
+  delta:
+  - 100
+  - 92
+- face: rib
+  set: 642a7716a9d567e7
   delta:
   - 81
-  - -65
+  - 13
 - face: rib
-  set: 9874301f82d6f196
+  set: 65c6c46c2b1c8a50
   delta:
-  - 125
-  - -60
-- face: rib
-  set: 9f4ad27b481cd0f1
-  delta:
-  - 97
-  - 91
-- face: rib
-  set: a5cb91afc1764457
-  delta:
+  - 114
   - 124
-  - -83
 - face: rib
-  set: b478fbe4b5333f3d
-  delta:
-  - 127
-  - -2
-- face: rib
-  set: b8b37d4ed42ae2db
-  delta:
-  - 157
-  - -20
-- face: rib
-  set: bba3cd24c89d391d
-  delta:
-  - 112
-  - 91
-- face: rib
-  set: bc086c096b60ef4e
-  delta:
-  - 139
-  - 91
-- face: rib
-  set: bcfac57239e20096
-  delta:
-  - 88
-  - -51
-- face: rib
-  set: bf5613284b209cea
-  delta:
-  - 95
-  - -92
-- face: rib
-  set: c08d5e8ed8309359
+  set: 6b6a72815bdbad61
   delta:
   - 81
   - -109
 - face: rib
-  set: c0cafce4efc976c5
-  delta:
-  - 154
-  - 111
-- face: rib
-  set: c15fbbf3abb3d98f
-  delta:
-  - 147
-  - 83
-- face: rib
-  set: c4feabd6c4141619
-  delta:
-  - 168
-  - -18
-- face: rib
-  set: cfb85299cdbaf5fe
-  delta:
-  - 111
-  - 111
-- face: rib
-  set: d11176f0b41dad32
-  delta:
-  - 85
-  - 31
-- face: rib
-  set: d2a5d0fe2039592c
-  delta:
-  - 153
-  - 21
-- face: rib
-  set: d64927c4c47f2cbc
-  delta:
-  - 131
-  - 90
-- face: rib
-  set: dd39185e8d4d781d
-  delta:
-  - 128
-  - -30
-- face: rib
-  set: de1e1a461d99b978
-  delta:
-  - 117
-  - 31
-- face: rib
-  set: eb2c2e5e40463075
-  delta:
-  - 153
-  - 52
-- face: rib
-  set: f2a00fce7453e957
+  set: 6ce552efc0fc126a
   delta:
   - 81
+  - 3
+- face: rib
+  set: 7606476ef7563455
+  delta:
+  - 167
+  - 72
+- face: rib
+  set: 764f5d6d7ff7c854
+  delta:
+  - 154
+  - -97
+- face: rib
+  set: 84e06519076a9550
+  delta:
+  - 81
+  - -57
+- face: rib
+  set: 88beac96bfbc19ac
+  delta:
+  - 113
+  - 55
+- face: rib
+  set: 892591d6dddceedd
+  delta:
+  - 132
+  - 0
+- face: rib
+  set: 8baafc31d2f14e15
+  delta:
+  - 125
+  - 75
+- face: rib
+  set: 8bfa95445e4c6d9e
+  delta:
+  - 101
+  - -2
+- face: rib
+  set: 90713662e7c0aa4d
+  delta:
+  - 165
+  - -83
+- face: rib
+  set: 92eb1a54ca9a433c
+  delta:
+  - 97
+  - -96
+- face: rib
+  set: 973ace695ada7035
+  delta:
+  - 150
+  - 18
+- face: rib
+  set: 9c9b73c885e7cf13
+  delta:
+  - 106
+  - 67
+- face: rib
+  set: a14b99a89953d2d5
+  delta:
+  - 85
+  - 56
+- face: rib
+  set: acc752961e9f106f
+  delta:
+  - 123
+  - -82
+- face: rib
+  set: acf13ea54a40dbcd
+  delta:
+  - 168
+  - 4
+- face: rib
+  set: ad021dcffd1c8bd2
+  delta:
+  - 88
   - -17
 - face: rib
-  set: f42d26820146ed24
+  set: af6e7b7da3e5407f
   delta:
-  - 109
-  - -12
+  - 130
+  - -47
 - face: rib
-  set: f53610ddcb5580d8
+  set: b082034560e2b14a
   delta:
-  - 140
-  - -13
+  - 125
+  - -109
 - face: rib
-  set: f558b81422d5c014
+  set: b6956cf203f23ab3
   delta:
-  - 124
-  - 51
+  - 156
+  - 121
 - face: rib
-  set: faee5c73aad830e4
+  set: b83441ecf403d2ef
   delta:
-  - 163
+  - 131
+  - 55
+- face: rib
+  set: bdffa0f0b705b328
+  delta:
+  - 110
+  - -61
+- face: rib
+  set: bf481b370c7a28e1
+  delta:
+  - 170
+  - 23
+- face: rib
+  set: c3e4c06db18c566b
+  delta:
+  - 138
+  - 35
+- face: rib
+  set: caad377f94ef74cb
+  delta:
+  - 81
+  - 60
+- face: rib
+  set: cbc5ffcaf3ea96e5
+  delta:
+  - 85
+  - 129
+- face: rib
+  set: cd2c9fe8e19e21e5
+  delta:
+  - 103
+  - -31
+- face: rib
+  set: cf73a7f9e831083b
+  delta:
+  - 116
+  - 106
+- face: rib
+  set: d134ad8ebd95a033
+  delta:
+  - 129
+  - -59
+- face: rib
+  set: d4eb1c64c026372a
+  delta:
+  - 96
+  - 112
+- face: rib
+  set: da9d4f07af1e7c70
+  delta:
+  - 108
+  - 79
+- face: rib
+  set: db8f51d14b895429
+  delta:
+  - 166
+  - -25
+- face: rib
+  set: dc84248134afa878
+  delta:
+  - 135
   - 130
 - face: rib
-  set: ffd6663fa8d27230
+  set: dd8f1c2dc84580ae
   delta:
-  - 124
+  - 163
+  - 43
+- face: rib
+  set: e4984f47aa7816a5
+  delta:
+  - 118
+  - 28
+- face: rib
+  set: e7cd96eb6b7f0dcd
+  delta:
+  - 81
+  - 87
+- face: rib
+  set: ea6e86f3ec66229a
+  delta:
+  - 139
+  - 110
+- face: rib
+  set: ec340ebef5e92b6b
+  delta:
+  - 112
+  - 15
+- face: rib
+  set: ec3d958aa01dcb5d
+  delta:
+  - 145
+  - 76
+- face: rib
+  set: f272bb530557c725
+  delta:
+  - 99
+  - 39
+- face: rib
+  set: f5ad0f8b177c889d
+  delta:
+  - 159
+  - 93
+- face: rib
+  set: f7c733bce1b87134
+  delta:
+  - 119
+  - 50
+- face: rib
+  set: fe98b491358b06b9
+  delta:
+  - 120
+  - -36
+- face: rib
+  set: fece8c95322721fd
+  delta:
+  - 81
   - 48

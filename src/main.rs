@@ -71,6 +71,17 @@ struct BookArgs {
     /// Candidate sets of fewer cells are left to the one-step choice.
     #[arg(long, default_value_t = 1)]
     min_cells: usize,
+    /// Sets of this many cells or more choose by the rollout of the rollout: each of the
+    /// --deep-candidates best moves (and the plain rollout's) played out with books of their
+    /// own of --deep-inner candidates a set; 0 leaves it off. Minutes a map.
+    #[arg(long, default_value_t = 0)]
+    deep_cells: usize,
+    /// Moves tried at a deep set (1 to 1024).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    deep_candidates: u64,
+    /// Candidates a set of the books a deep set's moves are played out with (1 to 1024).
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    deep_inner: u64,
     /// Build nothing: work out the exact expected touches of `informed` alone and with the
     /// map's book (which must be current) and compare them with the figures it was built
     /// with; exit 1 when there is no book or they differ.
@@ -366,6 +377,11 @@ fn run_book(args: BookArgs) -> Result<()> {
         maps_dir: args.maps_dir,
         candidates: args.candidates as usize,
         min_cells: args.min_cells,
+        deep: (args.deep_cells > 0).then_some(touch_locator::map::Deep {
+            cells: args.deep_cells,
+            candidates: args.deep_candidates as usize,
+            inner: args.deep_inner as usize,
+        }),
         check: args.check,
     };
     touch_locator::tools::book::run(&opts)

@@ -116,6 +116,14 @@ fn a_book_is_built_checked_and_rebuilt_after_the_map_changes() {
     let out = book(&["--check", &m]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains("with"), "{}", String::from_utf8_lossy(&out.stdout));
+    // A deep book (the rollout of the rollout at sets of 50 cells or more) says so, and checks.
+    let out = book(&[&m, "--candidates", "8", "--deep-cells", "50", "--deep-candidates", "4", "--deep-inner", "2"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(dir.path().join("part.book.yaml")).unwrap();
+    assert!(text.contains("deep:\n    cells: 50\n    candidates: 4\n    inner: 2"), "{text}");
+    assert!(book(&["--check", &m]).status.success());
+    let out = book(&[&m, "--deep-cells", "50", "--deep-inner", "0"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--deep-inner"));
     // The map edited: loading it fails naming the rebuild; the rebuild runs.
     std::fs::write(&map, yaml.replace("0.0015", "0.002")).unwrap();
     let out = bench(&["--map", &m, "--trials", "1", "--strategy", "informed", "--scenario", "known"]);

@@ -39,6 +39,23 @@ pub struct Built {
     pub informed_touches: f64,
     /// `informed` with this book.
     pub book_touches: f64,
+    /// Sets of this many cells or more chose by the rollout of the rollout (absent: none),
+    /// among `deep_candidates` moves played out with books of `deep_inner` candidates a set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deep: Option<Deep>,
+}
+
+/// The rollout of the book's own rollout, at the sets of `cells` or more: the `candidates`
+/// best one-step moves and the plain rollout's choice, each child of each played out with a
+/// book of its own (`inner` candidates a set), the cheapest kept. It costs a book build per
+/// candidate and child, so it is kept to the few widest sets, where the one-step policy that
+/// a plain rollout plays out is furthest from the best (`registration::book::build_deep`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Deep {
+    pub cells: usize,
+    pub candidates: usize,
+    pub inner: usize,
 }
 
 /// Moves keyed by (first face, fingerprint of the candidate set).

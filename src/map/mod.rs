@@ -12,7 +12,7 @@ mod file;
 mod fnv;
 mod shape;
 
-pub use book::{book_path, Book, Built, BOOK_FORMAT, MAX_BOOK_BYTES};
+pub use book::{book_path, Book, Built, Deep, BOOK_FORMAT, MAX_BOOK_BYTES};
 pub use cellset::{set_sparse_shifts, Cell, CellSet};
 pub use file::{
     check_nesting as check_yaml_nesting, read_capped, LoadBudget, MapError, MapSources, MAX_IMAGE_BYTES, MAX_YAML_BYTES,

@@ -22,7 +22,7 @@
 
 use super::hypotheses::Hypotheses;
 use super::informed::{self, Counts, InformedParams};
-use crate::map::{Book, Built, Cell, Map, RegionId};
+use crate::map::{Book, Built, Cell, Deep, Map, RegionId};
 use crate::rng::Rng;
 
 /// Deepest set of the tree evaluated: every move aims at a candidate, which a miss rules
@@ -114,14 +114,30 @@ pub fn build(
     min_cells: usize,
     progress: &mut dyn FnMut(&BuildProgress),
 ) -> Book {
+    build_deep(map, params, &Plan { candidates, min_cells, deep: None }, progress)
+}
+
+/// How a book is built: `candidates` and `min_cells` as in [`build`], and the deeper rollout
+/// at the widest sets.
+#[derive(Debug, Clone, Copy)]
+pub struct Plan {
+    pub candidates: usize,
+    pub min_cells: usize,
+    pub deep: Option<Deep>,
+}
+
+/// The book of `map` under `plan` ([`build`], with [`Deep`] at the widest sets).
+pub fn build_deep(map: &Map, params: &InformedParams, plan: &Plan, progress: &mut dyn FnMut(&BuildProgress)) -> Book {
     let informed_touches = exact_touches(map, params, None);
-    let mut book = Book::new(Built { candidates, min_cells, informed_touches, book_touches: informed_touches });
+    let (candidates, min_cells, deep) = (plan.candidates, plan.min_cells, plan.deep);
+    let built = Built { candidates, min_cells, informed_touches, book_touches: informed_touches, deep };
+    let mut book = Book::new(built);
     let faces = first_sets(map);
     let mut at = BuildProgress { sets: 0, face: String::new(), faces_done: 0, faces: faces.len() };
     for (r, s) in &faces {
         at.face = map.regions[*r].name.clone();
         progress(&at);
-        roll(map, s, params, candidates, min_cells, &mut book, &mut at, progress, 0);
+        roll(map, s, params, plan, &mut book, &mut at, progress, 0);
         at.faces_done += 1;
     }
     at.face.clear();
@@ -135,8 +151,7 @@ fn roll(
     map: &Map,
     s: &Hypotheses,
     params: &InformedParams,
-    candidates: usize,
-    min_cells: usize,
+    plan: &Plan,
     book: &mut Book,
     at: &mut BuildProgress,
     progress: &mut dyn FnMut(&BuildProgress),
@@ -144,26 +159,48 @@ fn roll(
 ) {
     let n = s.count();
     let Some(h) = s.list.first() else { return };
-    if n < min_cells.max(2) || depth >= MAX_DEPTH {
+    if n < plan.min_cells.max(2) || depth >= MAX_DEPTH {
         return;
     }
     let Some(own) = policy(map, s, params, None) else { return };
-    let moves = top_moves(map, s, own, candidates, params.alpha);
+    let moves = top_moves(map, s, own, plan.candidates, params.alpha);
     let scores = informed::par_map(&moves, true, |&d| q(map, s, d, depth, &|t, k| cost(map, t, params, None, k)));
-    let mut best = (f64::INFINITY, own);
-    for (&d, &c) in moves.iter().zip(&scores) {
+    let mut best = cheapest(&moves, &scores, own);
+    if let Some(deep) = plan.deep.filter(|d| n >= d.cells) {
+        let mut moves = top_moves(map, s, own, deep.candidates, params.alpha);
+        if !moves.contains(&best) {
+            moves.push(best);
+        }
+        let inner = Plan { candidates: deep.inner, min_cells: plan.min_cells, deep: None };
+        let scores = informed::par_map(&moves, true, |&d| {
+            q(map, s, d, depth, &|t, k| {
+                let mut own = Book::new(book.built);
+                let mut quiet = BuildProgress { sets: 0, face: String::new(), faces_done: 0, faces: 0 };
+                roll(map, t, params, &inner, &mut own, &mut quiet, &mut |_| {}, k);
+                cost(map, t, params, Some(&own), k)
+            })
+        });
+        best = cheapest(&moves, &scores, best);
+    }
+    book.insert(h.region0, &h.cells, best);
+    at.sets += 1;
+    progress(at);
+    for (_, t, goal) in split(map, s, best) {
+        if !goal {
+            roll(map, &t, params, plan, book, at, progress, depth + 1);
+        }
+    }
+}
+
+/// The move of the lowest score (the first of equals), `fallback` when none is finite.
+fn cheapest(moves: &[Cell], scores: &[f64], fallback: Cell) -> Cell {
+    let mut best = (f64::INFINITY, fallback);
+    for (&d, &c) in moves.iter().zip(scores) {
         if c < best.0 - 1e-12 {
             best = (c, d);
         }
     }
-    book.insert(h.region0, &h.cells, best.1);
-    at.sets += 1;
-    progress(at);
-    for (_, t, goal) in split(map, s, best.1) {
-        if !goal {
-            roll(map, &t, params, candidates, min_cells, book, at, progress, depth + 1);
-        }
-    }
+    best.1
 }
 
 /// The policy's own move first, then the `k` best by the one-step score of `4k` drawn ones,
@@ -263,6 +300,31 @@ mod tests {
         assert_eq!(Book::parse(&text, &map, Path::new("/tiny.book.yaml")).unwrap(), book);
     }
 
+    /// The rollout of the rollout: on the tiny map, with every set deep and books of two
+    /// candidates inside, the book is worked out as the forward runs play it, is cheaper than
+    /// the plain book of as many candidates, says how it was built, and survives its file.
+    #[test]
+    fn a_deep_book_plays_as_worked_out_and_is_no_dearer() {
+        let map = tiny();
+        let params = InformedParams::default();
+        let plain = build(&map, &params, 2, 1, &mut |_| {});
+        let deep = Deep { cells: 2, candidates: 6, inner: 2 };
+        let plan = Plan { candidates: 2, min_cells: 1, deep: Some(deep) };
+        let mut sets = 0;
+        let book = build_deep(&map, &params, &plan, &mut |p| sets = p.sets);
+        assert!(sets > 0 && book.len() == sets, "{sets} sets, {} moves", book.len());
+        let with = exact_touches(&map, &params, Some(&book));
+        assert!((with - forward_mean(&map, Some(&book))).abs() < 1e-9);
+        // 4.075 against 4.1375 (4.2 alone): the books inside see past the one-step policy.
+        assert!(with < plain.built.book_touches - 0.03, "deep {with} against plain {}", plain.built.book_touches);
+        assert_eq!((book.built.book_touches, book.built.deep), (with, Some(deep)));
+        let text = book.to_yaml(&map).unwrap();
+        assert!(text.contains("deep:") && !plain.to_yaml(&map).unwrap().contains("deep:"));
+        assert_eq!(Book::parse(&text, &map, Path::new("/tiny.book.yaml")).unwrap(), book);
+        // The same plan, the same book.
+        assert_eq!(build_deep(&map, &params, &plan, &mut |_| {}), book);
+    }
+
     /// The bundled maps carry their books, current (checked against the map on load), and
     /// each pays: fewer exact expected touches than `informed` alone.
     #[test]
@@ -336,7 +398,8 @@ mod tests {
         let h = &s.list[0];
         let c = h.cells.nth(0).unwrap();
         let on = (map.goal_cell.0 - c.0, map.goal_cell.1 - c.1);
-        let mut book = Book::new(Built { candidates: 1, min_cells: 1, informed_touches: 0.0, book_touches: 0.0 });
+        let mut book =
+            Book::new(Built { candidates: 1, min_cells: 1, informed_touches: 0.0, book_touches: 0.0, deep: None });
         book.insert(h.region0, &h.cells, on);
         assert_eq!(book.get(h.region0, &h.cells, map.goal_cell), Some(on));
         let goal = map.goal_cell;

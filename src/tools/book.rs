@@ -12,6 +12,8 @@ pub struct BookOptions {
     pub maps_dir: PathBuf,
     pub candidates: usize,
     pub min_cells: usize,
+    /// The rollout of the rollout at the widest sets ([`crate::map::Deep`]).
+    pub deep: Option<crate::map::Deep>,
     pub check: bool,
 }
 
@@ -35,7 +37,8 @@ pub fn run(opts: &BookOptions) -> Result<()> {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );
     let started = std::time::Instant::now();
-    let b = book::build(&map, &params, opts.candidates, opts.min_cells, &mut |p| {
+    let plan = book::Plan { candidates: opts.candidates, min_cells: opts.min_cells, deep: opts.deep };
+    let b = book::build_deep(&map, &params, &plan, &mut |p| {
         bar.set_message(format!(
             "face {} ({} of {}): {} candidate sets decided",
             p.face,
@@ -76,12 +79,28 @@ fn check(map: &Map, b: &Book, params: &InformedParams, out: &std::path::Path) ->
     let built = b.built;
     if (alone - built.informed_touches).abs() > 1e-9 || (with - built.book_touches).abs() > 1e-9 {
         bail!(
-            "{}: built with {:.4} / {:.4}: informed changed since; rebuild it with `touch_locator book {}`",
+            "{}: built with {:.4} / {:.4}: informed changed since; rebuild it with `touch_locator book {}{}`",
             out.display(),
             built.informed_touches,
             built.book_touches,
-            map.source.display()
+            map.source.display(),
+            rebuild_flags(&built)
         );
     }
     Ok(())
+}
+
+/// The flags that build a book the way `built` says it was (the defaults left out).
+fn rebuild_flags(built: &crate::map::Built) -> String {
+    let mut flags = String::new();
+    if built.candidates != 256 {
+        flags += &format!(" --candidates {}", built.candidates);
+    }
+    if built.min_cells != 1 {
+        flags += &format!(" --min-cells {}", built.min_cells);
+    }
+    if let Some(d) = built.deep {
+        flags += &format!(" --deep-cells {} --deep-candidates {} --deep-inner {}", d.cells, d.candidates, d.inner);
+    }
+    flags
 }
