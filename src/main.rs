@@ -73,14 +73,15 @@ struct BookArgs {
     min_cells: usize,
     /// Sets of this many cells or more choose by the rollout of the rollout: each of the
     /// --deep-candidates best moves (and the plain rollout's) played out with books of their
-    /// own of --deep-inner candidates a set; 0 leaves it off. Minutes a map.
+    /// own of --deep-inner candidates a set; 0 leaves it off. Minutes a map (the bundled books:
+    /// 20000, 24, 24).
     #[arg(long, default_value_t = 0)]
     deep_cells: usize,
-    /// Moves tried at a deep set (1 to 1024).
-    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    /// Moves tried at a deep set, besides `informed`'s own and the plain rollout's (1 to 1024).
+    #[arg(long, default_value_t = 24, requires = "deep_cells", value_parser = clap::value_parser!(u64).range(1..=1024))]
     deep_candidates: u64,
     /// Candidates a set of the books a deep set's moves are played out with (1 to 1024).
-    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    #[arg(long, default_value_t = 24, requires = "deep_cells", value_parser = clap::value_parser!(u64).range(1..=1024))]
     deep_inner: u64,
     /// Build nothing: work out the exact expected touches of `informed` alone and with the
     /// map's book (which must be current) and compare them with the figures it was built

@@ -124,8 +124,22 @@ fn a_book_is_built_checked_and_rebuilt_after_the_map_changes() {
     assert!(book(&["--check", &m]).status.success());
     let out = book(&[&m, "--deep-cells", "50", "--deep-inner", "0"]);
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--deep-inner"));
-    // The map edited: loading it fails naming the rebuild; the rebuild runs.
+    // The deep pass's own settings without the pass: refused, not ignored.
+    let out = book(&[&m, "--deep-inner", "4"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--deep-cells"));
+    // The map edited: loading it fails naming the rebuild (the deep book's with its flags);
+    // the rebuild runs.
     std::fs::write(&map, yaml.replace("0.0015", "0.002")).unwrap();
+    let out = bench(&["--map", &m, "--trials", "1", "--strategy", "informed", "--scenario", "known"]);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    let flags = "--candidates 8 --min-cells 1 --deep-cells 50 --deep-candidates 4 --deep-inner 2";
+    assert!(
+        !out.status.success() && err.contains(&format!("rebuild it with `touch_locator book {m} {flags}`")),
+        "{err}"
+    );
+    let out = book(&[&m, "--candidates", "8"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::write(&map, yaml).unwrap();
     let out = bench(&["--map", &m, "--trials", "1", "--strategy", "informed", "--scenario", "known"]);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(!out.status.success() && err.contains(&format!("rebuild it with `touch_locator book {m}`")), "{err}");

@@ -74,7 +74,7 @@ use crate::map::{CellSet, Map};
 /// earlier [`branching_bound`] where that is higher (a goal of a few cells, whose recursion
 /// is cut at [`MAX_ITERATIONS`] touches).
 ///
-/// It depends on the map's cells alone and takes up to half a second (the caps' overlaps), so
+/// It depends on the map's cells alone and takes up to about a second (the caps' overlaps), so
 /// it is worked out once per map in a process (a bench asks for it on every row).
 pub fn touch_lower_bound(map: &Map) -> f64 {
     use std::hash::{Hash, Hasher};

@@ -166,7 +166,7 @@ mod tests {
 
     /// Under nested rooms the cheapest slopes are the least split: three convex functions
     /// (their breakpoints and caps whole, so a whole split is as cheap as any), rooms {0, 1}
-    /// and {0, 1, 2}, and a fourth function outside them uncapped (the base), against every
+    /// and {2} within {0, 1, 2}, and a fourth function outside them uncapped (the base), against every
     /// whole split; and with the rooms wide open, the split with no rooms.
     #[test]
     fn the_cheapest_slopes_under_nested_rooms_are_the_least_split() {
@@ -174,10 +174,17 @@ mod tests {
         let phis = [curve(1.0, 1.5), curve(0.3, 2.0), curve(2.0, 1.2), curve(0.5, 1.8)].map(|f| Minorant::of(&f, 1.0));
         let inner = [true, true, false, false];
         let outer = [true, true, true, false];
-        for (caps, rooms) in
-            [([6.0, 9.0, 5.0, f64::INFINITY], (7.0, 12.0)), ([3.0, 20.0, 20.0, f64::INFINITY], (15.0, 16.0))]
-        {
-            let slopes = Slopes::of(phis.iter().zip(&caps), vec![(rooms.0, &inner[..]), (rooms.1, &outer[..])]);
+        let second = [false, false, true, false];
+        // Rooms (inner, second, outer): {0, 1} and {2} side by side within {0, 1, 2}.
+        for (caps, rooms) in [
+            ([6.0, 9.0, 5.0, f64::INFINITY], (7.0, 4.0, 12.0)),
+            ([3.0, 20.0, 20.0, f64::INFINITY], (15.0, 3.0, 16.0)),
+            ([8.0, 8.0, 8.0, f64::INFINITY], (9.0, 1e9, 30.0)),
+        ] {
+            let slopes = Slopes::of(
+                phis.iter().zip(&caps),
+                vec![(rooms.0, &inner[..]), (rooms.1, &second[..]), (rooms.2, &outer[..])],
+            );
             let mut least = slopes.sweep();
             for rest in 0..36usize {
                 let mut best = f64::INFINITY;
@@ -185,7 +192,7 @@ mod tests {
                     for b in 0..=caps[1] as usize {
                         for c in 0..=caps[2] as usize {
                             let (inside, all) = ((a + b) as f64, (a + b + c) as f64);
-                            if inside > rooms.0 || all > rooms.1 || a + b + c > rest {
+                            if inside > rooms.0 || c as f64 > rooms.1 || all > rooms.2 || a + b + c > rest {
                                 continue;
                             }
                             let d = rest - a - b - c;

@@ -204,8 +204,8 @@ mod tests {
     /// with the label and the boss it encloses, the boss with its chamfer and hole, the
     /// chamfer with the hole; the audio socket's footprint is its housing with the hole, its
     /// one group. On random maps of overlapping blobs and rings, any two groups are disjoint
-    /// or one holds the other, each has two faces or more, and each face a group holds lies
-    /// within the cells its largest face encloses, or the group is the footprint.
+    /// or one holds the other, each has two faces or more, and each is the footprint or has a
+    /// face whose enclosed cells hold all its faces.
     #[test]
     fn the_groups_are_the_faces_with_what_they_enclose_and_laminar() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("maps");
@@ -260,8 +260,15 @@ mod tests {
                 }
             }
             let groups = laminar_groups(&blocks, 0, w, h);
+            let footprint: Vec<usize> = (1..=faces).filter(|&g| blocks[g].iter().any(|&b| b)).collect();
             for (i, a) in groups.iter().enumerate() {
                 assert!(a.len() >= 2 && !a.contains(&0), "case {case}: {a:?}");
+                // The footprint, or a face with faces that lie in what it encloses.
+                let enclosing = a.iter().any(|&g| {
+                    let fill = enclosed(&blocks[g], w, h);
+                    a.iter().all(|&f| blocks[f].iter().zip(&fill).all(|(&b, &inside)| !b || inside))
+                });
+                assert!(*a == footprint || enclosing, "case {case}: {a:?} neither the footprint nor enclosed");
                 for b in &groups[i + 1..] {
                     let within = |x: &Vec<usize>, y: &Vec<usize>| x.iter().all(|f| y.contains(f));
                     let apart = a.iter().all(|f| !b.contains(f));

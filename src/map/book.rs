@@ -45,6 +45,17 @@ pub struct Built {
     pub deep: Option<Deep>,
 }
 
+impl Built {
+    /// The `touch_locator book` flags that build a book the way this one was.
+    pub fn rebuild_flags(&self) -> String {
+        let mut flags = format!(" --candidates {} --min-cells {}", self.candidates, self.min_cells);
+        if let Some(d) = self.deep {
+            flags += &format!(" --deep-cells {} --deep-candidates {} --deep-inner {}", d.cells, d.candidates, d.inner);
+        }
+        flags
+    }
+}
+
 /// The rollout of the book's own rollout, at the sets of `cells` or more: the `candidates`
 /// best one-step moves and the plain rollout's choice, each child of each played out with a
 /// book of its own (`inner` candidates a set), the cheapest kept. It costs a book build per
@@ -161,20 +172,26 @@ impl Book {
         if spec.format != BOOK_FORMAT {
             return Err(field("format".into(), &format!("not a touch_locator book (expected `{BOOK_FORMAT}`)")));
         }
-        if spec.map_fingerprint != format!("{:016x}", map.fingerprint()) {
-            return Err(field(
-                "map_fingerprint".into(),
-                &format!(
-                    "the book was built for another map, or before this map last changed: rebuild it with \
-                     `touch_locator book {}`",
-                    map.source.display()
-                ),
-            ));
-        }
         let b = spec.built;
         let touches_ok = |t: f64| t.is_finite() && t >= 0.0;
         if !(touches_ok(b.informed_touches) && touches_ok(b.book_touches)) {
             return Err(field("built".into(), "expected touches must be finite and not negative"));
+        }
+        let flag = |n: usize| (1..=1024).contains(&n);
+        if !(flag(b.candidates) && b.deep.is_none_or(|d| d.cells >= 1 && flag(d.candidates) && flag(d.inner))) {
+            return Err(field("built".into(), "candidates must be 1 to 1024, and a deep pass's cells at least 1"));
+        }
+        if spec.map_fingerprint != format!("{:016x}", map.fingerprint()) {
+            // A deep book is rebuilt with its flags (checked above: whole numbers in range).
+            let flags = if b.deep.is_some() { b.rebuild_flags() } else { String::new() };
+            return Err(field(
+                "map_fingerprint".into(),
+                &format!(
+                    "the book was built for another map, or before this map last changed: rebuild it with \
+                     `touch_locator book {}{flags}`",
+                    map.source.display()
+                ),
+            ));
         }
         let mut book = Book::new(b);
         let (w, h) = (map.width as i64, map.height as i64);

@@ -346,8 +346,24 @@ fn the_book_beside_a_map_is_read_and_checked() {
     let stale = format!(
         "format: touch_locator book 1\nmap: SECRET\nmap_fingerprint: '{fingerprint}'\nbuilt: {{candidates: 1, min_cells: 1, informed_touches: 1.0, book_touches: 1.0}}\nmoves: []\n"
     );
-    std::fs::write(&book, stale).unwrap();
+    std::fs::write(&book, &stale).unwrap();
     assert!(fails("stale").contains("rebuild it with `touch_locator book"));
+    // A stale deep book names its flags; its deep pass out of range, or with a field of its
+    // own, fails naming `built`, quoting nothing.
+    let deep = |d: &str| stale.replacen("book_touches: 1.0}", &format!("book_touches: 1.0, deep: {d}}}"), 1);
+    std::fs::write(&book, deep("{cells: 20000, candidates: 24, inner: 24}")).unwrap();
+    let e = fails("stale deep");
+    assert!(e.contains("--candidates 1 --min-cells 1 --deep-cells 20000 --deep-candidates 24 --deep-inner 24`"), "{e}");
+    for (what, d) in [
+        ("no cells", "{cells: 0, candidates: 24, inner: 24}"),
+        ("too many inside", "{cells: 9, candidates: 24, inner: 99999}"),
+        ("a field of its own", "{cells: 9, candidates: 24, inner: 24, SECRET: 1}"),
+        ("not a number", "{cells: SECRET, candidates: 24, inner: 24}"),
+    ] {
+        std::fs::write(&book, deep(d)).unwrap();
+        let e = fails(what);
+        assert!((e.contains("field `built`") || e.contains("built.deep")) && !e.contains("another map"), "{what}: {e}");
+    }
 }
 
 /// A map named by a bare file name lies in the working folder: its book and image are looked

@@ -19,6 +19,12 @@
 //! the policy's own move is among them, the book's tree costs no more than the policy's at
 //! every set (the rollout's improvement property), and [`exact_touches`] with the book says
 //! by how much.
+//!
+//! **A deep book** ([`build_deep`], [`Deep`]) chooses at its widest sets on playouts with
+//! books of its own, then builds the plain book below the move it chose; that move is not
+//! sure to be the cheaper under the book built below it, so a deep book keeps the rollout's
+//! guarantee only at the sets it did not decide deeply, and is kept where [`exact_touches`]
+//! measures it below the plain one.
 
 use super::hypotheses::Hypotheses;
 use super::informed::{self, Counts, InformedParams};
@@ -114,7 +120,7 @@ pub fn build(
     min_cells: usize,
     progress: &mut dyn FnMut(&BuildProgress),
 ) -> Book {
-    build_deep(map, params, &Plan { candidates, min_cells, deep: None }, progress)
+    build_deep(map, params, &Plan { candidates, min_cells, deep: None, parallel: true }, progress)
 }
 
 /// How a book is built: `candidates` and `min_cells` as in [`build`], and the deeper rollout
@@ -124,6 +130,9 @@ pub struct Plan {
     pub candidates: usize,
     pub min_cells: usize,
     pub deep: Option<Deep>,
+    /// Moves scored over the machine's cores (the books inside a deep set's playouts are
+    /// built on one, their caller already on all).
+    pub parallel: bool,
 }
 
 /// The book of `map` under `plan` ([`build`], with [`Deep`] at the widest sets).
@@ -164,15 +173,16 @@ fn roll(
     }
     let Some(own) = policy(map, s, params, None) else { return };
     let moves = top_moves(map, s, own, plan.candidates, params.alpha);
-    let scores = informed::par_map(&moves, true, |&d| q(map, s, d, depth, &|t, k| cost(map, t, params, None, k)));
+    let scores =
+        informed::par_map(&moves, plan.parallel, |&d| q(map, s, d, depth, &|t, k| cost(map, t, params, None, k)));
     let mut best = cheapest(&moves, &scores, own);
     if let Some(deep) = plan.deep.filter(|d| n >= d.cells) {
         let mut moves = top_moves(map, s, own, deep.candidates, params.alpha);
         if !moves.contains(&best) {
             moves.push(best);
         }
-        let inner = Plan { candidates: deep.inner, min_cells: plan.min_cells, deep: None };
-        let scores = informed::par_map(&moves, true, |&d| {
+        let inner = Plan { candidates: deep.inner, min_cells: plan.min_cells, deep: None, parallel: false };
+        let scores = informed::par_map(&moves, plan.parallel, |&d| {
             q(map, s, d, depth, &|t, k| {
                 let mut own = Book::new(book.built);
                 let mut quiet = BuildProgress { sets: 0, face: String::new(), faces_done: 0, faces: 0 };
@@ -309,7 +319,7 @@ mod tests {
         let params = InformedParams::default();
         let plain = build(&map, &params, 2, 1, &mut |_| {});
         let deep = Deep { cells: 2, candidates: 6, inner: 2 };
-        let plan = Plan { candidates: 2, min_cells: 1, deep: Some(deep) };
+        let plan = Plan { candidates: 2, min_cells: 1, deep: Some(deep), parallel: true };
         let mut sets = 0;
         let book = build_deep(&map, &params, &plan, &mut |p| sets = p.sets);
         assert!(sets > 0 && book.len() == sets, "{sets} sets, {} moves", book.len());

@@ -36,8 +36,10 @@ pub fn run(opts: &BookOptions) -> Result<()> {
         indicatif::ProgressStyle::with_template("{elapsed_precise} {spinner} {msg}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );
+    // A deep set decides for minutes without a word: the spinner shows it is at work.
+    bar.enable_steady_tick(std::time::Duration::from_millis(250));
     let started = std::time::Instant::now();
-    let plan = book::Plan { candidates: opts.candidates, min_cells: opts.min_cells, deep: opts.deep };
+    let plan = book::Plan { candidates: opts.candidates, min_cells: opts.min_cells, deep: opts.deep, parallel: true };
     let b = book::build_deep(&map, &params, &plan, &mut |p| {
         bar.set_message(format!(
             "face {} ({} of {}): {} candidate sets decided",
@@ -84,23 +86,8 @@ fn check(map: &Map, b: &Book, params: &InformedParams, out: &std::path::Path) ->
             built.informed_touches,
             built.book_touches,
             map.source.display(),
-            rebuild_flags(&built)
+            built.rebuild_flags()
         );
     }
     Ok(())
-}
-
-/// The flags that build a book the way `built` says it was (the defaults left out).
-fn rebuild_flags(built: &crate::map::Built) -> String {
-    let mut flags = String::new();
-    if built.candidates != 256 {
-        flags += &format!(" --candidates {}", built.candidates);
-    }
-    if built.min_cells != 1 {
-        flags += &format!(" --min-cells {}", built.min_cells);
-    }
-    if let Some(d) = built.deep {
-        flags += &format!(" --deep-cells {} --deep-candidates {} --deep-inner {}", d.cells, d.candidates, d.inner);
-    }
-    flags
 }
