@@ -14,7 +14,7 @@
 //! 9. [`tools`]: the demo, the action client, the latency bench.
 //!
 //! No I/O and no clock below the pumps: the wall clock is read only in `ros`, `sim`'s node,
-//! `tools`, `main.rs` and the bench's decision timing.
+//! `tools`, the command line (`main.rs`, `cli`) and the bench's decision timing.
 
 // A node driving an arm reports errors instead of panicking: no `unwrap` or `expect` outside
 // tests (clippy fails the build on one).

@@ -1,7 +1,7 @@
 //! The layer rule of `src/` (README "Layout", `src/lib.rs`): a module uses only modules of
 //! lower layers, so the pure core never reaches the edges and no two rooms depend on each
 //! other. Read from the `crate::` paths of every non-test source file. Also: the wall clock is
-//! read only in the pumps (the node, the sim node, the tools, `main.rs`) and the bench's timing.
+//! read only in the pumps (the node, the sim node, the tools, `main.rs` and `cli`) and the bench's timing.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -18,11 +18,13 @@ const LAYERS: &[&[&str]] = &[
     &["ros"],
     &["sim"],
     &["tools"],
+    &["cli"],
     &["main"],
 ];
 
 /// Files that may read the wall clock (`Instant::now`, `SystemTime::now`).
-const CLOCK_ALLOWED: &[&str] = &["src/ros/", "src/sim/node", "src/tools/", "src/main.rs", "src/bench/mod.rs"];
+const CLOCK_ALLOWED: &[&str] =
+    &["src/ros/", "src/sim/node", "src/tools/", "src/main.rs", "src/cli/", "src/bench/mod.rs"];
 
 fn layer(module: &str) -> Option<usize> {
     LAYERS.iter().position(|l| l.contains(&module))
