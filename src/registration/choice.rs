@@ -42,12 +42,13 @@ pub(super) fn choose(
         Mode::Discrete { hyps: None } | Mode::Probabilistic { hyps: None, belief: None } => inconsistent,
         Mode::Discrete { hyps: Some(hyps) } => {
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
-            // The cursor is kept only for `informed` with a book to play ([`Search::start`]).
-            if let Some(cursor) = book_cursor {
+            // The cursor is kept only for `informed` and `robust` with a book to play
+            // ([`Search::start`]).
+            if let Some((cursor, h)) = book_cursor.and_then(|c| Some((c, book_hypothesis(hyps, c)?))) {
                 // A vision prior gives way only where its trust region leaves the whole set
                 // and it tells little about it.
-                let prior_weak = prior.is_none_or(|r| prior_gives_way(hyps, cursor, r));
-                if let Some(d) = book_move(map, hyps, cursor).filter(|_| prior_weak) {
+                let prior_weak = prior.is_none_or(|r| prior_gives_way(h, cursor, r));
+                if let Some(d) = book_move(map, hyps, h, cursor).filter(|_| prior_weak) {
                     return Next::Touch(d, phase);
                 }
             }
@@ -105,19 +106,58 @@ pub(super) fn choose(
 }
 
 /// The map's opening book's move ([`crate::map::Book`]) for the exact candidate set
-/// `cursor` (the first face's cells, each touch read on the faces themselves), taken when the
-/// hypotheses are one of scale 1 and yaw 0 with no miss to spare (the base height known) and
-/// the move aims the goal at one of their cells: the cursor's set itself, or within the
-/// hypothesis when a touch may fit a face a cell away. None otherwise.
-fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> {
+/// `cursor` (the first face's cells, each touch read on the faces themselves; the base height
+/// known), for `h`, the hypothesis it stands for ([`book_hypothesis`]): taken when `h` holds
+/// [`BOOK_SHARE`] of the belief (`informed`'s one hypothesis all of it; `robust`'s scale 1
+/// among its others) and the move aims the goal at one of its cells: the cursor's set
+/// itself, or within the hypothesis when a touch may fit a face a cell away. None otherwise.
+fn book_move(map: &Map, hyps: &Hypotheses, h: &Hypothesis, cursor: &Hypotheses) -> Option<Cell> {
     let book = map.book.as_ref()?;
-    let ([h], [c]) = (hyps.list.as_slice(), cursor.list.as_slice()) else { return None };
-    if !(h.scale == 1.0 && h.yaw == 0.0 && h.mismatches_left == 0 && h.region0 == c.region0) {
+    let total: f64 = hyps.list.iter().map(Hypothesis::mass).sum();
+    if h.mass() < BOOK_SHARE * total {
         return None;
     }
-    let d = book.get(c.region0, &c.cells, map.goal_cell)?;
+    let d = book.get(h.region0, &cursor.list.first()?.cells, map.goal_cell)?;
     h.cells.contains((map.goal_cell.0 - d.0, map.goal_cell.1 - d.1)).then_some(d)
 }
+
+/// The one hypothesis of `hyps` that the book's exact set `cursor` stands for: scale 1 with
+/// no miss to spare, of the cursor's first face; None when there is not exactly one, or a
+/// hypothesis of another yaw is beside it.
+fn book_hypothesis<'h>(hyps: &'h Hypotheses, cursor: &Hypotheses) -> Option<&'h Hypothesis> {
+    let [c] = cursor.list.as_slice() else { return None };
+    if hyps.list.iter().any(|h| h.yaw != 0.0) {
+        return None;
+    }
+    let exact = |h: &&Hypothesis| h.scale == 1.0 && h.mismatches_left == 0 && h.region0 == c.region0;
+    let mut ones = hyps.list.iter().filter(exact);
+    match (ones.next(), ones.next()) {
+        (Some(h), None) => Some(h),
+        _ => None,
+    }
+}
+
+/// `robust` plays the book while scale 1 holds this share of its belief: the book's tree is
+/// `informed`'s on exact data, and a scale the touches come to favour takes over. Its touches
+/// hardly tell scales apart (on exact data scale 1 keeps 0.26–0.36 of the belief along the
+/// book, from 0.35 before the first move), so the share falls only once they reach one off
+/// by a few per cent or more. Measured (`robust`, exact / ×1.2 / ×0.85 / 0.3 mm / map ×1.05)
+/// on audio_socket, taskboard_probe, taskboard_connector, 100 trials of seed 1 and 400 of
+/// seed 7: without the book 8.98 / 10.16 / 10.65 / 9.44 / 9.41, 4.83 / 5.18 / 5.51 / 5.04 /
+/// 5.12, 4.84 / 5.80 / 5.44 / 5.17 / 4.99 and 8.81 / 10.06 / 10.19 / 9.10 / 9.02, 4.80 / 5.36
+/// / 5.26 / 4.96 / 4.93, 4.91 / 5.66 / 5.64 / 5.15 / 5.07; at 0.2 8.37 / 10.84 / 10.45 / 8.74
+/// / 8.35, 4.55 / 5.40 / 5.28 / 4.70 / 4.78, 4.67 / 6.17 / 5.55 / 5.13 / 4.84 and 8.13 /
+/// 10.27 / 10.69 / 8.93 / 8.71, 4.63 / 5.68 / 5.38 / 4.69 / 4.75, 4.83 / 6.03 / 5.93 / 5.05 /
+/// 5.08: exact data within 5 % of `informed` (it was 12 % over on the audio socket), a touch
+/// 0.3 mm off and a map 5 % off up to 1.1 fewer (the connector's within 0.05 either way), the
+/// displacement errors of 15–20 % up to 0.7 more, two rows of twelve 0.2 fewer (the book's
+/// moves tell less of the scale). 0.25 and 0.3 cost the audio socket's exact row at seed 1 (8.46, 8.59), 0.15 the
+/// displacement rows at seed 7 (10.47 / 10.81 on the audio socket); always (0) 12.18 / 11.46
+/// on the audio socket's displacement rows at seed 1, the book only at sets of 20 000 cells
+/// or more 9.14 on its exact data (a book's first moves are worth their sequel). Choosing by
+/// the weighted one-step score instead, the book's move unless the best is 0.05–0.3 cheaper,
+/// gave the exact rows as well and the displacement rows worse (11.1 / 10.7 at 0.3).
+pub(super) const BOOK_SHARE: f64 = 0.2;
 
 /// A vision prior that tells less than this about a candidate set the book holds (its
 /// trust region leaves the whole set) gives way to the book. Measured on the prior rows
@@ -132,16 +172,17 @@ fn book_move(map: &Map, hyps: &Hypotheses, cursor: &Hypotheses) -> Option<Cell> 
 const PRIOR_BITS_FOR_BOOK: f64 = 0.4;
 
 /// Whether a vision prior gives way to the book: its trust region leaves the book's whole
-/// candidate set (`cursor`) and it tells under [`PRIOR_BITS_FOR_BOOK`] about it.
-fn prior_gives_way(hyps: &Hypotheses, cursor: &Hypotheses, rings: &[informed::PriorRing]) -> bool {
-    hyps.count() == cursor.count() && prior_bits(hyps, rings) < PRIOR_BITS_FOR_BOOK
+/// candidate set (`cursor`) to the book's hypothesis `h` and it tells under
+/// [`PRIOR_BITS_FOR_BOOK`] about it (`robust`'s other scales hold the same cells).
+fn prior_gives_way(h: &Hypothesis, cursor: &Hypotheses, rings: &[informed::PriorRing]) -> bool {
+    h.cells.count() == cursor.count() && prior_bits(std::slice::from_ref(h), rings) < PRIOR_BITS_FOR_BOOK
 }
 
 /// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
 /// less the entropy of the cells weighted by their rings (bits; 0 for a flat prior).
-fn prior_bits(hyps: &Hypotheses, rings: &[informed::PriorRing]) -> f64 {
+fn prior_bits(hyps: &[Hypothesis], rings: &[informed::PriorRing]) -> f64 {
     let mut pieces: Vec<(f64, f64)> = Vec::new();
-    for h in &hyps.list {
+    for h in hyps {
         for ring in rings {
             let mut c = h.cells.clone();
             c.intersect(&ring.cells);
@@ -273,9 +314,13 @@ mod tests {
         let whole = Hypotheses { list: vec![Hypothesis::exact(r, 0.0, face.cells.clone())] };
         let mut flat = rings(5.0);
         flat.iter_mut().for_each(|r| r.weight = 1.0);
-        assert!(prior_bits(&hyps, &flat).abs() < 1e-9, "a flat prior tells {} bits", prior_bits(&hyps, &flat));
+        assert!(
+            prior_bits(&hyps.list, &flat).abs() < 1e-9,
+            "a flat prior tells {} bits",
+            prior_bits(&hyps.list, &flat)
+        );
         let sigmas: Vec<f64> = (0..60).map(|i| 2.0 * 1.08f64.powi(i)).chain([1000.0]).collect();
-        let bits: Vec<f64> = sigmas.iter().map(|&s| prior_bits(&hyps, &rings(s))).collect();
+        let bits: Vec<f64> = sigmas.iter().map(|&s| prior_bits(&hyps.list, &rings(s))).collect();
         eprintln!(
             "`{}`: bits from σ 2 mm up {:?}",
             face.name,
@@ -285,16 +330,48 @@ mod tests {
         assert!(bits[bits.len() - 1] < 1e-3, "a 1 m prior tells {} bits", bits[bits.len() - 1]);
         // Falling as σ grows, give or take the rings' steps (a ring is one σ wide).
         assert!(bits.windows(2).all(|w| w[1] <= w[0] + 0.05), "the bits do not fall as σ grows");
-        let gives = |s: f64| prior_gives_way(&hyps, &hyps, &rings(s));
+        let gives = |s: f64| prior_gives_way(&hyps.list[0], &hyps, &rings(s));
         let at = |lo: f64, hi: f64| sigmas.iter().zip(&bits).find(|(_, &b)| b > lo && b < hi).map(|(&s, _)| s);
         let mid = at(0.45, 0.7).expect("a σ telling 0.45–0.7 bits");
         let low = at(0.05, 0.35).expect("a σ telling 0.05–0.35 bits");
-        assert!(!gives(2.0) && !gives(mid), "a prior telling {:.2} bits gave way", prior_bits(&hyps, &rings(mid)));
+        assert!(!gives(2.0) && !gives(mid), "a prior telling {:.2} bits gave way", prior_bits(&hyps.list, &rings(mid)));
         assert!(
             gives(low) && gives(1000.0),
             "a prior telling {:.2} bits kept its choice",
-            prior_bits(&hyps, &rings(low))
+            prior_bits(&hyps.list, &rings(low))
         );
-        assert!(!prior_gives_way(&hyps, &whole, &rings(1000.0)), "a cut set gave way");
+        assert!(!prior_gives_way(&hyps.list[0], &whole, &rings(1000.0)), "a cut set gave way");
+    }
+
+    /// `robust` plays the book's move for its scale-1 hypothesis while that holds
+    /// [`BOOK_SHARE`] of the belief, and not below it, nor with a yaw hypothesis beside it,
+    /// nor when scale 1's set is not the cursor's; `informed`'s one hypothesis always.
+    #[test]
+    fn robust_plays_the_book_while_scale_one_holds_its_share() {
+        let map = bundled("audio_socket");
+        let exact =
+            Hypotheses::after_first_touch(&map, map.regions[map.base].height_m, Some(0.0)).expect("a base touch");
+        let play = |hyps: &Hypotheses| book_hypothesis(hyps, &exact).and_then(|h| book_move(&map, hyps, h, &exact));
+        let d = play(&exact).expect("the book holds the base's first set");
+        let spread = super::super::robust::spread(&exact, 0.2, 20, 0);
+        assert!(spread.list.len() > 1);
+        assert_eq!(play(&spread), Some(d), "robust at scale 1's prior share");
+        // Scale 1 weighing `w` against the others' 1.83 (the same cells): a share of w / (w + 1.83).
+        let at_share = |share: f64| {
+            let w = super::super::robust::OTHER_ODDS * share / (1.0 - share);
+            let list = spread
+                .list
+                .iter()
+                .map(|h| Hypothesis { weight: if h.scale == 1.0 { w } else { h.weight }, ..h.clone() });
+            Hypotheses { list: list.collect() }
+        };
+        assert_eq!(play(&at_share(BOOK_SHARE * 1.01)), Some(d));
+        assert_eq!(play(&at_share(BOOK_SHARE * 0.99)), None, "scale 1 under its share");
+        let mut turned = spread.clone();
+        turned.list.push(Hypothesis { yaw: 0.01, weight: 1e-6, ..exact.list[0].clone() });
+        assert_eq!(play(&turned), None, "a yaw hypothesis beside scale 1");
+        // Scale 1 with a miss to spare is not the cursor's hypothesis.
+        let missed = super::super::robust::spread(&exact, 0.2, 20, 1);
+        assert_eq!(play(&missed), None, "the missed-touch set");
     }
 }

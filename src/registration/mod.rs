@@ -80,7 +80,7 @@ pub struct Search {
     kept_base_height_m: Option<f64>,
     /// A sweep that dropped into the goal, feeling its walls ([`walls`]).
     walls: Option<walls::Walls>,
-    /// `informed` with the map's opening book: the exact candidate set (the first face's own
+    /// `informed` and `robust` with the map's opening book: the exact candidate set (the first face's own
     /// cells, each touch read on the faces themselves) that the book is keyed by, kept beside
     /// the hypotheses (the same set, or within them when a touch may fit a face a cell away:
     /// a round map's turn), while it has a cell ([`crate::map::Book`]).
@@ -405,7 +405,10 @@ impl Search {
             return;
         }
         let prior = self.prior_cells();
-        if self.params.strategy == StrategyKind::Informed && self.params.informed.use_book && self.map.book.is_some() {
+        if matches!(self.params.strategy, StrategyKind::Informed | StrategyKind::Robust)
+            && self.params.informed.use_book
+            && self.map.book.is_some()
+        {
             self.book_cursor = hyps.clone().filter(|h| h.list.len() == 1);
         }
         // `paper` stays the published algorithm: the prior is ours.

@@ -24,6 +24,13 @@
 //! error makes look right, and learns the scale only when they run out (six touches on the
 //! task board's connector).
 //!
+//! Where the map has an opening book, `robust` plays `informed`'s move from it while the
+//! touches leave scale 1 (no miss) the book's set and a fifth of the belief or more
+//! (`choice::BOOK_SHARE`): the book's touches hardly tell scales apart, so on exact data its
+//! searches are `informed`'s (within 5 % where they were 12 % over on the audio socket), and
+//! a scale the touches come to favour takes over with the choice above. The price is on
+//! displacement errors of 15–20 %, which the book's moves learn later (up to 0.7 touches).
+//!
 //! Touches that no scale explains (a touch 0.3 mm off at an edge, a map 5 % off) are what
 //! the second set is for: the same hypotheses, each allowed [`MISMATCHES`] touch it does not
 //! fit (the cells a touch rules out pass to a sibling hypothesis with no miss left, weighing

@@ -3,6 +3,7 @@
 //! ([`crate::registration::robust`]).
 
 use super::*;
+use crate::registration::choice::BOOK_SHARE;
 
 /// `robust` on exact touches, step by step: the true first-touch point is never ruled out,
 /// and the candidates never grow (scale 1 explains every exact touch, so the missed-touch
@@ -48,14 +49,17 @@ fn robust_survives_the_errors_that_break_informed() {
 }
 
 /// `robust`'s estimate is its heaviest hypothesis's: scale 1 after the first touch (all 21
-/// scales hold the same cells then, and the unlikely ones must not win the tie) and on
-/// exact touches throughout, and on an arm 1.2× off another scale once the touches rule
-/// scale 1 out.
+/// scales hold the same cells then, and the unlikely ones must not win the tie), on exact
+/// touches while the book plays (scale 1 holding [`BOOK_SHARE`] of the belief) and at all
+/// but a step or two after (the book's moves tell scales apart less than `robust`'s own, so
+/// a scale 10 % off may hold more for a touch), and on an arm 1.2× off another scale once
+/// the touches rule scale 1 out.
 #[test]
 fn robust_estimates_with_its_most_believed_scale() {
     let map = bundled("taskboard_connector");
     let x12 = Noise { displacement_scale: 1.2, ..Noise::NONE };
     let mut turned_to = Vec::new();
+    let (mut exact_steps, mut off_scale) = (0, 0);
     for seed in 0..10 {
         for (noise, label) in [(Noise::NONE, "exact"), (x12, "x1.2")] {
             let mut w = world(&map, StrategyKind::Robust, true, noise, seed);
@@ -70,7 +74,14 @@ fn robust_estimates_with_its_most_believed_scale() {
                     first = false;
                 }
                 if label == "exact" {
-                    assert_eq!(best.scale, 1.0, "{label} seed {seed}");
+                    let all = s.hyps().unwrap();
+                    let one: f64 = all.list.iter().filter(|h| h.scale == 1.0).map(|h| h.mass()).sum();
+                    let total: f64 = all.list.iter().map(|h| h.mass()).sum();
+                    if one >= BOOK_SHARE * total {
+                        assert_eq!(best.scale, 1.0, "{label} seed {seed}: scale 1 holds {one} of {total}");
+                    }
+                    exact_steps += 1;
+                    off_scale += usize::from(best.scale != 1.0);
                 }
                 last = Some(best.scale);
             });
@@ -79,6 +90,7 @@ fn robust_estimates_with_its_most_believed_scale() {
             }
         }
     }
+    assert!(off_scale * 10 <= exact_steps, "{off_scale} of {exact_steps} exact steps estimated off scale 1");
     // Most of them find the hole before the touches rule scale 1 out; some do not.
     assert!(turned_to.iter().any(|&s| s > 1.0), "no x1.2 search left scale 1: {turned_to:?}");
 }
@@ -121,27 +133,14 @@ fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
 }
 
 /// `robust`'s own α ([`robust::ALPHA`]) prices its choice only while it holds scales other
-/// than 1: set far from `informed`'s it changes `robust`'s searches and none of `informed`'s,
-/// and with σ_d = 0 (scale 1 alone) `robust` moves touch for touch as `informed` (without the
-/// book, which `robust` does not play) whatever its α.
+/// than 1: set far from `informed`'s it changes `robust`'s own choices (the book unplayed)
+/// and none of `informed`'s,
+/// and with σ_d = 0 (scale 1 alone) `robust` moves touch for touch as `informed`, the book
+/// played by both, whatever its α.
 #[test]
 fn robusts_own_alpha_prices_only_a_choice_over_scales() {
     let map = bundled("taskboard_connector");
-    let targets = |params: SearchParams, seed: u64| {
-        let mut w = world_with(&map, params, true, Noise::NONE, seed);
-        let mut out = Vec::new();
-        loop {
-            let obs = match w.search.poll() {
-                Request::Touch { target, .. } => {
-                    out.push(target);
-                    w.model.touch(&target)
-                }
-                Request::Slide { to } => w.model.slide(&to),
-                Request::Finished(_) => return out,
-            };
-            w.search.observe(obs).unwrap();
-        }
-    };
+    let targets = |params: SearchParams, seed: u64| touch_targets(&map, params, Noise::NONE, seed);
     let with = |strategy, robust_alpha: f64, sigma_d: f64, use_book: bool| {
         let d = SearchParams::default();
         let informed = InformedParams { robust_alpha, use_book, ..d.informed };
@@ -152,11 +151,62 @@ fn robusts_own_alpha_prices_only_a_choice_over_scales() {
     for seed in 0..8 {
         let (i, i3) = (with(StrategyKind::Informed, alpha, 0.2, true), with(StrategyKind::Informed, 3.0, 0.2, true));
         assert_eq!(targets(i, seed), targets(i3, seed), "seed {seed}: robust's α moved informed");
-        let (r, r3) = (with(StrategyKind::Robust, alpha, 0.2, true), with(StrategyKind::Robust, 3.0, 0.2, true));
+        // Its own choices: on exact touches it would play the book, which no α moves.
+        let (r, r3) = (with(StrategyKind::Robust, alpha, 0.2, false), with(StrategyKind::Robust, 3.0, 0.2, false));
         changed += usize::from(targets(r, seed) != targets(r3, seed));
         let one = with(StrategyKind::Robust, 3.0, 0.0, true);
-        let plain = with(StrategyKind::Informed, alpha, 0.0, false);
+        let plain = with(StrategyKind::Informed, alpha, 0.0, true);
         assert_eq!(targets(one, seed), targets(plain, seed), "seed {seed}: robust with scale 1 alone");
     }
     assert!(changed > 0, "robust's α changed none of 8 searches over every scale");
+}
+
+/// Every touch target of one search, in order.
+fn touch_targets(map: &std::sync::Arc<Map>, params: SearchParams, noise: Noise, seed: u64) -> Vec<Point3<f64>> {
+    let mut w = world_with(map, params, true, noise, seed);
+    let mut out = Vec::new();
+    loop {
+        let obs = match w.search.poll() {
+            Request::Touch { target, .. } => {
+                out.push(target);
+                w.model.touch(&target)
+            }
+            Request::Slide { to } => w.model.slide(&to),
+            Request::Finished(_) => return out,
+        };
+        w.search.observe(obs).unwrap();
+    }
+}
+
+/// On exact touches `robust` plays `informed`'s book while scale 1 holds its share: its first
+/// three touches are `informed`'s on every seed (scale 1 keeps about a third of the belief
+/// over them), and without the book they are not on some; on an arm 1.2× off, the touches
+/// leave the book (scale 1's share falls, or its set runs out) and `robust` still ends in
+/// the hole.
+#[test]
+fn robust_plays_informeds_book_on_exact_touches() {
+    let map = bundled("audio_socket");
+    let with = |strategy, use_book: bool| {
+        let d = SearchParams::default();
+        SearchParams { strategy, informed: InformedParams { use_book, ..d.informed }, ..d }
+    };
+    let mut differ_without = 0;
+    for seed in 0..8 {
+        let informed = touch_targets(&map, with(StrategyKind::Informed, true), Noise::NONE, seed);
+        let robust = touch_targets(&map, with(StrategyKind::Robust, true), Noise::NONE, seed);
+        let n = 3.min(informed.len());
+        assert_eq!(robust[..n.min(robust.len())], informed[..n], "seed {seed}: robust left the book");
+        let bare = touch_targets(&map, with(StrategyKind::Robust, false), Noise::NONE, seed);
+        differ_without += usize::from(bare[..n.min(bare.len())] != informed[..n]);
+    }
+    assert!(
+        differ_without > 0,
+        "robust without the book moved as informed's book on every seed: the test shows nothing"
+    );
+    let x12 = Noise { displacement_scale: 1.2, ..Noise::NONE };
+    for seed in 0..8 {
+        let mut w = world_with(&map, with(StrategyKind::Robust, true), true, x12, seed);
+        let f = run(&mut w, |_, _| {});
+        assert!(f.outcome == Outcome::Succeeded && w.model.last_region() == Some(map.goal), "x1.2 seed {seed}: {f:?}");
+    }
 }
