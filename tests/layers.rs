@@ -6,7 +6,9 @@
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-/// Layers, lowest first. A module may use modules of strictly lower layers only.
+/// Layers, lowest first. A module may use modules of strictly lower layers only. (`cli` and
+/// `main` are the binary: they reach the library as `touch_locator::`, which this test does
+/// not read, and `main` uses `cli` as `cli::`; their place says where they stand.)
 const LAYERS: &[&[&str]] = &[
     &["rng", "tuning", "map", "kinematics", "msgs"],
     &["registration", "touch"],

@@ -55,7 +55,7 @@ pub struct BenchArgs {
     /// Informed: look two touches ahead below this many candidate cells (0: never).
     #[arg(long)]
     lookahead_below: Option<usize>,
-    /// Informed: leave the maps' opening books unplayed (`touch_locator book`).
+    /// Informed and robust: leave the maps' opening books unplayed (`touch_locator book`).
     #[arg(long)]
     no_book: bool,
     /// The yaw scenarios: once the hole is found, touch on until the yaw is known to ± this

@@ -151,7 +151,7 @@ pub fn run_replay(file: &std::path::Path, allow_truncated: bool) -> Result<()> {
 }
 
 /// A bag the tools cannot read (corrupt, or not a bag): said on stderr, exit 2.
-pub fn unreadable(file: &std::path::Path, e: touch_locator::bag::BagError) -> anyhow::Error {
+fn unreadable(file: &std::path::Path, e: touch_locator::bag::BagError) -> anyhow::Error {
     eprintln!("Error: {}: {e}", file.display());
     std::process::exit(2)
 }

@@ -149,7 +149,7 @@ fn book_hypothesis<'h>(hyps: &'h Hypotheses, cursor: &Hypotheses) -> Option<&'h 
 /// / 8.35, 4.55 / 5.40 / 5.28 / 4.70 / 4.78, 4.67 / 6.17 / 5.55 / 5.13 / 4.84 and 8.13 /
 /// 10.27 / 10.69 / 8.93 / 8.71, 4.63 / 5.68 / 5.38 / 4.69 / 4.75, 4.83 / 6.03 / 5.93 / 5.05 /
 /// 5.08: exact data within 5 % of `informed` (it was 12 % over on the audio socket), a touch
-/// 0.3 mm off and a map 5 % off up to 1.1 fewer (the connector's within 0.05 either way), the
+/// 0.3 mm off and a map 5 % off up to 1.1 fewer (the connector's 0.15 fewer or less), the
 /// displacement errors of 15–20 % up to 0.7 more, two rows of twelve 0.2 fewer (the book's
 /// moves tell less of the scale). 0.25 and 0.3 cost the audio socket's exact row at seed 1 (8.46, 8.59), 0.15 the
 /// displacement rows at seed 7 (10.47 / 10.81 on the audio socket); always (0) 12.18 / 11.46
@@ -173,7 +173,8 @@ const PRIOR_BITS_FOR_BOOK: f64 = 0.4;
 
 /// Whether a vision prior gives way to the book: its trust region leaves the book's whole
 /// candidate set (`cursor`) to the book's hypothesis `h` and it tells under
-/// [`PRIOR_BITS_FOR_BOOK`] about it (`robust`'s other scales hold the same cells).
+/// [`PRIOR_BITS_FOR_BOOK`] about it (only scale 1's cells count for `robust`: the book is
+/// its plan).
 fn prior_gives_way(h: &Hypothesis, cursor: &Hypotheses, rings: &[informed::PriorRing]) -> bool {
     h.cells.count() == cursor.count() && prior_bits(std::slice::from_ref(h), rings) < PRIOR_BITS_FOR_BOOK
 }

@@ -47,7 +47,8 @@ pub struct InformedParams {
     pub lookahead_top: usize,
     /// Candidate replies per outcome in the second step.
     pub lookahead_candidates: usize,
-    /// Play the map's opening book where it holds the candidate set ([`crate::map::Book`]).
+    /// Play the map's opening book where it holds the candidate set ([`crate::map::Book`];
+    /// `robust` too, while its scale 1 holds a fifth of its belief).
     pub use_book: bool,
 }
 

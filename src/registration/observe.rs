@@ -223,6 +223,9 @@ impl Search {
                         *h = std::mem::replace(spread, Hypotheses { list: Vec::new() });
                         self.fallback = None;
                         self.prior_rings = None;
+                        // The exact set went with scale 1 (it is that hypothesis's cells), and a
+                        // scale-1 hypothesis that missed a touch is not the book's.
+                        self.book_cursor = None;
                     }
                 }
             }

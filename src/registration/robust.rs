@@ -46,7 +46,8 @@ pub const MISMATCH_WEIGHT: f64 = 0.1;
 /// The prior odds that the arm is off at all: the scales other than 1 weigh this much
 /// together (each its share of their Gaussian weights), against 1 for scale 1, so the arm
 /// is believed exact with probability 1 / (1 + 1.83) = 0.35 whatever N_d (a finer grid of
-/// scales splits the same belief finer). Measured as each other scale's Gaussian weight × κ
+/// scales splits the same belief finer). Measured before `robust` played the book, as each
+/// other scale's Gaussian weight × κ
 /// at N_d = 20 (odds 9.13 κ; 400 trials, seed 7, σ_d = 0.2, α then 0.45; exact, ×1.2, ×0.85 on
 /// audio_socket / taskboard_probe / taskboard_connector): κ = 0.2 (these odds) gives 8.79 /
 /// 4.84 / 4.96, 10.13 / 5.39 / 5.74, 10.48 / 5.32 / 5.61; κ = 0.1 costs the noisy rows 0.1–0.5
@@ -57,7 +58,8 @@ pub const OTHER_ODDS: f64 = 1.83;
 
 /// Touches per bit in `robust`'s cost-to-go ([`super::informed`]'s α, 0.45 for `informed`).
 /// Over every scale a touch's worth in bits is less than over one, since much of what a touch
-/// tells is which scale it is. Measured on audio_socket (400 trials each of seeds 3 and 7;
+/// tells is which scale it is. Measured before `robust` played the book, on audio_socket
+/// (400 trials each of seeds 3 and 7;
 /// exact, ×1.2, ×0.85, 0.3 mm, map ×1.05): 0.45 gives 9.04 / 10.03 / 10.13 / 9.32 / 9.26 and
 /// 8.85 / 10.18 / 10.48 / 9.14 / 9.30, 0.7 gives 8.84 / 9.86 / 9.91 / 9.47 / 9.46 and 8.81 /
 /// 10.06 / 10.19 / 9.10 / 9.02 (the displacement rows 0.1–0.3 fewer, exact data 0.04–0.2,

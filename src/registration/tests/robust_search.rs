@@ -97,8 +97,8 @@ fn robust_estimates_with_its_most_believed_scale() {
 
 /// Touches that no scale explains (each 0.3 mm off near an edge): the set with a miss to
 /// spare takes over, with the cells the first set had ruled out, and the search goes on to
-/// the hole. The seeds are searched until three such take-overs happen (one in about 100
-/// searches).
+/// the hole, the book left behind. The seeds are searched until three such take-overs
+/// happen (one in about 100 searches).
 #[test]
 fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
     let map = bundled("taskboard_connector");
@@ -121,6 +121,7 @@ fn robust_falls_back_to_a_missed_touch_when_no_scale_explains_the_touches() {
                 assert!(!h.is_empty(), "seed {seed}: the fallback took over empty");
                 assert!(h.list.iter().all(|x| x.mismatches_left <= robust::MISMATCHES));
                 assert!(h.list.iter().any(|x| x.mismatches_left == 0), "seed {seed}: no hypothesis used its miss");
+                assert!(s.book_cursor.is_none(), "seed {seed}: the book's cursor outlived the exact set");
             }
         });
         if over {
