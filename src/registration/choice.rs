@@ -44,11 +44,11 @@ pub(super) fn choose(
             let phase = if hyps.is_resolved() { Phase::Registration } else { Phase::HeightEstimation };
             // The cursor is kept only for `informed` and `robust` with a book to play
             // ([`Search::start`]).
-            if let Some((cursor, h)) = book_cursor.and_then(|c| Some((c, book_hypothesis(hyps, c)?))) {
+            if let Some((c, h)) = book_cursor.and_then(|cursor| book_hypothesis(hyps, cursor)) {
                 // A vision prior gives way only where its trust region leaves the whole set
                 // and it tells little about it.
-                let prior_weak = prior.is_none_or(|r| prior_gives_way(h, cursor, r));
-                if let Some(d) = book_move(map, hyps, h, cursor).filter(|_| prior_weak) {
+                let prior_weak = prior.is_none_or(|r| prior_gives_way(h, c, r));
+                if let Some(d) = book_move(map, hyps, h, c).filter(|_| prior_weak) {
                     return Next::Touch(d, phase);
                 }
             }
@@ -105,26 +105,26 @@ pub(super) fn choose(
     }
 }
 
-/// The map's opening book's move ([`crate::map::Book`]) for the exact candidate set
-/// `cursor` (the first face's cells, each touch read on the faces themselves; the base height
+/// The map's opening book's move ([`crate::map::Book`]) for the exact candidate set `c` (the
+/// cursor's: the first face's cells, each touch read on the faces themselves; the base height
 /// known), for `h`, the hypothesis it stands for ([`book_hypothesis`]): taken when `h` holds
 /// [`BOOK_SHARE`] of the belief (`informed`'s one hypothesis all of it; `robust`'s scale 1
 /// among its others) and the move aims the goal at one of its cells: the cursor's set
 /// itself, or within the hypothesis when a touch may fit a face a cell away. None otherwise.
-fn book_move(map: &Map, hyps: &Hypotheses, h: &Hypothesis, cursor: &Hypotheses) -> Option<Cell> {
+fn book_move(map: &Map, hyps: &Hypotheses, h: &Hypothesis, c: &Hypothesis) -> Option<Cell> {
     let book = map.book.as_ref()?;
     let total: f64 = hyps.list.iter().map(Hypothesis::mass).sum();
     if h.mass() < BOOK_SHARE * total {
         return None;
     }
-    let d = book.get(h.region0, &cursor.list.first()?.cells, map.goal_cell)?;
+    let d = book.get(c.region0, &c.cells, map.goal_cell)?;
     h.cells.contains((map.goal_cell.0 - d.0, map.goal_cell.1 - d.1)).then_some(d)
 }
 
-/// The one hypothesis of `hyps` that the book's exact set `cursor` stands for: scale 1 with
-/// no miss to spare, of the cursor's first face; None when there is not exactly one, or a
+/// The cursor's exact set and the one hypothesis of `hyps` it stands for: scale 1 with no
+/// miss to spare, of the cursor's first face; None when there is not exactly one, or a
 /// hypothesis of another yaw is beside it.
-fn book_hypothesis<'h>(hyps: &'h Hypotheses, cursor: &Hypotheses) -> Option<&'h Hypothesis> {
+fn book_hypothesis<'a>(hyps: &'a Hypotheses, cursor: &'a Hypotheses) -> Option<(&'a Hypothesis, &'a Hypothesis)> {
     let [c] = cursor.list.as_slice() else { return None };
     if hyps.list.iter().any(|h| h.yaw != 0.0) {
         return None;
@@ -132,7 +132,7 @@ fn book_hypothesis<'h>(hyps: &'h Hypotheses, cursor: &Hypotheses) -> Option<&'h 
     let exact = |h: &&Hypothesis| h.scale == 1.0 && h.mismatches_left == 0 && h.region0 == c.region0;
     let mut ones = hyps.list.iter().filter(exact);
     match (ones.next(), ones.next()) {
-        (Some(h), None) => Some(h),
+        (Some(h), None) => Some((c, h)),
         _ => None,
     }
 }
@@ -151,8 +151,9 @@ fn book_hypothesis<'h>(hyps: &'h Hypotheses, cursor: &Hypotheses) -> Option<&'h 
 /// 5.08: exact data within 5 % of `informed` (it was 12 % over on the audio socket), a touch
 /// 0.3 mm off and a map 5 % off up to 1.1 fewer (the connector's 0.15 fewer or less), the
 /// displacement errors of 15–20 % up to 0.7 more, two rows of twelve 0.2 fewer (the book's
-/// moves tell less of the scale). 0.25 and 0.3 cost the audio socket's exact row at seed 1 (8.46, 8.59), 0.15 the
-/// displacement rows at seed 7 (10.47 / 10.81 on the audio socket); always (0) 12.18 / 11.46
+/// moves tell less of the scale). 0.25 and 0.3 cost the audio socket's exact row at seed 1
+/// (8.46, 8.59), 0.15 the displacement rows at seed 7 (10.47 / 10.81 on the audio socket);
+/// always (0) 12.18 / 11.46
 /// on the audio socket's displacement rows at seed 1, the book only at sets of 20 000 cells
 /// or more 9.14 on its exact data (a book's first moves are worth their sequel). Choosing by
 /// the weighted one-step score instead, the book's move unless the best is 0.05–0.3 cheaper,
@@ -172,11 +173,11 @@ pub(super) const BOOK_SHARE: f64 = 0.2;
 const PRIOR_BITS_FOR_BOOK: f64 = 0.4;
 
 /// Whether a vision prior gives way to the book: its trust region leaves the book's whole
-/// candidate set (`cursor`) to the book's hypothesis `h` and it tells under
+/// candidate set (`c`) to the book's hypothesis `h` and it tells under
 /// [`PRIOR_BITS_FOR_BOOK`] about it (only scale 1's cells count for `robust`: the book is
 /// its plan).
-fn prior_gives_way(h: &Hypothesis, cursor: &Hypotheses, rings: &[informed::PriorRing]) -> bool {
-    h.cells.count() == cursor.count() && prior_bits(std::slice::from_ref(h), rings) < PRIOR_BITS_FOR_BOOK
+fn prior_gives_way(h: &Hypothesis, c: &Hypothesis, rings: &[informed::PriorRing]) -> bool {
+    h.cells.count() == c.cells.count() && prior_bits(std::slice::from_ref(h), rings) < PRIOR_BITS_FOR_BOOK
 }
 
 /// What the prior's rings tell about the hypotheses' cells beyond their count: `log₂ n`
@@ -331,7 +332,7 @@ mod tests {
         assert!(bits[bits.len() - 1] < 1e-3, "a 1 m prior tells {} bits", bits[bits.len() - 1]);
         // Falling as σ grows, give or take the rings' steps (a ring is one σ wide).
         assert!(bits.windows(2).all(|w| w[1] <= w[0] + 0.05), "the bits do not fall as σ grows");
-        let gives = |s: f64| prior_gives_way(&hyps.list[0], &hyps, &rings(s));
+        let gives = |s: f64| prior_gives_way(&hyps.list[0], &hyps.list[0], &rings(s));
         let at = |lo: f64, hi: f64| sigmas.iter().zip(&bits).find(|(_, &b)| b > lo && b < hi).map(|(&s, _)| s);
         let mid = at(0.45, 0.7).expect("a σ telling 0.45–0.7 bits");
         let low = at(0.05, 0.35).expect("a σ telling 0.05–0.35 bits");
@@ -341,7 +342,7 @@ mod tests {
             "a prior telling {:.2} bits kept its choice",
             prior_bits(&hyps.list, &rings(low))
         );
-        assert!(!prior_gives_way(&hyps.list[0], &whole, &rings(1000.0)), "a cut set gave way");
+        assert!(!prior_gives_way(&hyps.list[0], &whole.list[0], &rings(1000.0)), "a cut set gave way");
     }
 
     /// `robust` plays the book's move for its scale-1 hypothesis while that holds
@@ -352,7 +353,7 @@ mod tests {
         let map = bundled("audio_socket");
         let exact =
             Hypotheses::after_first_touch(&map, map.regions[map.base].height_m, Some(0.0)).expect("a base touch");
-        let play = |hyps: &Hypotheses| book_hypothesis(hyps, &exact).and_then(|h| book_move(&map, hyps, h, &exact));
+        let play = |hyps: &Hypotheses| book_hypothesis(hyps, &exact).and_then(|(c, h)| book_move(&map, hyps, h, c));
         let d = play(&exact).expect("the book holds the base's first set");
         let spread = super::super::robust::spread(&exact, 0.2, 20, 0);
         assert!(spread.list.len() > 1);
